@@ -114,6 +114,19 @@ def test_shape_numbers_agree_with_the_bench_definitions():
     assert adjustable(sketch_with(arc)).new_strokes()[0].curvature == pytest.approx(DIAG / 30.0, rel=0.02)
 
 
+def test_tremor_sees_zig_zag_and_hardly_the_bend_of_a_curve():
+    step = STYLE_STEP_FRAC * DIAG
+    arc = adjustable(sketch_with(polyline(*[(50 + 10 * math.cos(t), 50 + 10 * math.sin(t))
+                                            for t in np.linspace(0, math.pi, 400)]))).new_strokes()[0]
+    # A curve of radius r: wobble 2 step^2 / r, tremor step^2 / (3 r), both in % of the diagonal.
+    assert arc.wobble == pytest.approx(2 * step**2 / 10 / DIAG * 100, rel=0.05)
+    assert arc.tremor == pytest.approx(step**2 / 30 / DIAG * 100, rel=0.05)
+    xs = np.arange(5.0, 95.0, step)  # tremor at the sampling step, as a hand's
+    zigzag = Stroke.from_polyline(np.column_stack([xs, 50 + np.random.default_rng(3).normal(0, 0.2, xs.size)]))
+    shaky = adjustable(sketch_with(zigzag)).new_strokes()[0]
+    assert shaky.tremor / shaky.wobble > 2 * arc.tremor / arc.wobble
+
+
 def test_input_profile_is_a_fresh_copy_on_every_read():
     adj = adjustable()
     profile = adj.input_profile
@@ -476,17 +489,18 @@ def test_reverse_swaps_the_ends_and_keeps_the_path():
     assert stroke.points == points[::-1] and stroke.start == (90.0, 80.0)
 
 
-def test_roughen_brings_the_wobble_up_to_the_amount_and_repeats_with_a_seed():
+def test_roughen_brings_the_tremor_up_to_the_amount_and_repeats_with_a_seed():
     base = polyline((10, 50), (90, 50))
-    target = 0.3  # user units: a wobble of 0.3 / DIAG * 100 % of the diagonal
+    target = 0.05  # user units: 0.035 % of the diagonal, the tremor of the bench's jittery variants
     a, b = adjustable(sketch_with(base, base)).new_strokes()
     a.roughen(target, seed=7)
     b.roughen(target, seed=7)
-    assert a.wobble * DIAG / 100 == pytest.approx(target, rel=0.25)
+    assert a.tremor * DIAG / 100 == pytest.approx(target, rel=0.25)
+    assert a.wobble > a.tremor  # the wobble measure sees the same tremor, and more of it
     assert a.points == b.points and (a.start, a.end) == ((10.0, 50.0), (90.0, 50.0))
     shaky = adjustable(sketch_with(jittery(amplitude=2.0))).new_strokes()[0]
     points = shaky.points
-    shaky.roughen(0.01)  # already wobbles more than that: unchanged
+    shaky.roughen(0.01)  # already trembles more than that: unchanged
     assert shaky.points == points
     with pytest.raises(AdjustmentError, match="roughen\\(amount\\) needs"):
         a.roughen(1e6)

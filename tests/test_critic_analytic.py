@@ -6,13 +6,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from autosketch import Stroke, read_svg
+from autosketch import Sketch, Stroke, ViewBox, read_svg
 from autosketch.adjust.loop import Stage2Config, adjust_style, critique_request
 from autosketch.adjust.sandbox import run_adjustment
 from autosketch.adjust.validate import validate_source
 from autosketch.critic.analytic import AnalyticCritic
 from autosketch.critic.base import StyleRequest
-from autosketch.eval.style_stats import style_stats
+from autosketch.eval.style_stats import DISTANCE_FLOORS, style_stats
 from autosketch.guide import make_guide
 from autosketch.pipeline import SketchPipeline, preset
 from autosketch.style import StyleProfile
@@ -45,16 +45,12 @@ def test_describes_the_input_and_finds_the_differences():
 @needs_bench
 def test_its_program_maps_width_and_opacity_onto_the_inputs_in_the_sandbox():
     sketch = _thick_copies(read_svg(BENCH / "qd_house" / "partial.svg"))
-    critic = AnalyticCritic()
-    request = critique_request(sketch, "a house", Stage2Config(), 1, ())
-    code = critic.write_adjustment(request, critic.find_differences(request))
     profile = StyleProfile.measure(sketch.input_strokes, sketch.viewbox).summary()
-    outcome = run_adjustment(code, sketch, profile)
-    assert outcome.error is None, outcome.error
-    new = outcome.sketch.generated_strokes
+    done, _ = _run_program(sketch)
+    new = done.generated_strokes
     assert np.median([s.width for s in new]) == pytest.approx(profile["width"], rel=0.05)
     assert np.median([s.opacity for s in new]) == pytest.approx(profile["opacity"], rel=0.05)
-    assert outcome.sketch.input_strokes == sketch.input_strokes
+    assert done.input_strokes == sketch.input_strokes
 
 
 @needs_bench
@@ -88,6 +84,9 @@ def _stats(strokes, sketch):
 # straight lines has no corners to sharpen) there is nothing to follow.
 MOVES = {"faint": "darkness", "jittery": "wobble", "straight": "cornerness", "curvy": "cornerness"}
 INPUT_MOVED = 1.3
+# ... and the new strokes must move by more than this factor, unless they are already
+# within the statistic's noise floor (``DISTANCE_FLOORS``) of the variant input's value.
+NEW_MOVED = 1.1
 
 
 def follow_table(case):
@@ -110,6 +109,9 @@ def follow_table(case):
                 getattr(plain_in, key) + eps
             )
             row["new_ratio"] = (getattr(_stats(done.generated_strokes, done), key) + eps) / (getattr(plain_new, key) + eps)
+            row["new"] = getattr(_stats(done.generated_strokes, done), key)
+            row["input"] = getattr(_stats(variant_input.input_strokes, variant_input), key)
+            row["floor"] = DISTANCE_FLOORS[key]
         rows[name] = row
     return rows
 
@@ -132,8 +134,10 @@ def test_new_strokes_take_the_width_of_every_variant(case):
 
 
 def _follows(row):
+    """The new strokes moved the way the input did, or are already at the variant input's value."""
     moved = max(row["input_ratio"], 1 / row["input_ratio"]) > INPUT_MOVED
-    return (not moved) or (row["new_ratio"] > 1) == (row["input_ratio"] > 1)
+    same_way = row["new_ratio"] > NEW_MOVED if row["input_ratio"] > 1 else row["new_ratio"] < 1 / NEW_MOVED
+    return (not moved) or same_way or abs(row["new"] - row["input"]) <= row["floor"]
 
 
 @pytest.mark.slow
@@ -145,8 +149,57 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 @pytest.mark.slow
 @needs_bench
-@pytest.mark.xfail(strict=True, reason="known gap (issue 4): the plain run's new strokes are already far more "
-                   "angular than its input (chained joins), and simplify() cannot put corners into the straight "
-                   "variant's short, nearly straight strokes")
+@pytest.mark.xfail(strict=True, reason="known gap (issue 4): most of the bicycle's new strokes are straight lines "
+                   "(frame, handlebar), which have no turning that simplify() could gather into corners, so the "
+                   "median cornerness of the new strokes stays 0 for the straight input")
 def test_new_strokes_follow_straight_inputs():
     assert _follows(_table("qd_bicycle")["straight"]), _table("qd_bicycle")["straight"]
+
+
+def _polyline(points, width=2.0):
+    return Stroke.from_polyline(np.asarray(points, dtype=float), width=width)
+
+
+def _run_program(sketch):
+    critic = AnalyticCritic()
+    request = critique_request(sketch, "lines", Stage2Config(), 1, ())
+    code = critic.write_adjustment(request, critic.find_differences(request))
+    profile = StyleProfile.measure(sketch.input_strokes, sketch.viewbox).summary()
+    outcome = run_adjustment(code, sketch, profile)
+    assert outcome.error is None, outcome.error
+    return outcome.sketch, StyleProfile.measure(outcome.sketch.generated_strokes, sketch.viewbox)
+
+
+def _line_input(tremble=0.0):
+    """Input strokes: long horizontal lines across a 200 x 200 canvas, steady or trembling."""
+    rng = np.random.default_rng(0)
+    xs = np.arange(10.0, 190.0, 1.0)
+    lines = [_polyline(np.c_[xs, y + tremble * rng.normal(size=xs.size)]) for y in (20.0, 40.0, 60.0)]
+    return Sketch(viewbox=ViewBox(0.0, 0.0, 200.0, 200.0), strokes=tuple(lines))
+
+
+def test_its_program_unfolds_hairpins_drops_specks_and_steadies_shaky_strokes():
+    plain = _line_input()
+    rng = np.random.default_rng(1)
+    xs = np.arange(20.0, 180.0, 1.0)
+    shaky = _polyline(np.c_[xs, 150 + 0.8 * rng.normal(size=xs.size)])
+    hairpin = _polyline([(20, 100), (150, 100), (30, 103)])  # out and nearly straight back
+    speck = _polyline([(100, 180), (101, 180)])
+    sketch = plain.with_generated([shaky, hairpin, speck])
+    done, _ = _run_program(sketch)
+    assert len(done.generated_strokes) == 2  # the speck is gone
+    (folded,) = [s for s in done.generated_strokes if s.bbox()[3] < 120]
+    assert folded.length() == pytest.approx(130.0, rel=0.1)  # the hairpin's longer side is kept
+    steady = StyleProfile.measure([s for s in done.generated_strokes if s.bbox()[1] > 120], sketch.viewbox)
+    before = StyleProfile.measure([shaky], sketch.viewbox)
+    assert steady.summary()["tremor"] < before.summary()["tremor"] / 3
+    assert done.input_strokes == sketch.input_strokes
+
+
+def test_its_program_gives_steady_new_strokes_a_trembling_inputs_tremor():
+    curve = _polyline(np.c_[np.linspace(20, 180, 200), 120 + 30 * np.sin(np.linspace(0, np.pi, 200))])
+    sketch = _line_input(tremble=0.35).with_generated([curve])
+    reference = StyleProfile.measure(sketch.input_strokes, sketch.viewbox).summary()["tremor"]
+    assert reference > 0.025  # a trembling input by the critic's own rule
+    _, new = _run_program(sketch)
+    assert new.summary()["tremor"] == pytest.approx(reference, rel=0.35)

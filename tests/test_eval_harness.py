@@ -243,10 +243,19 @@ def test_variant_checks_follow_the_way_the_input_moved():
     rates = result["pass_rates"]
     assert rates["thick"]["rate"] == 1.0 and rates["thin"]["rate"] == 0.0
     assert rates["faint"]["rate"] == 1.0 and rates["jittery"]["rate"] == 0.0 and rates["curvy"]["rate"] == 1.0
-    assert rates["straight"] == {"passed": 0, "checked": 0, "rate": None}  # nothing to follow: not counted
-    assert rates["overall"] == {"passed": 3, "checked": 5, "rate": 0.6}
+    assert rates["straight"] == {"passed": 0, "checked": 0, "rate": None, "matches_input": 0}  # nothing to follow
+    assert rates["overall"] == {"passed": 3, "checked": 5, "rate": 0.6, "matches_input": 0}
     (straight,) = [c for c in result["checks"] if c["variant"] == "straight"]
     assert "noise floor" in straight["reason"]
+    round_new = dict(plain, cornerness=0.3)  # the plain run's new strokes are rounder than its input
+    already_round = variant_checks([
+        {"case": "c", "setup": "full", "variant": None, "run": "full", "ok": True,
+         "scores": {"style_new": round_new, "style_input": plain}},
+        _variant_record("curvy", round_new, dict(plain, cornerness=0.28)),
+    ])
+    (curvy,) = already_round["checks"]  # the input moved down to where the new strokes were: no move, a match
+    assert curvy["passed"] is False and curvy["matches_input"] is True
+    assert already_round["pass_rates"]["curvy"] == {"passed": 0, "checked": 1, "rate": 0.0, "matches_input": 1}
 
 
 def test_notes_say_where_ours_does_not_beat_an_ablation():

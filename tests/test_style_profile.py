@@ -130,7 +130,8 @@ def test_the_summary_is_plain_json_with_the_documented_keys():
     expected = {
         "width", "width_q25", "width_q75", "width_rel", "width_px", "opacity", "opacity_q25", "opacity_q75",
         "darkness", "darkness_q25", "darkness_q75", "color", "length", "length_q25", "length_q75", "length_rel",
-        "curvature", "curvature_q25", "curvature_q75", "wobble", "wobble_q25", "wobble_q75", "cornerness",
+        "curvature", "curvature_q25", "curvature_q75", "wobble", "wobble_q25", "wobble_q75", "tremor",
+        "tremor_q25", "tremor_q75", "cornerness",
         "cornerness_q25", "cornerness_q75", "stroke_count", "ink_length", "ink_length_rel", "density", "detail",
         "segments", "bbox", "diag",
     }  # fmt: skip
@@ -219,6 +220,7 @@ def test_faint_variant_is_less_opaque_and_described_as_faint(case):
 def test_jittery_variant_wobbles_more_and_is_described_as_jittery(case):
     partial, jittery = _profile(case / "partial.svg"), _variant(case, "jittery")
     assert jittery.summary()["wobble"] > partial.summary()["wobble"]
+    assert jittery.summary()["tremor"] > partial.summary()["tremor"]
     assert "jittery" in describe_profile(jittery)
 
 

@@ -137,7 +137,7 @@ def warm_up(profile_fn) -> None:
     ]  # fmt: skip
     trial = AdjustableSketch([0, 0, 10, 10], strokes, strokes, {"width": 1.0})
     a, b = trial.new_strokes()
-    _ = (a.points, a.length, a.bbox, a.curvature, a.wobble, a.cornerness, trial.input_profile)
+    _ = (a.points, a.length, a.bbox, a.curvature, a.wobble, a.tremor, a.cornerness, trial.input_profile)
     _ = (a.start, a.end, a.start_direction, a.end_direction, a.samples(5))
     b.roughen(0.05, seed=1)
     b.reverse()

@@ -47,7 +47,7 @@ MAX_SEGMENTS_PER_STROKE = 1024
 MAX_TOTAL_SEGMENTS = 65_536
 # Most points ``stroke.samples(count)`` gives.
 MAX_SAMPLES = 10_000
-# Largest tremor ``stroke.roughen(amount)`` adds, as a fraction of the canvas diagonal.
+# Largest tremor ``stroke.roughen(amount)`` asks for, as a fraction of the canvas diagonal.
 MAX_ROUGHEN_FRACTION = 0.05
 # Most new strokes (split can add some); ``run_adjustment(max_strokes=...)`` overrides.
 DEFAULT_MAX_STROKES = 4096
@@ -289,6 +289,11 @@ class _StrokeView:
         return ops.wobble(ops.shape_points(self._segments, self._frame.diag), self._frame.diag)
 
     @property
+    def tremor(self) -> float:
+        """RMS distance from a 3-point moving average away from corners, % of the diagonal (the profile's)."""
+        return ops.tremor(ops.shape_points(self._segments, self._frame.diag), self._frame.diag)
+
+    @property
     def cornerness(self) -> float:
         """Share of the turning done at sharp corners, [0, 1] (the profile's)."""
         return ops.cornerness(ops.shape_points(self._segments, self._frame.diag))
@@ -394,10 +399,10 @@ class NewStroke(_StrokeView):
         self._set_segments(ops.reverse_chain(self._segments), "reverse()")
 
     def roughen(self, amount: float, seed: int = 0) -> None:
-        """Add hand tremor until the stroke's wobble is about ``amount`` user units.
+        """Add hand tremor until the stroke's tremor is about ``amount`` user units.
 
-        ``amount`` is the profile's wobble in user units (``wobble * diagonal / 100``), at
-        most ``MAX_ROUGHEN_FRACTION`` of the diagonal; a stroke that wobbles that much
+        ``amount`` is the profile's tremor in user units (``tremor * diagonal / 100``), at
+        most ``MAX_ROUGHEN_FRACTION`` of the diagonal; a stroke with that much tremor
         already is left as it is. The ends stay; ``seed`` (0 .. 2**32 - 1) repeats it.
         """
         self._live()

@@ -2,7 +2,7 @@
 
 Every function takes and returns cubic chains, ``(S, 4, 2)`` float64 arrays in user
 units (``geometry.bezier``), and never changes its input. The shape numbers
-(``curvature``, ``wobble``, ``cornerness``) use the definitions of the style profile
+(``curvature``, ``wobble``, ``tremor``, ``cornerness``) use the definitions of the style profile
 and the bench (``geometry.shape``, numpy only, so the sandbox child can import it): a
 stroke is sampled like the bench samples ink (``eval.ink``) and respaced to points
 ``STYLE_STEP_FRAC * diag`` apart.
@@ -30,13 +30,15 @@ SMOOTH_SIGMA_AT_FULL_STRENGTH = 0.1
 # ``smooth_chain`` refits with the fewest segments (1, 2, 4, ...) that stay within this
 # fraction of the length of the smoothed line.
 SMOOTH_FIT_TOLERANCE = 0.005
-# ``roughen_chain`` rescales its noise at most this often, until the wobble is this close
+# ``roughen_chain`` rescales its noise at most this often, until the tremor is this close
 # (relative) to the amount asked for.
 ROUGHEN_ITERATIONS = 6
 ROUGHEN_TOLERANCE = 0.03
-# ... and never moves knots by more than this many times the wobble asked for (the
-# measured wobble saturates for tremor much larger than the knot spacing).
-ROUGHEN_MAX_GAIN = 3.0
+# ... and never moves knots by more than this many times the tremor asked for. Its knots
+# are this many shape steps apart: a hand's tremor, like the bench's jittery variants,
+# also shows in the coarser wobble measure (about twice its tremor there).
+ROUGHEN_KNOT_STEPS = 2
+ROUGHEN_MAX_GAIN = 8.0
 # Newton refinements of the sample parameters in each fitted segment.
 FIT_ITERATIONS = 4
 # Ends closer than this fraction of the length make a closed stroke (smoothed around).
@@ -332,23 +334,29 @@ def _through(knots: np.ndarray) -> np.ndarray:
 
 
 def roughen_chain(segments: np.ndarray, amount: float, seed: int, diag: float, max_segments: int) -> np.ndarray:
-    """The chain with hand tremor added until its wobble is about ``amount`` user units.
+    """The chain with hand tremor added until its tremor is about ``amount`` user units.
 
-    Knots every ``2 * STYLE_STEP_FRAC * diag`` along the line (at most ``max_segments``
-    pieces) move sideways by Gaussian noise (seeded; the ends stay) and a Catmull-Rom
-    spline goes through them; the noise is rescaled (up to ROUGHEN_ITERATIONS times) until
-    the measured wobble (the profile's, in user units) is within ROUGHEN_TOLERANCE of
-    ``amount`` (or the noise is ROUGHEN_MAX_GAIN times the amount: a large tremor comes
-    out smaller than asked). A chain that already wobbles that
-    much is returned unchanged.
+    Knots every ``ROUGHEN_KNOT_STEPS * STYLE_STEP_FRAC * diag`` along the line (at most
+    ``max_segments`` pieces) move sideways by Gaussian noise (seeded; the ends
+    stay) and a Catmull-Rom spline goes through them; the noise is rescaled (up to
+    ROUGHEN_ITERATIONS times) until the measured tremor (the profile's, in user units) is
+    within ROUGHEN_TOLERANCE of ``amount``, the knots never moving more than
+    ROUGHEN_MAX_GAIN times the amount (a tremor much over 0.04 % of the diagonal turns
+    most points by more than SHARP_TURN, which the measure leaves out as corners, so it
+    comes out smaller than asked). A chain with that much tremor
+    already is returned unchanged.
     """
     flat = cubic_points(segments, 32)
     length = polyline_length(flat)
     target = amount
-    before = wobble(shape_points(segments, diag), diag) * diag / PERCENT
+
+    def measure(chain: np.ndarray) -> float:
+        return tremor(shape_points(chain, diag), diag) * diag / PERCENT
+
+    before = measure(segments)
     if length == 0.0 or target <= before:
         return segments.copy()
-    pieces = int(np.clip(np.ceil(length / (2.0 * STYLE_STEP_FRAC * diag)), 2, max_segments))
+    pieces = int(np.clip(np.ceil(length / (ROUGHEN_KNOT_STEPS * STYLE_STEP_FRAC * diag)), 2, max_segments))
     base = even_points(flat, pieces)
     tangents = np.gradient(base, axis=0)
     normals = np.column_stack([-tangents[:, 1], tangents[:, 0]])
@@ -359,11 +367,11 @@ def roughen_chain(segments: np.ndarray, amount: float, seed: int, diag: float, m
     def shaken(scale: float) -> np.ndarray:
         return _through(base + normals * (scale * noise)[:, None])
 
-    wanted = np.sqrt(target**2 - before**2)  # the wobble to add (they add like RMS values)
+    wanted = np.sqrt(target**2 - before**2)  # the tremor to add (they add like RMS values)
     scale = wanted
     trial = shaken(scale)
     for _ in range(ROUGHEN_ITERATIONS):
-        measured = wobble(shape_points(trial, diag), diag) * diag / PERCENT
+        measured = measure(trial)
         added = np.sqrt(max(measured**2 - before**2, 0.0))
         if added <= 0.0 or abs(measured - target) <= ROUGHEN_TOLERANCE * target:
             break
@@ -402,6 +410,13 @@ def wobble(points: np.ndarray | None, diag: float) -> float:
     if points is None or len(points) < MIN_SHAPE_POINTS:
         return 0.0
     return shape.wobble(points) / diag * PERCENT
+
+
+def tremor(points: np.ndarray | None, diag: float) -> float:
+    """RMS distance from a 3-point moving average away from corners, % of ``diag``; 0.0 when too short."""
+    if points is None or len(points) < MIN_SHAPE_POINTS:
+        return 0.0
+    return shape.tremor(points) / diag * PERCENT
 
 
 def cornerness(points: np.ndarray | None) -> float:

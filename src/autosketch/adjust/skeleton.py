@@ -17,7 +17,8 @@ MARKER = "# --- your adjustments here ---"
 _API_LINES = """\
 sketch.input_profile    dict of the input strokes' style, plain numbers (a fresh copy on
                         each read), e.g. width (median, user units), width_q25, width_q75,
-                        opacity, color [r, g, b], length, curvature, wobble, cornerness,
+                        opacity, color [r, g, b], length, curvature, wobble, tremor,
+                        cornerness,
                         stroke_count, density
 sketch.canvas           (x, y, width, height) of the canvas, user units
 sketch.new_strokes()    list of the new (generated) strokes, in drawing order
@@ -37,10 +38,11 @@ stroke.points           control points [(x, y), ...] of the cubic chain, 3*k + 1
 stroke.num_segments, stroke.length, stroke.bbox (xmin, ymin, xmax, ymax)
 stroke.start, stroke.end (x, y); stroke.start_direction, stroke.end_direction (unit
                         vectors of travel); stroke.samples(count=16) -> count points along it
-stroke.curvature, stroke.wobble, stroke.cornerness   (read-only, the profile's units)
+stroke.curvature, stroke.wobble, stroke.tremor, stroke.cornerness   (read-only, the
+                        profile's units; tremor is wobble at the finest scale only)
 stroke.smooth(strength=0.5)   remove jitter; strength in [0, 1]; the ends stay
-stroke.roughen(amount, seed=0)  add tremor until wobble is about `amount` user units
-                              (the profile's wobble * diagonal / 100)
+stroke.roughen(amount, seed=0)  add tremor until it is about `amount` user units
+                              (the profile's tremor * diagonal / 100)
 stroke.simplify(tolerance)    fewest straight pieces within `tolerance` user units
 stroke.straighten()           one straight segment from start to end
 stroke.split(at=0.5)          -> (first, second); `at` is a fraction of the length

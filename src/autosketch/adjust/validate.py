@@ -65,7 +65,7 @@ SKETCH_ATTRIBUTES = (
 )  # fmt: skip
 STROKE_ATTRIBUTES = (
     "width", "opacity", "color", "points", "num_segments", "length", "bbox", "curvature", "wobble",
-    "cornerness", "start", "end", "start_direction", "end_direction", "samples", "smooth", "simplify",
+    "tremor", "cornerness", "start", "end", "start_direction", "end_direction", "samples", "smooth", "simplify",
     "straighten", "split", "remove", "translate", "scale_width", "reverse", "roughen",
 )  # fmt: skip
 SAFE_METHOD_NAMES = (

@@ -5,13 +5,16 @@ It plays the VLM's three parts from measurements: the style description is
 the input strokes against the new ones; the adjustment program is written from a
 template against the stroke API, with one block per significant difference:
 
-- the discrete changes optimisation cannot make (the paper's point): drop new strokes
-  that only repeat other new strokes, then chain short strokes whose ends meet into
-  longer ones when the input's strokes are longer;
+- the discrete changes optimisation cannot make (the paper's point): cut strokes that
+  fold back on themselves, drop new strokes that only repeat other new strokes, chain
+  short strokes whose ends meet into longer ones when the input's strokes are longer,
+  and drop specks;
 - quantile mapping of width and opacity (each new stroke keeps its rank among the new
   strokes and takes the input's value at that rank), and the input's colour;
-- smoothing or roughening towards the input's wobble, straightening towards its
-  cornerness — each stroke only while it is clearly off, so that rounds converge.
+- line texture, rebuilt in every round: smooth stage 1's kinks and tremor away, then
+  give the strokes the input's corners (the simplify() tolerance whose cornerness comes
+  closest to the input's) and its hand tremor (roughen()) when the input has them —
+  each stroke only while it is clearly off, so that rounds converge.
 """
 
 from __future__ import annotations
@@ -24,14 +27,30 @@ from autosketch.sketch import Sketch
 from autosketch.style import StyleProfile, compare_profiles, describe_profile
 
 # Each block of the program, keyed by the property whose difference asks for it.
+_UNFOLD = '''
+    # A stroke that turns right back on itself draws the same line twice: keep its
+    # longer side.
+    for stroke in sketch.new_strokes():
+        at = fold_at(stroke)
+        if at is not None:
+            first, second = stroke.split(at)
+            (second if first.length >= second.length else first).remove()
+'''
+
 _DEDUPLICATE = '''
-    # Drop new strokes that only repeat ink other new strokes already draw.
+    # Drop new strokes that only repeat ink the input or other new strokes already draw.
     reach = 1.5 * target_width
+    drawn = []
+    for stroke in sketch.input_strokes():
+        drawn.extend(stroke.samples(max(16, int(stroke.length / reach) + 1)))
     kept = []
     for stroke in sorted(sketch.new_strokes(), key=stroke_length, reverse=True):
         samples = stroke.samples(8)
         covered = 0
         for point in samples:
+            if near_any(point, drawn, reach):
+                covered += 1
+                continue
             for other in kept:
                 if near_any(point, other.samples(16), reach):
                     covered += 1
@@ -66,6 +85,14 @@ _CHAIN = '''
                 break
 '''
 
+_SPECKS = '''
+    # Specks: strokes a few widths long read as dots, and the input draws none.
+    speck = min(SPECK_WIDTHS * target_width, SPECK_SHARE * profile["length_q25"])
+    for stroke in sketch.new_strokes():
+        if stroke.length < speck:
+            stroke.remove()
+'''
+
 _WIDTH = '''
     # Width: quantile mapping onto the input's widths.
     strokes = sorted(sketch.new_strokes(), key=stroke_width)
@@ -87,47 +114,73 @@ _COLOR = '''
 '''
 
 _SMOOTH = '''
-    # Smoothness: smooth the new strokes that wobble more than the input's.
+    # Steadiness: smooth away stage 1's kinks and tremor down to a steady line (or the
+    # input's own tremor, when lower); a trembling input's tremor is added back evenly.
+    steady = MARGIN * min(profile["tremor"], STEADY_TREMOR) + TREMOR_FLOOR
     for stroke in sketch.new_strokes():
-        if stroke.wobble > WOBBLE_MARGIN * profile["wobble"] + WOBBLE_FLOOR:
+        for _ in range(SMOOTH_ROUNDS):
+            # Kinks go too: the corner block puts the input's corners back.
+            if stroke.tremor <= steady and stroke.cornerness <= CORNER_SLACK:
+                break
             # smooth() scales with the stroke's length; keep the smoothing width fixed
             # on the canvas so that long strokes keep their bumps and corners.
-            stroke.smooth(min(SMOOTH_STRENGTH, SMOOTH_WIDTH * diagonal / max(stroke.length, 1e-9)))
+            stroke.smooth(min(1.0, SMOOTH_WIDTH * diagonal / max(stroke.length, 1e-9)))
+'''
+
+_CORNERS = '''
+    # Corners: quantile mapping onto the input's cornerness. The strokes that turn the
+    # most take the values of the input's most angular strokes; each takes the finest
+    # simplify() tolerance that gives it that much (a stroke's cornerness comes in
+    # steps: straight pieces meet at turns that are sharp or not), else the most it gets.
+    strokes = sorted(sketch.new_strokes(), key=turning)
+    for rank, stroke in enumerate(strokes):
+        target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes)))
+        if target <= CORNER_SLACK or stroke.cornerness >= target - CORNER_SLACK:
+            continue
+        original = stroke.points
+        best, most = None, stroke.cornerness + CORNER_SLACK
+        tolerance = FIRST_TOLERANCE * diagonal
+        while tolerance <= LAST_TOLERANCE * diagonal:
+            stroke.simplify(tolerance)
+            angular = stroke.cornerness if stroke.num_segments > 1 else 0.0
+            stroke.points = original
+            if angular > most:
+                best, most = tolerance, angular
+            if most >= target - CORNER_SLACK:
+                break
+            tolerance *= TOLERANCE_STEP
+        if best is not None:
+            stroke.simplify(best)
 '''
 
 _ROUGHEN = '''
-    # Smoothness: the input's lines wobble; give the smoother new ones the same wobble.
-    if profile["wobble"] > WOBBLE_FLOOR:
-        for index, stroke in enumerate(sketch.new_strokes()):
-            if stroke.wobble < profile["wobble"]:
-                stroke.roughen(min(ROUGHEN_GAIN * profile["wobble"], MAX_ROUGHEN) * diagonal / 100.0, seed=index)
-'''
-
-_STRAIGHTEN = '''
-    # Cornerness: the input is drawn with straight pieces and corners. The tolerance
-    # follows each stroke's length, so a short stroke becomes a few straight pieces
-    # with corners between them, not one corner-free segment.
-    if profile["cornerness"] > CORNER_FLOOR:
-        for stroke in sketch.new_strokes():
-            if stroke.cornerness * WOBBLE_MARGIN < profile["cornerness"]:
-                stroke.simplify(min(STRAIGHT_TOLERANCE * diagonal, CORNER_TOLERANCE * stroke.length))
+    # Tremor: the input's lines tremble; give the steadier new ones the same tremor.
+    tremor = profile["tremor"] * diagonal / 100.0
+    for stroke in sketch.new_strokes():
+        if stroke.tremor * MARGIN < profile["tremor"]:
+            # Seeded by where the stroke starts, so a later round repeats the same tremor.
+            stroke.roughen(tremor, seed=int(abs(stroke.start[0] * 7919 + stroke.start[1] * 104729)) % 2**32)
 '''
 
 _PROGRAM = Template('''"""Written by the analytic critic for round $round: $summary."""
 
 REPEAT_SHARE = 0.9  # a stroke whose samples are this much on other new strokes' ink is a repeat
+FOLD_TURN = 0.9  # a turn whose direction cosine is below minus this is a fold (over 154 degrees)
+FOLD_SAMPLES = 48  # points along a stroke where folds are looked for
 JOIN_WIDTHS = 4.0  # stroke ends closer than this many input widths are joined
 LONG_ENOUGH = 1.5  # strokes this many input median lengths long are not extended further
-SMOOTH_STRENGTH = 0.5  # the most smoothing one round applies
+SPECK_WIDTHS = 3.0  # a stroke shorter than this many widths is a speck ...
+SPECK_SHARE = 0.5  # ... unless the input has strokes as short (this share of its lower quartile)
+SMOOTH_ROUNDS = 3  # smoothing passes at most, each a Gaussian of fixed width on the canvas
 SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
-WOBBLE_MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
-WOBBLE_FLOOR = 0.005  # % of the diagonal: wobble below this is smooth enough whatever the input
-STRAIGHT_TOLERANCE = 0.01  # of the canvas diagonal (as the bench's straight variant)
-CORNER_TOLERANCE = 0.04  # of a stroke's length: simplify() keeps a short stroke's corners
-CORNER_FLOOR = 0.15  # input cornerness below this is not "drawn with corners"
-MAX_ROUGHEN = 0.5  # % of the diagonal: the most wobble roughen() is asked for
-ROUGHEN_GAIN = 1.5  # roughen() lands below the wobble asked for once measured on the grid
-
+ROUGH_TREMOR = $rough_tremor  # % of the diagonal: input tremor above this is the hand's, and is copied
+MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
+TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever the input
+STEADY_TREMOR = 0.01  # % of the diagonal: a trembling input's new strokes are first smoothed to this
+CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is
+FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
+LAST_TOLERANCE = 0.03  # ... to this one,
+TOLERANCE_STEP = 1.35  # ... each this factor coarser
 
 def adjust_sketch(sketch):
     profile = sketch.input_profile
@@ -160,6 +213,20 @@ def adjust_sketch(sketch):
     def heading_agrees(d1, d2):
         return d1[0] * d2[0] + d1[1] * d2[1] > 0.5
 
+    def fold_at(stroke):
+        points = stroke.samples(FOLD_SAMPLES)
+        worst, where = -FOLD_TURN, None
+        for i in range(2, len(points) - 2):
+            ax, ay = points[i][0] - points[i - 2][0], points[i][1] - points[i - 2][1]
+            bx, by = points[i + 2][0] - points[i][0], points[i + 2][1] - points[i][1]
+            norm = ((ax * ax + ay * ay) * (bx * bx + by * by)) ** 0.5
+            if norm > 0 and (ax * bx + ay * by) / norm < worst:
+                worst, where = (ax * bx + ay * by) / norm, i / (len(points) - 1)
+        return where
+
+    def turning(stroke):
+        return stroke.curvature * stroke.length / diagonal
+
     def input_quantile(name, u):
         low, mid, high = profile[name + "_q25"], profile[name], profile[name + "_q75"]
         if u <= 0.5:
@@ -168,44 +235,42 @@ def adjust_sketch(sketch):
 $blocks''')
 
 # Which blocks a significant difference in each property asks for (in program order).
-_ORDER = ("dedupe", "chain", "straighten", "smooth", "roughen", "width", "opacity", "color")
+_ORDER = ("unfold", "dedupe", "chain", "specks", "smooth", "corners", "roughen", "width", "opacity", "color")
+_CODE = {"unfold": _UNFOLD, "dedupe": _DEDUPLICATE, "chain": _CHAIN, "specks": _SPECKS, "smooth": _SMOOTH,
+         "corners": _CORNERS, "roughen": _ROUGHEN, "width": _WIDTH, "opacity": _OPACITY, "color": _COLOR}
+
+# Input tremor (% of the diagonal) above this is visible hand tremor (the bench's plain
+# partials: 0.005-0.019, its jittery variants 0.035-0.038), and input cornerness above this is a drawing made of straight pieces.
+# The new strokes are roughened, resp. given corners, towards such an input whether or
+# not the medians differ: stage 1's strokes are often too short to measure, and each
+# block touches only the strokes that are clearly off.
+ROUGH_TREMOR = 0.025
+CORNER_FLOOR = 0.1
 
 
-# Input wobble (% of the diagonal) above this is hand tremor, not the wobble every
-# smooth line picks up on the measuring grid (the bench's plain inputs: 0.02-0.09, its
-# jittery variants 0.09-0.23). New strokes are roughened towards such an input whether
-# or not the medians differ: stage 1's strokes are often too short to measure, so the
-# difference is not seen, and their wobble comes from the content, not from tremor.
-ROUGH_LEVEL = 0.1
-
-
-def _blocks_for(differences: list[Difference], reference: dict[str, Any] | None = None) -> list[str]:
-    # Line texture (smooth / roughen / straighten) is changed only where the profiles
-    # differ: matching it stroke by stroke on every sketch made the bench's style distance
-    # worse (0.49 -> 0.69 in `autosketch eval`), and each block still touches only strokes
-    # that are clearly off, so that rounds converge.
+def _blocks_for(differences: list[Difference], reference: dict[str, Any] | None = None, round_: int = 1) -> list[str]:
     wanted: set[str] = set()
     for d in differences:
-        lower = d.new_value is not None and d.input_value is not None and float(d.new_value) < float(d.input_value)
         if d.property in ("length", "stroke_count", "density", "detail"):
-            wanted |= {"dedupe", "chain"}
+            wanted |= {"unfold", "dedupe", "chain", "specks"}
         elif d.property == "width":
             wanted.add("width")
         elif d.property in ("opacity", "darkness"):
             wanted.add("opacity")
         elif d.property == "color":
             wanted.add("color")
-        elif d.property == "wobble":
-            wanted.add("roughen" if lower else "smooth")
-        elif d.property == "cornerness":
-            wanted.add("straighten" if lower else "smooth")
-        # Curvature is left alone: it follows the content (a tree's crown next to a
-        # house's straight walls), and smoothing it away erases what was drawn.
-    if reference is not None and float(reference.get("wobble", 0.0)) > ROUGH_LEVEL:
+        # Curvature and wobble are not matched: they follow the content too (a tree's
+        # crown next to a house's straight walls; wobble sees small curves), and
+        # smoothing them away erases what was drawn. Tremor is the hand's part of wobble.
+    # Line texture is built in the first round (stage 1's folds and kinks smoothed to a
+    # steady line, then the input's corners and tremor), and rebuilt later only where
+    # it still differs: rebuilding it every round wears curves down to straight lines.
+    textured = any(d.property in ("tremor", "cornerness") for d in differences)
+    if round_ == 1 or textured:
+        wanted |= {"unfold", "smooth", "corners"}
+    if reference is not None and float(reference.get("tremor", 0.0)) > ROUGH_TREMOR:
         wanted.add("roughen")
-    code = {"dedupe": _DEDUPLICATE, "chain": _CHAIN, "smooth": _SMOOTH, "roughen": _ROUGHEN,
-            "straighten": _STRAIGHTEN, "width": _WIDTH, "opacity": _OPACITY, "color": _COLOR}
-    return [code[name] for name in _ORDER if name in wanted]
+    return [_CODE[name] for name in _ORDER if name in wanted]
 
 
 def _profiles(sketch: Sketch) -> tuple[StyleProfile, StyleProfile]:
@@ -241,8 +306,10 @@ class AnalyticCritic:
 
     def write_adjustment(self, request: CritiqueRequest, differences: list[Difference]) -> str:
         reference = StyleProfile.measure(request.sketch.input_strokes, request.sketch.viewbox).summary()
-        blocks = _blocks_for(differences, reference)
+        blocks = _blocks_for(differences, reference, request.round)
         summary = ", ".join(d.property for d in differences) or "no differences"
-        code = _PROGRAM.substitute(round=request.round, summary=summary, blocks="".join(blocks) or "    pass\n")
+        code = _PROGRAM.substitute(
+            round=request.round, summary=summary, blocks="".join(blocks) or "    pass\n", rough_tremor=ROUGH_TREMOR,
+        )
         self.transcript.append({"step": "write_adjustment", "round": request.round, "response": code})
         return code

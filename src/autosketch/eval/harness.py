@@ -55,7 +55,10 @@ WIDTH_TOLERANCE = 0.20
 # variant's input strokes moved (against the plain partial's input strokes), beyond
 # the statistic's noise floor. Where the input itself moved less than that (a partial
 # that is already straight has nothing to straighten), there is nothing to follow and
-# the check is not counted.
+# the check is not counted. Each counted check also says whether the new strokes ended
+# within the floor of the variant input's value (``matches_input``): new strokes that
+# already were as round as a curvy input cannot move towards it, and are reported so
+# (not as a pass).
 VARIANT_RULES: dict[str, tuple[str, str]] = {
     "thick": ("width", "match"),
     "thin": ("width", "match"),
@@ -454,12 +457,15 @@ def _variant_check(record: dict, base: dict | None) -> dict[str, Any]:
     if abs(input_move) <= floor:
         return entry | {"passed": None, "reason": f"the variant's input moved {statistic} by {input_move:+.3f}, "
                                                   f"within the noise floor {floor}: nothing to follow"}
-    return entry | {"passed": bool(abs(new_move) > floor and (new_move > 0) == (input_move > 0))}
+    return entry | {"passed": bool(abs(new_move) > floor and (new_move > 0) == (input_move > 0)),
+                    "matches_input": bool(abs(new[statistic] - given) <= floor)}
 
 
 def _rate(checked: list[dict]) -> dict[str, Any]:
     passed = sum(bool(d["passed"]) for d in checked)
-    return {"passed": passed, "checked": len(checked), "rate": passed / len(checked) if checked else None}
+    matched = sum(bool(d.get("matches_input")) for d in checked)
+    return {"passed": passed, "checked": len(checked), "rate": passed / len(checked) if checked else None,
+            "matches_input": matched}
 
 
 def default_threads(jobs: int) -> int:

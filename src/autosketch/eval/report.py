@@ -263,19 +263,28 @@ def _variant_table(variants: dict) -> list[str]:
         "the new strokes' statistic moved (from the plain partial's run) the way the variant's input moved "
         "(from the plain partial), each by more than the statistic's noise floor "
         + ", ".join(f"{k} {v}" for k, v in variants["move_floors"].items())
-        + "; a check whose input did not move is not counted.", "",
-        "| property | statistic | named direction | passed | not counted | rate |", "|---|---|---|---:|---:|---:|",
+        + "; a check whose input did not move is not counted. \"At the input's value\": counted checks whose "
+        "new strokes ended within that floor of the variant input's value (moved or not; not a pass).", "",
+        "| property | statistic | named direction | passed | not counted | rate | at the input's value |",
+        "|---|---|---|---:|---:|---:|---:|",
     ]
     for name, rate in variants["pass_rates"].items():
         if name == "overall":
             continue
         statistic, rule = variants["rules"][name]
         skipped = sum(1 for c in variants["checks"] if c["variant"] == name and c["passed"] is None)
-        lines.append(f"| {name} | {statistic} | {rule} | {rate['passed']}/{rate['checked']} | {skipped} | {_percent(rate)} |")
+        lines.append(f"| {name} | {statistic} | {rule} | {rate['passed']}/{rate['checked']} | {skipped} | "
+                     f"{_percent(rate)} | {_matched(rate)} |")
     overall = variants["pass_rates"]["overall"]
     skipped = sum(1 for c in variants["checks"] if c["passed"] is None)
-    lines.append(f"| **overall** | | | {overall['passed']}/{overall['checked']} | {skipped} | {_percent(overall)} |")
+    lines.append(f"| **overall** | | | {overall['passed']}/{overall['checked']} | {skipped} | {_percent(overall)} | "
+                 f"{_matched(overall)} |")
     return lines
+
+
+def _matched(rate: dict) -> str:
+    """Checks at the variant input's value; thick/thin are judged on it already (–)."""
+    return "–" if not rate["checked"] else f"{rate.get('matches_input', 0)}/{rate['checked']}"
 
 
 def _percent(rate: dict) -> str:

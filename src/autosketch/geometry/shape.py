@@ -1,4 +1,4 @@
-"""Shape numbers of an evenly spaced polyline (numpy only): respacing, curvature, wobble, cornerness.
+"""Shape numbers of an evenly spaced polyline (numpy only): respacing, curvature, wobble, tremor, cornerness.
 
 The one implementation of the reference scorer's definitions (``bench/score.py``), used
 by the bench's style statistics (``eval.style_stats``), style profiles
@@ -64,8 +64,9 @@ def curvature(points: np.ndarray) -> float:
 def wobble(points: np.ndarray) -> float:
     """RMS distance of points from their SMOOTHING_WINDOW-point moving average (user units).
 
-    points: (Q >= SMOOTHING_WINDOW, 2), evenly spaced. Only points with a full window
-    on both sides are compared.
+    points: (Q >= SMOOTHING_WINDOW, 2), evenly spaced. Only points with a full window on
+    both sides are compared. The reference scorer's measure: it sees hand tremor, and
+    also the bend of curves tighter than the window and every corner.
     """
     kernel = np.ones(SMOOTHING_WINDOW) / SMOOTHING_WINDOW
     smooth = np.column_stack([np.convolve(points[:, axis], kernel, "valid") for axis in (0, 1)])
@@ -74,12 +75,31 @@ def wobble(points: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.sum((centred - smooth) ** 2, axis=1))))
 
 
+def _turns(points: np.ndarray) -> np.ndarray:
+    """Absolute turn at each inner point, radians in [0, pi]: (Q - 2,)."""
+    pieces = np.diff(points, axis=0)
+    headings = np.arctan2(pieces[:, 1], pieces[:, 0])
+    return np.abs((np.diff(headings) + np.pi) % (2 * np.pi) - np.pi)
+
+
+def tremor(points: np.ndarray) -> float:
+    """RMS distance of points from their 3-point moving average, sharp corners left out (user units).
+
+    points: (Q >= 3, 2), evenly spaced. Hand tremor alone: a curve of radius r moves it
+    by only step**2 / (3 r), a sixth of what it adds to wobble (2 step**2 / r), and the
+    points that turn by more than SHARP_TURN (corners, which cornerness counts) are not
+    compared. 0.0 when every point is a corner.
+    """
+    centred = points[1:-1]
+    residual = np.sum((centred - (points[:-2] + centred + points[2:]) / 3.0) ** 2, axis=1)
+    smooth = _turns(points) <= SHARP_TURN
+    return float(np.sqrt(np.mean(residual[smooth]))) if smooth.any() else 0.0
+
+
 def cornerness(points: np.ndarray) -> float:
     """Share of the total turning done in turns sharper than SHARP_TURN: [0, 1].
 
     points: (Q >= 3, 2), evenly spaced.
     """
-    pieces = np.diff(points, axis=0)
-    headings = np.arctan2(pieces[:, 1], pieces[:, 0])
-    turns = np.abs((np.diff(headings) + np.pi) % (2 * np.pi) - np.pi)  # wrapped to [0, pi]
+    turns = _turns(points)
     return float(turns[turns > SHARP_TURN].sum() / (turns.sum() + _TURNING_EPS))

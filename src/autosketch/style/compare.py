@@ -47,6 +47,7 @@ _PROPERTIES = {
     "length": ("length_rel", "units", "longer", "shorter"),
     "curvature": ("curvature", "", "more curved", "straighter"),
     "wobble": ("wobble", "% of the diagonal", "more jittery", "smoother"),
+    "tremor": ("tremor", "% of the diagonal", "shakier", "steadier"),
     "cornerness": ("cornerness", "", "more angular", "rounder"),
     "stroke_count": ("stroke_count", "strokes", "more", "fewer"),
     "density": ("density", "", "denser", "sparser"),
@@ -60,6 +61,7 @@ EPSILON = {
     "length": 1e-3,  # of the diagonal
     "curvature": 0.25,  # a circle four diagonals across: straight to the eye
     "wobble": 0.01,  # % of the diagonal: half the reference's noise floor (0.02)
+    "tremor": 0.005,  # % of the diagonal: the tremor of the bench's smoothest partials
     "cornerness": 0.02,
     "stroke_count": 0.0,  # a profile has at least one stroke
     "density": 0.01,
@@ -71,7 +73,7 @@ EPSILON = {
 # thick, thin and faint variants against their partial) moves curvature by up to 1.39
 # (with its eps; 1.49 raw, a three-stroke sketch), cornerness by 0.94-1.0, wobble by
 # 0.96-1.02, length, density and detail by under 1.011. Jittery variants: wobble
-# 1.09-3.5; straight: curvature 0.22-0.99; curvy: cornerness 0.09-1.0 (1.0 where the
+# 1.09-3.5, tremor 2-8; straight: curvature 0.22-0.99; curvy: cornerness 0.09-1.0 (1.0 where the
 # partial has none).
 SIGNIFICANT_RATIO = {
     "width": 1.2,
@@ -80,6 +82,7 @@ SIGNIFICANT_RATIO = {
     "length": 1.5,
     "curvature": 1.6,
     "wobble": 1.5,
+    "tremor": 1.5,
     "cornerness": 1.5,
     "stroke_count": 1.5,
     "density": 1.5,

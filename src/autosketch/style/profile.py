@@ -15,9 +15,12 @@ Per-stroke arrays, shape (N,) unless said otherwise:
 - ``wobble``: RMS distance from a moving average, % of the diagonal, and
   ``cornerness``: share of the turning done at sharp corners, in [0, 1]: exactly the
   reference scorer's definitions (``bench/score.py``, ported in ``eval.style_stats``);
+- ``tremor``: RMS distance from a 3-point moving average away from sharp corners, % of
+  the diagonal: the hand's tremor in ``wobble`` without the corners and the bend of
+  small curves (``geometry.shape.tremor``);
 - ``segments``: cubic segments in the stroke (a property of the representation).
 
-``curvature``, ``wobble`` and ``cornerness`` are measured on points
+``curvature``, ``wobble``, ``tremor`` and ``cornerness`` are measured on points
 ``STYLE_STEP_FRAC * diag`` apart (the reference's sampling). A stroke too short to
 show them (fewer than ``MIN_CURVATURE_POINTS`` resp. ``MIN_SHAPE_POINTS`` such points)
 has NaN there and is left out of their statistics, as the reference leaves it out.
@@ -40,6 +43,7 @@ key                 value
                     ``length_q75``); ``length_rel``: median / canvas diagonal
 ``curvature``       median curvature (``curvature_q25``, ``curvature_q75``)
 ``wobble``          median wobble, % of diagonal (``wobble_q25``, ``wobble_q75``)
+``tremor``          median tremor, % of diagonal (``tremor_q25``, ``tremor_q75``)
 ``cornerness``      median cornerness (``cornerness_q25``, ``cornerness_q75``)
 ``stroke_count``    number of strokes measured (N)
 ``ink_length``      total stroke length, user units; ``ink_length_rel``: / diag
@@ -72,6 +76,7 @@ from autosketch.geometry.shape import (
     cornerness,
     curvature,
     respaced,
+    tremor,
     wobble,
 )
 from autosketch.sketch import Stroke, ViewBox
@@ -97,11 +102,12 @@ PER_STROKE = (
     "length_rel",
     "curvature",
     "wobble",
+    "tremor",
     "cornerness",
     "segments",
 )
 # Properties whose q25 / median / q75 are in the summary.
-_QUARTILE_KEYS = ("width", "opacity", "darkness", "length", "curvature", "wobble", "cornerness")
+_QUARTILE_KEYS = ("width", "opacity", "darkness", "length", "curvature", "wobble", "tremor", "cornerness")
 # Quantiles reported as ``<key>_q25`` and ``<key>_q75``.
 _QUARTILES = (0.25, 0.75)
 
@@ -119,7 +125,7 @@ class StyleProfile:
     Attributes:
         viewbox: the canvas the strokes were measured on.
         indices: (N,) int, position of each measured stroke in the given sequence.
-        width, opacity, darkness, length, curvature, wobble, cornerness: (N,) float64.
+        width, opacity, darkness, length, curvature, wobble, tremor, cornerness: (N,) float64.
         color: (N, 3) float64 rgb in [0, 1].
         segments: (N,) int64 cubic segments per stroke.
         bbox: (xmin, ymin, xmax, ymax) of the strokes' centre lines, user units.
@@ -134,6 +140,7 @@ class StyleProfile:
     length: np.ndarray
     curvature: np.ndarray
     wobble: np.ndarray
+    tremor: np.ndarray
     cornerness: np.ndarray
     segments: np.ndarray
     bbox: tuple[float, float, float, float]
@@ -169,9 +176,10 @@ class StyleProfile:
             color=_frozen([s.color for s in chosen]).reshape(-1, 3),
             darkness=_frozen([darkness(s) for s in chosen]),
             length=_frozen([s.length() for s in chosen]),
-            curvature=_frozen([c for c, _, _ in shapes]),
-            wobble=_frozen([w for _, w, _ in shapes]),
-            cornerness=_frozen([k for _, _, k in shapes]),
+            curvature=_frozen([shape[0] for shape in shapes]),
+            wobble=_frozen([shape[1] for shape in shapes]),
+            tremor=_frozen([shape[2] for shape in shapes]),
+            cornerness=_frozen([shape[3] for shape in shapes]),
             segments=_frozen([s.num_segments for s in chosen], np.int64),
             bbox=bbox,
         )
@@ -311,8 +319,8 @@ class StyleProfile:
         )
 
 
-def stroke_shape(stroke: Stroke, diag: float) -> tuple[float, float, float]:
-    """(curvature, wobble, cornerness) of one stroke of positive length; NaN if too short.
+def stroke_shape(stroke: Stroke, diag: float) -> tuple[float, float, float, float]:
+    """(curvature, wobble, tremor, cornerness) of one stroke of positive length; NaN if too short.
 
     The stroke is sampled as the bench samples ink (``eval.ink.stroke_ink``) and respaced
     to points ``STYLE_STEP_FRAC * diag`` apart, as the reference does before wobble and
@@ -321,7 +329,7 @@ def stroke_shape(stroke: Stroke, diag: float) -> tuple[float, float, float]:
     points = respaced(stroke_ink(stroke, INK_STEP_FRAC * diag), STYLE_STEP_FRAC * diag)
     bend = curvature(points) * diag if len(points) >= MIN_CURVATURE_POINTS else np.nan
     if len(points) < MIN_SHAPE_POINTS:
-        return bend, np.nan, np.nan
-    return bend, wobble(points) / diag * PERCENT, cornerness(points)
+        return bend, np.nan, np.nan, np.nan
+    return bend, wobble(points) / diag * PERCENT, tremor(points) / diag * PERCENT, cornerness(points)
 
 
