@@ -179,7 +179,7 @@ TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever 
 STEADY_TREMOR = 0.01  # % of the diagonal: a trembling input's new strokes are first smoothed to this
 CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
-LAST_TOLERANCE = 0.03  # ... to this one,
+LAST_TOLERANCE = 0.01  # ... to this one (the bench's straight variants; coarser turns a tree crown into a box),
 TOLERANCE_STEP = 1.35  # ... each this factor coarser
 
 def adjust_sketch(sketch):
