@@ -203,3 +203,16 @@ def test_its_program_gives_steady_new_strokes_a_trembling_inputs_tremor():
     assert reference > 0.025  # a trembling input by the critic's own rule
     _, new = _run_program(sketch)
     assert new.summary()["tremor"] == pytest.approx(reference, rel=0.35)
+
+
+def test_its_program_gives_a_round_new_stroke_the_corners_of_an_angular_input():
+    squares = [_polyline([(x, 20), (x + 30, 20), (x + 30, 50), (x, 50), (x, 20)]) for x in (10.0, 60.0, 110.0)]
+    angular = Sketch(viewbox=ViewBox(0.0, 0.0, 200.0, 200.0), strokes=tuple(squares))
+    assert StyleProfile.measure(angular.input_strokes, angular.viewbox).summary()["cornerness"] > 0.6
+    t = np.linspace(0, 2 * np.pi, 200)
+    circle = _polyline(np.c_[100 + 30 * np.cos(t), 130 + 30 * np.sin(t)])
+    assert StyleProfile.measure([circle], angular.viewbox).summary()["cornerness"] < 0.1
+    _, new = _run_program(angular.with_generated([circle]))
+    # A polygon now (straight pieces meeting at turns); the tolerance cap (1 % of the diagonal)
+    # keeps it a many-sided one, so it stays below the squares' value.
+    assert new.summary()["cornerness"] > 0.4
