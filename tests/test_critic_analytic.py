@@ -12,6 +12,7 @@ from autosketch.adjust.sandbox import run_adjustment
 from autosketch.adjust.validate import validate_source
 from autosketch.critic.analytic import AnalyticCritic
 from autosketch.critic.base import StyleRequest
+from autosketch.eval.register import guide_shift
 from autosketch.eval.style_stats import DISTANCE_FLOORS, style_stats
 from autosketch.guide import make_guide
 from autosketch.pipeline import SketchPipeline, preset
@@ -66,10 +67,12 @@ def test_the_loop_stops_when_nothing_changes_and_keeps_input_strokes():
 VARIANTS = ("thick", "thin", "faint", "jittery", "straight", "curvy")
 
 
-def _complete(partial_svg, guide_png):
+def _complete(partial_svg, guide_png, plain_svg=None):
+    """Completed with the case's guide, moved onto the input where a variant is drawn elsewhere."""
     sketch = read_svg(partial_svg)
+    shift = guide_shift(read_svg(plain_svg), sketch) if plain_svg is not None else (0.0, 0.0)
     config = preset("fast").with_overrides(iterations=60)
-    pipeline = SketchPipeline(make_guide("image", path=guide_png), config, critic=AnalyticCritic())
+    pipeline = SketchPipeline(make_guide("image", path=guide_png, shift=shift), config, critic=AnalyticCritic())
     result = pipeline(sketch, "complete the sketch")
     return sketch, result.sketch
 
@@ -97,7 +100,9 @@ def follow_table(case):
     plain_in, plain_new = _stats(plain_input.input_strokes, plain_input), _stats(plain.generated_strokes, plain)
     rows = {}
     for name in VARIANTS:
-        variant_input, done = _complete(folder / "variants" / f"partial_{name}.svg", folder / "guide.png")
+        variant_input, done = _complete(
+            folder / "variants" / f"partial_{name}.svg", folder / "guide.png", folder / "partial.svg"
+        )
         width_ratio = np.median([s.width for s in done.generated_strokes]) / np.median(
             [s.width for s in variant_input.input_strokes]
         )

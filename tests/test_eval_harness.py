@@ -49,8 +49,10 @@ def _document(strokes: list[Stroke]) -> str:
     return svg_text(Sketch(ViewBox(0, 0, 256, 256), tuple(strokes)))
 
 
-def write_case(folder: Path, *, variants: tuple[str, ...] = (), prompt: str = "a house with a roof") -> Path:
-    """A case folder in the bench's format, written with our own writer."""
+def write_case(
+    folder: Path, *, variants: tuple[str, ...] = (), prompt: str = "a house with a roof", moved=(0.0, 0.0)
+) -> Path:
+    """A case folder in the bench's format, written with our own writer; variants drawn ``moved`` away."""
     body, roof = house()
     folder.mkdir(parents=True)
     (folder / "partial.svg").write_text(_document(body))
@@ -63,7 +65,8 @@ def write_case(folder: Path, *, variants: tuple[str, ...] = (), prompt: str = "a
     if variants:
         (folder / "variants").mkdir()
     for name in variants:
-        (folder / "variants" / f"partial_{name}.svg").write_text(_document([s.replace(**changes[name]) for s in body]))
+        variant = [s.replace(segments=s.segments + np.asarray(moved), **changes[name]) for s in body]
+        (folder / "variants" / f"partial_{name}.svg").write_text(_document(variant))
     return folder
 
 
@@ -180,6 +183,22 @@ def test_full_runs_the_critics_style_stage_and_variants_are_checked(cases, tmp_p
     rates = results["variants"]["pass_rates"]
     assert set(rates) == {"thick", "faint", "overall"} and rates["overall"]["checked"] == 2
     assert (tmp_path / "variants.png").is_file()
+    assert runs["variant-thick"]["guide_shift"] == [0.0, 0.0]  # drawn on the partial's spot
+
+
+def test_a_variant_drawn_elsewhere_gets_the_guide_moved_onto_it(tmp_path):
+    write_case(tmp_path / "cases" / "house", variants=("thick",), moved=(12.0, -6.0))
+    results = run_eval(tmp_path / "cases", tmp_path / "out", ["full"], variants=True, jobs=1, **QUICK)
+    runs = {r["run"]: r for r in results["runs"]}
+    assert runs["full"]["guide_shift"] == [0.0, 0.0]
+    assert runs["variant-thick"]["guide_shift"] == pytest.approx([12.0, -6.0], abs=0.1)
+    # The guide picture (256 px, letterboxed onto the run's canvas) moved by as much.
+    def placement(run):
+        return json.loads((tmp_path / "out" / runs[run]["completion"]).with_suffix(".json").read_text())["guide"]["placement"]
+    x, y, size, _ = placement("variant-thick")
+    assert placement("full")[:2] == [0.0, 0.0]
+    assert (x, y) == pytest.approx((12.0 * size / 256, -6.0 * size / 256), abs=0.1)
+    assert "house: thick (+12.0, -6.0)" in (tmp_path / "out" / "results.md").read_text()
 
 
 # ----------------------------------------------------------------------------- pieces

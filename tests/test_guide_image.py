@@ -158,3 +158,20 @@ def test_unknown_guide_name_is_an_input_error():
     with pytest.raises(InputError, match="unknown guide 'photoshop'"):
         make_guide("photoshop")
 
+
+
+def test_shift_moves_the_picture_by_a_fraction_of_the_canvas(wide_png):
+    plain = ImageGuide(wide_png).generate(_request(20, 40)).image
+    result = ImageGuide(wide_png, shift=(0.25, 0.5)).generate(_request(20, 40))
+    # 10 px right and 10 px down: the red half now starts at x = 10, y = 10, white above.
+    np.testing.assert_allclose(result.image[15, 12], [1.0, 0.0, 0.0], atol=1e-6)
+    np.testing.assert_array_equal(result.image[:9], 1.0)
+    np.testing.assert_array_equal(result.image[:, :9], 1.0)
+    np.testing.assert_allclose(result.image[10:, 10:], plain[:10, :30], atol=1e-6)
+    assert result.details["placement"] == [10.0, 10.0, 40.0, 20.0]
+
+
+@pytest.mark.parametrize("shift", [(1.0, 0.0), (0.0, -1.5), (float("nan"), 0.0)])
+def test_shift_off_the_canvas_is_an_input_error(wide_png, shift):
+    with pytest.raises(InputError, match="shift"):
+        ImageGuide(wide_png, shift=shift)

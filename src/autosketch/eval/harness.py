@@ -39,6 +39,7 @@ from autosketch.eval.ablations import DEFAULT_CRITIC, NO_CRITIC, build_critic, c
 from autosketch.eval.cases import VARIANT_NAMES, Case, discover_cases
 from autosketch.eval.ink import ink_points, measured
 from autosketch.eval.metrics import completion_scores, input_verbatim, nearest_distances, touch_tolerance
+from autosketch.eval.register import guide_shift
 from autosketch.eval.style_stats import DISTANCE_FLOORS, style_stats
 from autosketch.fileio import atomic_write_bytes
 from autosketch.sketch import Sketch
@@ -194,18 +195,33 @@ def score_svg_text(partial: Sketch, heldout: Sketch | None, svg: str) -> dict[st
 _GUIDES: dict[tuple[str, str | None], Any] = {}
 
 
-def _guide_for(spec: RunSpec):
-    """The run's guide (cached per worker process: guides are stateless per request)."""
+def _guide_for(spec: RunSpec, shift: tuple[float, float] = (0.0, 0.0)):
+    """The run's guide (cached per worker process: guides are stateless per request).
+
+    shift: how far the case's ``guide.png`` is moved (``ImageGuide``'s ``shift``).
+    """
     from autosketch.guide import make_guide
 
     settings = spec.settings
     if settings.case_guides and spec.case.guide is not None:
-        key = ("image", str(spec.case.guide))
+        key = ("image", str(spec.case.guide), shift)
     else:
-        key = (settings.guide, None)
+        key = (settings.guide, None, shift)
     if key not in _GUIDES:
-        _GUIDES[key] = make_guide("image", path=key[1]) if key[0] == "image" else make_guide(key[0])
+        _GUIDES[key] = make_guide("image", path=key[1], shift=shift) if key[0] == "image" else make_guide(key[0])
     return _GUIDES[key]
+
+
+def variant_guide_shift(spec: RunSpec, variant: Sketch) -> tuple[float, float]:
+    """The shift that lines the case's guide up with a variant's input (``register``).
+
+    (0.0, 0.0) for plain runs and for runs without the case's guide.
+    """
+    from autosketch.svg import read_svg
+
+    if spec.variant is None or not (spec.settings.case_guides and spec.case.guide is not None):
+        return 0.0, 0.0
+    return guide_shift(read_svg(spec.case.partial), variant)
 
 
 def guide_label(case: Case, settings: EvalSettings) -> str:
@@ -288,7 +304,8 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
     heldout = read_svg(case.heldout) if case.heldout is not None else None
     config, with_critic = run_config(spec)
     critic, fallback = build_critic(spec.settings.critic) if with_critic else (None, None)
-    pipeline = SketchPipeline(_guide_for(spec), config, critic=critic, fallback_critic=fallback)
+    shift = variant_guide_shift(spec, partial)
+    pipeline = SketchPipeline(_guide_for(spec, shift), config, critic=critic, fallback_critic=fallback)
     result = pipeline(partial, case.prompt)
     svg = svg_text(result.sketch)
     scores = score_svg_text(partial, heldout, svg)
@@ -296,6 +313,7 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
     guide = np.round(np.clip(result.guide_image, 0.0, 1.0) * 255).astype(np.uint8)
     return {
         "scores": scores,
+        "guide_shift": [round(v * side, 3) for v, side in zip(shift, (partial.viewbox.width, partial.viewbox.height))],
         "timings_s": report["timings_s"],
         "augmented_prompt": report.get("augmented_prompt"),
         "stage2": stage2_summary(report.get("stage2") or {}),

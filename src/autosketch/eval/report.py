@@ -209,7 +209,7 @@ def markdown(results: dict) -> str:
     lines += ["", "Set-ups: " + "; ".join(f"`{n}`: {d}" for n, d in results["ablations"].items()) + "."]
     lines += _per_case_tables(results)
     if results.get("variants"):
-        lines += _variant_table(results["variants"])
+        lines += _variant_table(results["variants"]) + _guide_shifts(results["runs"])
     lines += ["", "## Model metrics", ""]
     for name in ("clip", "dino", "dreamsim"):
         info = metrics.get(name) or {"status": "skipped", "reason": "not planned"}
@@ -280,6 +280,20 @@ def _variant_table(variants: dict) -> list[str]:
     lines.append(f"| **overall** | | | {overall['passed']}/{overall['checked']} | {skipped} | {_percent(overall)} | "
                  f"{_matched(overall)} |")
     return lines
+
+
+def _guide_shifts(runs: list[dict]) -> list[str]:
+    """Which variant runs had the case's guide moved onto their input (``eval.register``)."""
+    moved = {}
+    for run in runs:
+        if run.get("variant") and any(run.get("guide_shift") or ()):
+            moved.setdefault(run["case"], []).append(f"{run['variant']} ({run['guide_shift'][0]:+.1f}, "
+                                                     f"{run['guide_shift'][1]:+.1f})")
+    if not moved:
+        return []
+    return ["", "Variant inputs drawn away from the partial's spot, with the case's guide moved onto them "
+            "(user units, measured from the ink): " + "; ".join(f"{case}: {', '.join(v)}" for case, v in moved.items())
+            + "."]
 
 
 def _matched(rate: dict) -> str:

@@ -37,6 +37,9 @@ class ImageGuide:
         path: the image file (PNG, JPEG, WebP, ... anything skia decodes).
         max_pixels: refuse images with more pixels than this (decompression bombs).
         max_file_bytes: refuse files larger than this before reading them.
+        shift: (right, down) the picture is moved after letterboxing, as fractions of
+            the canvas width and height (the eval lines a case's guide up with a style
+            variant drawn elsewhere on the canvas: ``autosketch.eval.register``).
 
     Raises:
         InputError: the file is missing, unreadable, not an image, truncated, or over
@@ -51,11 +54,16 @@ class ImageGuide:
         *,
         max_pixels: int = DEFAULT_MAX_PIXELS,
         max_file_bytes: int = DEFAULT_MAX_FILE_BYTES,
+        shift: tuple[float, float] = (0.0, 0.0),
     ) -> None:
         if int(max_pixels) <= 0:
             raise InputError(f"max_pixels must be a positive integer, got {max_pixels!r}")
         if int(max_file_bytes) <= 0:
             raise InputError(f"max_file_bytes must be a positive integer, got {max_file_bytes!r}")
+        right, down = (float(v) for v in shift)
+        if not (abs(right) < 1.0 and abs(down) < 1.0):
+            raise InputError(f"shift must be two fractions of the canvas in (-1, 1), got {shift!r}")
+        self.shift = (right, down)
         self.path = Path(path)
         self.max_pixels = int(max_pixels)
         self.max_file_bytes = int(max_file_bytes)
@@ -71,7 +79,8 @@ class ImageGuide:
     @property
     def config(self) -> dict:
         """The constructor arguments, JSON-serialisable (for the run report)."""
-        return {"path": str(self.path), "max_pixels": self.max_pixels, "max_file_bytes": self.max_file_bytes}
+        return {"path": str(self.path), "max_pixels": self.max_pixels, "max_file_bytes": self.max_file_bytes,
+                "shift": list(self.shift)}
 
     def generate(self, request: GuideRequest) -> GuideResult:
         """The file's picture letterboxed on white at the request's size.
@@ -79,10 +88,11 @@ class ImageGuide:
         Returns:
             GuideResult with ``image`` (H, W, 3) float32 in [0, 1] and ``details``:
             backend, path, original_size [h, w], and placement [x, y, width, height]
-            (the picture's rectangle inside the canvas, pixels).
+            (the picture's rectangle on the canvas, pixels, after ``shift``).
         """
         height, width = request.size
-        placement = letterbox_rect(self.original_size, (height, width))
+        x, y, w, h = letterbox_rect(self.original_size, (height, width))
+        placement = (x + self.shift[0] * width, y + self.shift[1] * height, w, h)
         image = _draw_letterboxed(self._rgb, self._alpha, (height, width), placement)
         return GuideResult(
             image=image,

@@ -1,0 +1,58 @@
+"""``eval.register``: the offset between two drawings' ink, and the guide shift made of it."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from autosketch.eval.register import ALIGNED_FRAC, guide_shift, ink_offset
+from autosketch.sketch import Sketch, Stroke, ViewBox
+from autosketch.svg import read_svg
+
+SHARED_CASES = Path(__file__).resolve().parents[1].parent / "shared" / "bench" / "cases"
+BOX = ViewBox(0, 0, 200, 100)
+
+
+def _sketch(*polylines, offset=(0.0, 0.0)):
+    return Sketch(BOX, tuple(Stroke.from_polyline(np.asarray(p, float) + offset) for p in polylines))
+
+
+HOUSE = ([(20, 80), (20, 40), (60, 40), (60, 80)], [(15, 45), (40, 15), (65, 45)], [(120, 70), (170, 30)])
+
+
+def test_a_moved_copy_measures_its_move():
+    assert ink_offset(_sketch(*HOUSE), _sketch(*HOUSE, offset=(7.0, -3.0))) == pytest.approx((7.0, -3.0), abs=0.01)
+    assert guide_shift(_sketch(*HOUSE), _sketch(*HOUSE, offset=(7.0, -3.0))) == pytest.approx((0.035, -0.03), abs=1e-4)
+
+
+def test_a_reshaped_copy_on_the_same_spot_is_aligned():
+    # Each line redrawn as a wobbly polyline around the same centre line: no shift.
+    rng = np.random.default_rng(0)
+    wobbly = []
+    for line in HOUSE:
+        line = np.asarray(line, float)
+        dense = np.concatenate([np.linspace(a, b, 20, endpoint=False) for a, b in zip(line[:-1], line[1:])] + [line[-1:]])
+        wobbly.append(dense + rng.normal(0.0, 0.6, dense.shape))
+    dx, dy = ink_offset(_sketch(*HOUSE), _sketch(*wobbly))
+    assert np.hypot(dx, dy) < ALIGNED_FRAC * BOX.diagonal
+    assert guide_shift(_sketch(*HOUSE), _sketch(*wobbly)) == (0.0, 0.0)
+
+
+def test_a_variant_that_lost_a_stroke_still_measures_the_move():
+    assert ink_offset(_sketch(*HOUSE), _sketch(*HOUSE[:2], offset=(5.0, 5.0))) == pytest.approx((5.0, 5.0), abs=0.15)
+
+
+def test_no_ink_is_no_offset():
+    assert ink_offset(_sketch(*HOUSE), Sketch(BOX, ())) == (0.0, 0.0)
+
+
+@pytest.mark.skipif(not SHARED_CASES.is_dir(), reason="needs ../shared/bench")
+def test_the_benchs_quickdraw_variants_are_moved_and_the_tu_berlin_ones_are_not():
+    bicycle = read_svg(SHARED_CASES / "qd_bicycle" / "partial.svg")
+    for name in ("thick", "straight", "jittery"):
+        moved = ink_offset(bicycle, read_svg(SHARED_CASES / "qd_bicycle" / "variants" / f"partial_{name}.svg"))
+        assert moved == pytest.approx((8.0, 8.0), abs=0.5), name
+    airplane = read_svg(SHARED_CASES / "tu_airplane" / "partial.svg")
+    for name in ("thick", "straight", "jittery"):
+        variant = read_svg(SHARED_CASES / "tu_airplane" / "variants" / f"partial_{name}.svg")
+        assert guide_shift(airplane, variant) == (0.0, 0.0), name
