@@ -1,6 +1,7 @@
 """The analytic critic: describes, finds differences, writes programs the sandbox runs,
 and moves new strokes the way the input's style goes (the bench's style variants)."""
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -67,11 +68,11 @@ def test_the_loop_stops_when_nothing_changes_and_keeps_input_strokes():
 VARIANTS = ("thick", "thin", "faint", "jittery", "straight", "curvy")
 
 
-def _complete(partial_svg, guide_png, plain_svg=None):
+def _complete(partial_svg, guide_png, plain_svg=None, seed=0):
     """Completed with the case's guide, moved onto the input where a variant is drawn elsewhere."""
     sketch = read_svg(partial_svg)
     shift = guide_shift(read_svg(plain_svg), sketch) if plain_svg is not None else (0.0, 0.0)
-    config = preset("fast").with_overrides(iterations=60)
+    config = dataclasses.replace(preset("fast").with_overrides(iterations=60), seed=seed)
     pipeline = SketchPipeline(make_guide("image", path=guide_png, shift=shift), config, critic=AnalyticCritic())
     result = pipeline(sketch, "complete the sketch")
     return sketch, result.sketch
@@ -152,13 +153,33 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
     assert _follows(_table("qd_bicycle")[variant]), _table("qd_bicycle")[variant]
 
 
+# One completion's median cornerness is mostly its seed's: on the bicycle's plain partial
+# four seeds give 0, 0, 0.26 and 0 (the median of some ten strokes of which about half
+# have corners), more than the straight variant moves the input (+0.05). So the straight
+# check compares means over seeds.
+SEEDS = (0, 1, 2, 3)
+
+
+def _seed_mean_cornerness(folder, partial_svg):
+    values = []
+    for seed in SEEDS:
+        _, done = _complete(partial_svg, folder / "guide.png", folder / "partial.svg", seed=seed)
+        values.append(_stats(done.generated_strokes, done).cornerness)
+    return float(np.mean(values))
+
+
 @pytest.mark.slow
 @needs_bench
-@pytest.mark.xfail(strict=True, reason="known gap (issue 4): most of the bicycle's new strokes are straight lines "
-                   "(frame, handlebar), which have no turning that simplify() could gather into corners, so the "
-                   "median cornerness of the new strokes stays 0 for the straight input")
-def test_new_strokes_follow_straight_inputs():
-    assert _follows(_table("qd_bicycle")["straight"]), _table("qd_bicycle")["straight"]
+def test_new_strokes_follow_straight_inputs_over_seeds():
+    folder = BENCH / "qd_bicycle"
+    plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
+    input_move = _stats(straight.strokes, straight).cornerness - _stats(plain.strokes, plain).cornerness
+    new_move = _seed_mean_cornerness(folder, folder / "variants" / "partial_straight.svg") - _seed_mean_cornerness(
+        folder, folder / "partial.svg"
+    )
+    floor = DISTANCE_FLOORS["cornerness"]
+    assert input_move > floor
+    assert new_move > floor, (input_move, new_move)
 
 
 def _polyline(points, width=2.0):
@@ -221,3 +242,18 @@ def test_its_program_gives_a_round_new_stroke_the_corners_of_an_angular_input():
     # A polygon now (straight pieces meeting at turns); the tolerance cap (1 % of the diagonal)
     # keeps it a many-sided one, so it stays below the squares' value.
     assert new.summary()["cornerness"] > 0.4
+
+
+def test_its_program_cuts_the_doubled_end_of_a_parallel_stroke_but_not_a_junction():
+    # Input lines 2 units wide, so "along" means within 3 units.
+    sketch = _line_input()
+    wall = _polyline(np.c_[np.arange(20.0, 181.0, 2.0), np.full(81, 120.0)])  # long line
+    # 60 of its 79 units run beside the wall, then it turns away.
+    double = _polyline(np.r_[np.c_[np.arange(120.0, 181.0, 2.0), np.full(31, 121.5)], [(181.0, 140.0)]])
+    post = _polyline([(100.0, 121.0), (100.0, 180.0)])  # starts on the wall: a T-junction
+    done, _ = _run_program(sketch.with_generated([wall, double, post]))
+    lengths = sorted(round(s.length()) for s in done.generated_strokes)
+    assert len(lengths) == 3
+    assert lengths[0] < 30  # only the stretch off the wall is left of the doubled stroke
+    assert lengths[1] == pytest.approx(59, abs=2)  # the post keeps its end on the wall
+    assert lengths[2] == pytest.approx(160, abs=2)

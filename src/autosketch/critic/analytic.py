@@ -6,12 +6,13 @@ the input strokes against the new ones; the adjustment program is written from a
 template against the stroke API, with one block per significant difference:
 
 - the discrete changes optimisation cannot make (the paper's point): cut strokes that
-  fold back on themselves, drop new strokes that only repeat other new strokes, chain
-  short strokes whose ends meet into longer ones when the input's strokes are longer,
-  and drop specks;
+  fold back on themselves, drop new strokes that only repeat ink already drawn and cut
+  the doubled ends of strokes that run along a longer one (two parallel strokes for one
+  line), chain short strokes whose ends meet into longer ones when the input's strokes
+  are longer, and drop specks;
 - quantile mapping of width and opacity (each new stroke keeps its rank among the new
   strokes and takes the input's value at that rank), and the input's colour;
-- line texture, rebuilt in every round: smooth stage 1's kinks and tremor away, then
+- line texture, built in the first round (later ones only where it still differs): smooth stage 1's kinks and tremor away, then
   give the strokes the input's corners (the simplify() tolerance whose cornerness comes
   closest to the input's) and its hand tremor (roughen()) when the input has them —
   each stroke only while it is clearly off, so that rounds converge.
@@ -59,6 +60,30 @@ _DEDUPLICATE = '''
             stroke.remove()
         else:
             kept.append(stroke)
+    # A kept stroke whose end runs along a longer one draws that stretch twice (two
+    # parallel strokes for one line): cut the doubled end off, shortest strokes first.
+    for index in range(len(kept) - 1, 0, -1):
+        stroke = kept[index]
+        longer = []
+        for other in kept[:index]:
+            longer.extend(other.samples(max(16, int(other.length / reach) + 1)))
+        doubled = [near_any(point, longer, reach) for point in stroke.samples(TRIM_SAMPLES)]
+        head = run_length(doubled)
+        tail = run_length(doubled[::-1])
+        last = TRIM_SAMPLES - 1
+        if head + tail >= last:
+            continue
+        keep_to = 1.0
+        # An end that only touches a line (a T-junction) is not a doubled stretch.
+        least = max(TRIM_SHARE * TRIM_SAMPLES, TRIM_WIDTHS * target_width / max(stroke.length, 1e-9) * last)
+        if tail >= least:
+            keep_to = (last - tail + 0.5) / last
+            stroke, cut = stroke.split(keep_to)
+            cut.remove()
+        if head >= least:
+            cut, stroke = stroke.split((head - 0.5) / last / keep_to)
+            cut.remove()
+        kept[index] = stroke
 '''
 
 _CHAIN = '''
@@ -165,6 +190,9 @@ _ROUGHEN = '''
 _PROGRAM = Template('''"""Written by the analytic critic for round $round: $summary."""
 
 REPEAT_SHARE = 0.9  # a stroke whose samples are this much on other new strokes' ink is a repeat
+TRIM_SAMPLES = 32  # points along a stroke checked for a doubled end
+TRIM_SHARE = 0.25  # a doubled end this share of a stroke long is cut off ...
+TRIM_WIDTHS = 4.0  # ... when it is also this many input widths long
 FOLD_TURN = 0.9  # a turn whose direction cosine is below minus this is a fold (over 154 degrees)
 FOLD_SAMPLES = 48  # points along a stroke where folds are looked for
 JOIN_WIDTHS = 4.0  # stroke ends closer than this many input widths are joined
@@ -206,6 +234,14 @@ def adjust_sketch(sketch):
             if close(point, other, limit):
                 return True
         return False
+
+    def run_length(flags):
+        count = 0
+        for flag in flags:
+            if not flag:
+                break
+            count += 1
+        return count
 
     def reverse(direction):
         return (-direction[0], -direction[1])

@@ -273,12 +273,15 @@ def _variant_table(variants: dict) -> list[str]:
             continue
         statistic, rule = variants["rules"][name]
         skipped = sum(1 for c in variants["checks"] if c["variant"] == name and c["passed"] is None)
+        matched = "–" if rule == "match" else _matched(rate)
         lines.append(f"| {name} | {statistic} | {rule} | {rate['passed']}/{rate['checked']} | {skipped} | "
-                     f"{_percent(rate)} | {_matched(rate)} |")
+                     f"{_percent(rate)} | {matched} |")
     overall = variants["pass_rates"]["overall"]
     skipped = sum(1 for c in variants["checks"] if c["passed"] is None)
+    moved = [c for c in variants["checks"] if c["passed"] is not None and c["rule"] != "match"]
+    matched = f"{sum(bool(c.get('matches_input')) for c in moved)}/{len(moved)}" if moved else "–"
     lines.append(f"| **overall** | | | {overall['passed']}/{overall['checked']} | {skipped} | {_percent(overall)} | "
-                 f"{_matched(overall)} |")
+                 f"{matched} |")
     return lines
 
 
@@ -297,7 +300,7 @@ def _guide_shifts(runs: list[dict]) -> list[str]:
 
 
 def _matched(rate: dict) -> str:
-    """Checks at the variant input's value; thick/thin are judged on it already (–)."""
+    """Checks at the variant input's value (thick/thin, judged on it already, show –)."""
     return "–" if not rate["checked"] else f"{rate.get('matches_input', 0)}/{rate['checked']}"
 
 
