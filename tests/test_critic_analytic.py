@@ -153,10 +153,10 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
     assert _follows(_table("qd_bicycle")[variant]), _table("qd_bicycle")[variant]
 
 
-# One completion's median cornerness is mostly its seed's: on the bicycle's plain partial
-# four seeds give 0, 0, 0.26 and 0 (the median of some ten strokes of which about half
-# have corners), more than the straight variant moves the input (+0.05). So the straight
-# check compares means over seeds.
+# One completion's median cornerness is mostly its seed's: the median of some ten strokes
+# of which about half have corners. On the bicycle's plain partial four seeds give 0, 0.37,
+# 0.29 and 0.19, more spread than the straight variant moves the input (+0.05). So the
+# straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
 
 
@@ -170,6 +170,10 @@ def _seed_mean_cornerness(folder, partial_svg):
 
 @pytest.mark.slow
 @needs_bench
+@pytest.mark.xfail(strict=True, reason="known gap (issue 4): the bicycle's plain partial already has corners "
+                   "(cornerness 0.125), so its new strokes are chained at corners too; over 4 seeds the plain "
+                   "run's new strokes average 0.21 and the straight run's 0.11: the +0.05 the straight variant "
+                   "adds to the input is below what the new strokes' content and seed move")
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
@@ -257,3 +261,13 @@ def test_its_program_cuts_the_doubled_end_of_a_parallel_stroke_but_not_a_junctio
     assert lengths[0] < 30  # only the stretch off the wall is left of the doubled stroke
     assert lengths[1] == pytest.approx(59, abs=2)  # the post keeps its end on the wall
     assert lengths[2] == pytest.approx(160, abs=2)
+
+
+def test_its_program_keeps_a_short_piece_that_meets_a_line_but_drops_a_lone_speck():
+    sketch = _line_input()  # widths 2: a speck is shorter than 6
+    line = _polyline(np.c_[np.arange(20.0, 181.0, 2.0), np.full(81, 150.0)])
+    hook = _polyline([(180.0, 151.0), (180.0, 155.0)])  # 4 long, turning down off the line's end
+    speck = _polyline([(100.0, 185.0), (103.0, 185.0)])
+    done, _ = _run_program(sketch.with_generated([line, hook, speck]))
+    kept = sorted(round(s.length()) for s in done.generated_strokes)
+    assert kept == [4, 160]

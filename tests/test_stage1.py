@@ -168,3 +168,76 @@ def test_input_unaware_maps_fit_the_whole_guide_for_the_diffsketcher_baseline():
     unaware = completion_maps(guide, input_render, input_aware=False)
     assert aware.new_ink[40, 33] == 0.0 and unaware.new_ink[40, 33] > 0.5  # the guide's copy of the input
     assert np.array_equal(unaware.target, unaware.guide_ink)
+
+
+def test_line_half_width_reads_the_width_of_the_guides_lines():
+    from autosketch.optimize.maps import darkness, line_half_width
+
+    for width in (3.0, 8.0, 12.0):
+        ink = darkness(_render([_line([[10, 20], [86, 20]], width), _line([[10, 40], [60, 90]], width)]))
+        assert line_half_width(ink, 0.25) == pytest.approx(width / 2, abs=0.75), width
+    assert line_half_width(np.zeros((8, 8), np.float32), 0.25) == 0.0
+
+
+def test_thinned_ink_pares_thick_lines_to_the_stroke_width_and_leaves_thin_ones():
+    from autosketch.optimize.maps import darkness, line_half_width, thinned_ink
+
+    thick = darkness(_render([_line([[10, 30], [86, 30]], 9.0), _line([[20, 40], [70, 90]], 9.0)]))
+    thin = thinned_ink(thick, 2.5, 0.25)
+    assert line_half_width(thin, 0.25) == pytest.approx(1.25, abs=0.75)
+    assert thin[30, 50] == pytest.approx(thick[30, 50])  # the centre line keeps its ink
+    assert thin[27, 50] == 0.0 and thick[27, 50] > 0.5  # the flanks are gone
+    assert (thin > 0.25).any(axis=1)[[30, 60]].all()  # both lines are still there
+    narrow = darkness(_render([_line([[10, 30], [86, 30]], 3.0)]))
+    assert thinned_ink(narrow, 2.5, 0.25) is narrow
+
+
+def test_maps_with_a_thick_guide_ask_for_one_thin_line_and_no_fringe_along_the_input():
+    vertical, horizontal = [[30, 10], [30, 86]], [[40, 50], [86, 50]]
+    guide = _render([_line(vertical, 9.0), _line(horizontal, 9.0)])
+    input_line = _line(vertical, 2.0)
+    args = dict(input_centerlines=input_line.resample(0.5), input_half_width_px=1.0)
+    plain = completion_maps(guide, _render([input_line]), **args)
+    thinned = completion_maps(guide, _render([input_line]), line_width_px=2.0, **args)
+    # Without thinning, the guide's 9 px copy of the input line leaves 1.5 px fringes on
+    # both sides of it (the clearance is 2 px past the input's own width).
+    assert plain.new_ink[30, 25] > 0.25 and plain.new_ink[30, 34] > 0.25
+    assert thinned.new_ink[20:40, 20:40].max() == 0.0
+    # One line about 2 px wide (in full-ink pixels) on the guide line's centre, not 9 px.
+    across, full = thinned.new_ink[:, 70], plain.new_ink[:, 70]
+    assert full.sum() / full.max() == pytest.approx(9.0, abs=1.0)
+    assert 1.5 <= across.sum() / across.max() <= 3.5
+    assert np.average(np.arange(SIZE) + 0.5, weights=across) == pytest.approx(50.0, abs=0.3)  # pixel centres
+
+
+def _distance_to_segment(points, a, b):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    t = np.clip((points - a) @ (b - a) / ((b - a) @ (b - a)), 0.0, 1.0)
+    return np.linalg.norm(points - (a + t[:, None] * (b - a)), axis=1)
+
+
+@pytest.mark.parametrize("thin_guide", [True, False])
+def test_a_thin_input_under_a_thick_guide_gets_one_stroke_per_line_not_bundles(tmp_path, thin_guide):
+    import dataclasses
+
+    from autosketch import Sketch
+    from autosketch.guide.image import ImageGuide
+    from autosketch.pipeline import SketchPipeline, preset
+    from autosketch.raster.preview import encode_png, render_sketch
+
+    box = ViewBox(0, 0, 200, 200)
+    top, cross, down = [[40, 40], [160, 40]], [[30, 120], [170, 130]], [[100, 60], [110, 180]]
+    partial = Sketch(box, (_line(top, 1.2),))
+    guide = Sketch(box, tuple(_line(p, 9.0) for p in (top, cross, down)))  # the guide's lines 7.5x as wide
+    (tmp_path / "guide.png").write_bytes(encode_png(render_sketch(guide, 256)))
+    config = dataclasses.replace(preset("fast").with_overrides(thin_guide=thin_guide), seed=0, style_stage=False)
+    done = SketchPipeline(ImageGuide(tmp_path / "guide.png"), config)(partial, "lines").sketch
+    ink = np.concatenate([s.resample(1.0) for s in done.generated_strokes])
+    off_centre = np.minimum(_distance_to_segment(ink, *cross), _distance_to_segment(ink, *down))
+    along_input = np.mean(_distance_to_segment(ink, *top) < 6.0)
+    if thin_guide:
+        assert np.sqrt(np.mean(off_centre**2)) < 1.5  # on the guide lines' centres
+        assert along_input < 0.02
+    else:
+        # The guide's 9-wide copy of the input line leaves fringes the strokes bundle on.
+        assert along_input > 0.1

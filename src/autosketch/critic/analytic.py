@@ -87,8 +87,10 @@ _DEDUPLICATE = '''
 '''
 
 _CHAIN = '''
-    # Chain strokes whose ends meet, heading the same way, into longer strokes.
+    # Chain strokes whose ends meet, heading the same way, into longer strokes; where the
+    # input draws corners inside its strokes, also strokes that meet at a corner.
     join = JOIN_WIDTHS * target_width
+    angular = profile["cornerness"] > CORNER_FLOOR
     merged = True
     while merged and len(sketch.new_strokes()) > 1:
         merged = False
@@ -97,11 +99,11 @@ _CHAIN = '''
             for b in strokes:
                 if a is b or a.length > LONG_ENOUGH * target_length:
                     continue
-                if close(a.end, b.start, join) and heading_agrees(a.end_direction, b.start_direction):
+                if close(a.end, b.start, join) and continues(a.end_direction, b.start_direction, angular):
                     sketch.merge(a, b)
                     merged = True
                     break
-                if close(a.end, b.end, join) and heading_agrees(a.end_direction, reverse(b.end_direction)):
+                if close(a.end, b.end, join) and continues(a.end_direction, reverse(b.end_direction), angular):
                     b.reverse()
                     sketch.merge(a, b)
                     merged = True
@@ -111,10 +113,18 @@ _CHAIN = '''
 '''
 
 _SPECKS = '''
-    # Specks: strokes a few widths long read as dots, and the input draws none.
+    # Specks: strokes a few widths long read as dots, and the input draws none. A short
+    # piece whose end meets another line is part of that line, not a dot.
     speck = min(SPECK_WIDTHS * target_width, SPECK_SHARE * profile["length_q25"])
+    join = JOIN_WIDTHS * target_width
     for stroke in sketch.new_strokes():
-        if stroke.length < speck:
+        if stroke.length >= speck:
+            continue
+        others = []
+        for other in sketch.new_strokes() + sketch.input_strokes():
+            if other is not stroke:
+                others.extend(other.samples(max(16, int(other.length / join) + 1)))
+        if not (near_any(stroke.start, others, join) or near_any(stroke.end, others, join)):
             stroke.remove()
 '''
 
@@ -197,6 +207,7 @@ FOLD_TURN = 0.9  # a turn whose direction cosine is below minus this is a fold (
 FOLD_SAMPLES = 48  # points along a stroke where folds are looked for
 JOIN_WIDTHS = 4.0  # stroke ends closer than this many input widths are joined
 LONG_ENOUGH = 1.5  # strokes this many input median lengths long are not extended further
+CORNER_FLOOR = 0.1  # input cornerness above this: the input's strokes turn corners, and new ones are chained at corners
 SPECK_WIDTHS = 3.0  # a stroke shorter than this many widths is a speck ...
 SPECK_SHARE = 0.5  # ... unless the input has strokes as short (this share of its lower quartile)
 SMOOTH_ROUNDS = 3  # smoothing passes at most, each a Gaussian of fixed width on the canvas
@@ -249,6 +260,10 @@ def adjust_sketch(sketch):
     def heading_agrees(d1, d2):
         return d1[0] * d2[0] + d1[1] * d2[1] > 0.5
 
+    def continues(d1, d2, at_corners):
+        # The same way on, or (at_corners) any turn short of folding back.
+        return heading_agrees(d1, d2) or (at_corners and d1[0] * d2[0] + d1[1] * d2[1] > -FOLD_TURN)
+
     def fold_at(stroke):
         points = stroke.samples(FOLD_SAMPLES)
         worst, where = -FOLD_TURN, None
@@ -276,12 +291,10 @@ _CODE = {"unfold": _UNFOLD, "dedupe": _DEDUPLICATE, "chain": _CHAIN, "specks": _
          "corners": _CORNERS, "roughen": _ROUGHEN, "width": _WIDTH, "opacity": _OPACITY, "color": _COLOR}
 
 # Input tremor (% of the diagonal) above this is visible hand tremor (the bench's plain
-# partials: 0.005-0.019, its jittery variants 0.035-0.038), and input cornerness above this is a drawing made of straight pieces.
-# The new strokes are roughened, resp. given corners, towards such an input whether or
-# not the medians differ: stage 1's strokes are often too short to measure, and each
-# block touches only the strokes that are clearly off.
+# partials: 0.005-0.019, its jittery variants 0.035-0.038). The new strokes are roughened
+# towards such an input whether or not the medians differ: stage 1's strokes are often too
+# short to measure, and the block touches only the strokes that are clearly off.
 ROUGH_TREMOR = 0.025
-CORNER_FLOOR = 0.1
 
 
 def _blocks_for(differences: list[Difference], reference: dict[str, Any] | None = None, round_: int = 1) -> list[str]:

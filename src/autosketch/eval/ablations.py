@@ -55,9 +55,10 @@ def _random_init(config: CompletionConfig) -> CompletionConfig:
 
 
 def _diffsketcher_like(config: CompletionConfig) -> CompletionConfig:
-    # DiffSketcher's set-up: fit the whole guide (no input mask in the loss), no overlap
-    # penalty, the plain prompt, no style stage. The critic is not used at all.
-    changed = config.with_overrides(input_aware=False, overlap_penalty=False)
+    # DiffSketcher's set-up: fit the whole guide as it is (no input mask in the loss, its
+    # lines not thinned), no overlap penalty, the plain prompt, no style stage. The critic
+    # is not used at all.
+    changed = config.with_overrides(input_aware=False, overlap_penalty=False, thin_guide=False)
     return dataclasses.replace(changed, style_stage=False, augmentation="none")
 
 

@@ -7,6 +7,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
+# Guide lines at most this much (px, per side) thicker than the new strokes are left as
+# they are: thinning them would only blur their edges.
+THIN_ENOUGH_PX = 1.0
+# Guide lines are not thinned below this width (px): narrower, a diagonal line falls apart
+# into separate pixels.
+THINNEST_PX = 1.5
 # Rec. 601 luma weights: how dark a pixel looks.
 _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
@@ -27,7 +33,8 @@ class CompletionMaps:
         distance_to_input: signed distance (px) to the edge of the input's ink: positive
             outside it, negative inside (so a penalty on it has a gradient on the ink too).
         distance_to_guide: distance (px) to the nearest guide ink pixel outside the input.
-        new_ink: guide ink that the input does not already draw (where new strokes belong).
+        new_ink: guide ink that the input does not already draw (where new strokes belong),
+            its lines thinned to the new strokes' width when ``line_width_px`` is given.
         target: what the completed raster should look like: the input's own ink near the
             input, the guide's elsewhere (the guide's copy of the input is not asked for).
     """
@@ -50,6 +57,7 @@ def completion_maps(
     ink_threshold: float = 0.25,
     clearance_px: float = 2.0,
     input_aware: bool = True,
+    line_width_px: float | None = None,
 ) -> CompletionMaps:
     """Maps for stage 1 from the guide (H, W, 3) and input render (H, W, 3), both in [0, 1].
 
@@ -63,6 +71,10 @@ def completion_maps(
             copy of them.
         input_aware: False fits the whole guide, its copy of the input included, and
             samples strokes from all of its ink (DiffSketcher's set-up, for ablations).
+        line_width_px: the width new strokes will have (the input's). Guide lines
+            thicker than this are thinned to it in ``new_ink`` (``thinned_ink``), so that
+            one stroke fills a guide line instead of a bundle of parallel ones. None
+            keeps the guide's ink as it is.
     """
     if guide.shape != input_render.shape:
         raise ValueError(f"guide {guide.shape} and input render {input_render.shape} differ in size")
@@ -77,13 +89,47 @@ def completion_maps(
         distance_to_input = _distance_to(centre, guide_ink.shape) - np.float32(input_half_width_px)
     else:
         distance_to_input = _distance_to(input_mask, guide_ink.shape) - _distance_to(~input_mask, guide_ink.shape)
+    # Thinned before the input's copy is cut out: a guide line wider than the clearance
+    # would leave fringes along the input that ask for strokes of their own.
+    wanted = guide_ink if line_width_px is None else thinned_ink(guide_ink, line_width_px, ink_threshold)
     if input_aware:
-        new_ink = np.where(distance_to_input > clearance_px, guide_ink, 0.0).astype(np.float32)
+        new_ink = np.where(distance_to_input > clearance_px, wanted, 0.0).astype(np.float32)
     else:
-        new_ink = guide_ink
+        new_ink = wanted
     distance_to_guide = _distance_to(new_ink > ink_threshold, guide_ink.shape)
     target = np.maximum(new_ink, input_ink).astype(np.float32) if input_aware else guide_ink
     return CompletionMaps(guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target)
+
+
+def line_half_width(ink: np.ndarray, threshold: float) -> float:
+    """Typical half width (px) of the lines in ``ink`` (H, W): the median depth of their centres.
+
+    A pixel's depth is its distance to the nearest pixel outside the ink; the centre
+    pixels are the local maxima of depth (the medial axis), where depth is the local
+    half width plus half a pixel (depth counts from pixel centres). 0.0 without ink.
+    """
+    mask = ink > threshold
+    if not mask.any():
+        return 0.0
+    depth = ndimage.distance_transform_edt(mask)
+    centre = mask & (depth >= ndimage.maximum_filter(depth, size=3))
+    return max(0.0, float(np.median(depth[centre])) - 0.5)
+
+
+def thinned_ink(ink: np.ndarray, width_px: float, threshold: float) -> np.ndarray:
+    """``ink`` (H, W) with its lines pared down to about ``width_px`` wide: (H, W) float32.
+
+    Every line loses the same depth from both sides (its typical half width, less half of
+    ``width_px`` or of THINNEST_PX), with a one-pixel soft edge; lines no thicker than
+    that (to within THIN_ENOUGH_PX per side) are returned unchanged. Parts of a line
+    thinner than the typical one thin more and may vanish; ends shorten by the depth
+    removed.
+    """
+    cut = line_half_width(ink, threshold) - max(width_px, THINNEST_PX) / 2.0
+    if cut <= THIN_ENOUGH_PX:
+        return ink
+    depth = ndimage.distance_transform_edt(ink > threshold)
+    return (ink * np.clip(depth - cut, 0.0, 1.0)).astype(np.float32)
 
 
 def _distance_to(mask: np.ndarray, shape: tuple[int, int]) -> np.ndarray:

@@ -41,6 +41,7 @@ class Stage1Config:
     weight_guide_pull: float = 0.05  # pulls stroke samples onto the guide's new lines
     guide_pull_scale_frac: float = 0.02  # distance (fraction of the longer side) that costs 1
     input_aware: bool = True  # fit only the guide's new ink; False: DiffSketcher's whole-guide fit
+    thin_guide: bool = True  # pare guide lines thicker than the input's down to its width (one stroke per line)
     overlap_penalty: bool = True  # the paper's overlap term (eq. 3), made differentiable
     weight_overlap: float = 1.0  # γ in the paper
     overlap_clearance: float = 1.5  # keep-out distance, in multiples of the input's median width
