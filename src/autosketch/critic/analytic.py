@@ -64,6 +64,8 @@ _DEDUPLICATE = '''
     # parallel strokes for one line): cut the doubled end off, shortest strokes first.
     for index in range(len(kept) - 1, 0, -1):
         stroke = kept[index]
+        if stroke.length < TRIM_MIN_WIDTHS * target_width:
+            continue  # small shapes (a sun's ring, a window) overlap by design
         longer = []
         for other in kept[:index]:
             longer.extend(other.samples(max(16, int(other.length / reach) + 1)))
@@ -87,29 +89,30 @@ _DEDUPLICATE = '''
 '''
 
 _CHAIN = '''
-    # Chain strokes whose ends meet, heading the same way, into longer strokes; where the
-    # input draws corners inside its strokes, also strokes that meet at a corner.
+    # Chain strokes whose ends meet, heading the same way, into longer strokes; then,
+    # where the input draws corners inside its strokes, also strokes that meet at a corner.
     join = JOIN_WIDTHS * target_width
-    angular = profile["cornerness"] > CORNER_FLOOR
-    merged = True
-    while merged and len(sketch.new_strokes()) > 1:
-        merged = False
-        strokes = sketch.new_strokes()
-        for a in strokes:
-            for b in strokes:
-                if a is b or a.length > LONG_ENOUGH * target_length:
-                    continue
-                if close(a.end, b.start, join) and continues(a.end_direction, b.start_direction, angular):
-                    sketch.merge(a, b)
-                    merged = True
+    passes = [False, True] if profile["cornerness"] > CORNER_FLOOR else [False]
+    for at_corners in passes:
+        merged = True
+        while merged and len(sketch.new_strokes()) > 1:
+            merged = False
+            strokes = sketch.new_strokes()
+            for a in strokes:
+                for b in strokes:
+                    if a is b or a.length > LONG_ENOUGH * target_length:
+                        continue
+                    if close(a.end, b.start, join) and continues(a.end_direction, b.start_direction, at_corners):
+                        sketch.merge(a, b)
+                        merged = True
+                        break
+                    if close(a.end, b.end, join) and continues(a.end_direction, reverse(b.end_direction), at_corners):
+                        b.reverse()
+                        sketch.merge(a, b)
+                        merged = True
+                        break
+                if merged:
                     break
-                if close(a.end, b.end, join) and continues(a.end_direction, reverse(b.end_direction), angular):
-                    b.reverse()
-                    sketch.merge(a, b)
-                    merged = True
-                    break
-            if merged:
-                break
 '''
 
 _SPECKS = '''
@@ -203,6 +206,7 @@ REPEAT_SHARE = 0.9  # a stroke whose samples are this much on other new strokes'
 TRIM_SAMPLES = 32  # points along a stroke checked for a doubled end
 TRIM_SHARE = 0.25  # a doubled end this share of a stroke long is cut off ...
 TRIM_WIDTHS = 4.0  # ... when it is also this many input widths long
+TRIM_MIN_WIDTHS = 10.0  # strokes shorter than this many widths are not trimmed
 FOLD_TURN = 0.9  # a turn whose direction cosine is below minus this is a fold (over 154 degrees)
 FOLD_SAMPLES = 48  # points along a stroke where folds are looked for
 JOIN_WIDTHS = 4.0  # stroke ends closer than this many input widths are joined
@@ -317,6 +321,11 @@ def _blocks_for(differences: list[Difference], reference: dict[str, Any] | None 
     textured = any(d.property in ("tremor", "cornerness") for d in differences)
     if round_ == 1 or textured:
         wanted |= {"unfold", "smooth", "corners"}
+    # Width, opacity and colour are mapped onto the input's in the first round even when
+    # the medians agree: one faint stroke among opaque ones does not move a median. The
+    # mapping is idempotent, so later rounds need it only where a median still differs.
+    if round_ == 1:
+        wanted |= {"width", "opacity", "color"}
     if reference is not None and float(reference.get("tremor", 0.0)) > ROUGH_TREMOR:
         wanted.add("roughen")
     return [_CODE[name] for name in _ORDER if name in wanted]
