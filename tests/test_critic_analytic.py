@@ -154,8 +154,8 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 
 # One completion's median cornerness is mostly its seed's: the median of some ten strokes
-# of which about half have corners. On the bicycle's plain partial four seeds give 0, 0.37,
-# 0.29 and 0.19, more spread than the straight variant moves the input (+0.05). So the
+# of which about half have corners. On the bicycle's plain partial four seeds give 0, 0.35,
+# 0 and 0.19, more spread than the straight variant moves the input (+0.05). So the
 # straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
 
@@ -172,7 +172,7 @@ def _seed_mean_cornerness(folder, partial_svg):
 @needs_bench
 @pytest.mark.xfail(strict=True, reason="known gap (issue 4): the bicycle's plain partial already has corners "
                    "(cornerness 0.125), so its new strokes are chained at corners too; over 4 seeds the plain "
-                   "run's new strokes average 0.21 and the straight run's 0.11: the +0.05 the straight variant "
+                   "run's new strokes average 0.14 and the straight run's 0.12: the +0.05 the straight variant "
                    "adds to the input is below what the new strokes' content and seed move")
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"
