@@ -1,0 +1,69 @@
+"""Redraw the README's example figures in ``docs/`` with the offline defaults.
+
+    python tools/make_readme_figures.py [../shared/bench/cases]
+
+- ``docs/house-completed.png``: the bundled example, its completion as ``--preview``
+  draws it (new strokes in red) and the output SVG as it is;
+- ``docs/jittery-input.png`` (when the bench is there): the same prompt on the bench's
+  ``qd_house`` partial and on its jittery variant.
+
+Each completion is ``autosketch complete``'s with its defaults: the default preset and
+seed, the clip-art guide (``pip install -e '.[clipart]'``) and the analytic critic.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from autosketch import read_svg
+from autosketch.critic import make_critic
+from autosketch.examples import example_path, example_prompt
+from autosketch.guide import make_guide
+from autosketch.pipeline import SketchPipeline, preset
+from autosketch.raster.preview import encode_png, render_sketch
+from autosketch.sketch import Sketch
+
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+BENCH = Path(__file__).resolve().parents[2] / "shared" / "bench" / "cases"
+NEW_STROKES = (0.85, 0.1, 0.1)  # the preview's red
+GAP_GREY = 0.85
+HOUSE_PANEL_PX = 384
+JITTER_PANEL_PX = 320
+JITTER_PROMPT = "a house and a tree"
+
+
+def complete(sketch: Sketch, prompt: str) -> Sketch:
+    pipeline = SketchPipeline(make_guide("clipart"), preset("default"), critic=make_critic("analytic"))
+    return pipeline(sketch, prompt).sketch
+
+
+def side_by_side(panels: list[np.ndarray], gap: int) -> np.ndarray:
+    """Panels (H, W, 3) in a row with grey gaps between them: (H, sum W + gaps, 3)."""
+    height = max(p.shape[0] for p in panels)
+    bar = np.full((height, gap, 3), GAP_GREY, np.float32)
+    row = []
+    for index, panel in enumerate(panels):
+        padded = np.ones((height, panel.shape[1], 3), np.float32)
+        padded[: panel.shape[0]] = panel
+        row += [padded] if index == 0 else [bar, padded]
+    return np.concatenate(row, axis=1)
+
+
+def main(bench: Path) -> None:
+    house = read_svg(example_path("house"))
+    done = complete(house, example_prompt("house"))
+    panels = [render_sketch(house, HOUSE_PANEL_PX), render_sketch(done, HOUSE_PANEL_PX, generated_color=NEW_STROKES),
+              render_sketch(done, HOUSE_PANEL_PX)]
+    (DOCS / "house-completed.png").write_bytes(encode_png(side_by_side(panels, 12)))
+    case = bench / "qd_house"
+    if case.is_dir():
+        panels = [render_sketch(complete(read_svg(path), JITTER_PROMPT), JITTER_PANEL_PX, generated_color=NEW_STROKES)
+                  for path in (case / "partial.svg", case / "variants" / "partial_jittery.svg")]
+        (DOCS / "jittery-input.png").write_bytes(encode_png(side_by_side(panels, 10)))
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]) if len(sys.argv) > 1 else BENCH)
