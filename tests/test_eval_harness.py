@@ -262,8 +262,12 @@ def test_variant_checks_follow_the_way_the_input_moved():
     rates = result["pass_rates"]
     assert rates["thick"]["rate"] == 1.0 and rates["thin"]["rate"] == 0.0
     assert rates["faint"]["rate"] == 1.0 and rates["jittery"]["rate"] == 0.0 and rates["curvy"]["rate"] == 1.0
-    assert rates["straight"] == {"passed": 0, "checked": 0, "rate": None, "matches_input": 0}  # nothing to follow
-    assert rates["overall"] == {"passed": 3, "checked": 5, "rate": 0.6, "matches_input": 0}
+    nothing = {"passed": 0, "checked": 0, "rate": None, "matches_input": 0, "beyond_noise": 0, "noise_known": 0}
+    assert rates["straight"] == nothing  # nothing to follow
+    # Same-shape variants left the new strokes' shape where it was: no noise, so the curvy
+    # pass is beyond it.
+    assert rates["overall"] == {"passed": 3, "checked": 5, "rate": 0.6, "matches_input": 0, "beyond_noise": 1,
+                                "noise_known": 2}
     (straight,) = [c for c in result["checks"] if c["variant"] == "straight"]
     assert "noise floor" in straight["reason"]
     round_new = dict(plain, cornerness=0.3)  # the plain run's new strokes are rounder than its input
@@ -274,7 +278,25 @@ def test_variant_checks_follow_the_way_the_input_moved():
     ])
     (curvy,) = already_round["checks"]  # the input moved down to where the new strokes were: no move, a match
     assert curvy["passed"] is False and curvy["matches_input"] is True
-    assert already_round["pass_rates"]["curvy"] == {"passed": 0, "checked": 1, "rate": 0.0, "matches_input": 1}
+    assert already_round["pass_rates"]["curvy"] == {"passed": 0, "checked": 1, "rate": 0.0, "matches_input": 1,
+                                                    "beyond_noise": 0, "noise_known": 0}
+
+
+def test_a_shape_move_no_larger_than_on_same_shape_variants_is_noise():
+    plain = {"width": 1.0, "darkness": 0.9, "wobble": 0.05, "cornerness": 0.5}
+    records = [
+        {"case": "c", "setup": "full", "variant": None, "run": "full", "ok": True,
+         "scores": {"style_new": plain, "style_input": plain}},
+        # A thick input has the partial's shape, yet its new strokes came out 0.3 more angular.
+        _variant_record("thick", dict(plain, width=2.0, cornerness=0.8), dict(plain, width=2.0)),
+        _variant_record("curvy", dict(plain, cornerness=0.3), dict(plain, cornerness=0.2)),  # moved 0.2 < 0.3
+        _variant_record("straight", dict(plain, cornerness=0.9), dict(plain, cornerness=0.7)),  # moved 0.4 > 0.3
+    ]
+    checks = {c["variant"]: c for c in variant_checks(records)["checks"]}
+    assert checks["curvy"]["passed"] and checks["curvy"]["noise"] == pytest.approx(0.3)
+    assert not checks["curvy"]["beyond_noise"]
+    assert checks["straight"]["passed"] and checks["straight"]["beyond_noise"]
+    assert "noise" not in checks["thick"]  # widths are judged on their own
 
 
 def test_notes_say_where_ours_does_not_beat_an_ablation():

@@ -70,6 +70,11 @@ VARIANT_RULES: dict[str, tuple[str, str]] = {
 }
 # Smallest move of a statistic that counts: style_distance's floors (its typical noise).
 MOVE_FLOORS = DISTANCE_FLOORS
+# Variants that keep the partial's geometry (only width, opacity or colour change). How far
+# the new strokes' shape statistics (wobble, cornerness) move on them from the plain run
+# is that case's run-to-run noise for shape: nothing in the input asked for it.
+SAME_SHAPE_VARIANTS = ("thick", "thin", "faint")
+SHAPE_STATISTICS = ("wobble", "cornerness")
 # Lines of a traceback kept in a failed run's record.
 TRACEBACK_LINES = 12
 
@@ -442,7 +447,9 @@ def variant_checks(records: list[dict]) -> dict[str, Any]:
     run failed or drew nothing, or when the variant's input did not move the statistic.
     """
     plain = {r["case"]: r for r in records if r.get("ok") and r["variant"] is None and r["setup"] == VARIANT_SETUP}
-    details = [_variant_check(record, plain.get(record["case"])) for record in records if record.get("variant")]
+    noise = shape_noise(records, plain)
+    details = [_variant_check(record, plain.get(record["case"]), noise.get(record["case"], {}))
+               for record in records if record.get("variant")]
     rates: dict[str, Any] = {}
     for name in VARIANT_NAMES:
         if any(d["variant"] == name for d in details):
@@ -452,7 +459,25 @@ def variant_checks(records: list[dict]) -> dict[str, Any]:
             "move_floors": dict(MOVE_FLOORS), "pass_rates": rates, "checks": details}
 
 
-def _variant_check(record: dict, base: dict | None) -> dict[str, Any]:
+def shape_noise(records: list[dict], plain: dict[str, dict]) -> dict[str, dict[str, float]]:
+    """Per case and shape statistic: the largest move of the new strokes' value between the
+    plain run and a same-shape variant's run (``SAME_SHAPE_VARIANTS``); cases without such
+    runs are left out."""
+    noise: dict[str, dict[str, float]] = {}
+    for record in records:
+        base = plain.get(record["case"])
+        if record.get("variant") not in SAME_SHAPE_VARIANTS or not record.get("ok") or base is None:
+            continue
+        new, plain_new = record["scores"].get("style_new"), base["scores"].get("style_new")
+        if new is None or plain_new is None:
+            continue
+        case = noise.setdefault(record["case"], {})
+        for statistic in SHAPE_STATISTICS:
+            case[statistic] = max(case.get(statistic, 0.0), abs(new[statistic] - plain_new[statistic]))
+    return noise
+
+
+def _variant_check(record: dict, base: dict | None, noise: dict[str, float]) -> dict[str, Any]:
     variant = record["variant"]
     statistic, rule = VARIANT_RULES[variant]
     entry: dict[str, Any] = {"case": record["case"], "variant": variant, "statistic": statistic, "rule": rule}
@@ -475,15 +500,21 @@ def _variant_check(record: dict, base: dict | None) -> dict[str, Any]:
     if abs(input_move) <= floor:
         return entry | {"passed": None, "reason": f"the variant's input moved {statistic} by {input_move:+.3f}, "
                                                   f"within the noise floor {floor}: nothing to follow"}
-    return entry | {"passed": bool(abs(new_move) > floor and (new_move > 0) == (input_move > 0)),
-                    "matches_input": bool(abs(new[statistic] - given) <= floor)}
+    passed = bool(abs(new_move) > floor and (new_move > 0) == (input_move > 0))
+    entry |= {"passed": passed, "matches_input": bool(abs(new[statistic] - given) <= floor)}
+    if statistic in noise:
+        # The same move on a run whose input kept its shape would be noise.
+        entry |= {"noise": noise[statistic], "beyond_noise": passed and abs(new_move) > noise[statistic]}
+    return entry
 
 
 def _rate(checked: list[dict]) -> dict[str, Any]:
     passed = sum(bool(d["passed"]) for d in checked)
     matched = sum(bool(d.get("matches_input")) for d in checked)
+    with_noise = [d for d in checked if "noise" in d]
     return {"passed": passed, "checked": len(checked), "rate": passed / len(checked) if checked else None,
-            "matches_input": matched}
+            "matches_input": matched, "beyond_noise": sum(bool(d["beyond_noise"]) for d in with_noise),
+            "noise_known": len(with_noise)}
 
 
 def default_threads(jobs: int) -> int:

@@ -264,9 +264,13 @@ def _variant_table(variants: dict) -> list[str]:
         "(from the plain partial), each by more than the statistic's noise floor "
         + ", ".join(f"{k} {v}" for k, v in variants["move_floors"].items())
         + "; a check whose input did not move is not counted. \"At the input's value\": counted checks whose "
-        "new strokes ended within that floor of the variant input's value (moved or not; not a pass).", "",
-        "| property | statistic | named direction | passed | not counted | rate | at the input's value |",
-        "|---|---|---|---:|---:|---:|---:|",
+        "new strokes ended within that floor of the variant input's value (moved or not; not a pass). "
+        "\"Beyond the case's noise\": passed shape checks (wobble, cornerness) whose new strokes moved more than "
+        "they did on the same case's thick, thin and faint variants, whose inputs keep the partial's shape "
+        "(there, any move of the new strokes' shape is run-to-run noise).", "",
+        "| property | statistic | named direction | passed | not counted | rate | at the input's value "
+        "| beyond the case's noise |",
+        "|---|---|---|---:|---:|---:|---:|---:|",
     ]
     for name, rate in variants["pass_rates"].items():
         if name == "overall":
@@ -275,13 +279,13 @@ def _variant_table(variants: dict) -> list[str]:
         skipped = sum(1 for c in variants["checks"] if c["variant"] == name and c["passed"] is None)
         matched = "–" if rule == "match" else _matched(rate)
         lines.append(f"| {name} | {statistic} | {rule} | {rate['passed']}/{rate['checked']} | {skipped} | "
-                     f"{_percent(rate)} | {matched} |")
+                     f"{_percent(rate)} | {matched} | {_beyond_noise(rate)} |")
     overall = variants["pass_rates"]["overall"]
     skipped = sum(1 for c in variants["checks"] if c["passed"] is None)
     moved = [c for c in variants["checks"] if c["passed"] is not None and c["rule"] != "match"]
     matched = f"{sum(bool(c.get('matches_input')) for c in moved)}/{len(moved)}" if moved else "–"
     lines.append(f"| **overall** | | | {overall['passed']}/{overall['checked']} | {skipped} | {_percent(overall)} | "
-                 f"{matched} |")
+                 f"{matched} | {_beyond_noise(overall)} |")
     return lines
 
 
@@ -297,6 +301,11 @@ def _guide_shifts(runs: list[dict]) -> list[str]:
     return ["", "Variant inputs drawn away from the partial's spot, with the case's guide moved onto them "
             "(user units, measured from the ink): " + "; ".join(f"{case}: {', '.join(v)}" for case, v in moved.items())
             + "."]
+
+
+def _beyond_noise(rate: dict) -> str:
+    """Passed checks beyond the case's shape noise, of the checks whose noise is known."""
+    return f"{rate['beyond_noise']}/{rate['noise_known']}" if rate.get("noise_known") else "–"
 
 
 def _matched(rate: dict) -> str:
