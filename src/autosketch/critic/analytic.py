@@ -155,14 +155,18 @@ _SMOOTH = '''
     # Steadiness: smooth away stage 1's kinks and tremor down to a steady line (or the
     # input's own tremor, when lower); a trembling input's tremor is added back evenly.
     steady = MARGIN * min(profile["tremor"], STEADY_TREMOR) + TREMOR_FLOOR
+    # Kinks go too, down to the input's own cornerness: the corner block puts the
+    # input's corners back where they are missing.
+    angular = profile["cornerness"] + CORNER_SLACK
     for stroke in sketch.new_strokes():
+        spread = SMOOTH_WIDTH
         for _ in range(SMOOTH_ROUNDS):
-            # Kinks go too: the corner block puts the input's corners back.
-            if stroke.tremor <= steady and stroke.cornerness <= CORNER_SLACK:
+            if stroke.tremor <= steady and stroke.cornerness <= angular:
                 break
-            # smooth() scales with the stroke's length; keep the smoothing width fixed
-            # on the canvas so that long strokes keep their bumps and corners.
-            stroke.smooth(min(1.0, SMOOTH_WIDTH * diagonal / max(stroke.length, 1e-9)))
+            # smooth() scales with the stroke's length; keep the smoothing width on the
+            # canvas so that long strokes keep their bumps, widening it for stubborn kinks.
+            stroke.smooth(min(1.0, spread * diagonal / max(stroke.length, 1e-9)))
+            spread *= SMOOTH_GROWTH
 '''
 
 _CORNERS = '''
@@ -214,7 +218,8 @@ LONG_ENOUGH = 1.5  # strokes this many input median lengths long are not extende
 CORNER_FLOOR = 0.1  # input cornerness above this: the input's strokes turn corners, and new ones are chained at corners
 SPECK_WIDTHS = 3.0  # a stroke shorter than this many widths is a speck ...
 SPECK_SHARE = 0.5  # ... unless the input has strokes as short (this share of its lower quartile)
-SMOOTH_ROUNDS = 3  # smoothing passes at most, each a Gaussian of fixed width on the canvas
+SMOOTH_ROUNDS = 6  # smoothing passes at most, each a Gaussian of a width on the canvas ...
+SMOOTH_GROWTH = 1.5  # ... this factor wider than the last
 SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
 ROUGH_TREMOR = $rough_tremor  # % of the diagonal: input tremor above this is the hand's, and is copied
 MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
