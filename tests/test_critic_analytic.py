@@ -172,7 +172,7 @@ def _seed_mean_cornerness(folder, partial_svg):
 @needs_bench
 @pytest.mark.xfail(strict=True, reason="known gap (issue 4): the bicycle's plain partial already has corners "
                    "(cornerness 0.125), so its new strokes are chained at corners too; over 4 seeds the plain "
-                   "run's new strokes average 0.09 and the straight run's 0.05: the +0.05 the straight variant "
+                   "run's new strokes average 0.08 and the straight run's 0.05: the +0.05 the straight variant "
                    "adds to the input is below what the new strokes' content and seed move")
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"

@@ -155,10 +155,12 @@ _SMOOTH = '''
     # Steadiness: smooth away stage 1's kinks and tremor down to a steady line (or the
     # input's own tremor, when lower); a trembling input's tremor is added back evenly.
     steady = MARGIN * min(profile["tremor"], STEADY_TREMOR) + TREMOR_FLOOR
-    # Kinks go too, down to the input's own cornerness: the corner block puts the
-    # input's corners back where they are missing.
-    angular = profile["cornerness"] + CORNER_SLACK
-    for stroke in sketch.new_strokes():
+    # Kinks go too, down to the cornerness each stroke takes from the input (the corner
+    # block's quantile mapping, same ranks): corners in the input's range stay, so a
+    # later round does not smooth away what the corner block gave.
+    strokes = sorted(sketch.new_strokes(), key=turning)
+    for rank, stroke in enumerate(strokes):
+        angular = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes))) + CORNER_SLACK
         spread = SMOOTH_WIDTH
         for _ in range(SMOOTH_ROUNDS):
             if stroke.tremor <= steady and stroke.cornerness <= angular:
