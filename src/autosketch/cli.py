@@ -448,6 +448,30 @@ def eval_command(
     stdout.print(f"{len(results['runs'])} runs in {results['wall_s']:.0f} s; wrote {', '.join(str(out / w) for w in written)}")
 
 
+@app.command("eval-seeds")
+@_reports_errors
+def eval_seeds_command(
+    results_files: list[Path] = typer.Argument(
+        ..., metavar="RESULTS.json ...", help="results.json of autosketch eval --variants runs, one per --seed."
+    ),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Also write the checks as JSON to this file."),
+) -> None:
+    """Style-variant checks on the means over several seeds' eval results (steadier than one seed)."""
+    from autosketch.eval.harness import json_bytes
+    from autosketch.eval.report import variant_table
+    from autosketch.eval.seeds import load_results, variant_checks_over_seeds
+    from autosketch.fileio import atomic_write_bytes
+
+    if out is not None and any(out.resolve() == path.resolve() for path in results_files):
+        raise InputError(f"--out {out} is one of the results given; choose another file")
+    checks = variant_checks_over_seeds([load_results(path) for path in results_files])
+    typer.echo(f"Style-variant checks on the means over seeds {', '.join(str(s) for s in checks['seeds'])}:")
+    typer.echo("\n".join(variant_table(checks)))
+    if out is not None:
+        atomic_write_bytes(out, json_bytes(checks))
+        typer.echo(f"wrote {out}")
+
+
 def run() -> None:
     """Console-script entry point."""
     app(prog_name="autosketch")

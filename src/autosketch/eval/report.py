@@ -209,7 +209,7 @@ def markdown(results: dict) -> str:
     lines += ["", "Set-ups: " + "; ".join(f"`{n}`: {d}" for n, d in results["ablations"].items()) + "."]
     lines += _per_case_tables(results)
     if results.get("variants"):
-        lines += _variant_table(results["variants"]) + _guide_shifts(results["runs"])
+        lines += variant_table(results["variants"]) + _guide_shifts(results["runs"])
     lines += ["", "## Model metrics", ""]
     for name in ("clip", "dino", "dreamsim"):
         info = metrics.get(name) or {"status": "skipped", "reason": "not planned"}
@@ -255,7 +255,8 @@ def _per_case_tables(results: dict) -> list[str]:
     return lines
 
 
-def _variant_table(variants: dict) -> list[str]:
+def variant_table(variants: dict) -> list[str]:
+    """Markdown lines of the style-variant checks (what ``harness.variant_checks`` returns)."""
     tol = variants["width_tolerance"]
     lines = [
         "", "## Style variants (`full` on each variant)", "",
