@@ -276,10 +276,26 @@ def test_variant_checks_follow_the_way_the_input_moved():
          "scores": {"style_new": round_new, "style_input": plain}},
         _variant_record("curvy", round_new, dict(plain, cornerness=0.28)),
     ])
-    (curvy,) = already_round["checks"]  # the input moved down to where the new strokes were: no move, a match
-    assert curvy["passed"] is False and curvy["matches_input"] is True
-    assert already_round["pass_rates"]["curvy"] == {"passed": 0, "checked": 1, "rate": 0.0, "matches_input": 1,
-                                                    "beyond_noise": 0, "noise_known": 0}
+    (curvy,) = already_round["checks"]  # the input moved down to where the new strokes were: nothing to tell
+    assert curvy["passed"] is None and "no room" in curvy["reason"] and "0.300" in curvy["reason"]
+    assert already_round["pass_rates"]["curvy"]["checked"] == 0
+
+
+@pytest.mark.parametrize(
+    ("plain_new", "counted"),
+    [(0.95, False), (0.72, False), (0.6, True), (0.3, True)],  # past, within the floor of, short of the input
+)
+def test_a_move_check_needs_room_to_follow_the_input(plain_new, counted):
+    plain = {"width": 1.0, "darkness": 0.9, "wobble": 0.05, "cornerness": 0.5}
+    records = [
+        {"case": "c", "setup": "full", "variant": None, "run": "full", "ok": True,
+         "scores": {"style_new": dict(plain, cornerness=plain_new), "style_input": plain}},
+        _variant_record("straight", dict(plain, cornerness=plain_new + 0.1), dict(plain, cornerness=0.75)),
+    ]
+    (straight,) = variant_checks(records)["checks"]
+    assert (straight["passed"] is not None) == counted
+    if counted:
+        assert straight["passed"] is True  # moved up by 0.1 with its input
 
 
 def test_a_shape_move_no_larger_than_on_same_shape_variants_is_noise():

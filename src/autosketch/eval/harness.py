@@ -56,10 +56,12 @@ WIDTH_TOLERANCE = 0.20
 # variant's input strokes moved (against the plain partial's input strokes), beyond
 # the statistic's noise floor. Where the input itself moved less than that (a partial
 # that is already straight has nothing to straighten), there is nothing to follow and
-# the check is not counted. Each counted check also says whether the new strokes ended
-# within the floor of the variant input's value (``matches_input``): new strokes that
-# already were as round as a curvy input cannot move towards it, and are reported so
-# (not as a pass).
+# the check is not counted. Nor is it where the plain run's new strokes already were at
+# the variant input's value, or past it the way the input moved (within the floor): new
+# strokes already as round as a curvy input have nowhere to go that follows it, so the
+# check cannot tell a critic that follows from one that does not. Each counted check also
+# says whether the new strokes ended within the floor of the variant input's value
+# (``matches_input``).
 VARIANT_RULES: dict[str, tuple[str, str]] = {
     "thick": ("width", "match"),
     "thin": ("width", "match"),
@@ -444,7 +446,8 @@ def variant_checks(records: list[dict]) -> dict[str, Any]:
 
     Each variant run is compared with the plain ``full`` run of the same case (see
     ``VARIANT_RULES``). A check is not counted (``passed`` None, with a reason) when a
-    run failed or drew nothing, or when the variant's input did not move the statistic.
+    run failed or drew nothing, when the variant's input did not move the statistic, or
+    when the plain run's new strokes already were where the variant's input moved to.
     """
     plain = {r["case"]: r for r in records if r.get("ok") and r["variant"] is None and r["setup"] == VARIANT_SETUP}
     noise = shape_noise(records, plain)
@@ -493,13 +496,18 @@ def _variant_check(record: dict, base: dict | None, noise: dict[str, float]) -> 
         return entry | {"passed": None, "reason": "the plain partial's full run failed or drew nothing"}
     floor = MOVE_FLOORS[statistic]
     input_move = given - base["scores"]["style_input"][statistic]
-    new_move = new[statistic] - base["scores"]["style_new"][statistic]
-    entry |= {"new": new[statistic], "plain_new": base["scores"]["style_new"][statistic], "input": given,
+    plain_new = base["scores"]["style_new"][statistic]
+    new_move = new[statistic] - plain_new
+    entry |= {"new": new[statistic], "plain_new": plain_new, "input": given,
               "plain_input": base["scores"]["style_input"][statistic], "input_move": input_move,
               "new_move": new_move, "input_moved_as_named": (input_move < 0) == (rule == "lower")}
     if abs(input_move) <= floor:
         return entry | {"passed": None, "reason": f"the variant's input moved {statistic} by {input_move:+.3f}, "
                                                   f"within the noise floor {floor}: nothing to follow"}
+    if (plain_new - given) * np.sign(input_move) >= -floor:
+        return entry | {"passed": None, "reason": f"the plain run's new strokes were already at {statistic} "
+                                                  f"{plain_new:.3f}, at or past the variant input's {given:.3f}: "
+                                                  "no room to follow it"}
     passed = bool(abs(new_move) > floor and (new_move > 0) == (input_move > 0))
     entry |= {"passed": passed, "matches_input": bool(abs(new[statistic] - given) <= floor)}
     if statistic in noise:

@@ -264,7 +264,9 @@ def variant_table(variants: dict) -> list[str]:
         "the new strokes' statistic moved (from the plain partial's run) the way the variant's input moved "
         "(from the plain partial), each by more than the statistic's noise floor "
         + ", ".join(f"{k} {v}" for k, v in variants["move_floors"].items())
-        + "; a check whose input did not move is not counted. \"At the input's value\": counted checks whose "
+        + "; a check is not counted where the input did not move, or where the plain run's new strokes "
+        "already were at or past where the variant's input moved to (no room to follow it). "
+        "\"At the input's value\": counted checks whose "
         "new strokes ended within that floor of the variant input's value (moved or not; not a pass). "
         "\"Beyond the case's noise\": passed shape checks (wobble, cornerness) whose new strokes moved more than "
         "they did on the same case's thick, thin and faint variants, whose inputs keep the partial's shape "
