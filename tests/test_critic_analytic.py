@@ -153,10 +153,10 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
     assert _follows(_table("qd_bicycle")[variant]), _table("qd_bicycle")[variant]
 
 
-# One completion's median cornerness is mostly its seed's: the median of some ten strokes
-# of which about half have corners. On the bicycle's plain partial four seeds give 0, 0.35,
-# 0 and 0.19, more spread than the straight variant moves the input (+0.05). So the
-# straight check compares means over seeds.
+# One completion's median cornerness is mostly its seed's: the median of a few strokes of
+# which some have corners. On the bicycle's straight variant four seeds give 0.31, 0, 0.34
+# and 0 (its plain partial: 0 at all four), a spread as large as the move the straight
+# variant makes in the input (+0.05). So the straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
 
 
@@ -170,10 +170,6 @@ def _seed_mean_cornerness(folder, partial_svg):
 
 @pytest.mark.slow
 @needs_bench
-@pytest.mark.xfail(strict=True, reason="known gap (issue 4): the bicycle's plain partial already has corners "
-                   "(cornerness 0.125), so its new strokes are chained at corners too; over 4 seeds the plain "
-                   "run's new strokes average 0.08 and the straight run's 0.05: the +0.05 the straight variant "
-                   "adds to the input is below what the new strokes' content and seed move")
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")

@@ -228,7 +228,7 @@ def test_a_thin_input_under_a_thick_guide_gets_one_stroke_per_line_not_bundles(t
     box = ViewBox(0, 0, 200, 200)
     top, cross, down = [[40, 40], [160, 40]], [[30, 120], [170, 130]], [[100, 60], [110, 180]]
     partial = Sketch(box, (_line(top, 1.2),))
-    guide = Sketch(box, tuple(_line(p, 9.0) for p in (top, cross, down)))  # the guide's lines 7.5x as wide
+    guide = Sketch(box, tuple(_line(p, 12.0) for p in (top, cross, down)))  # the guide's lines 10x as wide
     (tmp_path / "guide.png").write_bytes(encode_png(render_sketch(guide, 256)))
     config = dataclasses.replace(preset("fast").with_overrides(thin_guide=thin_guide), seed=0, style_stage=False)
     done = SketchPipeline(ImageGuide(tmp_path / "guide.png"), config)(partial, "lines").sketch
@@ -239,5 +239,30 @@ def test_a_thin_input_under_a_thick_guide_gets_one_stroke_per_line_not_bundles(t
         assert np.sqrt(np.mean(off_centre**2)) < 1.5  # on the guide lines' centres
         assert along_input < 0.02
     else:
-        # The guide's 9-wide copy of the input line leaves fringes the strokes bundle on.
+        # The guide's 12-wide copy of the input line leaves fringes the strokes bundle on.
         assert along_input > 0.1
+
+
+@pytest.mark.parametrize(("clearance_frac", "retraces"), [(None, False), (0.004, True)])
+def test_a_guide_drawn_slightly_off_the_input_does_not_ask_for_a_second_copy(tmp_path, clearance_frac, retraces):
+    # The guide draws the input's line 1.2 % of the canvas lower (as a straightened or
+    # rounded input lies off a guide drawn from the original lines) and one new line.
+    import dataclasses
+
+    from autosketch import Sketch
+    from autosketch.guide.image import ImageGuide
+    from autosketch.pipeline import SketchPipeline, preset
+    from autosketch.raster.preview import encode_png, render_sketch
+
+    box = ViewBox(0, 0, 200, 200)
+    top, down = [[40, 40], [160, 40]], [[100, 75], [100, 180]]
+    partial = Sketch(box, (_line(top, 1.5),))
+    guide = Sketch(box, (_line([[40, 42.4], [160, 42.4]], 1.5), _line(down, 1.5)))
+    (tmp_path / "guide.png").write_bytes(encode_png(render_sketch(guide, 256)))
+    config = preset("fast").with_overrides(guide_clearance_frac=clearance_frac)
+    config = dataclasses.replace(config, seed=0, style_stage=False)
+    done = SketchPipeline(ImageGuide(tmp_path / "guide.png"), config)(partial, "a line").sketch
+    ink = np.concatenate([s.resample(1.0) for s in done.generated_strokes])
+    along_input = np.mean(_distance_to_segment(ink, *top) < 4.0)
+    assert np.mean(_distance_to_segment(ink, *down) < 3.0) > (0.5 if retraces else 0.9)  # the new line is drawn
+    assert (along_input > 0.1) if retraces else (along_input < 0.02)

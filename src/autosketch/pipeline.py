@@ -169,7 +169,8 @@ class SketchPipeline:
         )
         maps = completion_maps(
             guide_result.image, input_render, input_centerlines=centerlines, input_half_width_px=style["width_px"] / 2,
-            input_aware=config.stage1.input_aware, line_width_px=style["width_px"] if config.stage1.thin_guide else None,
+            input_aware=config.stage1.input_aware, clearance_px=config.stage1.guide_clearance_frac * config.canvas_size,
+            line_width_px=style["width_px"] if config.stage1.thin_guide else None,
         )
         background = torch.from_numpy(np.ascontiguousarray(input_render.transpose(2, 0, 1)))
         loss_fn = self.stage1_loss(maps, guide_result.image) if self.stage1_loss else None

@@ -41,6 +41,12 @@ class Stage1Config:
     weight_guide_pull: float = 0.05  # pulls stroke samples onto the guide's new lines
     guide_pull_scale_frac: float = 0.02  # distance (fraction of the longer side) that costs 1
     input_aware: bool = True  # fit only the guide's new ink; False: DiffSketcher's whole-guide fit
+    # Guide ink this near the input's lines (a share of the canvas's longer side, past their
+    # half width) is the guide's copy of the input, not new ink. A guide is never drawn
+    # exactly on the input: the bench's straightened and rounded inputs lie up to 1 % of
+    # the diagonal (1.4 % of the side) off their guides; a narrower clearance leaves
+    # slivers of the guide's copy along them, which new strokes then re-trace.
+    guide_clearance_frac: float = 0.015
     thin_guide: bool = True  # pare guide lines thicker than the input's down to its width (one stroke per line)
     overlap_penalty: bool = True  # the paper's overlap term (eq. 3), made differentiable
     weight_overlap: float = 1.0  # γ in the paper
