@@ -154,7 +154,8 @@ def test_dead_strokes_are_dropped_with_their_reasons():
 
 
 @pytest.mark.parametrize("changes, message", [({"num_strokes": 0}, "num_strokes"), ({"init": "grid"}, "init"),
-                                              ({"width_range": (2.0, 1.0)}, "width_range")])
+                                              ({"width_range": (2.0, 1.0)}, "width_range"),
+                                              ({"guide_clearance_frac": -0.01}, "guide_clearance_frac")])
 def test_bad_config_values_are_named(changes, message):
     with pytest.raises(InputError, match=message):
         Stage1Config(**changes)

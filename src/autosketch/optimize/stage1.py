@@ -65,6 +65,8 @@ class Stage1Config:
         low, high = self.width_range
         if not 0 < low <= high:
             raise InputError(f"width_range must be 0 < low <= high, got {self.width_range}")
+        if not 0 <= self.guide_clearance_frac < 1:
+            raise InputError(f"guide_clearance_frac must be in [0, 1), got {self.guide_clearance_frac}")
 
 
 @dataclass(frozen=True, eq=False)
