@@ -154,7 +154,7 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 
 # One completion's median cornerness is mostly its seed's: the median of a few strokes of
-# which some have corners. On the bicycle's straight variant four seeds give 0.31, 0, 0.34
+# which some have corners. On the bicycle's straight variant four seeds give 0.17, 0, 0.17
 # and 0 (its plain partial: 0 at all four), a spread as large as the move the straight
 # variant makes in the input (+0.05). So the straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
@@ -257,6 +257,21 @@ def test_its_program_cuts_the_doubled_end_of_a_parallel_stroke_but_not_a_junctio
     assert lengths[0] < 30  # only the stretch off the wall is left of the doubled stroke
     assert lengths[1] == pytest.approx(59, abs=2)  # the post keeps its end on the wall
     assert lengths[2] == pytest.approx(160, abs=2)
+
+
+def test_its_program_carries_an_end_that_stops_just_short_of_an_input_line_on_to_touch_it():
+    sketch = _line_input()  # lines at y = 20, 40, 60, 2 wide; diagonal 283: reach 0.02 * 283 + 2 = 7.7
+    post = _polyline([(100.0, 64.5), (100.0, 140.0)])  # heads up at the y = 60 line, 4.5 short
+    beside = _polyline([(30.0, 64.5), (90.0, 64.5)])  # as close, but running along it
+    far = _polyline([(150.0, 75.0), (150.0, 140.0)])  # heads at it from 15 away
+    done, _ = _run_program(sketch.with_generated([post, beside, far]))
+    ends = sorted((s.segments[0, 0].tolist(), s.segments[-1, 3].tolist()) for s in done.generated_strokes)
+    assert len(ends) == 3
+    (beside_start, beside_end), (post_start, post_end), (far_start, far_end) = ends
+    assert post_start == pytest.approx([100.0, 60.0], abs=1.0) and post_end == pytest.approx([100.0, 140.0])
+    assert (beside_start, beside_end) == (pytest.approx([30.0, 64.5]), pytest.approx([90.0, 64.5]))
+    assert (far_start, far_end) == (pytest.approx([150.0, 75.0]), pytest.approx([150.0, 140.0]))
+    assert done.input_strokes == sketch.input_strokes
 
 
 def test_its_program_keeps_a_short_piece_that_meets_a_line_but_drops_a_lone_speck():

@@ -9,7 +9,8 @@ template against the stroke API, with one block per significant difference:
   fold back on themselves, drop new strokes that only repeat ink already drawn and cut
   the doubled ends of strokes that run along a longer one (two parallel strokes for one
   line), chain short strokes whose ends meet into longer ones when the input's strokes
-  are longer, and drop specks;
+  are longer, drop specks, and carry an end that stops just short of an input line,
+  heading at it, on to touch it (stage 1 keeps new lines clear of the input's);
 - quantile mapping of width and opacity (each new stroke keeps its rank among the new
   strokes and takes the input's value at that rank), and the input's colour;
 - line texture, built in the first round (later ones only where it still differs): smooth stage 1's kinks and tremor away, then
@@ -131,6 +132,30 @@ _SPECKS = '''
             stroke.remove()
 '''
 
+_MEET = '''
+    # Meet the input: stage 1 keeps new lines a little clear of the input's (the guide's
+    # copy of the input is cut out with a margin), so a new stroke drawn up to an input
+    # line stops just short of it. Carry such an end on, straight, until it touches.
+    reach = MEET_REACH * diagonal + target_width
+    lines = []
+    for stroke in sketch.input_strokes():
+        lines.extend(stroke.samples(max(16, int(stroke.length / target_width) + 1)))
+    for stroke in sketch.new_strokes():
+        if not lines or stroke.length < MEET_MIN_WIDTHS * target_width:
+            continue
+        for at_end in (False, True):
+            tip = stroke.end if at_end else stroke.start
+            heading = stroke.end_direction if at_end else reverse(stroke.start_direction)
+            spot, gap = nearest(tip, lines)
+            if gap <= target_width or gap > reach:
+                continue  # already touching, or too far to be meant to touch
+            if ((spot[0] - tip[0]) * heading[0] + (spot[1] - tip[1]) * heading[1]) / gap < MEET_HEADING:
+                continue  # the line lies off to the side of where the stroke was going
+            bridge = [(tip[0] + (spot[0] - tip[0]) * k / 3, tip[1] + (spot[1] - tip[1]) * k / 3) for k in (1, 2, 3)]
+            points = stroke.points
+            stroke.points = points + bridge if at_end else bridge[::-1] + points
+'''
+
 _WIDTH = '''
     # Width: quantile mapping onto the input's widths.
     strokes = sorted(sketch.new_strokes(), key=stroke_width)
@@ -220,6 +245,9 @@ LONG_ENOUGH = 1.5  # strokes this many input median lengths long are not extende
 CORNER_FLOOR = 0.1  # input cornerness above this: the input's strokes turn corners, and new ones are chained at corners
 SPECK_WIDTHS = 3.0  # a stroke shorter than this many widths is a speck ...
 SPECK_SHARE = 0.5  # ... unless the input has strokes as short (this share of its lower quartile)
+MEET_REACH = 0.02  # a new stroke's end this fraction of the diagonal (plus a width) short of an input line ...
+MEET_HEADING = 0.9  # ... heading at it (direction cosine; a turn gentler than a corner) is carried on to touch it
+MEET_MIN_WIDTHS = 10.0  # strokes shorter than this many widths are not carried on
 SMOOTH_ROUNDS = 6  # smoothing passes at most, each a Gaussian of a width on the canvas ...
 SMOOTH_GROWTH = 1.5  # ... this factor wider than the last
 SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
@@ -286,6 +314,14 @@ def adjust_sketch(sketch):
                 worst, where = (ax * bx + ay * by) / norm, i / (len(points) - 1)
         return where
 
+    def nearest(point, points):
+        best, spot = None, None
+        for other in points:
+            gap = (point[0] - other[0]) ** 2 + (point[1] - other[1]) ** 2
+            if best is None or gap < best:
+                best, spot = gap, other
+        return spot, best ** 0.5
+
     def turning(stroke):
         return stroke.curvature * stroke.length / diagonal
 
@@ -297,8 +333,8 @@ def adjust_sketch(sketch):
 $blocks''')
 
 # Which blocks a significant difference in each property asks for (in program order).
-_ORDER = ("unfold", "dedupe", "chain", "specks", "smooth", "corners", "roughen", "width", "opacity", "color")
-_CODE = {"unfold": _UNFOLD, "dedupe": _DEDUPLICATE, "chain": _CHAIN, "specks": _SPECKS, "smooth": _SMOOTH,
+_ORDER = ("unfold", "dedupe", "chain", "specks", "meet", "smooth", "corners", "roughen", "width", "opacity", "color")
+_CODE = {"unfold": _UNFOLD, "dedupe": _DEDUPLICATE, "chain": _CHAIN, "specks": _SPECKS, "meet": _MEET, "smooth": _SMOOTH,
          "corners": _CORNERS, "roughen": _ROUGHEN, "width": _WIDTH, "opacity": _OPACITY, "color": _COLOR}
 
 # Input tremor (% of the diagonal) above this is visible hand tremor (the bench's plain
@@ -328,6 +364,10 @@ def _blocks_for(differences: list[Difference], reference: dict[str, Any] | None 
     textured = any(d.property in ("tremor", "cornerness") for d in differences)
     if round_ == 1 or textured:
         wanted |= {"unfold", "smooth", "corners"}
+    # Ends that stop just short of the input are carried on to touch it in the first round
+    # (a carried end touches, so later rounds would find nothing to do).
+    if round_ == 1:
+        wanted.add("meet")
     # Width, opacity and colour are mapped onto the input's in the first round even when
     # the medians agree: one faint stroke among opaque ones does not move a median. The
     # mapping is idempotent, so later rounds need it only where a median still differs.
