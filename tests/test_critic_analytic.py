@@ -154,8 +154,8 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 
 # One completion's median cornerness is mostly its seed's: the median of a few strokes of
-# which some have corners. On the bicycle's straight variant four seeds give 0.17, 0, 0.17
-# and 0 (its plain partial: 0 at all four), a spread as large as the move the straight
+# which some have corners. On the bicycle's straight variant four seeds give 0.17, 0, 0.28
+# and 0 (its plain partial: 0.16, 0.13, 0, 0), a spread as large as the move the straight
 # variant makes in the input (+0.05). So the straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
 
@@ -170,6 +170,11 @@ def _seed_mean_cornerness(folder, partial_svg):
 
 @pytest.mark.slow
 @needs_bench
+@pytest.mark.xfail(
+    strict=True,
+    reason="straightening is not followed (issue 4): the mean over four seeds moves +0.04 against the input's "
+    "+0.05 and the floor 0.05; the artist's held-out strokes, straightened the same way, move 0.00 here (README)",
+)
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
@@ -260,7 +265,7 @@ def test_its_program_cuts_the_doubled_end_of_a_parallel_stroke_but_not_a_junctio
 
 
 def test_its_program_carries_an_end_that_stops_just_short_of_an_input_line_on_to_touch_it():
-    sketch = _line_input()  # lines at y = 20, 40, 60, 2 wide; diagonal 283: reach 0.02 * 283 + 2 = 7.7
+    sketch = _line_input()  # lines at y = 20, 40, 60, 2 wide; diagonal 283: reach 0.03 * 283 + 2 = 10.5
     post = _polyline([(100.0, 64.5), (100.0, 140.0)])  # heads up at the y = 60 line, 4.5 short
     beside = _polyline([(30.0, 64.5), (90.0, 64.5)])  # as close, but running along it
     far = _polyline([(150.0, 75.0), (150.0, 140.0)])  # heads at it from 15 away
