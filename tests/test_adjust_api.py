@@ -213,6 +213,35 @@ def test_smooth_keeps_a_straight_line_straight_and_a_closed_stroke_closed():
     assert loop.cornerness < 0.5  # the corners are rounded
 
 
+def test_smooth_with_corners_keeps_the_corners_and_steadies_the_sides_between():
+    rng = np.random.default_rng(3)
+    sides = [np.column_stack([np.linspace(20, 80, 31), np.full(31, 20.0)]),
+             np.column_stack([np.full(31, 80.0), np.linspace(20, 80, 31)])[1:],
+             np.column_stack([np.linspace(80, 20, 31), np.full(31, 80.0)])[1:]]  # fmt: skip
+    outline = np.concatenate(sides)
+    outline[1:-1] += rng.normal(0.0, 0.4, outline[1:-1].shape)
+    for corners, kept in ((None, False), (1.0, True)):
+        stroke = adjustable(sketch_with(Stroke.from_polyline(outline, width=1.0))).new_strokes()[0]
+        tremor = stroke.tremor
+        stroke.smooth(0.5, corners=corners)
+        ink = np.array(stroke.samples(400))
+        nearest = [float(np.min(np.linalg.norm(ink - corner, axis=1))) for corner in ((80, 20), (80, 80))]
+        assert stroke.tremor < tremor / 3
+        assert (max(nearest) < 1.0) is kept, nearest  # rounded by a few units without corners
+        assert stroke.start == pytest.approx((20.0, 20.0)) and stroke.end == pytest.approx((20.0, 80.0))
+    # A jog between two pieces of one line (an offset much smaller than the corner chords)
+    # and a wide curve are no corners: both are smoothed as before.
+    jog = ops.even_points(np.array([(10.0, 50.0), (49.0, 50.0), (51.0, 51.0), (90.0, 51.0)]), 256)
+    assert ops.corner_samples(jog, 9, 0.6, False).size == 0  # chords of 9 samples: 2.8 units, 2 % of DIAG
+    arc = Stroke(np.array([[[10.0, 50.0], [10.0, 10.0], [90.0, 10.0], [90.0, 50.0]]]))
+    plain, cornered = (adjustable(sketch_with(arc)).new_strokes()[0] for _ in range(2))
+    plain.smooth(0.3)
+    cornered.smooth(0.3, corners=0.6)
+    assert np.array(cornered.points) == pytest.approx(np.array(plain.points))
+    with pytest.raises(AdjustmentError, match="corners must be a turn in radians"):
+        plain.smooth(0.3, corners=4.0)
+
+
 def test_smooth_at_strength_zero_changes_nothing():
     stroke = adjustable().new_strokes()[0]
     points = stroke.points

@@ -154,8 +154,8 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 
 # One completion's median cornerness is mostly its seed's: the median of a few strokes of
-# which some have corners. On the bicycle's straight variant four seeds give 0.17, 0, 0.28
-# and 0 (its plain partial: 0.16, 0.13, 0, 0), a spread as large as the move the straight
+# which some have corners. On the bicycle's straight variant four seeds give 0.51, 0, 0.37
+# and 0 (its plain partial: 0.28, 0, 0, 0), a spread larger than the move the straight
 # variant makes in the input (+0.05). So the straight check compares means over seeds.
 SEEDS = (0, 1, 2, 3)
 
@@ -170,11 +170,6 @@ def _seed_mean_cornerness(folder, partial_svg):
 
 @pytest.mark.slow
 @needs_bench
-@pytest.mark.xfail(
-    strict=True,
-    reason="straightening is not followed (issue 4): the mean over four seeds moves +0.04 against the input's "
-    "+0.05 and the floor 0.05; the artist's held-out strokes, straightened the same way, move 0.00 here (README)",
-)
 def test_new_strokes_follow_straight_inputs_over_seeds():
     folder = BENCH / "qd_bicycle"
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
@@ -225,6 +220,23 @@ def test_its_program_unfolds_hairpins_drops_specks_and_steadies_shaky_strokes():
     before = StyleProfile.measure([shaky], sketch.viewbox)
     assert steady.summary()["tremor"] < before.summary()["tremor"] / 3
     assert done.input_strokes == sketch.input_strokes
+
+
+def test_its_program_steadies_a_shaky_stroke_without_rounding_off_its_shape():
+    sketch = _line_input()  # steady straight lines: no tremor, no corners; diagonal 283
+    rng = np.random.default_rng(2)
+    notch = np.array([(20.0, 130.0), (110.0, 130.0), (40.0, 160.0), (130.0, 185.0)])  # a deep, sharp notch
+    drawn = np.concatenate([np.linspace(a, b, 60, endpoint=False) for a, b in zip(notch[:-1], notch[1:])] + [notch[-1:]])
+    drawn[1:-1] += rng.normal(0.0, 0.6, drawn[1:-1].shape)
+    shaky = _polyline(drawn)
+    done, new = _run_program(sketch.with_generated([shaky]))
+    (steady,) = done.generated_strokes
+    ink = steady.resample(0.25)
+    # The tremor is gone, but every part of the shape stays within the smoothing's drift
+    # (1 % of the diagonal) of where it was drawn: the notch is not rounded off.
+    assert new.summary()["tremor"] < StyleProfile.measure([shaky], sketch.viewbox).summary()["tremor"] / 3
+    for corner in notch[1:3]:
+        assert np.min(np.linalg.norm(ink - corner, axis=1)) < 0.012 * sketch.viewbox.diagonal, corner
 
 
 def test_its_program_gives_steady_new_strokes_a_trembling_inputs_tremor():

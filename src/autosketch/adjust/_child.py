@@ -141,7 +141,7 @@ def warm_up(profile_fn) -> None:
     _ = (a.start, a.end, a.start_direction, a.end_direction, a.samples(5))
     b.roughen(0.05, seed=1)
     b.reverse()
-    a.smooth(0.5)
+    a.smooth(0.5, corners=1.0)
     a.simplify(0.1)
     first, second = a.split(0.5)
     trial.merge(first, b)

@@ -49,6 +49,10 @@ MAX_TOTAL_SEGMENTS = 65_536
 MAX_SAMPLES = 10_000
 # Largest tremor ``stroke.roughen(amount)`` asks for, as a fraction of the canvas diagonal.
 MAX_ROUGHEN_FRACTION = 0.05
+# smooth(corners=...) measures a corner's turn across chords this fraction of the canvas
+# diagonal long: longer than a jog between two pieces of a line, shorter than the sides
+# of a small shape (a leg, a window).
+CORNER_WINDOW_FRACTION = 0.02
 # Most new strokes (split can add some); ``run_adjustment(max_strokes=...)`` overrides.
 DEFAULT_MAX_STROKES = 4096
 # The log keeps this many messages, each cut to this many characters.
@@ -368,17 +372,26 @@ class NewStroke(_StrokeView):
         _StrokeView._get_points, _set_points, doc="Control points [(x, y), ...], 3S + 1 of them (settable)."
     )
 
-    def smooth(self, strength: float = 0.5) -> None:
+    def smooth(self, strength: float = 0.5, corners: float | None = None) -> None:
         """Remove jitter: Gaussian smoothing of the centre line, refit as cubics; ends kept.
 
         Args:
             strength: 0 (no change) .. 1 (a Gaussian a tenth of the stroke's length wide).
+            corners: keep the corners that turn more than this many radians (0 .. pi),
+                measured across chords ``CORNER_WINDOW_FRACTION`` of the diagonal long:
+                they stay where and as sharp as they are, the pieces between them are
+                smoothed. None smooths through every corner.
         """
         self._live()
         strength = _number(strength, "strength")
         if not 0.0 <= strength <= 1.0:
             raise AdjustmentError(f"strength must be in [0, 1], got {strength:g}")
-        self._set_segments(ops.smooth_chain(self._segments, strength), "smooth()")
+        if corners is not None:
+            corners = _number(corners, "corners")
+            if not 0.0 <= corners <= math.pi:
+                raise AdjustmentError(f"corners must be a turn in radians from 0 to pi, got {corners:g}")
+        window = CORNER_WINDOW_FRACTION * self._frame.diag
+        self._set_segments(ops.smooth_chain(self._segments, strength, corners, window), "smooth()")
 
     def simplify(self, tolerance: float) -> None:
         """Fewest straight pieces that stay within ``tolerance`` user units of the centre line."""

@@ -158,7 +158,77 @@ def fit_chain(polyline: np.ndarray, count: int, closed: bool) -> np.ndarray:
     return np.stack(pieces)
 
 
-def smooth_chain(segments: np.ndarray, strength: float) -> np.ndarray:
+def corner_samples(points: np.ndarray, window: int, turn: float, closed: bool) -> np.ndarray:
+    """Where an evenly spaced line (P, 2) turns a corner: sample indices, ascending.
+
+    The turn at a sample is the angle between the chords from ``window`` samples back
+    and to ``window`` samples ahead; a corner turns more than ``turn`` radians and is the
+    sharpest sample within ``window`` of it. A curve of radius R turns only about
+    ``window * step / R`` across the chords, and a small jog (two opposite turns) less
+    than its offset over the window, so neither reads as a corner.
+    """
+    n = len(points) - 1 if closed else len(points)
+    if window < 1 or (not closed and n < 2 * window + 1):
+        return np.zeros(0, dtype=int)
+    ring = points[:n]
+    index = np.arange(n) if closed else np.arange(window, n - window)
+    here = ring[index % n]
+    back = here - ring[(index - window) % n]
+    ahead = ring[(index + window) % n] - here
+    angle = np.abs(np.mod(np.arctan2(ahead[:, 1], ahead[:, 0]) - np.arctan2(back[:, 1], back[:, 0]) + np.pi,
+                          2 * np.pi) - np.pi)
+    picked: list[int] = []
+    for k in np.argsort(-angle, kind="stable"):
+        if angle[k] <= turn:
+            break
+        gaps = np.abs(np.array(picked, dtype=int) - index[k])
+        if closed:
+            gaps = np.minimum(gaps, n - gaps)
+        if not picked or gaps.min() > window:
+            picked.append(int(index[k]))
+    return np.sort(np.array(picked, dtype=int))
+
+
+def _gaussian_filter(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
+    """Gaussian of ``sigma`` samples along evenly spaced points (P, 2); open ends stay put."""
+    radius = min(int(np.ceil(3.0 * sigma)), len(points) - 2)
+    if radius < 1:
+        return points.copy()
+    offsets = np.arange(-radius, radius + 1)
+    kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
+    kernel /= kernel.sum()
+    if closed:
+        ring = points[:-1]
+        padded = np.concatenate([ring[len(ring) - radius :], ring, ring[:radius]])
+    else:
+        # Odd reflection at each end keeps the end points fixed.
+        left = 2.0 * points[0] - points[radius:0:-1]
+        right = 2.0 * points[-1] - points[-2 : -radius - 2 : -1]
+        padded = np.concatenate([left, points, right])
+    smooth = np.column_stack([np.convolve(padded[:, axis], kernel, "valid") for axis in (0, 1)])
+    if closed:
+        return np.concatenate([smooth, smooth[:1]])
+    smooth[0], smooth[-1] = points[0], points[-1]
+    return smooth
+
+
+def _refit(smooth: np.ndarray, sigma: float, closed: bool, length: float) -> np.ndarray:
+    """Cubics through a smoothed line (P, 2): the fewest (1, 2, 4, ... at most one per
+    two standard deviations) within ``SMOOTH_FIT_TOLERANCE * length`` of it."""
+    n = len(smooth)
+    most = int(np.clip(round(n / (2.0 * sigma)), 1, MAX_SMOOTH_SEGMENTS))
+    probe = smooth[:: max(1, n // SMOOTH_SAMPLES)]  # the fit is checked at these points
+    count = 3 if closed else 1
+    while True:
+        chain = fit_chain(smooth, count, closed)
+        if count >= most or _deviation(probe, cubic_points(chain, 32)) <= SMOOTH_FIT_TOLERANCE * length:
+            return chain
+        count = min(2 * count, most)
+
+
+def smooth_chain(
+    segments: np.ndarray, strength: float, corner_turn: float | None = None, corner_window: float = 0.0
+) -> np.ndarray:
     """A smoother chain along the same path, ends kept; ``strength`` in [0, 1].
 
     The centre line is resampled at even steps (8 per segment, 256 to 2048), filtered by a Gaussian
@@ -167,6 +237,10 @@ def smooth_chain(segments: np.ndarray, strength: float) -> np.ndarray:
     refit as cubics through evenly spaced knots (``fit_chain``): the fewest (1, 2, 4, ...
     segments, at most one per two standard deviations) that stay within
     ``SMOOTH_FIT_TOLERANCE`` of the smoothed line. Strength 0 returns the chain unchanged.
+
+    With ``corner_turn`` (radians), the corners that turn more than that across chords
+    ``corner_window`` user units long (``corner_samples``) stay where and as sharp as they
+    are: the pieces between them are smoothed and refit each with its ends kept.
     """
     flat = cubic_points(segments, 32)
     length = polyline_length(flat)
@@ -176,30 +250,21 @@ def smooth_chain(segments: np.ndarray, strength: float) -> np.ndarray:
     points = even_points(flat, n)
     closed = bool(np.linalg.norm(points[0] - points[-1]) <= CLOSED_TOLERANCE * length)
     sigma = strength * SMOOTH_SIGMA_AT_FULL_STRENGTH * n  # in samples
-    radius = min(int(np.ceil(3.0 * sigma)), n - 1)
-    offsets = np.arange(-radius, radius + 1)
-    kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
-    kernel /= kernel.sum()
-    if closed:
-        ring = points[:-1]
-        padded = np.concatenate([ring[len(ring) - radius :], ring, ring[:radius]])
+    corners = np.zeros(0, dtype=int)
+    if corner_turn is not None:
+        corners = corner_samples(points, int(round(corner_window / (length / n))), corner_turn, closed)
+    if len(corners) == 0:
+        return _refit(_gaussian_filter(points, sigma, closed), sigma, closed, length)
+    if closed:  # open the ring at a corner: it is an end now, and stays put
+        points = np.concatenate([np.roll(points[:-1], -corners[0], axis=0), points[corners[0] : corners[0] + 1]])
+        corners = np.append(corners - corners[0], n)
     else:
-        left = 2.0 * points[0] - points[radius:0:-1]
-        right = 2.0 * points[-1] - points[-2 : -radius - 2 : -1]
-        padded = np.concatenate([left, points, right])
-    smooth = np.column_stack([np.convolve(padded[:, axis], kernel, "valid") for axis in (0, 1)])
-    if closed:
-        smooth = np.concatenate([smooth, smooth[:1]])
-    else:
-        smooth[0], smooth[-1] = points[0], points[-1]
-    most = int(np.clip(round(n / (2.0 * sigma)), 1, MAX_SMOOTH_SEGMENTS))
-    probe = smooth[:: max(1, n // SMOOTH_SAMPLES)]  # the fit is checked at these points
-    count = 3 if closed else 1
-    while True:
-        chain = fit_chain(smooth, count, closed)
-        if count >= most or _deviation(probe, cubic_points(chain, 32)) <= SMOOTH_FIT_TOLERANCE * length:
-            return chain
-        count = min(2 * count, most)
+        corners = np.concatenate([[0], corners, [n]])
+    pieces = []
+    for a, b in zip(corners[:-1], corners[1:]):
+        piece = points[a : b + 1]
+        pieces.append(_refit(_gaussian_filter(piece, sigma, False), sigma, False, polyline_length(piece)))
+    return np.concatenate(pieces)
 
 
 def _deviation(points: np.ndarray, polyline: np.ndarray) -> float:

@@ -40,7 +40,9 @@ stroke.start, stroke.end (x, y); stroke.start_direction, stroke.end_direction (u
                         vectors of travel); stroke.samples(count=16) -> count points along it
 stroke.curvature, stroke.wobble, stroke.tremor, stroke.cornerness   (read-only, the
                         profile's units; tremor is wobble at the finest scale only)
-stroke.smooth(strength=0.5)   remove jitter; strength in [0, 1]; the ends stay
+stroke.smooth(strength=0.5, corners=None)   remove jitter; strength in [0, 1]; the
+                              ends stay, and so do corners turning more than `corners`
+                              radians (None: smooth through them)
 stroke.roughen(amount, seed=0)  add tremor until it is about `amount` user units
                               (the profile's tremor * diagonal / 100)
 stroke.simplify(tolerance)    fewest straight pieces within `tolerance` user units

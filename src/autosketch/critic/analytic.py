@@ -187,12 +187,23 @@ _SMOOTH = '''
     for rank, stroke in enumerate(strokes):
         angular = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes))) + CORNER_SLACK
         spread = SMOOTH_WIDTH
+        drawn = stroke.samples(DRIFT_SAMPLES)
         for _ in range(SMOOTH_ROUNDS):
-            if stroke.tremor <= steady and stroke.cornerness <= angular:
+            sharp = stroke.cornerness > angular
+            if stroke.tremor <= steady and not sharp:
                 break
             # smooth() scales with the stroke's length; keep the smoothing width on the
             # canvas so that long strokes keep their bumps, widening it for stubborn kinks.
-            stroke.smooth(min(1.0, spread * diagonal / max(stroke.length, 1e-9)))
+            # A stroke with no more corners than it takes from the input keeps them (a
+            # leg's square foot, pieces chained at a corner): only the runs between are smoothed.
+            before = stroke.points
+            strength = min(1.0, spread * diagonal / max(stroke.length, 1e-9))
+            stroke.smooth(strength, corners=None if sharp else KEEP_TURN)
+            # Smoothing is for kinks and tremor, not for the shape: a wider Gaussian that
+            # pulls the line off what was drawn (a wing's notch, a leg) is undone.
+            if drift(drawn, stroke.samples(DRIFT_SAMPLES)) > DRIFT * diagonal:
+                stroke.points = before
+                break
             spread *= SMOOTH_GROWTH
 '''
 
@@ -251,6 +262,9 @@ MEET_MIN_WIDTHS = 4.0  # strokes shorter than this many widths (a speck and a bi
 SMOOTH_ROUNDS = 6  # smoothing passes at most, each a Gaussian of a width on the canvas ...
 SMOOTH_GROWTH = 1.5  # ... this factor wider than the last
 SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
+DRIFT = 0.01  # smoothing may move no part of a line further than this fraction of the diagonal
+DRIFT_SAMPLES = 64  # points along a stroke where that is checked
+KEEP_TURN = 0.6  # radians: a corner turning more than this survives smoothing (unless the stroke has too many)
 ROUGH_TREMOR = $rough_tremor  # % of the diagonal: input tremor above this is the hand's, and is copied
 MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
 TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever the input
@@ -321,6 +335,21 @@ def adjust_sketch(sketch):
             if best is None or gap < best:
                 best, spot = gap, other
         return spot, best ** 0.5
+
+    def drift(points, line):
+        # How far the furthest of points lies from the polyline through line.
+        worst = 0.0
+        for px, py in points:
+            best = None
+            for (ax, ay), (bx, by) in zip(line, line[1:]):
+                dx, dy = bx - ax, by - ay
+                t = ((px - ax) * dx + (py - ay) * dy) / max(dx * dx + dy * dy, 1e-12)
+                t = min(1.0, max(0.0, t))
+                gap = (px - ax - t * dx) ** 2 + (py - ay - t * dy) ** 2
+                if best is None or gap < best:
+                    best = gap
+            worst = max(worst, best)
+        return worst ** 0.5
 
     def turning(stroke):
         return stroke.curvature * stroke.length / diagonal
