@@ -13,7 +13,9 @@ template against the stroke API, with one block per significant difference:
   heading at it, on to touch it (stage 1 keeps new lines clear of the input's);
 - quantile mapping of width and opacity (each new stroke keeps its rank among the new
   strokes and takes the input's value at that rank), and the input's colour;
-- line texture, built in the first round (later ones only where it still differs): smooth stage 1's kinks and tremor away, then
+- line texture, built in the first round (later ones only where it still differs): smooth
+  stage 1's kinks and tremor away (keeping the corners a stroke may have, and never moving
+  a line more than 1 % of the diagonal: smoothing is not allowed to change the shape), then
   give the strokes the input's corners (the simplify() tolerance whose cornerness comes
   closest to the input's) and its hand tremor (roughen()) when the input has them —
   each stroke only while it is clearly off, so that rounds converge.
