@@ -95,6 +95,18 @@ class CompletionResult:
     report: dict[str, Any]
 
 
+def guard_summary(rounds: list[dict[str, Any]]) -> dict[str, Any]:
+    """The shape guard over all rounds: strokes rolled back (and why), ink deleted."""
+    rolled: list[dict[str, Any]] = []
+    share = 0.0
+    for number, record in enumerate(rounds, 1):
+        guard = record.get("fallback", record).get("guard")
+        if guard:
+            rolled += [dict(entry, round=number) for entry in guard["rolled_back"]]
+            share = guard["deleted_share"]
+    return {"rolled_back": rolled, "deleted_share": share}
+
+
 def check_prompt(prompt: str) -> None:
     """Raise ``InputError`` for an empty or overlong prompt."""
     if not prompt or not prompt.strip():
@@ -201,8 +213,9 @@ class SketchPipeline:
             )
             emit(ProgressEvent("stage2", config.stage2.max_rounds, config.stage2.max_rounds))
             completed = stage2.sketch
-            stage2_report = {"ran": True, "critic": self.critic.name, "rounds": stage2.rounds,
-                             "stopped": stage2.stopped, "strokes": len(completed.generated_strokes)}
+            stage2_report = {"ran": True, "critic": self.critic.name, "consolidation": stage2.consolidation,
+                             "rounds": stage2.rounds, "stopped": stage2.stopped,
+                             "strokes": len(completed.generated_strokes), "guard": guard_summary(stage2.rounds)}
             stage2_s = stage2.seconds
         else:
             stage2_s = 0.0

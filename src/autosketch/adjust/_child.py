@@ -19,6 +19,7 @@ Any attempt the audit hook refused fails the run, even if the code caught the er
 
 from __future__ import annotations
 
+import ast
 import json
 import sys
 from os import _exit, close, write
@@ -124,11 +125,18 @@ def _load_profile_fn(spec: str | None, canvas: list[float]):
     return lambda strokes: function(strokes, viewbox)
 
 
-def warm_up(profile_fn) -> None:
+def uses_attribute(tree: ast.Module, name: str) -> bool:
+    """True if the code reads or calls ``.name`` anywhere."""
+    return any(isinstance(node, ast.Attribute) and node.attr == name for node in ast.walk(tree))
+
+
+def warm_up(profile_fn, consolidate: bool = False) -> None:
     """Run every API operation (and the profile function) once before the lock-down.
 
     numpy imports some of its modules on first use; done here they are loaded while
     imports are still allowed, so the audit hook never mistakes them for the code's.
+    ``consolidate``: also load and run ``sketch.consolidate()`` (scipy, scikit-image and
+    networkx take about a second to import, so only for code that calls it).
     """
     strokes = [
         {"segments": [[[0, 0], [1, 2], [2, 1], [3, 3]], [[3, 3], [4, 4], [5, 2], [6, 3]]], "width": 1,
@@ -138,7 +146,7 @@ def warm_up(profile_fn) -> None:
     trial = AdjustableSketch([0, 0, 10, 10], strokes, strokes, {"width": 1.0})
     a, b = trial.new_strokes()
     _ = (a.points, a.length, a.bbox, a.curvature, a.wobble, a.tremor, a.cornerness, trial.input_profile)
-    _ = (a.start, a.end, a.start_direction, a.end_direction, a.samples(5))
+    _ = (a.start, a.end, a.start_direction, a.end_direction, a.samples(5), a.distance([(0.0, 1.0)]))
     b.roughen(0.05, seed=1)
     b.reverse()
     a.smooth(0.5, corners=1.0)
@@ -148,6 +156,8 @@ def warm_up(profile_fn) -> None:
     second.straighten()
     second.translate(1, 1)
     trial.result()
+    if consolidate:
+        AdjustableSketch([0, 0, 10, 10], strokes, strokes, {"width": 1.0}).consolidate()
     if profile_fn is not None:
         try:
             profile_fn(trial.to_strokes())
@@ -183,7 +193,7 @@ def main(host_pid: int) -> None:
         _emit({"ok": False, "error": _one_line(f"the sandbox cannot set up the sketch: {exc}")})
         return
     namespace = code_globals(sketch._record)
-    warm_up(sketch._profile_fn)
+    warm_up(sketch._profile_fn, consolidate=uses_attribute(tree, "consolidate"))
     try:
         measures = confine.lock_down(limits.get("jail"), limits["memory_mb"], limits["time_s"])
     except confine.ConfinementError as exc:

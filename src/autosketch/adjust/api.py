@@ -267,6 +267,18 @@ class _StrokeView:
             raise AdjustmentError(f"samples(count) needs a whole number from 2 to {MAX_SAMPLES}, got {_show(count)}")
         return [tuple(p) for p in ops.sample_points(self._segments, count).tolist()]  # type: ignore[misc]
 
+    def distance(self, points: object) -> float:
+        """The largest distance from any of ``points`` [(x, y), ...] (1 .. MAX_SAMPLES) to
+        the stroke's centre line, user units (how far a line moved: pass its old samples)."""
+        if not isinstance(points, (list, tuple)) or not 1 <= len(points) <= MAX_SAMPLES:
+            raise AdjustmentError(f"distance(points) needs a list of 1 to {MAX_SAMPLES} (x, y) pairs, got {_show(points)}")
+        array = np.empty((len(points), 2))
+        for i, pair in enumerate(points):
+            if not isinstance(pair, (list, tuple)) or len(pair) != 2:
+                raise AdjustmentError(f"distance(points): points[{i}] must be an (x, y) pair, got {_show(pair)}")
+            array[i] = (_number(pair[0], f"points[{i}] x"), _number(pair[1], f"points[{i}] y"))
+        return ops.deviation(array, ops.flatten(self._segments))
+
     @property
     def num_segments(self) -> int:
         """Cubic segments in the stroke."""
@@ -577,6 +589,39 @@ class AdjustableSketch:
         second._state = "merged into another stroke"
         return first
 
+    def consolidate(self) -> list[NewStroke]:
+        """Redraw the new strokes' ink as the few clean strokes an artist would have drawn.
+
+        Their ink is rendered, its centre lines traced (joined through junctions by good
+        continuation) and fitted with cubics (``adjust.consolidate``): the new strokes
+        are replaced by strokes that lie within half a line width of the old ink, each
+        as wide as its ink is thick. Returns the new strokes (all earlier ones are gone).
+        """
+        from autosketch.adjust.consolidate import consolidate_chains  # scipy, scikit-image, networkx
+
+        live = list(self._new)
+        if not live:
+            return []
+        artist = self._profile.get("width")
+        made = consolidate_chains(
+            [s._segments for s in live], [s._width for s in live], [s._opacity for s in live],
+            [s._color for s in live], self._frame.canvas,
+            artist_width=float(artist) if isinstance(artist, (int, float)) and artist > 0 else None,
+        )
+        if len(made) > self._max_strokes:
+            raise AdjustmentError(f"consolidate() would make {len(made)} new strokes; at most {self._max_strokes}")
+        replacements = []
+        for stroke in made:
+            segments = self._frame.check_segments(stroke.segments, "a consolidated stroke")
+            width = min(self._frame.max_width, stroke.width)
+            replacements.append(NewStroke(self, live[stroke.source]._source, segments, width, stroke.opacity,
+                                          stroke.color))
+        self._check_total(sum(len(r._segments) for r in replacements) - sum(len(s._segments) for s in live))
+        for stroke in live:
+            stroke._state = "consolidated into new strokes"
+        self._new = replacements
+        return list(self._new)
+
     def new_profile(self) -> dict[str, Any]:
         """The style profile of the current new strokes (same keys as ``input_profile``)."""
         if self._profile_fn is None:
@@ -723,13 +768,15 @@ def _result_stroke(entry: object, index: int, frame: _Frame, originals: tuple[St
     return source, Stroke(segments, width=width, opacity=opacity, color=color, origin="generated")
 
 
-def apply_payload(sketch: Sketch, result: Mapping[str, Any], *, max_strokes: int = DEFAULT_MAX_STROKES) -> Sketch:
-    """``sketch`` with its adjustable strokes rebuilt from an adjustment's ``result``.
+def derived_strokes(
+    sketch: Sketch, result: Mapping[str, Any], *, max_strokes: int = DEFAULT_MAX_STROKES
+) -> list[list[Stroke]]:
+    """What each adjustable stroke of ``sketch`` became in an adjustment's ``result``.
 
-    Every other stroke stays the identical object, in its place; each result stroke
-    takes the place of the stroke it was made from (``source``), in result order; an
-    untouched stroke stays the identical object. Returns ``sketch`` itself when nothing
-    changed. Everything in ``result`` is checked again (it comes from untrusted code).
+    One list per adjustable stroke (``is_adjustable``, in drawing order): the result
+    strokes made from it (``source``), in result order; empty when it was removed or
+    merged into another; ``[stroke]`` (the identical object) when it is untouched.
+    Everything in ``result`` is checked again (it comes from untrusted code).
 
     Raises:
         AdjustmentError: the result is malformed or has a bad value (named).
@@ -751,8 +798,19 @@ def apply_payload(sketch: Sketch, result: Mapping[str, Any], *, max_strokes: int
         if total > MAX_TOTAL_SEGMENTS:
             raise AdjustmentError(f"the result has more than {MAX_TOTAL_SEGMENTS} segments")
         derived[source].append(stroke)
-    new_adjustable = [s for group in derived for s in group]
-    if len(new_adjustable) == len(originals) and all(a is b for a, b in zip(new_adjustable, originals)):
+    return derived
+
+
+def assemble(sketch: Sketch, derived: list[list[Stroke]]) -> Sketch:
+    """``sketch`` with each adjustable stroke replaced by what it became (``derived_strokes``).
+
+    Every other stroke stays the identical object, in its place. Returns ``sketch``
+    itself when every adjustable stroke is untouched.
+    """
+    originals = tuple(s for s in sketch.strokes if is_adjustable(s))
+    if len(derived) != len(originals):
+        raise ValueError(f"derived has {len(derived)} entries for {len(originals)} adjustable strokes")
+    if all(len(group) == 1 and group[0] is original for group, original in zip(derived, originals)):
         return sketch
     strokes: list[Stroke] = []
     slot = 0
@@ -763,6 +821,20 @@ def apply_payload(sketch: Sketch, result: Mapping[str, Any], *, max_strokes: int
         else:
             strokes.append(stroke)
     return sketch.with_strokes(strokes)
+
+
+def apply_payload(sketch: Sketch, result: Mapping[str, Any], *, max_strokes: int = DEFAULT_MAX_STROKES) -> Sketch:
+    """``sketch`` with its adjustable strokes rebuilt from an adjustment's ``result``.
+
+    Every other stroke stays the identical object, in its place; each result stroke
+    takes the place of the stroke it was made from (``source``), in result order; an
+    untouched stroke stays the identical object. Returns ``sketch`` itself when nothing
+    changed (``derived_strokes`` then ``assemble``).
+
+    Raises:
+        AdjustmentError: the result is malformed or has a bad value (named).
+    """
+    return assemble(sketch, derived_strokes(sketch, result, max_strokes=max_strokes))
 
 
 def basic_profile(strokes: tuple[Stroke, ...], viewbox: ViewBox) -> dict[str, float]:
@@ -802,7 +874,9 @@ __all__ = [
     "POINT_MARGIN",
     "SKELETON",
     "apply_payload",
+    "assemble",
     "basic_profile",
+    "derived_strokes",
     "is_adjustable",
     "plain_data",
     "sketch_payload",

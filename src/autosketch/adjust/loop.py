@@ -1,10 +1,16 @@
-"""Stage 2: find differences → write adjustment code → run it, until nothing changes.
+"""Stage 2: consolidate, then find differences → write adjustment code → run it → guard,
+until nothing changes.
 
-The critic sees the intermediate sketch (input strokes blue, new strokes black), its
+First stage 1's soup of short overlapping strokes is consolidated into the clean strokes
+an artist would have drawn (``adjust.consolidate``; both critics get its result). Then,
+each round, the critic sees the intermediate sketch (input strokes blue, new strokes black), its
 compacted SVG, the augmented prompt and the code skeleton; it lists the style
 differences and completes the skeleton; the code runs in the sandbox and may change only
 generated strokes. A round whose critic or code fails is recorded and, when a fallback
-critic is given (the analytic one), that critic's program is run instead.
+critic is given (the analytic one), that critic's program is run instead. After each
+round the shape guard (``adjust.guard``) rolls back every stroke the program moved off
+the drawn shape, and deletions past a share of the ink: stage 2 restyles, it never
+redraws.
 """
 
 from __future__ import annotations
@@ -13,7 +19,9 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from autosketch.adjust.api import SKELETON
+from autosketch.adjust.api import SKELETON, assemble
+from autosketch.adjust.consolidate import consolidate_sketch
+from autosketch.adjust.guard import ShapeGuard
 from autosketch.adjust.sandbox import run_adjustment
 from autosketch.critic.base import Critic, CritiqueRequest, Difference
 from autosketch.critic.svgcompact import compact_svg
@@ -37,6 +45,14 @@ class Stage2Config:
     time_limit_s: float = 10.0  # wall-clock limit of one adjustment program, process start included
     memory_limit_mb: int = 512  # address space the program may use on top of the sandbox's own
     settle: float = 0.03  # stop once no style measure of the new strokes moves by more than this share
+    consolidate: bool = True  # redraw stage 1's strokes as clean centre-line strokes before the first round
+    # The shape guard: a new stroke may move at most this fraction of the canvas diagonal
+    # from where stage 2 found it (the bench's strict F1 radius: what moves less is still
+    # "the same line" there) ...
+    guard_tolerance: float = 0.01
+    # ... and the whole loop may delete at most this share of the new strokes' ink (an
+    # abstraction may drop details; three quarters of what stage 1 drew stay).
+    max_deleted_share: float = 0.25
 
     def __post_init__(self) -> None:
         if self.max_rounds < 0 or self.render_size < 16 or self.time_limit_s <= 0 or self.memory_limit_mb < 64:
@@ -44,16 +60,22 @@ class Stage2Config:
                 "stage 2 needs max_rounds >= 0, render_size >= 16, time_limit_s > 0 and memory_limit_mb >= 64; "
                 f"got {self.max_rounds}, {self.render_size}, {self.time_limit_s}, {self.memory_limit_mb}"
             )
+        if not 0.0 < self.guard_tolerance < 1.0 or not 0.0 <= self.max_deleted_share <= 1.0:
+            raise InputError(
+                "stage 2 needs 0 < guard_tolerance < 1 and 0 <= max_deleted_share <= 1; "
+                f"got {self.guard_tolerance} and {self.max_deleted_share}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
 class Stage2Result:
-    """The adjusted sketch, what each round did, and why the loop stopped."""
+    """The adjusted sketch, what consolidation and each round did, and why the loop stopped."""
 
     sketch: Sketch
     rounds: list[dict[str, Any]] = field(default_factory=list)
     stopped: str = ""
     seconds: float = 0.0
+    consolidation: dict[str, Any] = field(default_factory=dict)
 
 
 # Style measures compared between rounds to tell whether the sketch still changes.
@@ -89,8 +111,11 @@ def critique_request(sketch: Sketch, prompt: str, config: Stage2Config, round_: 
     )
 
 
-def _attempt(critic: Critic, request: CritiqueRequest, sketch: Sketch, profile: dict, config: Stage2Config) -> dict[str, Any]:
-    """One critic's differences, code and its run. Never raises for the critic's mistakes."""
+def _attempt(
+    critic: Critic, request: CritiqueRequest, sketch: Sketch, profile: dict, config: Stage2Config, guard: ShapeGuard
+) -> dict[str, Any]:
+    """One critic's differences, code, its run and the guard's check. Never raises for the
+    critic's mistakes."""
     record: dict[str, Any] = {"critic": critic.name}
     try:
         differences: list[Difference] = critic.find_differences(request)
@@ -106,13 +131,17 @@ def _attempt(critic: Critic, request: CritiqueRequest, sketch: Sketch, profile: 
     outcome = run_adjustment(
         code, sketch, profile, time_limit_s=config.time_limit_s, memory_limit_mb=config.memory_limit_mb
     )
+    adjusted = outcome.sketch
+    if outcome.derived is not None:
+        derived, record["guard"] = guard.check(sketch, outcome.derived)
+        adjusted = assemble(sketch, derived)
     record["outcome"] = {
-        "changed": outcome.changed,
+        "changed": adjusted is not sketch,
         "error": outcome.error,
         "log": outcome.log,
         "seconds": round(outcome.seconds, 3),
     }
-    record["sketch"] = outcome.sketch  # removed before the report is written
+    record["sketch"] = adjusted  # removed before the report is written
     if outcome.error:
         record["error"] = outcome.error
     return record
@@ -136,6 +165,13 @@ def adjust_style(
         on_round: called with (round, max_rounds) as each round starts.
     """
     started = time.perf_counter()
+    consolidation: dict[str, Any] = {"ran": False}
+    if config.consolidate and sketch.generated_strokes:
+        before = len(sketch.generated_strokes)
+        sketch = consolidate_sketch(sketch)
+        consolidation = {"ran": True, "strokes_before": before, "strokes_after": len(sketch.generated_strokes),
+                         "seconds": round(time.perf_counter() - started, 3)}
+    guard = ShapeGuard(sketch, config.guard_tolerance, config.max_deleted_share)
     profile = StyleProfile.measure(sketch.input_strokes, sketch.viewbox).summary()
     rounds: list[dict[str, Any]] = []
     notes: tuple[str, ...] = ()
@@ -147,9 +183,9 @@ def adjust_style(
             stopped = "no generated strokes left"
             break
         request = critique_request(sketch, prompt, config, number, notes)
-        record = _attempt(critic, request, sketch, profile, config)
+        record = _attempt(critic, request, sketch, profile, config, guard)
         if "error" in record and fallback is not None and fallback is not critic:
-            record["fallback"] = _attempt(fallback, request, sketch, profile, config)
+            record["fallback"] = _attempt(fallback, request, sketch, profile, config, guard)
             used = record["fallback"]
         else:
             used = record
@@ -171,4 +207,4 @@ def adjust_style(
         elif "error" not in used:
             stopped = "the sketch no longer changes"
             break
-    return Stage2Result(sketch, rounds, stopped, time.perf_counter() - started)
+    return Stage2Result(sketch, rounds, stopped, time.perf_counter() - started, consolidation)

@@ -189,7 +189,7 @@ def corner_samples(points: np.ndarray, window: int, turn: float, closed: bool) -
     return np.sort(np.array(picked, dtype=int))
 
 
-def _gaussian_filter(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
+def gaussian_filter_line(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
     """Gaussian of ``sigma`` samples along evenly spaced points (P, 2); open ends stay put."""
     radius = min(int(np.ceil(3.0 * sigma)), len(points) - 2)
     if radius < 1:
@@ -221,7 +221,7 @@ def _refit(smooth: np.ndarray, sigma: float, closed: bool, length: float) -> np.
     count = 3 if closed else 1
     while True:
         chain = fit_chain(smooth, count, closed)
-        if count >= most or _deviation(probe, cubic_points(chain, 32)) <= SMOOTH_FIT_TOLERANCE * length:
+        if count >= most or deviation(probe, cubic_points(chain, 32)) <= SMOOTH_FIT_TOLERANCE * length:
             return chain
         count = min(2 * count, most)
 
@@ -254,7 +254,7 @@ def smooth_chain(
     if corner_turn is not None:
         corners = corner_samples(points, int(round(corner_window / (length / n))), corner_turn, closed)
     if len(corners) == 0:
-        return _refit(_gaussian_filter(points, sigma, closed), sigma, closed, length)
+        return _refit(gaussian_filter_line(points, sigma, closed), sigma, closed, length)
     if closed:  # open the ring at a corner: it is an end now, and stays put
         points = np.concatenate([np.roll(points[:-1], -corners[0], axis=0), points[corners[0] : corners[0] + 1]])
         corners = np.append(corners - corners[0], n)
@@ -263,11 +263,11 @@ def smooth_chain(
     pieces = []
     for a, b in zip(corners[:-1], corners[1:]):
         piece = points[a : b + 1]
-        pieces.append(_refit(_gaussian_filter(piece, sigma, False), sigma, False, polyline_length(piece)))
+        pieces.append(_refit(gaussian_filter_line(piece, sigma, False), sigma, False, polyline_length(piece)))
     return np.concatenate(pieces)
 
 
-def _deviation(points: np.ndarray, polyline: np.ndarray) -> float:
+def deviation(points: np.ndarray, polyline: np.ndarray) -> float:
     """Largest distance from any of ``points`` (P, 2) to ``polyline`` (Q, 2)."""
     a, d = polyline[:-1], np.diff(polyline, axis=0)  # (Q - 1, 2)
     lengths = np.maximum(np.einsum("qd,qd->q", d, d), 1e-300)

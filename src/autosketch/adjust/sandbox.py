@@ -24,7 +24,7 @@ The walls, outermost first (what each guarantees is in its module):
    held).
 5. The host's wall clock: the child's whole process group is killed at
    ``time_limit_s``.
-6. ``api.apply_payload`` in the host: input strokes are never taken from the child
+6. ``api.derived_strokes`` in the host: input strokes are never taken from the child
    (every non-generated stroke stays the identical object); every number that comes
    back is checked again.
 """
@@ -45,10 +45,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from autosketch.adjust.api import DEFAULT_MAX_STROKES, apply_payload, sketch_payload
+from autosketch.adjust.api import DEFAULT_MAX_STROKES, assemble, derived_strokes, sketch_payload
 from autosketch.adjust.validate import validate_source
 from autosketch.errors import AdjustmentError, AdjustmentRejected, InputError
-from autosketch.sketch import Sketch
+from autosketch.sketch import Sketch, Stroke
 
 # The child's stdout is read up to this many bytes (its result: strokes as JSON).
 MAX_RESULT_BYTES = 64 * 1024 * 1024
@@ -94,6 +94,8 @@ class AdjustmentOutcome:
         isolation: the measures that held in the child (``confine``), e.g. "rlimits",
             "netns", "chroot", "uid-nobody", "no-caps", "no-new-privs", "seccomp",
             "audit-hook"; empty when the code never reached the child.
+        derived: for each adjustable stroke of the given sketch, the strokes it became
+            (``api.derived_strokes``); None when ``error`` is set.
     """
 
     sketch: Sketch
@@ -102,6 +104,7 @@ class AdjustmentOutcome:
     log: list[str] = field(default_factory=list)
     seconds: float = 0.0
     isolation: tuple[str, ...] = ()
+    derived: list[list[Stroke]] | None = None
 
 
 @dataclass
@@ -286,9 +289,9 @@ def run_adjustment(
     started = time.perf_counter()
     _check_limits(time_limit_s, memory_limit_mb, max_strokes)
 
-    def outcome(error: str | None, result: Sketch = sketch, log=(), isolation=()) -> AdjustmentOutcome:
+    def outcome(error: str | None, result: Sketch = sketch, log=(), isolation=(), derived=None) -> AdjustmentOutcome:
         return AdjustmentOutcome(
-            result, result is not sketch, error, list(log), time.perf_counter() - started, tuple(isolation)
+            result, result is not sketch, error, list(log), time.perf_counter() - started, tuple(isolation), derived
         )
 
     try:
@@ -323,10 +326,10 @@ def run_adjustment(
     result = message.get("result")
     log = _strings(result.get("log")) if isinstance(result, dict) else []
     try:
-        adjusted = apply_payload(sketch, result, max_strokes=max_strokes)  # type: ignore[arg-type]
+        derived = derived_strokes(sketch, result, max_strokes=max_strokes)  # type: ignore[arg-type]
     except AdjustmentError as exc:
         return outcome(f"the adjustment's result was refused: {exc}", log=log, isolation=isolation)
-    return outcome(None, adjusted, log, isolation)
+    return outcome(None, assemble(sketch, derived), log, isolation, derived)
 
 
 __all__ = ["AdjustmentOutcome", "run_adjustment", "validate_source"]

@@ -25,6 +25,8 @@ sketch.new_strokes()    list of the new (generated) strokes, in drawing order
 sketch.input_strokes()  list of the input strokes: read them, never change them
 sketch.remove(stroke)   delete a new stroke
 sketch.merge(a, b)      append b to a (a straight piece joins them); returns a; b is gone
+sketch.consolidate()    replace the new strokes by clean centre-line strokes of their ink
+                        (overlapping pieces become one line; the shape stays); returns them
 sketch.new_profile()    the same kind of dict measured on the new strokes now (if offered)
 sketch.log(message)     note something for the run report (print() does the same)
 
@@ -38,6 +40,8 @@ stroke.points           control points [(x, y), ...] of the cubic chain, 3*k + 1
 stroke.num_segments, stroke.length, stroke.bbox (xmin, ymin, xmax, ymax)
 stroke.start, stroke.end (x, y); stroke.start_direction, stroke.end_direction (unit
                         vectors of travel); stroke.samples(count=16) -> count points along it
+stroke.distance(points) the largest distance from any of points [(x, y), ...] to the
+                        stroke's centre line (how far a change moved it: pass old samples)
 stroke.curvature, stroke.wobble, stroke.tremor, stroke.cornerness   (read-only, the
                         profile's units; tremor is wobble at the finest scale only)
 stroke.smooth(strength=0.5, corners=None)   remove jitter; strength in [0, 1]; the

@@ -61,11 +61,12 @@ FORBIDDEN_NAMES = frozenset(
 )  # fmt: skip
 # The stroke API (adjust.api): the sketch's and the strokes' public names.
 SKETCH_ATTRIBUTES = (
-    "input_profile", "canvas", "new_strokes", "input_strokes", "remove", "merge", "new_profile", "log",
+    "input_profile", "canvas", "new_strokes", "input_strokes", "remove", "merge", "consolidate", "new_profile",
+    "log",
 )  # fmt: skip
 STROKE_ATTRIBUTES = (
     "width", "opacity", "color", "points", "num_segments", "length", "bbox", "curvature", "wobble",
-    "tremor", "cornerness", "start", "end", "start_direction", "end_direction", "samples", "smooth", "simplify",
+    "tremor", "cornerness", "start", "end", "start_direction", "end_direction", "samples", "distance", "smooth", "simplify",
     "straighten", "split", "remove", "translate", "scale_width", "reverse", "roughen",
 )  # fmt: skip
 SAFE_METHOD_NAMES = (

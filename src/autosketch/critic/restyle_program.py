@@ -1,0 +1,186 @@
+"""The analytic critic's adjustment program: restyle the new strokes, never redraw them.
+
+This module's text is the program: ``AnalyticCritic.write_adjustment`` sends it into the
+sandbox as it is, with one line appended that sets ``STEPS`` (the steps the round's
+differences ask for). So it keeps the sandbox's rules (``adjust.validate``): no import,
+one ``def adjust_sketch(sketch):`` with its helpers inside, literal constants at the top,
+only the stroke API (``adjust.api``). Tests import it and run ``adjust_sketch`` on an
+``AdjustableSketch`` directly.
+
+It works on consolidated strokes (``adjust.consolidate``: clean centre lines, already
+one stroke per drawn line), so it has nothing to chain, cut or drop. Its steps, in
+order, each only for strokes that are clearly off (so that rounds converge), and each
+under the shape guard (``adjust.guard``: no line moves more than 1 % of the diagonal):
+
+- ``meet``: an end that stops just short of an input line, heading at it, is carried on
+  straight to touch it (stage 1 keeps new ink clear of the input's lines);
+- ``smooth``: stage 1's kinks and tremor are smoothed down to the input's steadiness and
+  cornerness, keeping the corners a stroke may have and moving no part of a line more
+  than ``DRIFT`` of the diagonal;
+- ``corners``: an angular input's corners (the finest ``simplify()`` tolerance that gives
+  a stroke the cornerness it takes from the input);
+- ``roughen``: a trembling input's hand tremor;
+- ``width``, ``opacity``: quantile mapping onto the input's (each new stroke keeps its
+  rank among the new strokes and takes the input's value at that rank);
+- ``color``: the input's colour.
+"""
+
+# Which steps run (the critic appends its own ``STEPS = (...)`` line for each round).
+STEPS = ("meet", "smooth", "corners", "roughen", "width", "opacity", "color")
+
+MEET_REACH = 0.02  # an end this fraction of the diagonal (plus a width) short of an input line: twice
+# stage 1's guide clearance (1.5 % of the canvas side, about 1.06 % of the diagonal) ...
+MEET_HEADING = 0.9  # ... heading at it (direction cosine; a turn gentler than a corner) is carried on to it
+MEET_MIN_WIDTHS = 4.0  # strokes shorter than this many widths (a speck and a bit) are not carried on
+SMOOTH_ROUNDS = 6  # smoothing passes at most, each a Gaussian of a width on the canvas ...
+SMOOTH_GROWTH = 1.5  # ... this factor wider than the last
+SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
+DRIFT = 0.01  # smoothing may move no part of a line further than this fraction of the diagonal (the guard's)
+MAX_DRIFT_SAMPLES = 2000  # points along a stroke where that is checked, at most
+KEEP_TURN = 0.6  # radians: a corner turning more than this survives smoothing (unless the stroke has too many)
+ROUGH_TREMOR = 0.025  # % of the diagonal: input tremor above this is the hand's, and is copied
+MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
+TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever the input
+STEADY_TREMOR = 0.01  # % of the diagonal: a trembling input's new strokes are first smoothed to this
+CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is (the bench's noise floor)
+FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
+LAST_TOLERANCE = 0.01  # ... to this one (the guard's: what moves a line further is not a restyle),
+TOLERANCE_STEP = 1.35  # ... each this factor coarser
+SEED_PRIMES = (7919, 104729)  # roughen() is seeded from where a stroke starts (a later round repeats it)
+
+
+def adjust_sketch(sketch):
+    profile = sketch.input_profile
+    x0, y0, width, height = sketch.canvas
+    diagonal = (width * width + height * height) ** 0.5
+    target_width = profile["width"]
+
+    def reverse(direction):
+        return (-direction[0], -direction[1])
+
+    def nearest(point, points):
+        best, spot = None, None
+        for other in points:
+            gap = (point[0] - other[0]) ** 2 + (point[1] - other[1]) ** 2
+            if best is None or gap < best:
+                best, spot = gap, other
+        return spot, best**0.5
+
+    def drawn_samples(stroke):
+        # Samples half the drift limit apart: no corner slips between two of them.
+        return stroke.samples(min(MAX_DRIFT_SAMPLES, max(16, int(stroke.length / (0.5 * DRIFT * diagonal)) + 2)))
+
+    def turning(stroke):
+        return stroke.curvature * stroke.length / diagonal
+
+    def input_quantile(name, u):
+        low, mid, high = profile[name + "_q25"], profile[name], profile[name + "_q75"]
+        if u <= 0.5:
+            return max(0.0, mid + (u - 0.5) / 0.25 * (mid - low))
+        return mid + (u - 0.5) / 0.25 * (high - mid)
+
+    def meet():
+        # Stage 1 keeps new lines a little clear of the input's (the guide's copy of the
+        # input is cut out with a margin), so a new stroke drawn up to an input line
+        # stops just short of it. Carry such an end on, straight, until it touches.
+        reach = MEET_REACH * diagonal + target_width
+        lines = []
+        for stroke in sketch.input_strokes():
+            lines.extend(stroke.samples(max(16, int(stroke.length / target_width) + 1)))
+        if not lines:
+            return
+        for stroke in sketch.new_strokes():
+            if stroke.length < MEET_MIN_WIDTHS * target_width:
+                continue
+            for at_end in (False, True):
+                tip = stroke.end if at_end else stroke.start
+                heading = stroke.end_direction if at_end else reverse(stroke.start_direction)
+                spot, gap = nearest(tip, lines)
+                if gap <= target_width or gap > reach:
+                    continue  # already touching, or too far to be meant to touch
+                if ((spot[0] - tip[0]) * heading[0] + (spot[1] - tip[1]) * heading[1]) / gap < MEET_HEADING:
+                    continue  # the line lies off to the side of where the stroke was going
+                bridge = [(tip[0] + (spot[0] - tip[0]) * k / 3, tip[1] + (spot[1] - tip[1]) * k / 3) for k in (1, 2, 3)]
+                points = stroke.points
+                stroke.points = points + bridge if at_end else bridge[::-1] + points
+
+    def smooth():
+        # Steadiness: smooth away kinks and tremor down to a steady line (or the input's
+        # own tremor, when lower); a trembling input's tremor is added back by roughen().
+        steady = MARGIN * min(profile["tremor"], STEADY_TREMOR) + TREMOR_FLOOR
+        # Kinks go too, down to the cornerness each stroke takes from the input (the
+        # corner step's quantile mapping, same ranks): corners in the input's range stay.
+        strokes = sorted(sketch.new_strokes(), key=turning)
+        for rank, stroke in enumerate(strokes):
+            angular = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes))) + CORNER_SLACK
+            spread = SMOOTH_WIDTH
+            drawn = drawn_samples(stroke)
+            for _ in range(SMOOTH_ROUNDS):
+                sharp = stroke.cornerness > angular
+                if stroke.tremor <= steady and not sharp:
+                    break
+                # smooth() scales with the stroke's length; keep the Gaussian's width on
+                # the canvas, widening it for stubborn kinks. A stroke with no more corners
+                # than it takes from the input keeps them: only the runs between are smoothed.
+                before = stroke.points
+                strength = min(1.0, spread * diagonal / max(stroke.length, 1e-9))
+                stroke.smooth(strength, corners=None if sharp else KEEP_TURN)
+                # Smoothing is for kinks and tremor, not for the shape: a wider Gaussian
+                # that pulls the line off what was drawn is undone.
+                if stroke.distance(drawn) > DRIFT * diagonal:
+                    stroke.points = before
+                    break
+                spread *= SMOOTH_GROWTH
+
+    def corners():
+        # The strokes that turn the most take the values of the input's most angular
+        # strokes; each takes the finest simplify() tolerance that gives it that much (a
+        # stroke's cornerness comes in steps), else the most it gets.
+        strokes = sorted(sketch.new_strokes(), key=turning)
+        for rank, stroke in enumerate(strokes):
+            target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes)))
+            if target <= CORNER_SLACK or stroke.cornerness >= target - CORNER_SLACK:
+                continue
+            original = stroke.points
+            best, most = None, stroke.cornerness + CORNER_SLACK
+            tolerance = FIRST_TOLERANCE * diagonal
+            while tolerance <= LAST_TOLERANCE * diagonal:
+                stroke.simplify(tolerance)
+                angular = stroke.cornerness if stroke.num_segments > 1 else 0.0
+                stroke.points = original
+                if angular > most:
+                    best, most = tolerance, angular
+                if most >= target - CORNER_SLACK:
+                    break
+                tolerance *= TOLERANCE_STEP
+            if best is not None:
+                stroke.simplify(best)
+
+    def roughen():
+        # Tremor: the input's lines tremble; give the steadier new ones the same tremor.
+        if profile["tremor"] <= ROUGH_TREMOR:
+            return
+        tremor = profile["tremor"] * diagonal / 100.0
+        for stroke in sketch.new_strokes():
+            if stroke.tremor * MARGIN < profile["tremor"]:
+                seed = int(abs(stroke.start[0] * SEED_PRIMES[0] + stroke.start[1] * SEED_PRIMES[1])) % 2**32
+                stroke.roughen(tremor, seed=seed)
+
+    def map_width():
+        strokes = sorted(sketch.new_strokes(), key=lambda stroke: stroke.width)
+        for rank, stroke in enumerate(strokes):
+            stroke.width = input_quantile("width", (rank + 0.5) / len(strokes))
+
+    def map_opacity():
+        strokes = sorted(sketch.new_strokes(), key=lambda stroke: stroke.opacity)
+        for rank, stroke in enumerate(strokes):
+            stroke.opacity = min(1.0, max(0.0, input_quantile("opacity", (rank + 0.5) / len(strokes))))
+
+    def take_color():
+        for stroke in sketch.new_strokes():
+            stroke.color = tuple(profile["color"])
+
+    steps = {"meet": meet, "smooth": smooth, "corners": corners, "roughen": roughen, "width": map_width,
+             "opacity": map_opacity, "color": take_color}  # fmt: skip
+    for name in STEPS:
+        steps[name]()
