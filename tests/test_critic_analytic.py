@@ -204,22 +204,37 @@ def _line_input(tremble=0.0):
     return Sketch(viewbox=ViewBox(0.0, 0.0, 200.0, 200.0), strokes=tuple(lines))
 
 
-def test_its_program_unfolds_hairpins_drops_specks_and_steadies_shaky_strokes():
+def test_its_program_is_the_restyle_module_and_only_restyles():
+    from autosketch.critic import restyle_program
+
     plain = _line_input()
     rng = np.random.default_rng(1)
     xs = np.arange(20.0, 180.0, 1.0)
-    shaky = _polyline(np.c_[xs, 150 + 0.8 * rng.normal(size=xs.size)])
-    hairpin = _polyline([(20, 100), (150, 100), (30, 103)])  # out and nearly straight back
-    speck = _polyline([(100, 180), (101, 180)])
+    shaky = _polyline(np.c_[xs, 150 + 0.8 * rng.normal(size=xs.size)], width=5.0)
+    hairpin = _polyline([(20, 100), (150, 100), (30, 103)], width=5.0)  # out and nearly straight back
+    speck = _polyline([(100, 180), (101, 180)], width=5.0)
     sketch = plain.with_generated([shaky, hairpin, speck])
+    request = critique_request(sketch, "lines", Stage2Config(), 1, ())
+    code = AnalyticCritic().write_adjustment(request, AnalyticCritic().find_differences(request))
+    assert code.startswith(Path(restyle_program.__file__).read_text())  # the module's own text
     done, _ = _run_program(sketch)
-    assert len(done.generated_strokes) == 2  # the speck is gone
-    (folded,) = [s for s in done.generated_strokes if s.bbox()[3] < 120]
-    assert folded.length() == pytest.approx(130.0, rel=0.1)  # the hairpin's longer side is kept
+    # Nothing is chained, cut or dropped (consolidation's job): every stroke is restyled.
+    assert len(done.generated_strokes) == 3
+    assert {s.width for s in done.generated_strokes} == {2.0}
     steady = StyleProfile.measure([s for s in done.generated_strokes if s.bbox()[1] > 120], sketch.viewbox)
     before = StyleProfile.measure([shaky], sketch.viewbox)
     assert steady.summary()["tremor"] < before.summary()["tremor"] / 3
     assert done.input_strokes == sketch.input_strokes
+
+
+def test_later_rounds_only_map_width_opacity_and_colour():
+    from autosketch.critic.analytic import STEP_ORDER, plan_steps
+    from autosketch.critic.base import Difference
+
+    differences = [Difference("cornerness", "new strokes are rounder"), Difference("width", "thicker")]
+    assert plan_steps(differences, 1) == STEP_ORDER
+    assert plan_steps(differences, 2) == ("width",)
+    assert plan_steps([Difference("darkness", "fainter"), Difference("color", "redder")], 3) == ("opacity", "color")
 
 
 def test_its_program_steadies_a_shaky_stroke_without_rounding_off_its_shape():
@@ -261,23 +276,8 @@ def test_its_program_gives_a_round_new_stroke_the_corners_of_an_angular_input():
     assert new.summary()["cornerness"] > 0.4
 
 
-def test_its_program_cuts_the_doubled_end_of_a_parallel_stroke_but_not_a_junction():
-    # Input lines 2 units wide, so "along" means within 3 units.
-    sketch = _line_input()
-    wall = _polyline(np.c_[np.arange(20.0, 181.0, 2.0), np.full(81, 120.0)])  # long line
-    # 60 of its 79 units run beside the wall, then it turns away.
-    double = _polyline(np.r_[np.c_[np.arange(120.0, 181.0, 2.0), np.full(31, 121.5)], [(181.0, 140.0)]])
-    post = _polyline([(100.0, 121.0), (100.0, 180.0)])  # starts on the wall: a T-junction
-    done, _ = _run_program(sketch.with_generated([wall, double, post]))
-    lengths = sorted(round(s.length()) for s in done.generated_strokes)
-    assert len(lengths) == 3
-    assert lengths[0] < 30  # only the stretch off the wall is left of the doubled stroke
-    assert lengths[1] == pytest.approx(59, abs=2)  # the post keeps its end on the wall
-    assert lengths[2] == pytest.approx(160, abs=2)
-
-
 def test_its_program_carries_an_end_that_stops_just_short_of_an_input_line_on_to_touch_it():
-    sketch = _line_input()  # lines at y = 20, 40, 60, 2 wide; diagonal 283: reach 0.03 * 283 + 2 = 10.5
+    sketch = _line_input()  # lines at y = 20, 40, 60, 2 wide; diagonal 283: reach 0.02 * 283 + 2 = 7.7
     post = _polyline([(100.0, 64.5), (100.0, 140.0)])  # heads up at the y = 60 line, 4.5 short
     beside = _polyline([(30.0, 64.5), (90.0, 64.5)])  # as close, but running along it
     far = _polyline([(150.0, 75.0), (150.0, 140.0)])  # heads at it from 15 away
@@ -289,13 +289,3 @@ def test_its_program_carries_an_end_that_stops_just_short_of_an_input_line_on_to
     assert (beside_start, beside_end) == (pytest.approx([30.0, 64.5]), pytest.approx([90.0, 64.5]))
     assert (far_start, far_end) == (pytest.approx([150.0, 75.0]), pytest.approx([150.0, 140.0]))
     assert done.input_strokes == sketch.input_strokes
-
-
-def test_its_program_keeps_a_short_piece_that_meets_a_line_but_drops_a_lone_speck():
-    sketch = _line_input()  # widths 2: a speck is shorter than 6
-    line = _polyline(np.c_[np.arange(20.0, 181.0, 2.0), np.full(81, 150.0)])
-    hook = _polyline([(180.0, 151.0), (180.0, 155.0)])  # 4 long, turning down off the line's end
-    speck = _polyline([(100.0, 185.0), (103.0, 185.0)])
-    done, _ = _run_program(sketch.with_generated([line, hook, speck]))
-    kept = sorted(round(s.length()) for s in done.generated_strokes)
-    assert kept == [4, 160]

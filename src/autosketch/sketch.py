@@ -114,13 +114,14 @@ class Stroke:
         def pt(p: np.ndarray) -> str:
             return f"{_trim(fmt.format(p[0]))} {_trim(fmt.format(p[1]))}"
 
+        starts, ends = self.segments[1:, 0], self.segments[:-1, 3]
+        # np.allclose(end, start, atol=10**-precision) for every joint at once.
+        meets = np.all(np.abs(ends - starts) <= 10.0**-precision + 1e-5 * np.abs(starts), axis=1)
         parts: list[str] = []
-        previous_end: np.ndarray | None = None
-        for seg in self.segments:
-            if previous_end is None or not np.allclose(previous_end, seg[0], atol=10.0**-precision):
+        for index, seg in enumerate(self.segments):
+            if index == 0 or not meets[index - 1]:
                 parts.append(f"M{pt(seg[0])}")
             parts.append(f"C{pt(seg[1])} {pt(seg[2])} {pt(seg[3])}")
-            previous_end = seg[3]
         return " ".join(parts)
 
     def __eq__(self, other: object) -> bool:

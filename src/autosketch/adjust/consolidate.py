@@ -155,13 +155,13 @@ def ink_mask(darkness: np.ndarray, opacity: float, line_width_px: float) -> np.n
     return mask
 
 
-def outline_areas(mask: np.ndarray, artist_width_px: float) -> np.ndarray:
+def outline_areas(mask: np.ndarray, depth: np.ndarray, artist_width_px: float) -> np.ndarray:
     """``mask`` with the inside of areas thicker than ``AREA_WIDTHS`` lines cleared.
 
     What stays of an area is a band one line wide along its edge (its skeleton is the
-    area's outline); ink thinner than that is untouched.
+    area's outline); ink thinner than that is untouched (``mask`` itself is returned when
+    there is no area). ``depth``: the mask's distance transform (pixels to the paper).
     """
-    depth = ndimage.distance_transform_edt(mask)
     core = depth > 0.5 * AREA_WIDTHS * artist_width_px
     if not core.any():
         return mask
@@ -253,13 +253,15 @@ def consolidate_chains(
     raster = Raster.fit(canvas, min(line_width, artist_width or line_width))
     darkness = render_darkness(chains, widths, opacities, raster)
     mask = ink_mask(darkness, float(np.median(opacities)), line_width / raster.pixel)
-    mask = outline_areas(mask, (artist_width or line_width) / raster.pixel)
     depth = ndimage.distance_transform_edt(mask)
+    outlined = outline_areas(mask, depth, (artist_width or line_width) / raster.pixel)
+    if outlined is not mask:
+        mask, depth = outlined, ndimage.distance_transform_edt(outlined)
     samples = [_dense(c, raster.pixel) for c in chains]
     owner = np.concatenate([np.full(len(s), i) for i, s in enumerate(samples)])
     nearest = cKDTree(np.concatenate(samples))
     out = []
-    for pixels, closed in centre_lines(mask, line_width / raster.pixel):
+    for pixels, closed in centre_lines(mask, line_width / raster.pixel, depth):
         rows, cols = np.round(pixels[:, 1]).astype(int), np.round(pixels[:, 0]).astype(int)
         # A centre pixel's depth is half the ink's thickness plus half a pixel.
         width = max(raster.pixel, (2.0 * float(np.median(depth[rows, cols])) - 1.0) * raster.pixel)

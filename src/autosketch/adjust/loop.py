@@ -99,11 +99,13 @@ def _settled(before: dict[str, float] | None, after: dict[str, float] | None, to
 
 def critique_request(sketch: Sketch, prompt: str, config: Stage2Config, round_: int, notes: tuple[str, ...]) -> CritiqueRequest:
     """What the critic is shown in one round."""
-    image = render_sketch(sketch, config.render_size, input_color=INPUT_BLUE, generated_color=NEW_BLACK)
+    def picture() -> bytes:
+        return encode_png(render_sketch(sketch, config.render_size, input_color=INPUT_BLUE, generated_color=NEW_BLACK))
+
     return CritiqueRequest(
         sketch=sketch,
-        render_png=encode_png(image),
-        svg=compact_svg(sketch, config.max_svg_chars),
+        render_png=picture,  # made when a critic first looks at it
+        svg=lambda: compact_svg(sketch, config.max_svg_chars),
         prompt=prompt,
         skeleton=SKELETON,
         round=round_,

@@ -26,23 +26,21 @@ PROGRAM_SOURCE = resources.files("autosketch.critic").joinpath("restyle_program.
 def plan_steps(differences: list[Difference], round_: int = 1) -> tuple[str, ...]:
     """The program steps one round runs, in program order.
 
-    Line texture (steadiness, corners, tremor) and the mapping of width, opacity and
-    colour are built in the first round even when the medians agree (one faint stroke
-    among opaque ones does not move a median; stage 1's strokes are often too short to
-    measure), and later only where a difference remains; ends are carried on to touch
-    the input in the first round only (a carried end touches, so later rounds would find
-    nothing). Curvature and wobble are not matched: they follow the content too (a
-    tree's crown next to a house's straight walls), and tremor is the hand's part of
-    wobble. Length, stroke count and density are the content's, not the line's: the
-    restyler leaves them to consolidation.
+    The first round runs every step, even where the medians agree (one faint stroke
+    among opaque ones does not move a median). The line's shape (ends carried on to the
+    input, steadiness, corners, tremor) is restyled in the first round only: each of those
+    steps already goes as far as the guard lets it, and doing it again would only add
+    another round's drift to the last (a tree's scalloped crown worn into a blob).
+    Later rounds map width, opacity and colour where a difference remains (idempotent).
+    Curvature and wobble are not matched: they follow the content too (a tree's crown
+    next to a house's straight walls). Length, stroke count and density are the
+    content's, not the line's: consolidation settled them.
     """
-    wanted: set[str] = set()
     if round_ == 1:
-        wanted |= {"meet", "smooth", "corners", "roughen", "width", "opacity", "color"}
+        return STEP_ORDER
+    wanted: set[str] = set()
     for d in differences:
-        if d.property in ("tremor", "cornerness"):
-            wanted |= {"smooth", "corners", "roughen"}
-        elif d.property == "width":
+        if d.property == "width":
             wanted.add("width")
         elif d.property in ("opacity", "darkness"):
             wanted.add("opacity")

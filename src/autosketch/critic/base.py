@@ -10,7 +10,7 @@ in ``transcript`` for the run report.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Callable, Protocol, runtime_checkable
 
 from autosketch.sketch import Sketch
 
@@ -53,7 +53,6 @@ class StyleRequest:
     prompt: str
 
 
-@dataclass(frozen=True, eq=False)
 class CritiqueRequest:
     """What a critic sees in one stage-2 round.
 
@@ -65,15 +64,42 @@ class CritiqueRequest:
         skeleton: the adjustment-code skeleton to complete.
         round: 1 for the first stage-2 round, 2 for the next...
         notes: what happened in earlier rounds (errors of earlier code...), for the model.
+
+    ``render_png`` and ``svg`` may be given as functions of no arguments: they are then
+    made on first read, once (a critic that only measures never pays for them).
     """
 
-    sketch: Sketch
-    render_png: bytes
-    svg: str
-    prompt: str
-    skeleton: str
-    round: int = 1
-    notes: tuple[str, ...] = ()
+    __slots__ = ("sketch", "_render_png", "_svg", "prompt", "skeleton", "round", "notes")
+
+    def __init__(
+        self,
+        sketch: Sketch,
+        render_png: bytes | Callable[[], bytes],
+        svg: str | Callable[[], str],
+        prompt: str,
+        skeleton: str,
+        round: int = 1,
+        notes: tuple[str, ...] = (),
+    ) -> None:
+        self.sketch = sketch
+        self._render_png = render_png
+        self._svg = svg
+        self.prompt = prompt
+        self.skeleton = skeleton
+        self.round = round
+        self.notes = notes
+
+    @property
+    def render_png(self) -> bytes:
+        if callable(self._render_png):
+            self._render_png = self._render_png()
+        return self._render_png
+
+    @property
+    def svg(self) -> str:
+        if callable(self._svg):
+            self._svg = self._svg()
+        return self._svg
 
 
 @runtime_checkable

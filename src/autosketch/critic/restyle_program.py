@@ -115,21 +115,23 @@ def adjust_sketch(sketch):
             angular = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes))) + CORNER_SLACK
             spread = SMOOTH_WIDTH
             drawn = drawn_samples(stroke)
+            keep = True  # the first pass keeps every corner (tremor makes none at its scale)
             for _ in range(SMOOTH_ROUNDS):
                 sharp = stroke.cornerness > angular
                 if stroke.tremor <= steady and not sharp:
                     break
                 # smooth() scales with the stroke's length; keep the Gaussian's width on
-                # the canvas, widening it for stubborn kinks. A stroke with no more corners
-                # than it takes from the input keeps them: only the runs between are smoothed.
+                # the canvas, widening it for stubborn kinks. Later passes smooth through
+                # the corners of a stroke that has more than it takes from the input.
                 before = stroke.points
                 strength = min(1.0, spread * diagonal / max(stroke.length, 1e-9))
-                stroke.smooth(strength, corners=None if sharp else KEEP_TURN)
-                # Smoothing is for kinks and tremor, not for the shape: a wider Gaussian
-                # that pulls the line off what was drawn is undone.
+                stroke.smooth(strength, corners=KEEP_TURN if keep or not sharp else None)
+                # Smoothing is for kinks and tremor, not for the shape: a pass that pulls
+                # the line off what was drawn is undone.
                 if stroke.distance(drawn) > DRIFT * diagonal:
                     stroke.points = before
                     break
+                keep = False
                 spread *= SMOOTH_GROWTH
 
     def corners():

@@ -138,7 +138,13 @@ def _trace_branches(graph: nx.Graph) -> tuple[_Graph, list[np.ndarray]]:
     for component in nx.connected_components(graph):
         if any(p in ids for p in component):
             continue
-        cycle = [edge[0] for edge in nx.find_cycle(graph.subgraph(component))]
+        # Every pixel has two neighbours: walk round by hand (not nx.find_cycle, whose
+        # decorator compiles itself on first use, which the sandbox's audit hook refuses).
+        start = min(component)
+        cycle, previous, current = [start], start, next(iter(graph.neighbors(start)))
+        while current != start:
+            cycle.append(current)
+            previous, current = current, next(p for p in graph.neighbors(current) if p != previous)
         loops.append(np.array(cycle + cycle[:1], dtype=float))
     return result, loops
 
@@ -359,13 +365,16 @@ def _at_arc(path: np.ndarray, distance: float) -> np.ndarray:
     return path[min(int(np.searchsorted(arc, min(distance, arc[-1]))), len(path) - 1)]
 
 
-def centre_lines(mask: np.ndarray, line_width: float) -> list[tuple[np.ndarray, bool]]:
+def centre_lines(
+    mask: np.ndarray, line_width: float, depth: np.ndarray | None = None
+) -> list[tuple[np.ndarray, bool]]:
     """The drawn lines of a binary ink mask as pixel polylines.
 
     Args:
         mask: (H, W) bool, True where there is ink.
         line_width: the width of one drawn line, pixels (scales spur pruning and the
             reach of the directions compared at junctions).
+        depth: the mask's Euclidean distance transform, if already computed (H, W).
 
     Returns:
         A list of (points (P >= 1, 2) float (x, y) pixel centres, closed). A closed
@@ -377,7 +386,7 @@ def centre_lines(mask: np.ndarray, line_width: float) -> list[tuple[np.ndarray, 
     if not mask.any():
         return []
     skeleton = skeletonize(mask)
-    radius = ndimage.distance_transform_edt(mask)
+    radius = ndimage.distance_transform_edt(mask) if depth is None else depth
     graph, loops = _trace_branches(pixel_graph(skeleton))
     _merge_close_junctions(graph, radius)
     _prune_spurs(graph, mask, radius, line_width)
