@@ -10,12 +10,14 @@ import numpy as np
 import pytest
 
 from autosketch.errors import InputError
+from autosketch.geometry.bezier import circular_arcs
 from autosketch.eval import (
     PROTOCOL_ADDED_ONLY,
     PROTOCOL_APPENDED,
     PROTOCOL_MARKED,
     completion_scores,
     ink_points,
+    ink_strokes,
     input_verbatim,
     score_files,
     style_stats,
@@ -28,14 +30,10 @@ REFERENCE = SHARED / "bench" / "score.py"
 CASES = sorted(p for p in (SHARED / "bench" / "cases").glob("*") if (p / "partial.svg").is_file())
 NUMERIC = ("n_new", "input_preserved", "chamfer", "recall", "precision", "f1", "redraw", "style_dist",
            "style_dist_oracle")
-# Same files, same sampling rule, same definitions: only floating-point order differs.
+# Same files, same sampling rule, same definitions: only floating-point order (and the
+# quadrature of cubic lengths) differs. Seen: 5e-12. A file from our writer is no
+# exception: both sides read the same cubics and sample them by the same rule.
 EXACT = 1e-6
-# A file from our writer: both sides read the same cubics (coordinates rounded to 3
-# decimals), but svgelements samples a cubic uniformly in its parameter (length by
-# numeric integration, error 1e-3) where we sample by arc length; rounding leaves the
-# line-shaped cubics' control points slightly off the thirds, so the samples move a
-# hair. Seen: 6e-8 (chamfer), 2e-6 (style_dist).
-WRITTEN = 1e-5
 # svgelements stores a colour's alpha in 8 bits, so the reference reads
 # stroke-opacity 0.35 as 89/255; we keep 0.35. Darkness differs by at most half a step.
 ALPHA_QUANTUM = 0.5 / 255
@@ -121,7 +119,7 @@ def test_our_written_completion_is_marked_and_scores_like_the_reference(referenc
     assert ours["protocol"] == PROTOCOL_MARKED and ours["n_new"] == len(heldout_sketch.strokes)
     assert ours["f1"] == 1.0 and ours["input_verbatim"] and ours["input_preserved"] == 1.0
     # The reference cannot see the mark; it recognises the input at the head instead.
-    assert_agree(ours, reference.score(partial, heldout, written), WRITTEN, protocol=PROTOCOL_MARKED)
+    assert_agree(ours, reference.score(partial, heldout, written), EXACT, protocol=PROTOCOL_MARKED)
 
 
 def test_style_statistics_agree_on_every_bench_file_and_variant(reference):
@@ -134,7 +132,9 @@ def test_style_statistics_agree_on_every_bench_file_and_variant(reference):
         strokes, diag = reference.load_strokes(path.read_text())  # text: the reference leaves files open
         theirs = reference.stroke_stats(strokes, diag)
         sketch = read_svg(path)
-        ours = style_stats(sketch.strokes, sketch.viewbox.diagonal).as_dict()
+        # The reference's strokes are drawn elements: a filled outline (om_rocket's window)
+        # is one too, and so is an element of several subpaths.
+        ours = style_stats(ink_strokes(sketch), sketch.viewbox.diagonal).as_dict()
         for key, value in theirs.items():
             tol = ALPHA_QUANTUM if key == "darkness" else EXACT
             assert ours[key] == pytest.approx(value, abs=tol, rel=0), f"{path}: {key}"
@@ -208,3 +208,58 @@ def test_a_partial_without_ink_is_a_clear_error():
     dot = Stroke(np.zeros((1, 4, 2)) + 50.0)
     with pytest.raises(InputError, match="partial"):
         completion_scores(partial.with_strokes([dot]), heldout, heldout)
+
+
+def test_a_circle_is_sampled_on_the_circle_at_equal_angles():
+    # svgelements samples a <circle>'s arcs by angle; we hold it as 30-degree cubics.
+    sketch = read_svg(f'{SQUARE_OPEN}<circle cx="50" cy="40" r="20" fill="none" stroke="#000"/></svg>')
+    points = ink_points(ink_strokes(sketch), sketch.viewbox.diagonal)
+    radii = np.hypot(points[:, 0] - 50, points[:, 1] - 40)
+    assert np.allclose(radii, 20.0, rtol=0, atol=1e-12)  # not merely near: on it
+    angles = np.unwrap(np.arctan2(points[:, 1] - 40, points[:, 0] - 50))
+    assert np.allclose(np.diff(angles), 2 * np.pi / (len(points) - 1), rtol=0, atol=1e-12)
+
+
+def _cubic_at(segment: np.ndarray, t: np.ndarray) -> np.ndarray:
+    t = t[:, None]
+    weights = ((1 - t) ** 3, 3 * (1 - t) ** 2 * t, 3 * (1 - t) * t**2, t**3)
+    return sum(w * p for w, p in zip(weights, segment))
+
+
+def _arc_piece(centre, radius, sweep) -> np.ndarray:
+    """svgelements' cubic of a circular arc from angle 0 (``Arc.as_cubic_curves``)."""
+    handle = np.sin(sweep) * (np.sqrt(4 + 3 * np.tan(sweep / 2) ** 2) - 1) / 3 * radius
+    p0, p3 = np.array([radius, 0.0]), radius * np.array([np.cos(sweep), np.sin(sweep)])
+    return np.array([p0, p0 + [0.0, handle], p3 - handle * np.array([-np.sin(sweep), np.cos(sweep)]), p3]) + centre
+
+
+def test_a_curve_is_sampled_in_its_parameter_like_the_reference():
+    # Samples crowd where the cubic is slow (near its ends), as svgelements' point(t) does.
+    curve = np.array([[10.0, 50.0], [10.0, 10.0], [90.0, 10.0], [90.0, 50.0]])
+    samples = ink_points([Stroke(curve[None])], 100.0)
+    assert np.allclose(samples, _cubic_at(curve, np.linspace(0.0, 1.0, len(samples))), rtol=0, atol=1e-12)
+    # An arc's own cubic is sampled on the circle; the same cubic written with rounded
+    # coordinates (as a file would hold it, where svgelements sees a cubic) by its parameter.
+    arc = _arc_piece((50.0, 40.0), 20.0, np.pi / 6)
+    assert circular_arcs(arc[None])[0].tolist() == [True]
+    on_circle = ink_points([Stroke(arc[None])], 10.0)
+    assert np.allclose(np.hypot(*(on_circle - (50.0, 40.0)).T), 20.0, rtol=0, atol=1e-12)
+    rounded = np.round(arc, 3)
+    assert circular_arcs(rounded[None])[0].tolist() == [False]
+    samples = ink_points([Stroke(rounded[None])], 10.0)
+    assert np.allclose(samples, _cubic_at(rounded, np.linspace(0.0, 1.0, len(samples))), rtol=0, atol=1e-12)
+
+
+def test_a_drawn_element_is_one_stroke_on_its_canvas():
+    sketch = read_svg(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="-10 -20 100 100">'
+        '<path d="M0 0 L30 0 M0 10 L30 10" fill="none" stroke="#000" stroke-width="2"/>'  # two subpaths
+        '<path d="M50 50 L70 50 L70 70 Z"/>'  # filled, not stroked (OpenMoji's filled outlines)
+        "</svg>"
+    )
+    assert len(sketch.strokes) == 2 and len(sketch.fills) == 1
+    line, outline = ink_strokes(sketch)
+    assert line.num_segments == 2 and line.width == 2.0
+    assert np.allclose(line.segments[0, 0], [10.0, 20.0])  # from the viewBox's top-left corner
+    assert (outline.width, outline.opacity, outline.color) == (1.0, 1.0, (0.0, 0.0, 0.0))  # SVG's initial width
+    assert style_stats(ink_strokes(sketch), 100.0).width == pytest.approx(1.5)  # % of 100: median of 2 and 1

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from autosketch.eval.register import ALIGNED_FRAC, guide_shift, ink_offset
+from autosketch.eval.register import ALIGNED_FRAC, FINE_STEP_FRAC, guide_shift, ink_offset
 from autosketch.sketch import Sketch, Stroke, ViewBox
 from autosketch.svg import read_svg
 
@@ -46,13 +46,30 @@ def test_no_ink_is_no_offset():
     assert ink_offset(_sketch(*HOUSE), Sketch(BOX, ())) == (0.0, 0.0)
 
 
+def test_a_copy_whose_viewbox_moved_with_it_is_aligned():
+    # Drawn on the same spot of its canvas: the bench's rebuilt Quick, Draw! variants
+    # (points and viewBox origin both moved by (+8, +8)).
+    canvas = ViewBox(8.0, 8.0, BOX.width, BOX.height)
+    moved = Sketch(canvas, _sketch(*HOUSE, offset=(8.0, 8.0)).strokes)
+    assert ink_offset(_sketch(*HOUSE), moved) == pytest.approx((0.0, 0.0), abs=0.01)
+    assert guide_shift(_sketch(*HOUSE), moved) == (0.0, 0.0)
+
+
+# Variants whose lines are the partial's own samples, neither reshaped nor moved: they
+# register to within a fine sample spacing (the measured offsets are at most 0.004 % of
+# the diagonal).
+SAME_LINE_VARIANTS = ("thick", "thin", "faint")
+
+
 @pytest.mark.skipif(not SHARED_CASES.is_dir(), reason="needs ../shared/bench")
-def test_the_benchs_quickdraw_variants_are_moved_and_the_tu_berlin_ones_are_not():
-    bicycle = read_svg(SHARED_CASES / "qd_bicycle" / "partial.svg")
-    for name in ("thick", "straight", "jittery"):
-        moved = ink_offset(bicycle, read_svg(SHARED_CASES / "qd_bicycle" / "variants" / f"partial_{name}.svg"))
-        assert moved == pytest.approx((8.0, 8.0), abs=0.5), name
-    airplane = read_svg(SHARED_CASES / "tu_airplane" / "partial.svg")
-    for name in ("thick", "straight", "jittery"):
-        variant = read_svg(SHARED_CASES / "tu_airplane" / "variants" / f"partial_{name}.svg")
-        assert guide_shift(airplane, variant) == (0.0, 0.0), name
+def test_every_bench_variant_lies_on_its_partial():
+    # The variants rebuilt on 2026-12-17 are drawn on the partial's spot (the Quick, Draw!
+    # ones used to be moved by (+8, +8) user units).
+    for case in sorted(p for p in SHARED_CASES.iterdir() if (p / "variants").is_dir()):
+        partial = read_svg(case / "partial.svg")
+        for path in sorted((case / "variants").glob("partial_*.svg")):
+            variant = read_svg(path)
+            assert guide_shift(partial, variant) == (0.0, 0.0), path
+            if path.stem.removeprefix("partial_") in SAME_LINE_VARIANTS:
+                offset = np.hypot(*ink_offset(partial, variant))
+                assert offset < FINE_STEP_FRAC * partial.viewbox.diagonal, path

@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 
 from autosketch import InputError, Stroke, ViewBox, read_svg, svg_text
 from autosketch.cli import EXIT_USER_ERROR, app
+from autosketch.eval.ink import INK_STEP_FRAC, stroke_ink
 from autosketch.style import StyleProfile, color_name, compare_profiles, describe_profile
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
@@ -196,12 +197,30 @@ def test_colour_names():
 # ----- the bench's style variants --------------------------------------------------
 
 
+def _as_sampled(path: Path) -> StyleProfile:
+    """The profile of a file's strokes redrawn as the bench's variants draw them: each the
+    polyline of its ink samples (``eval.ink.stroke_ink``), coordinates to 2 decimals."""
+    sketch = read_svg(path)
+    step = INK_STEP_FRAC * sketch.viewbox.diagonal
+    strokes = [Stroke.from_polyline(np.round(stroke_ink(s, step), 2), width=s.width, opacity=s.opacity, color=s.color)
+               for s in sketch.input_strokes if s.length() > 0.0]
+    return StyleProfile.measure(strokes, sketch.viewbox)
+
+
 @bench_cases
 @pytest.mark.parametrize("kind, ratio, tolerance", [("thick", 2.0, 0.05), ("thin", 0.4, 0.02)])
 def test_thick_and_thin_variants_change_the_width_and_nothing_else(case, kind, ratio, tolerance):
-    differences = _by_property(_profile(case / "partial.svg"), _variant(case, kind))
+    partial = _profile(case / "partial.svg")
+    differences = _by_property(partial, _variant(case, kind))
     assert differences["width"].ratio == pytest.approx(ratio, abs=tolerance)
-    assert [p for p, d in differences.items() if d.significant] == ["width"]
+    # Every variant redraws each stroke through its ink samples, which cuts a corner by up
+    # to half a sample step: a turn not far above SHARP_TURN becomes two below it. Where
+    # that alone moves a statistic (om_car's two short bent polylines: median cornerness
+    # 0.35 -> 0.08, as the reference measures too), the variant moves it as well.
+    sampled = _as_sampled(case / "partial.svg")
+    resampling = [p for p, d in _by_property(partial, sampled).items() if d.significant]
+    assert [p for p, d in differences.items() if d.significant and p not in resampling] == ["width"]
+    assert [p for p, d in _by_property(sampled, _variant(case, kind)).items() if d.significant] == ["width"]
 
 
 @bench_cases

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -443,14 +444,35 @@ BENCH_FILES = sorted(
 )
 
 
+# The elements the bench draws with: Quick, Draw! and TU-Berlin files and every variant
+# are polylines; the OpenMoji cases' files also use circles, lines and paths.
+BENCH_SHAPES = ("polyline", "line", "circle", "path")
+
+
+def bench_elements(text: str) -> list[dict[str, str]]:
+    """The attributes of each shape element of a bench file (flat: no groups, no styles), in order."""
+    root = ET.fromstring(text)
+    shapes = [e for e in root.iter() if e.tag.removeprefix(f"{{{SVG_NS}}}") in BENCH_SHAPES]
+    assert len(shapes) == sum(1 for e in root.iter()) - 1, "a bench file holds nothing but shapes"
+    return [dict(e.attrib) for e in shapes]
+
+
+def subpaths(element: dict[str, str]) -> int:
+    """Subpaths an element draws: one per move in a path's data, one for any other shape."""
+    return len(re.findall(r"[Mm]", element["d"])) if "d" in element else 1
+
+
 @pytest.mark.skipif(not BENCH_FILES, reason=f"the shared benchmark is not at {BENCH}")
-def test_benchmark_files_read_as_their_polylines():
+def test_benchmark_files_read_as_their_elements():
     for path in BENCH_FILES:
-        text = path.read_text(encoding="utf-8")
-        widths = [float(w) for w in re.findall(r'<polyline[^>]*?stroke-width="([^"]+)"', text)]
+        elements = bench_elements(path.read_text(encoding="utf-8"))
+        stroked = [e for e in elements if e.get("stroke", "none") != "none"]
+        filled = [e for e in elements if e.get("fill", "black") != "none"]  # the initial fill is black
+        widths = [float(e["stroke-width"]) for e in stroked for _ in range(subpaths(e))]
         sketch = read_svg(path)
-        assert len(sketch.strokes) == text.count("<polyline") == len(widths), path
+        assert len(sketch.strokes) == len(widths), path  # a stroke per subpath
         assert [s.width for s in sketch.strokes] == pytest.approx(widths), path
+        assert len(sketch.fills) == len(filled), path  # OpenMoji's filled outlines stay fills
         assert all(s.origin == "input" for s in sketch.strokes)
         expected_opacity = 0.35 if path.name == "partial_faint.svg" else 1.0
         assert all(s.opacity == pytest.approx(expected_opacity, abs=1e-12) for s in sketch.strokes), path

@@ -5,7 +5,7 @@ input preservation and style distance of a completion against a bench case's hel
 strokes, with the reference scorer's definitions (``bench/score.py``).
 """
 
-from autosketch.eval.ink import INK_STEP_FRAC, ink_points
+from autosketch.eval.ink import INK_STEP_FRAC, ink_points, ink_strokes
 from autosketch.eval.metrics import (
     PROTOCOL_ADDED_ONLY,
     PROTOCOL_APPENDED,
@@ -26,6 +26,7 @@ __all__ = [
     "StyleStats",
     "completion_scores",
     "ink_points",
+    "ink_strokes",
     "input_verbatim",
     "score_files",
     "style_distance",

@@ -2,8 +2,9 @@
 
 Our port of the bench's reference scorer (``bench/score.py``) onto ``Sketch``: the same
 definitions and constants, so the numbers agree (see ``tests/test_eval_metrics.py``).
-Every distance is measured between ink samples (``ink.ink_points``) and scaled by the
-diagonal of the partial sketch's canvas.
+A stroke here is what the reference calls one: a drawn element, on its canvas
+(``ink.ink_strokes``). Every distance is measured between ink samples
+(``ink.ink_points``) and scaled by the diagonal of the partial sketch's canvas.
 
 Which strokes of the completion are new (``protocol``):
 
@@ -24,7 +25,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from autosketch.errors import EmptySketchError, InputError
-from autosketch.eval.ink import INK_STEP_FRAC, ink_points, measured, stroke_ink
+from autosketch.eval.ink import INK_STEP_FRAC, ink_points, ink_strokes, stroke_ink
 from autosketch.eval.style_stats import style_distance, style_stats
 from autosketch.sketch import Sketch, Stroke
 from autosketch.svg import ReadLimits, read_svg
@@ -66,13 +67,13 @@ def new_strokes(partial: Sketch, completion: Sketch, tol: float) -> tuple[str, l
         tol: the touch tolerance (``touch_tolerance``), user units.
 
     Returns:
-        (protocol, the new strokes that have length).
+        (protocol, the new strokes that have length, as ``ink.ink_strokes`` gives them).
     """
+    drawn = ink_strokes(completion)
     if completion.generated_strokes:
-        return PROTOCOL_MARKED, measured(completion.generated_strokes)
+        return PROTOCOL_MARKED, [stroke for stroke in drawn if stroke.origin == "generated"]
     diag = partial.viewbox.diagonal
-    kept = measured(partial.strokes)
-    drawn = measured(completion.strokes)
+    kept = ink_strokes(partial)
     input_ink = ink_points(kept, diag)
     step = INK_STEP_FRAC * diag
     head = drawn[: len(kept)]
@@ -133,14 +134,14 @@ def completion_scores(partial: Sketch, heldout: Sketch, completion: Sketch, tau_
     if not tau_frac > 0:
         raise InputError(f"tau_frac must be positive, got {tau_frac}")
     diag = partial.viewbox.diagonal
-    kept = measured(partial.strokes)
-    held = measured(heldout.strokes)
+    kept = ink_strokes(partial)
+    held = ink_strokes(heldout)
     for name, strokes in (("partial", kept), ("heldout", held)):
         if not strokes:
             raise InputError(f"the {name} sketch has no stroke of positive length to score against")
     input_ink = ink_points(kept, diag)
     held_ink = ink_points(held, diag)
-    completion_ink = ink_points(completion.strokes, diag)
+    completion_ink = ink_points(ink_strokes(completion), diag)
     tol = touch_tolerance(kept, diag)
 
     protocol, new = new_strokes(partial, completion, tol)

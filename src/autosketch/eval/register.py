@@ -1,13 +1,16 @@
 """How far one drawing's ink lies from another's: a translation-only registration.
 
 The bench's style variants are meant to be the case's partial in another style, on the
-same spot. The Quick, Draw! cases' variants are not: each is the partial moved by
-(+8, +8) user units (the variant generator applied the viewBox's transform to the
-points and kept the viewBox), so the case's ``guide.png``, which lines up with
-``partial.svg``, does not line up with them, and stage 1 redraws the guide's copy of
-the input next to the variant's. ``ink_offset`` measures such a shift from the ink
-itself (nothing about the bench is assumed), so that the eval can move the guide with
-the variant (``harness``).
+same spot of the canvas, where the case's ``guide.png`` lines up with them. The first
+Quick, Draw! variants were not: each was the partial moved by (+8, +8) user units (the
+variant generator applied the viewBox's transform to the points and kept the viewBox),
+and stage 1 redrew the guide's copy of the input next to the variant's. The variants
+rebuilt on 2026-12-17 lie on the partial: their points are moved by (+8, +8) and so is
+their viewBox (``0 0 272 272`` for the partial's ``-8 -8 272 272``). ``ink_offset``
+measures a shift from the ink itself on each drawing's canvas (coordinates from its
+viewBox's top-left corner, ``ink.ink_strokes``; nothing about the bench is assumed),
+so that the eval can move the guide with a variant that is drawn elsewhere
+(``harness``); on the rebuilt bench it measures about 0.
 
 The estimate starts from the difference of the two ink centroids and refines it by
 iterative closest points (each point of the moved ink to its nearest reference point,
@@ -20,11 +23,12 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from autosketch.eval.ink import ink_points
+from autosketch.eval.ink import ink_points, ink_strokes
 from autosketch.sketch import Sketch
 
 # The reference ink is sampled this finely (share of the diagonal): a nearest sample is
-# then within half of it of the nearest point on the line, the estimate's resolution.
+# then within about half of it of the nearest point on the line (more where a curve's
+# parameter runs fast, see ``ink.stroke_ink``), the estimate's resolution.
 FINE_STEP_FRAC = 0.0005
 # Closest-point refinements of the centroid estimate.
 REFINE_STEPS = 20
@@ -36,14 +40,15 @@ PAIR_REACH_FRAC = 0.05
 
 
 def ink_offset(reference: Sketch, moved: Sketch) -> tuple[float, float]:
-    """The translation (dx, dy), user units, that carries ``reference``'s ink onto ``moved``'s.
+    """The translation (dx, dy), user units, that carries ``reference``'s ink onto ``moved``'s on their canvases.
 
-    Both sketches are measured on the same canvas (``reference``'s viewBox diagonal).
-    Returns (0.0, 0.0) when either has no ink.
+    Each sketch's ink is placed on its canvas (from its viewBox's top-left corner), and
+    both are sampled at ``reference``'s viewBox diagonal. Returns (0.0, 0.0) when either
+    has no ink.
     """
     diag = reference.viewbox.diagonal
-    fixed = ink_points(list(reference.strokes), diag, FINE_STEP_FRAC)
-    mobile = ink_points(list(moved.strokes), diag)
+    fixed = ink_points(ink_strokes(reference), diag, FINE_STEP_FRAC)
+    mobile = ink_points(ink_strokes(moved), diag)
     if not len(fixed) or not len(mobile):
         return 0.0, 0.0
     offset = mobile.mean(axis=0) - fixed.mean(axis=0)
@@ -60,9 +65,13 @@ def ink_offset(reference: Sketch, moved: Sketch) -> tuple[float, float]:
     return float(offset[0]), float(offset[1])
 
 
-# A measured offset shorter than this share of the diagonal is registration noise (the
-# reshaped variants of the aligned TU-Berlin cases measure up to 0.2 %), not a shift.
-ALIGNED_FRAC = 0.005
+# A measured offset shorter than this share of the diagonal is not a shift. The
+# straight and curvy variants reshape each line within the bench's simplification
+# tolerance, 1 % of the diagonal, and may move all of a drawing's ink one way by up to
+# that much (rounding pulls a dome's lines inwards): registration cannot tell a smaller
+# offset from reshaping. The rebuilt variants measure up to 0.52 % (om_umbrella's curvy
+# one); the old Quick, Draw! move was 2.9 %.
+ALIGNED_FRAC = 0.01
 
 
 def guide_shift(reference: Sketch, moved: Sketch) -> tuple[float, float]:

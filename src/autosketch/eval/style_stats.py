@@ -13,7 +13,8 @@ Four numbers, each the median over strokes (the reference scorer's definitions,
 
 Wobble and cornerness are measured on points exactly ``STYLE_STEP_FRAC * diag`` apart,
 interpolated along the stroke's ink samples (``ink.stroke_ink``), as the reference does
-(the definitions are in ``geometry.shape``).
+(the definitions are in ``geometry.shape``). The reference's numbers for a file are
+``style_stats`` of its ``ink.ink_strokes`` (one stroke per drawn element).
 """
 
 from __future__ import annotations

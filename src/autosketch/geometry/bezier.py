@@ -91,3 +91,93 @@ def resample_polyline(points: np.ndarray, step: float) -> np.ndarray:
     count = max(int(np.ceil(total / step)), 1)
     u = np.linspace(0.0, total, count + 1)
     return np.column_stack([np.interp(u, arc, points[:, 0]), np.interp(u, arc, points[:, 1])])
+
+
+# Arc lengths: Gauss-Legendre quadrature of the speed with _LENGTH_NODES nodes on each of
+# _LENGTH_PIECES equal parameter pieces of a segment. On smooth cubics (every bench
+# file's) that is exact to about 1e-14 (relative); on a cubic with a cusp, where the
+# speed has a kink, it stays within 4e-4 (svgelements' adaptive quadrature: 1.4e-4).
+_LENGTH_NODES = 16
+_LENGTH_PIECES = 4
+
+
+def _length_rule() -> tuple[np.ndarray, np.ndarray]:
+    """Quadrature parameters in [0, 1] and their weights: (N,), (N,)."""
+    nodes, weights = np.polynomial.legendre.leggauss(_LENGTH_NODES)
+    starts = np.arange(_LENGTH_PIECES)[:, None] / _LENGTH_PIECES
+    t = (starts + (nodes + 1.0) / (2.0 * _LENGTH_PIECES)).ravel()
+    w = np.tile(weights / (2.0 * _LENGTH_PIECES), _LENGTH_PIECES)
+    return t, w
+
+
+_LENGTH_T, _LENGTH_W = _length_rule()
+
+
+def cubic_lengths(segments: np.ndarray) -> np.ndarray:
+    """Arc length of each segment (quadrature, see _LENGTH_NODES). segments: (S, 4, 2) -> (S,)."""
+    p0, p1, p2, p3 = (segments[:, i, None] for i in range(4))
+    t = _LENGTH_T[None, :, None]
+    s = 1.0 - t
+    velocity = 3.0 * ((p1 - p0) * s * s + 2.0 * (p2 - p1) * s * t + (p3 - p2) * t * t)
+    return np.linalg.norm(velocity, axis=2) @ _LENGTH_W
+
+
+# A segment is a circular arc when its control points are within _ARC_MATCH * radius of
+# those of the cubic that svgelements (``Arc.as_cubic_curves``) builds for that arc: only
+# a cubic computed that way, in full precision, matches; one written with rounded
+# coordinates (a hand-made or exported path, our writer's output) does not.
+_ARC_MATCH = 1e-9
+# Sweeps (radians) outside [_MIN_SWEEP, _MAX_SWEEP] are not taken for arcs: below, an
+# arc's parameter and angle agree anyway (they part as sweep**3); svgelements never
+# builds a cubic of more than 30 degrees (the 1e-9 is room for rounding).
+_MIN_SWEEP = 1e-3
+_MAX_SWEEP = np.pi / 6 * (1.0 + 1e-9)
+
+
+def arc_handle(sweep: np.ndarray) -> np.ndarray:
+    """Handle length per unit radius of svgelements' cubic of a circular arc of ``sweep`` (radians, > 0)."""
+    return np.sin(sweep) * (np.sqrt(4.0 + 3.0 * np.tan(sweep / 2.0) ** 2) - 1.0) / 3.0
+
+
+def rotated(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Vectors (..., 2) rotated by ``angle`` (..., radians; +x towards +y)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
+
+
+def circular_arcs(segments: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Which segments are circular arcs as an SVG reader stores them, with their centres and sweeps.
+
+    An arc (a ``<circle>``, an ``A`` command, a rounded corner) reaches us as cubics of at
+    most 30 degrees, each svgelements' approximation of its piece (see _ARC_MATCH); a
+    similarity transform keeps them so. Its points are then better taken on the circle
+    itself, at an angle, as svgelements does for the arc.
+
+    Args:
+        segments: (S, 4, 2) cubic control points.
+
+    Returns:
+        (is_arc (S,) bool, centre (S, 2), sweep (S,) signed radians, +x towards +y);
+        centre and sweep are 0 where ``is_arc`` is False.
+    """
+    p0, p1, p2, p3 = (segments[:, i] for i in range(4))
+    chord = p3 - p0
+    handle = p1 - p0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = handle[:, 0] * chord[:, 1] - handle[:, 1] * chord[:, 0]
+        half = np.arctan2(cross, np.einsum("sd,sd->s", handle, chord))
+        sweep = 2.0 * half
+        radius = np.linalg.norm(chord, axis=1) / (2.0 * np.abs(np.sin(half)))
+        tangent = handle / np.linalg.norm(handle, axis=1, keepdims=True)
+        size = (arc_handle(np.abs(sweep)) * radius)[:, None]
+        expected_p1 = p0 + size * tangent
+        expected_p2 = p3 - size * rotated(tangent, sweep)
+        miss = np.maximum(np.linalg.norm(p1 - expected_p1, axis=1), np.linalg.norm(p2 - expected_p2, axis=1))
+        is_arc = (
+            (np.abs(sweep) >= _MIN_SWEEP)
+            & (np.abs(sweep) <= _MAX_SWEEP)
+            & np.isfinite(radius)
+            & (miss <= _ARC_MATCH * radius)
+        )
+        centre = p0 + radius[:, None] * rotated(tangent, np.sign(sweep) * np.pi / 2)
+    return is_arc, np.where(is_arc[:, None], centre, 0.0), np.where(is_arc, sweep, 0.0)
