@@ -1,5 +1,6 @@
 """The command line: help, render, bench, complete, and one-line errors with exit code 2."""
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -117,8 +118,34 @@ def test_complete_with_an_image_guide_writes_svg_report_preview_and_progress(tmp
     assert sum(x > 160 and y < 100 for x, y in centres) / len(centres) > 0.8
     numbers = json.loads(report.read_text())
     assert numbers["guide"]["backend"] == "image" and len(numbers["stage1"]["loss_curve"]) == 40
+    assert numbers["stage2"]["consolidation"]["ran"]  # stage 2 consolidates first unless told not to
     assert (frames / "progress.gif").stat().st_size > 0 and len(list(frames.glob("frame_*.svg"))) >= 2
     assert preview.stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    "args, consolidate, rounds",
+    [([], True, None), (["--no-consolidate"], False, None), (["--no-consolidate", "--style-rounds", "1"], False, 1)],
+)
+def test_no_consolidate_turns_off_stage_2s_consolidation(tmp_path, monkeypatch, args, consolidate, rounds):
+    import autosketch.pipeline as pipeline_module
+    from autosketch.errors import InputError
+
+    built = []
+
+    def recording_pipeline(guide, config, **kwargs):
+        built.append(config)
+        raise InputError("config recorded")  # stop before any completion runs
+
+    monkeypatch.setattr(pipeline_module, "SketchPipeline", recording_pipeline)
+    result = _invoke("complete", EXAMPLE, "-p", "a tree", "-o", tmp_path / "done.svg", "--guide", "image",
+                     "--guide-image", _guide_png(tmp_path / "guide.png"), "--quiet", *args)
+    assert "config recorded" in _error_line(result)
+    (config,) = built
+    default = pipeline_module.preset("default").stage2
+    assert config.stage2.consolidate is consolidate
+    assert config.stage2.max_rounds == (default.max_rounds if rounds is None else rounds)
+    assert dataclasses.replace(config.stage2, consolidate=default.consolidate, max_rounds=default.max_rounds) == default
 
 
 @pytest.mark.parametrize(

@@ -3,6 +3,7 @@ runs, the written report, ablation names, the optional model metrics and the com
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -15,8 +16,9 @@ from autosketch.errors import InputError
 from autosketch.eval import ablations as ablations_module
 from autosketch.eval import model_metrics
 from autosketch.eval.cases import discover_cases, load_case
-from autosketch.eval.harness import run_eval, score_svg_text, variant_checks
-from autosketch.eval.report import notes
+from autosketch.eval import report as report_module
+from autosketch.eval.harness import STRICT_TAU_FRAC, add_shape_kept, run_eval, score_svg_text, variant_checks
+from autosketch.eval.report import STRICT_F1_LOSS, markdown, notes, summarize
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
 from autosketch.svg import read_svg, svg_text
@@ -132,6 +134,22 @@ def test_synthetic_completions_of_real_bench_cases(case_id):
     assert scores["truth"]["redraw"] < 0.2
 
 
+def test_scores_at_the_strict_radius_miss_lines_beside_the_held_out_ones(tmp_path):
+    case = load_case(write_case(tmp_path / "house"))
+    partial, heldout = read_svg(case.partial), read_svg(case.heldout)
+    diag = partial.viewbox.diagonal
+    # Moved by twice the strict radius: beside the held-out lines, within the reference's 3 %.
+    offset = 2 * STRICT_TAU_FRAC * diag / math.sqrt(2)
+    beside = [s.replace(segments=s.segments + offset) for s in heldout.strokes]
+    truth = _scores(partial, heldout, partial.with_generated(heldout.strokes))
+    moved = _scores(partial, heldout, partial.with_generated(beside))
+    assert truth["f1_strict"] == truth["recall_strict"] == truth["precision_strict"] == 1.0
+    # Only the roof's parts that run along the move stay on the held-out lines.
+    assert moved["f1"] == 1.0 and moved["f1_strict"] < 0.5
+    without = score_svg_text(partial, None, svg_text(partial.with_generated(heldout.strokes)))
+    assert all(math.isnan(without[f"{name}_strict"]) for name in ("f1", "recall", "precision"))
+
+
 # ----------------------------------------------------------------------------- running
 
 
@@ -167,6 +185,13 @@ def test_outputs_are_written_and_readable(serial):
     assert on_disk["summary"] == results["summary"]
     table = (out / "results.md").read_text()
     assert "| `full` |" in table and "| `diffsketcher-like` |" in table and "artist (held-out strokes)" in table
+    assert "| F1 at 1 % | F1 at 3 % |" in table and "## F1 at 1 % per case" in table and "## F1 at 3 % per case" in table
+    house_full = next(r for r in results["runs"] if r["case"] == "house" and r["run"] == "full")
+    assert 0.0 <= house_full["scores"]["f1_strict"] <= house_full["scores"]["f1"]
+    assert results["summary"]["setups"]["full"]["f1_strict"]["n"] == 1
+    # Without stage1-only in the eval there is nothing to compare stage 2 with.
+    assert results["summary"]["stage2_against_stage1"] is None and "shape_kept" not in house_full
+    assert "Stage 2 against stage 1" not in table
     import skia
 
     sheet = skia.Image.open(str(out / "sheet.png"))
@@ -180,6 +205,13 @@ def test_full_runs_the_critics_style_stage_and_variants_are_checked(cases, tmp_p
     assert all(r["ok"] for r in runs.values()), [r.get("error") for r in runs.values()]
     assert runs["full"]["stage2"]["ran"] and not runs["stage1-only"]["stage2"]["ran"]
     assert runs["full"]["augmented_prompt"] != "a house with a roof"  # the critic's style description
+    # Shape kept is read from the runs' SVG text before it leaves the records.
+    assert 0.0 <= runs["full"]["shape_kept"] < 0.1 and "shape_kept" not in runs["stage1-only"]
+    comparison = results["summary"]["stage2_against_stage1"]
+    assert comparison["shape_kept"]["per_case"] == {"house": runs["full"]["shape_kept"]}
+    assert comparison["cases"] == 1
+    table = (tmp_path / "results.md").read_text()
+    assert "## Stage 2 against stage 1" in table and f"loses more than {STRICT_F1_LOSS} F1 at 1 %" in table
     rates = results["variants"]["pass_rates"]
     assert set(rates) == {"thick", "faint", "overall"} and rates["overall"]["checked"] == 2
     assert (tmp_path / "variants.png").is_file()
@@ -218,6 +250,9 @@ def test_each_ablation_changes_only_what_it_says():
     configs = {n: ablations_module.configure(n, base, "analytic") for n in ablations_module.ABLATIONS}
     assert configs["full"] == (base, True)
     assert configs["stage1-only"][0].style_stage is False and configs["stage1-only"][1]
+    no_consolidate, with_critic = configs["no-consolidate"]
+    assert base.stage2.consolidate and no_consolidate.stage2.consolidate is False and with_critic
+    assert dataclasses.replace(no_consolidate, stage2=base.stage2) == base
     assert configs["no-overlap"][0].stage1.overlap_penalty is False
     assert configs["fixed-aug"][0].augmentation == "fixed"
     assert configs["random-init"][0].stage1.init == "uniform"
@@ -324,6 +359,76 @@ def test_notes_say_where_ours_does_not_beat_an_ablation():
                "settings": {"critic": "analytic"}, "cases": [{"id": "c", "guide_used": "clipart"}]}
     (line,) = notes(results)
     assert "`no-overlap`" in line and "f1 (0.8 vs 0.9)" in line and "style_dist" not in line
+
+
+def _plain_record(case: str, setup: str, svg: str | None = None, f1_strict: float = 0.5) -> dict:
+    record = {"case": case, "setup": setup, "variant": None, "run": setup, "ok": True,
+              "scores": {"f1": 0.9, "f1_strict": f1_strict, "input_preserved": 1.0, "input_verbatim": True}}
+    return record | ({"svg": svg} if svg is not None else {})
+
+
+def test_shape_kept_is_zero_for_the_same_strokes_and_the_move_of_moved_ones():
+    body, roof = house()
+    canvas = Sketch(ViewBox(0, 0, 256, 256), tuple(body))
+    moved = [s.replace(segments=s.segments + np.array([0.0, 5.0])) for s in roof]
+    drawn, shifted = svg_text(canvas.with_generated(roof)), svg_text(canvas.with_generated(moved))
+    records = [
+        _plain_record("same", "full", drawn), _plain_record("same", "stage1-only", drawn),
+        _plain_record("moved", "full", shifted), _plain_record("moved", "stage1-only", drawn),
+        _plain_record("alone", "full", drawn),  # no stage1-only run to compare with
+        _plain_record("empty", "full", drawn), _plain_record("empty", "stage1-only", svg_text(canvas)),
+    ]
+    add_shape_kept(records)
+    kept = {r["case"]: r.get("shape_kept") for r in records if r["setup"] == "full"}
+    assert kept["same"] == 0.0
+    # The roof's lines moved 5 units down: no ink sample is further than that from the other's.
+    assert 0.5 * 5 / canvas.viewbox.diagonal < kept["moved"] <= 5 / canvas.viewbox.diagonal + 1e-9
+    assert kept["alone"] is None and math.isnan(kept["empty"])  # stage 1 drew nothing: undefined
+    assert all("shape_kept" not in r for r in records if r["setup"] == "stage1-only")
+
+
+def _results(runs: list[dict]) -> dict:
+    """A results dict as ``run_eval`` builds it, around hand-made plain runs (no sheet, no models)."""
+    cases = list(dict.fromkeys(r["case"] for r in runs))
+    results = {"ablations": {"full": "ours", "stage1-only": "no stage 2"}, "runs": runs, "cases_dir": "cases",
+               "cases": [{"id": c, "guide_used": "clipart"} for c in cases], "model_metrics": {}, "variants": None,
+               "settings": {"preset": "fast", "seed": 0, "critic": "analytic", "jobs": 1, "threads": 1},
+               "runs_wall_s": 1.0}
+    results["summary"] = summarize(results)
+    results["notes"] = notes(results)
+    return results
+
+
+def test_results_md_names_each_case_where_full_loses_f1_at_one_percent():
+    loses = STRICT_F1_LOSS + 0.01
+    runs = [
+        _plain_record("cat", "full", f1_strict=0.80), _plain_record("cat", "stage1-only", f1_strict=0.80 + loses),
+        _plain_record("dog", "full", f1_strict=0.80), _plain_record("dog", "stage1-only", f1_strict=0.80 + 0.01),
+        _plain_record("owl", "full", f1_strict=0.90), _plain_record("owl", "stage1-only", f1_strict=0.70),
+    ]
+    runs[0]["shape_kept"], runs[2]["shape_kept"] = 0.004, 0.002
+    results = _results(runs)
+    comparison = results["summary"]["stage2_against_stage1"]
+    assert [d["case"] for d in comparison["f1_strict_losses"]] == ["cat"]
+    assert comparison["f1_strict_losses"][0]["loss"] == pytest.approx(loses)
+    assert comparison["shape_kept"]["per_case"] == {"cat": 0.004, "dog": 0.002, "owl": None}
+    assert comparison["shape_kept"]["mean"] == pytest.approx(0.003) and comparison["shape_kept"]["n"] == 2
+    line = f"`full` loses more than {STRICT_F1_LOSS} F1 at 1 % to `stage1-only` on 1 of 3 cases: cat (0.800 vs 0.830)."
+    table = markdown(results)
+    assert f"**{line}**" in table and line in results["notes"]
+    assert "| cat | 0.800 | 0.830 | 0.0040 |" in table and "| owl | 0.900 | 0.700 | – |" in table
+    assert "mean / median 0.0030 / 0.0030 over 2 cases" in table
+    for run in runs:
+        run["scores"]["f1_strict"] = 0.8
+    even = _results(runs)
+    assert "on none of the 3 cases both finished." in markdown(even)
+    assert not any("loses more than" in n for n in even["notes"])
+
+
+def test_sheet_captions_show_f1_at_both_radii():
+    caption = report_module._caption({"scores": {"f1": 0.95, "f1_strict": 0.9, "style_dist": 0.2, "n_new": 12}})
+    assert caption.splitlines() == ["F1 0.90 at 1 %, 0.95 at 3 %", "style 0.20  12 new"]
+    assert report_module._caption({"scores": {"f1": None, "f1_strict": None, "n_new": 0}}) == "0 new"
 
 
 # ----------------------------------------------------------------------------- model metrics

@@ -257,6 +257,9 @@ def complete(
         False, "--fixed-augmentation", help="Augment the prompt with the fixed 'non-photorealistic styles' (ablation)."
     ),
     style_rounds: Optional[int] = typer.Option(None, "--style-rounds", help="Most stage-2 rounds (default 3)."),
+    consolidate: bool = typer.Option(
+        True, "--consolidate/--no-consolidate", help="Stage 2 first redraws stage 1's strokes as clean strokes."
+    ),
     preset_name: str = typer.Option("default", "--preset", help="paper, default or fast."),
     strokes: Optional[int] = typer.Option(None, "--strokes", help="Strokes to optimise (overrides the preset)."),
     iterations: Optional[int] = typer.Option(None, "--iterations", help="Optimisation steps (overrides the preset)."),
@@ -285,7 +288,8 @@ def complete(
         if extra is not None:
             _check_output(extra, svg, suffix)
     base = preset(preset_name)
-    stage2 = base.stage2 if style_rounds is None else dataclasses.replace(base.stage2, max_rounds=style_rounds)
+    rounds = base.stage2.max_rounds if style_rounds is None else style_rounds
+    stage2 = dataclasses.replace(base.stage2, max_rounds=rounds, consolidate=consolidate)
     config = dataclasses.replace(
         base, seed=seed, stage2=stage2, style_stage=style_stage, augmentation="fixed" if fixed_augmentation else "critic"
     ).with_overrides(num_strokes=strokes, iterations=iterations, init=init, overlap_penalty=overlap_penalty)
@@ -387,8 +391,8 @@ def eval_command(
     ),
     out: Path = typer.Option(Path("eval-out"), "--out", "-o", help="Folder for results.json, results.md, sheet.png."),
     ablation: Optional[list[str]] = typer.Option(
-        None, "--ablation", help="Set-ups to run (default: full): full, stage1-only, no-overlap, fixed-aug, "
-        "random-init, diffsketcher-like. Several may follow one --ablation."
+        None, "--ablation", help="Set-ups to run (default: full): full, stage1-only, no-consolidate, no-overlap, "
+        "fixed-aug, random-init, diffsketcher-like. Several may follow one --ablation."
     ),
     variants: bool = typer.Option(False, "--variants", help="Also run full on each style variant and check the style."),
     jobs: int = typer.Option(1, "--jobs", "-j", help="Runs in parallel (worker processes)."),

@@ -37,6 +37,12 @@ def _stage1_only(config: CompletionConfig) -> CompletionConfig:
     return dataclasses.replace(config, style_stage=False)
 
 
+def _no_consolidate(config: CompletionConfig) -> CompletionConfig:
+    # Stage 2 without its consolidation step: the rounds start from stage 1's strokes as
+    # they are, not redrawn as clean centre-line strokes; everything else as ours.
+    return dataclasses.replace(config, stage2=dataclasses.replace(config.stage2, consolidate=False))
+
+
 def _no_overlap(config: CompletionConfig) -> CompletionConfig:
     # Stage 1 without the overlap penalty (paper eq. 3); everything else as ours.
     return config.with_overrides(overlap_penalty=False)
@@ -67,6 +73,7 @@ ABLATIONS: dict[str, Ablation] = {
     for a in (
         Ablation("full", "ours: critic's style description, stage 1 with overlap penalty, stage 2", _same),
         Ablation("stage1-only", "no style-adjustment loop (stage 2)", _stage1_only),
+        Ablation("no-consolidate", "stage 2 without consolidating stage 1's strokes first", _no_consolidate),
         Ablation("no-overlap", "no overlap penalty in stage 1", _no_overlap),
         Ablation("fixed-aug", "fixed prompt augmentation instead of the critic's description", _fixed_augmentation),
         Ablation("random-init", "the paper's uniform random initialisation", _random_init),

@@ -4,6 +4,11 @@ The summary is computed from the run records alone (``harness.run_eval`` results
 it can be recomputed from a ``results.json``. Means and medians are over the runs that
 finished and have the number (chamfer and style distance are undefined for a run that
 drew nothing; such runs count in ``n_new`` and F1 as 0 but not in those two).
+
+F1 is reported at two hit radii: the reference scorer's 3 % of the diagonal (``f1``) and
+the strict 1 % (``f1_strict``, ``harness.STRICT_TAU_FRAC``). Where the eval ran both
+``full`` and ``stage1-only``, the summary also compares them (``stage2_against_stage1``):
+shape kept (``harness.add_shape_kept``) and the cases where stage 2 lost F1 at 1 %.
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ from typing import Any
 import numpy as np
 
 from autosketch.eval.cases import VARIANT_NAMES
+from autosketch.eval.harness import SHAPE_KEPT_SETUPS, STRICT_TAU_FRAC
+from autosketch.eval.metrics import TAU_FRAC
 from autosketch.fileio import atomic_write_bytes
 
 # Metrics summarised per set-up: name -> (where in a run record, better: +1 higher, -1 lower, 0 neither).
@@ -23,6 +30,9 @@ METRICS: dict[str, tuple[tuple[str, ...], int]] = {
     "f1": (("scores", "f1"), +1),
     "recall": (("scores", "recall"), +1),
     "precision": (("scores", "precision"), +1),
+    "f1_strict": (("scores", "f1_strict"), +1),
+    "recall_strict": (("scores", "recall_strict"), +1),
+    "precision_strict": (("scores", "precision_strict"), +1),
     "chamfer": (("scores", "chamfer"), -1),
     "redraw": (("scores", "redraw"), -1),
     "style_dist": (("scores", "style_dist"), -1),
@@ -36,9 +46,13 @@ METRICS: dict[str, tuple[tuple[str, ...], int]] = {
     "dino": (("model_metrics", "dino"), +1),
     "dreamsim": (("model_metrics", "dreamsim"), -1),
 }
+# The hit radii of F1 in headings: "1 %" and "3 %" of the diagonal.
+STRICT_RADIUS = f"{STRICT_TAU_FRAC * 100:g} %"
+RADIUS = f"{TAU_FRAC * 100:g} %"
 # The table's columns: (metric, heading, number format).
 TABLE_COLUMNS = (
-    ("f1", "F1", "{:.3f}"),
+    ("f1_strict", f"F1 at {STRICT_RADIUS}", "{:.3f}"),
+    ("f1", f"F1 at {RADIUS}", "{:.3f}"),
     ("chamfer", "chamfer (/diag)", "{:.4f}"),
     ("redraw", "redraw", "{:.3f}"),
     ("style_dist", "style dist", "{:.3f}"),
@@ -49,12 +63,19 @@ TABLE_COLUMNS = (
 MODEL_COLUMNS = (("clip", "CLIP score", "{:.3f}"), ("dino", "DINO sim", "{:.3f}"), ("dreamsim", "DreamSim", "{:.3f}"))
 # The plain ``full`` runs are "ours" in every comparison.
 OURS = "full"
+# Stage 2's result is compared with this set-up's (stage 1's result, the same up to stage 2).
+STAGE1_ONLY = SHAPE_KEPT_SETUPS[1]
+# ``full`` "loses" a case to ``stage1-only`` when its F1 at the strict radius is lower by
+# more than this (stage 2 moved new lines off the artist's); results.md names each such case.
+STRICT_F1_LOSS = 0.02
 
 # Contact sheet geometry (px) and colours.
 CELL = 180
 PAD = 6
 LABEL_H = 18
-CAPTION_H = 16
+CAPTION_H = 16  # one line of a caption
+# Caption lines under a cell: F1 at both radii; style distance and new strokes.
+CAPTION_LINES = 2
 ROW_LABEL_W = 120
 NEW_STROKE_RED = (0.85, 0.1, 0.1)
 FAILED_FILL = (1.0, 0.88, 0.88)
@@ -105,7 +126,42 @@ def summarize(results: dict) -> dict[str, Any]:
         key: _stats([v for s in per_case.values() if (v := _get(s, (key,))) is not None])
         for key in ("style_dist_oracle", "redraw_oracle")
     }
-    return {"setups": table, "oracle": oracle}
+    return {"setups": table, "oracle": oracle, "stage2_against_stage1": stage2_against_stage1(results)}
+
+
+def stage2_against_stage1(results: dict) -> dict[str, Any] | None:
+    """``full`` against ``stage1-only`` per case: shape kept and F1 at the strict radius.
+
+    Returns:
+        None when the eval did not run both set-ups; else ``shape_kept`` (mean, median,
+        n and ``per_case``: the ``full`` run's ``shape_kept``, None where undefined),
+        ``f1_strict_loss_limit`` (STRICT_F1_LOSS), ``cases`` (how many cases have both
+        F1s) and ``f1_strict_losses``: the cases where ``full``'s F1 at the strict
+        radius is lower by more than the limit, each with both F1s and the loss.
+    """
+    if OURS not in results["ablations"] or STAGE1_ONLY not in results["ablations"]:
+        return None
+    ours = {r["case"]: r for r in plain_runs(results, OURS) if r.get("ok")}
+    theirs = {r["case"]: r for r in plain_runs(results, STAGE1_ONLY) if r.get("ok")}
+    shared = [c["id"] for c in results["cases"] if c["id"] in ours and c["id"] in theirs]
+    kept = {case: _get(ours[case], ("shape_kept",)) for case in shared}
+    pairs = {case: (a, b) for case in shared if (a := _get(ours[case], ("scores", "f1_strict"))) is not None
+             and (b := _get(theirs[case], ("scores", "f1_strict"))) is not None}
+    losses = [{"case": case, OURS: a, STAGE1_ONLY: b, "loss": b - a}
+              for case, (a, b) in pairs.items() if b - a > STRICT_F1_LOSS]
+    return {"shape_kept": _stats([v for v in kept.values() if v is not None]) | {"per_case": kept},
+            "f1_strict_loss_limit": STRICT_F1_LOSS, "cases": len(pairs), "f1_strict_losses": losses}
+
+
+def strict_f1_loss_line(comparison: dict[str, Any]) -> str:
+    """One sentence naming each case where ``full`` loses F1 at the strict radius (or none)."""
+    losses = comparison["f1_strict_losses"]
+    head = (f"`{OURS}` loses more than {comparison['f1_strict_loss_limit']} F1 at {STRICT_RADIUS} to "
+            f"`{STAGE1_ONLY}` on ")
+    if not losses:
+        return head + f"none of the {comparison['cases']} cases both finished."
+    named = ", ".join(f"{d['case']} ({d[OURS]:.3f} vs {d[STAGE1_ONLY]:.3f})" for d in losses)
+    return head + f"{len(losses)} of {comparison['cases']} cases: {named}."
 
 
 def _share(flags: list[bool]) -> float | None:
@@ -161,6 +217,9 @@ def notes(results: dict) -> list[str]:
         error = next((r["stage2"]["first_error"] for r in idle if r["stage2"].get("first_error")), None)
         lines.append(f"stage 2 ran in {len(styled)} runs and changed nothing in {len(idle)} of them"
                      + (f" (first error: {error})" if error else "") + ".")
+    comparison = stage2_against_stage1(results)
+    if comparison is not None and comparison["f1_strict_losses"]:
+        lines.append(strict_f1_loss_line(comparison))
     failed = [r for r in results["runs"] if not r.get("ok")]
     if failed:
         lines.append(f"{len(failed)} of {len(results['runs'])} runs failed (listed under Failures).")
@@ -204,10 +263,14 @@ def markdown(results: dict) -> str:
         lines.append(f"| `{name}` | {entry['ok']}/{entry['runs']} | " + " | ".join(cells)
                      + f" | {'–' if intact is None else f'{intact:.0%}'} |")
     oracle = summary["oracle"]
-    artist = ["1.000 / 1.000", "0 / 0", _fmt(oracle["redraw_oracle"], "{:.3f}"), _fmt(oracle["style_dist_oracle"], "{:.3f}")]
+    perfect = "1.000 / 1.000"  # F1 at either radius
+    artist = [perfect, perfect, "0 / 0", _fmt(oracle["redraw_oracle"], "{:.3f}"),
+              _fmt(oracle["style_dist_oracle"], "{:.3f}")]
     lines.append("| artist (held-out strokes) | – | " + " | ".join(artist + ["–"] * (len(columns) - len(artist))) + " | – |")
     lines += ["", "Set-ups: " + "; ".join(f"`{n}`: {d}" for n, d in results["ablations"].items()) + "."]
     lines += _per_case_tables(results)
+    if summary.get("stage2_against_stage1"):
+        lines += _stage2_section(summary["stage2_against_stage1"], results)
     if results.get("variants"):
         lines += variant_table(results["variants"]) + _guide_shifts(results["runs"])
     lines += ["", "## Model metrics", ""]
@@ -225,8 +288,8 @@ def markdown(results: dict) -> str:
     failed = [r for r in results["runs"] if not r.get("ok")]
     if failed:
         lines += ["", "## Failures", ""] + [f"- {r['case']}/{r['run']}: {r['error']}" for r in failed]
-    sheet = ("`sheet.png`: one row per case: input, guide, then each set-up (new strokes red; F1, style distance "
-             "and new strokes under each).")
+    sheet = (f"`sheet.png`: one row per case: input, guide, then each set-up (new strokes red; F1 at {STRICT_RADIUS} "
+             f"and at {RADIUS}, style distance and new strokes under each).")
     if results.get("variants"):
         sheet += " `variants.png`: the `full` set-up on the plain partial and on each style variant."
     lines += ["", sheet, ""]
@@ -242,7 +305,9 @@ def _per_case_tables(results: dict) -> list[str]:
     names = list(results["ablations"])
     cases = [c["id"] for c in results["cases"]]
     lines = []
-    for metric, heading, fmt in (("f1", "F1", "{:.3f}"), ("style_dist", "Style distance", "{:.3f}")):
+    tables = (("f1_strict", f"F1 at {STRICT_RADIUS}", "{:.3f}"), ("f1", f"F1 at {RADIUS}", "{:.3f}"),
+              ("style_dist", "Style distance", "{:.3f}"))
+    for metric, heading, fmt in tables:
         lines += ["", f"## {heading} per case", "", "| case | " + " | ".join(f"`{n}`" for n in names) + " |",
                   "|---|" + "---:|" * len(names)]
         for case in cases:
@@ -252,6 +317,24 @@ def _per_case_tables(results: dict) -> list[str]:
                 value = _get(run, ("scores", metric)) if run and run.get("ok") else None
                 cells.append("failed" if run and not run.get("ok") else "–" if value is None else fmt.format(value))
             lines.append(f"| {case} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _stage2_section(comparison: dict[str, Any], results: dict) -> list[str]:
+    """Markdown lines of ``stage2_against_stage1``: the loss line, shape kept, the per-case table."""
+    kept = comparison["shape_kept"]
+    lines = ["", f"## Stage 2 against stage 1 (`{OURS}` vs `{STAGE1_ONLY}`)", "",
+             f"**{strict_f1_loss_line(comparison)}**", "",
+             f"Shape kept: the chamfer between the new strokes of `{OURS}` and those of `{STAGE1_ONLY}` in this run "
+             f"(a fraction of the diagonal: how far stage 2 moved stage 1's content), mean / median "
+             f"{_fmt(kept, '{:.4f}')} over {kept['n']} cases.", "",
+             f"| case | F1 at {STRICT_RADIUS} `{OURS}` | F1 at {STRICT_RADIUS} `{STAGE1_ONLY}` | shape kept |",
+             "|---|---:|---:|---:|"]
+    runs = {(r["case"], r["setup"]): r for r in results["runs"] if r.get("ok") and r.get("variant") is None}
+    for case, value in kept["per_case"].items():
+        f1s = [_get(runs[(case, name)], ("scores", "f1_strict")) for name in (OURS, STAGE1_ONLY)]
+        cells = ["–" if v is None else f"{v:.3f}" for v in f1s] + ["–" if value is None else f"{value:.4f}"]
+        lines.append(f"| {case} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -377,15 +460,16 @@ def _completion_image(svg: str) -> np.ndarray:
 def contact_sheet(rows: list[tuple[str, list[tuple[str, np.ndarray | None, str]]]], headers: list[str]) -> bytes:
     """PNG bytes of a grid: ``rows`` of (row label, cells of (kind, image, caption)).
 
-    kind is "image" (draw it), "failed" (a pink cell) or "empty"; ``headers`` label the
-    columns. Labels are drawn with the system's default font, or left out without one.
+    kind is "image" (draw it), "failed" (a pink cell) or "empty"; a caption has up to
+    CAPTION_LINES lines (split at newlines); ``headers`` label the columns. Labels are
+    drawn with the system's default font, or left out without one.
     """
     import skia
 
     font = _font()
     columns = len(headers)
     width = ROW_LABEL_W + columns * (CELL + PAD) + PAD
-    row_h = CELL + CAPTION_H + PAD
+    row_h = CELL + CAPTION_LINES * CAPTION_H + PAD
     height = LABEL_H + PAD + len(rows) * row_h
     surface = skia.Surface(width, height)
     canvas = surface.getCanvas()
@@ -403,16 +487,20 @@ def contact_sheet(rows: list[tuple[str, list[tuple[str, np.ndarray | None, str]]
             else:
                 _cell_box(canvas, x, y, FAILED_FILL if kind == "failed" else None)
                 _text(canvas, font, "failed" if kind == "failed" else "–", x + PAD, y + CELL / 2, CELL - 2 * PAD)
-            _text(canvas, font, caption, x, y + CELL + CAPTION_H - 3, CELL)
+            for k, line in enumerate(caption.splitlines()[:CAPTION_LINES], start=1):
+                _text(canvas, font, line, x, y + CELL + k * CAPTION_H - 3, CELL)
     return bytes(surface.makeImageSnapshot().encodeToData(skia.kPNG, 100))
 
 
 def _caption(record: dict) -> str:
+    """A run's caption: F1 at both radii (when scored), then style distance and new strokes."""
     scores = record.get("scores") or {}
-    f1, dist = scores.get("f1"), scores.get("style_dist")
-    parts = [f"F1 {f1:.2f}" if isinstance(f1, (int, float)) else None,
-             f"style {dist:.2f}" if isinstance(dist, (int, float)) else None, f"{scores.get('n_new', 0)} new"]
-    return "  ".join(p for p in parts if p)
+    strict, f1, dist = scores.get("f1_strict"), scores.get("f1"), scores.get("style_dist")
+    radii = [f"{value:.2f} at {radius}" for value, radius in ((strict, STRICT_RADIUS), (f1, RADIUS))
+             if isinstance(value, (int, float))]
+    style = [f"style {dist:.2f}" if isinstance(dist, (int, float)) else None, f"{scores.get('n_new', 0)} new"]
+    lines = (["F1 " + ", ".join(radii)] if radii else []) + ["  ".join(p for p in style if p)]
+    return "\n".join(lines)
 
 
 def _run_cell(record: dict | None, svgs: dict[int, str], index: dict[int, int]) -> tuple[str, np.ndarray | None, str]:
