@@ -12,7 +12,8 @@ median width):
 
 - the ink is rendered with ``PIXELS_PER_WIDTH`` pixels across a line (so a one-pixel
   error is a fraction of a width), the picture's longer side within ``MIN_SIDE`` ..
-  ``MAX_SIDE`` pixels;
+  ``MAX_SIDE`` pixels (where ``MAX_SIDE`` leaves fewer pixels across a line, every width
+  is drawn scaled up to give it that many, and the consolidated widths are scaled back);
 - a pixel is ink where it is at least half as dark as one stroke of the new strokes'
   median opacity (a lone stroke keeps its drawn width: its edge is at half coverage;
   strokes much fainter than the rest count only where they overlap others);
@@ -250,8 +251,14 @@ def consolidate_chains(
     if not chains:
         return []
     line_width = line_width_of(chains, widths)
-    raster = Raster.fit(canvas, min(line_width, artist_width or line_width))
-    darkness = render_darkness(chains, widths, opacities, raster)
+    finest = min(line_width, artist_width or line_width)
+    raster = Raster.fit(canvas, finest)
+    # Where MAX_SIDE caps the picture, its pixel is coarser than PIXELS_PER_WIDTH across
+    # a line (a thin line would break up or vanish): every width is drawn and read
+    # ``scale`` times wider, and the consolidated widths come back divided by it.
+    scale = max(1.0, PIXELS_PER_WIDTH * raster.pixel / finest)
+    line_width, artist_width = line_width * scale, artist_width and artist_width * scale
+    darkness = render_darkness(chains, [w * scale for w in widths], opacities, raster)
     mask = ink_mask(darkness, float(np.median(opacities)), line_width / raster.pixel)
     depth = ndimage.distance_transform_edt(mask)
     outlined = outline_areas(mask, depth, (artist_width or line_width) / raster.pixel)
@@ -273,7 +280,7 @@ def consolidate_chains(
         out.append(
             ConsolidatedStroke(
                 segments=segments,
-                width=width,
+                width=width / scale,
                 opacity=_weighted_median(opacities, votes),
                 color=tuple(_weighted_median([c[k] for c in colors], votes) for k in range(3)),  # type: ignore[arg-type]
                 source=int(np.argmax(votes)),

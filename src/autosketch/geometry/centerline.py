@@ -3,7 +3,8 @@
 ``centre_lines(mask, line_width_px)`` turns a binary picture of drawn lines into the
 polylines an artist would have drawn them with:
 
-1. ``skimage.morphology.skeletonize`` thins the ink to one-pixel centre lines;
+1. ``skimage.morphology.skeletonize`` thins the ink to one-pixel centre lines
+   (``skimage.morphology.thin`` for a piece of ink where skeletonize loses part of it);
 2. the skeleton's pixels become a ``networkx`` graph (8-neighbours, without the diagonal
    edges that shortcut an orthogonal pair, so a line is a chain of degree-2 pixels);
 3. the chains between branch points and ends become the edges of a multigraph whose
@@ -34,7 +35,7 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 from scipy import ndimage
-from skimage.morphology import skeletonize
+from skimage.morphology import skeletonize, thin
 
 # Branches pair up through a junction while they turn less than this (radians): a
 # right angle or more is a corner where one line meets another, not one line going on.
@@ -365,6 +366,26 @@ def _at_arc(path: np.ndarray, distance: float) -> np.ndarray:
     return path[min(int(np.searchsorted(arc, min(distance, arc[-1]))), len(path) - 1)]
 
 
+def _skeleton(mask: np.ndarray, line_width: float) -> np.ndarray:
+    """``skeletonize``'s one-pixel centre lines of ``mask``, or ``thin``'s for a piece of
+    ink where skeletonize's have more than a line width fewer pixels.
+
+    skeletonize (Zhang's thinning) can delete a two-pixel staircase whole, and a line of
+    ink at 45 degrees thins to one on its way (scikit-image issue #6321): such a line
+    shrinks to a dot or loses half its length. Elsewhere the two agree within a pixel
+    or two, and skeletonize's is kept.
+    """
+    skeleton = skeletonize(mask)
+    thinned = thin(mask)
+    labels, count = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    lost = np.bincount(labels[thinned], minlength=count + 1) - np.bincount(labels[skeleton], minlength=count + 1)
+    pieces = np.nonzero(lost[1:] > line_width)[0] + 1
+    if len(pieces):
+        swap = np.isin(labels, pieces)
+        skeleton = np.where(swap, thinned, skeleton)
+    return skeleton
+
+
 def centre_lines(
     mask: np.ndarray, line_width: float, depth: np.ndarray | None = None
 ) -> list[tuple[np.ndarray, bool]]:
@@ -385,7 +406,7 @@ def centre_lines(
     mask = np.asarray(mask, dtype=bool)
     if not mask.any():
         return []
-    skeleton = skeletonize(mask)
+    skeleton = _skeleton(mask, line_width)
     radius = ndimage.distance_transform_edt(mask) if depth is None else depth
     graph, loops = _trace_branches(pixel_graph(skeleton))
     _merge_close_junctions(graph, radius)
