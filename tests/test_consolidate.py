@@ -224,8 +224,6 @@ def test_a_speck_goes_and_an_open_lines_ends_stay_where_they_were():
         assert np.linalg.norm(ends[1] - end) <= 0.5 * width
 
 
-@pytest.mark.xfail(strict=True, reason="a dab of ink one width across survives in about 1 of 20 positions: "
-                   "its skeleton is 3-4 px long and its own measured width (the speck threshold) reads ~0.6 of it")
 def test_no_dab_of_ink_one_width_across_survives_wherever_it_lies():
     rng = np.random.default_rng(0)
     dabs = []

@@ -63,7 +63,8 @@ RENDER_STEP_PX = 0.5
 # Ink more than this many artist's line widths thick is an area (its outline is drawn):
 # a doubled line is two widths thick, a bundle of three overlapping strokes about three.
 AREA_WIDTHS = 3.0
-# Lines shorter than this many widths are specks.
+# Lines shorter than this many widths (their own, or the new strokes' line width when
+# wider: a dot's own thickness reads less than the stroke that made it) are specks.
 SPECK_WIDTHS = 1.0
 # Corners: a turn sharper than this (radians) across chords this many widths long.
 CORNER_TURN = math.pi / 4
@@ -272,7 +273,10 @@ def consolidate_chains(
         rows, cols = np.round(pixels[:, 1]).astype(int), np.round(pixels[:, 0]).astype(int)
         # A centre pixel's depth is half the ink's thickness plus half a pixel.
         width = max(raster.pixel, (2.0 * float(np.median(depth[rows, cols])) - 1.0) * raster.pixel)
-        segments = fit_line(raster.to_user(pixels), closed, width, raster.pixel)
+        points = raster.to_user(pixels)
+        if polyline_length(points) < SPECK_WIDTHS * max(width, line_width):
+            continue  # a speck: no longer than one of the new strokes' lines is wide
+        segments = fit_line(points, closed, width, raster.pixel)
         if segments is None:
             continue
         who = owner[nearest.query(cubic_points(segments, 8))[1]]

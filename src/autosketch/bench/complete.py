@@ -45,6 +45,9 @@ def bench_complete(
         "guide_s": timings["guide"],
         "stage1_s": timings["stage1"],
         "stage2_s": timings["stage2"],
+        # Stage 2's cost against stage 1's (consolidation, every round and its sandbox run).
+        "stage2_per_stage1": round(timings["stage2"] / timings["stage1"], 3) if timings["stage1"] else None,
+        "consolidate_s": (result.report["stage2"].get("consolidation") or {}).get("seconds"),
         "strokes_final": len(result.sketch.generated_strokes),
         "peak_rss_mb": round(peak_rss_mb(), 1),
         "threads": torch.get_num_threads(),

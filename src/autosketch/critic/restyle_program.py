@@ -18,7 +18,7 @@ under the shape guard (``adjust.guard``: no line moves more than 1 % of the diag
   cornerness, keeping the corners a stroke may have and moving no part of a line more
   than ``DRIFT`` of the diagonal;
 - ``corners``: an angular input's corners (the finest ``simplify()`` tolerance that gives
-  a stroke the cornerness it takes from the input);
+  a stroke the cornerness it takes from the input strokes of its kind: closed or open);
 - ``roughen``: a trembling input's hand tremor;
 - ``width``, ``opacity``: quantile mapping onto the input's (each new stroke keeps its
   rank among the new strokes and takes the input's value at that rank);
@@ -42,6 +42,8 @@ ROUGH_TREMOR = 0.025  # % of the diagonal: input tremor above this is the hand's
 MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
 TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever the input
 STEADY_TREMOR = 0.01  # % of the diagonal: a trembling input's new strokes are first smoothed to this
+SHAPE_MIN_LENGTH = 0.045  # input strokes this fraction of the diagonal long are measured for corners: 9 samples
+# 0.5 % of the diagonal apart, the fewest the bench's shape statistics take
 CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is (the bench's noise floor)
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
 LAST_TOLERANCE = 0.01  # ... to this one (the guard's: what moves a line further is not a restyle),
@@ -72,6 +74,30 @@ def adjust_sketch(sketch):
 
     def turning(stroke):
         return stroke.curvature * stroke.length / diagonal
+
+    def closed(stroke):
+        return ((stroke.start[0] - stroke.end[0]) ** 2 + (stroke.start[1] - stroke.end[1]) ** 2) ** 0.5 <= target_width
+
+    def quantile(values, u):
+        ordered = sorted(values)
+        at = u * (len(ordered) - 1)
+        low = int(at)
+        high = min(low + 1, len(ordered) - 1)
+        return ordered[low] + (at - low) * (ordered[high] - ordered[low])
+
+    def corner_targets():
+        # Each new stroke takes corners from the input strokes of its kind, closed from
+        # closed and open from open (an input of smooth rings and angled lines gives a
+        # new ring no corners), by its rank in turning among the new strokes of that kind.
+        # None where the input has no stroke of that kind long enough to measure.
+        measured = [s for s in sketch.input_strokes() if s.length >= SHAPE_MIN_LENGTH * diagonal]
+        targets = {}
+        for kind in (False, True):
+            mine = sorted([s for s in sketch.new_strokes() if closed(s) == kind], key=turning)
+            theirs = [s.cornerness for s in measured if closed(s) == kind]
+            for rank, stroke in enumerate(mine):
+                targets[stroke] = min(1.0, quantile(theirs, (rank + 0.5) / len(mine))) if theirs else None
+        return targets
 
     def input_quantile(name, u):
         low, mid, high = profile[name + "_q25"], profile[name], profile[name + "_q75"]
@@ -111,8 +137,12 @@ def adjust_sketch(sketch):
         # Kinks go too, down to the cornerness each stroke takes from the input (the
         # corner step's quantile mapping, same ranks): corners in the input's range stay.
         strokes = sorted(sketch.new_strokes(), key=turning)
+        targets = corner_targets()
         for rank, stroke in enumerate(strokes):
-            angular = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes))) + CORNER_SLACK
+            target = targets[stroke]
+            if target is None:
+                target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes)))
+            angular = target + CORNER_SLACK
             spread = SMOOTH_WIDTH
             drawn = drawn_samples(stroke)
             keep = True  # the first pass keeps every corner (tremor makes none at its scale)
@@ -136,12 +166,10 @@ def adjust_sketch(sketch):
 
     def corners():
         # The strokes that turn the most take the values of the input's most angular
-        # strokes; each takes the finest simplify() tolerance that gives it that much (a
-        # stroke's cornerness comes in steps), else the most it gets.
-        strokes = sorted(sketch.new_strokes(), key=turning)
-        for rank, stroke in enumerate(strokes):
-            target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes)))
-            if target <= CORNER_SLACK or stroke.cornerness >= target - CORNER_SLACK:
+        # strokes of their kind; each takes the finest simplify() tolerance that gives it
+        # that much (a stroke's cornerness comes in steps), else the most it gets.
+        for stroke, target in corner_targets().items():
+            if target is None or target <= CORNER_SLACK or stroke.cornerness >= target - CORNER_SLACK:
                 continue
             original = stroke.points
             best, most = None, stroke.cornerness + CORNER_SLACK

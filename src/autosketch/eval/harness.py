@@ -42,12 +42,12 @@ from autosketch import __version__
 from autosketch.errors import AutosketchError, InputError
 from autosketch.eval.ablations import DEFAULT_CRITIC, NO_CRITIC, build_critic, check_ablations
 from autosketch.eval.cases import VARIANT_NAMES, Case, discover_cases
-from autosketch.eval.ink import ink_points, measured
+from autosketch.eval.ink import ink_points, ink_strokes
 from autosketch.eval.metrics import completion_scores, input_verbatim, nearest_distances, touch_tolerance
 from autosketch.eval.register import guide_shift
 from autosketch.eval.style_stats import DISTANCE_FLOORS, style_stats
 from autosketch.fileio import atomic_write_bytes
-from autosketch.sketch import Sketch
+from autosketch.sketch import Sketch, Stroke
 
 # The set-up every style variant runs with, and the plain run it is compared against.
 VARIANT_SETUP = "full"
@@ -171,29 +171,33 @@ def score_completion(partial: Sketch, heldout: Sketch | None, completion: Sketch
         ``style_new`` and ``style_input`` (``style_stats`` dicts).
     """
     diag = partial.viewbox.diagonal
-    kept = measured(partial.strokes)
+    kept = ink_strokes(partial)
     if heldout is not None:
         scores = completion_scores(partial, heldout, completion)
         strict = completion_scores(partial, heldout, completion, tau_frac=STRICT_TAU_FRAC)
         scores |= {f"{name}_strict": strict[name] for name in STRICT_SCORES}
-        held_ink = ink_points(measured(heldout.strokes), diag)
+        held_ink = ink_points(ink_strokes(heldout), diag)
         tol = touch_tolerance(kept, diag)
         scores["redraw_oracle"] = float(np.mean(nearest_distances(ink_points(kept, diag), held_ink) <= tol))
     else:
         scores = _scores_without_heldout(partial, completion)
-    new = measured(completion.generated_strokes) if completion.generated_strokes else []
-    scores["style_new"] = style_summary(new, diag)
+    scores["style_new"] = style_summary(new_ink_strokes(completion), diag)
     scores["style_input"] = style_summary(kept, diag)
     return scores
 
 
+def new_ink_strokes(completion: Sketch) -> list[Stroke]:
+    """The generated strokes of a completion as the scores read them (``ink.ink_strokes``)."""
+    return [s for s in ink_strokes(completion) if s.origin == "generated"]
+
+
 def _scores_without_heldout(partial: Sketch, completion: Sketch) -> dict[str, Any]:
     diag = partial.viewbox.diagonal
-    kept = measured(partial.strokes)
+    kept = ink_strokes(partial)
     tol = touch_tolerance(kept, diag)
-    completion_ink = ink_points(completion.strokes, diag)
+    completion_ink = ink_points(ink_strokes(completion), diag)
     input_ink = ink_points(kept, diag)
-    new = measured(completion.generated_strokes)
+    new = new_ink_strokes(completion)
     preserved = float(np.mean(nearest_distances(completion_ink, input_ink) <= tol)) if len(completion_ink) else 0.0
     redraw = float(np.mean(nearest_distances(input_ink, ink_points(new, diag)) <= tol)) if new else 0.0
     nan = float("nan")
@@ -227,7 +231,7 @@ def ink_chamfer(a: Sketch, b: Sketch) -> float:
     either has no new stroke of positive length.
     """
     diag = a.viewbox.diagonal
-    ink_a, ink_b = (ink_points(measured(s.generated_strokes), diag) for s in (a, b))
+    ink_a, ink_b = (ink_points(new_ink_strokes(s), diag) for s in (a, b))
     if not len(ink_a) or not len(ink_b):
         return float("nan")
     return float((nearest_distances(ink_b, ink_a).mean() + nearest_distances(ink_a, ink_b).mean()) / 2 / diag)

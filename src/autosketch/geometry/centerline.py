@@ -366,23 +366,26 @@ def _at_arc(path: np.ndarray, distance: float) -> np.ndarray:
     return path[min(int(np.searchsorted(arc, min(distance, arc[-1]))), len(path) - 1)]
 
 
-def _skeleton(mask: np.ndarray, line_width: float) -> np.ndarray:
-    """``skeletonize``'s one-pixel centre lines of ``mask``, or ``thin``'s for a piece of
-    ink where skeletonize's have more than a line width fewer pixels.
+def _skeleton(mask: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """One-pixel centre lines of ``mask``: ``skeletonize``'s, or ``thin``'s for a piece of ink
+    whose skeleton is shorter than half the piece's length (its area over its thickness).
 
     skeletonize (Zhang's thinning) can delete a two-pixel staircase whole, and a line of
     ink at 45 degrees thins to one on its way (scikit-image issue #6321): such a line
-    shrinks to a dot or loses half its length. Elsewhere the two agree within a pixel
-    or two, and skeletonize's is kept.
+    shrinks to a dot or loses half its length. ``thin`` keeps it, at about ten times the
+    cost, so it runs only on the pieces that need it.
     """
     skeleton = skeletonize(mask)
-    thinned = thin(mask)
     labels, count = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
-    lost = np.bincount(labels[thinned], minlength=count + 1) - np.bincount(labels[skeleton], minlength=count + 1)
-    pieces = np.nonzero(lost[1:] > line_width)[0] + 1
-    if len(pieces):
-        swap = np.isin(labels, pieces)
-        skeleton = np.where(swap, thinned, skeleton)
+    index = np.arange(1, count + 1)
+    area = ndimage.sum_labels(mask, labels, index)
+    thickness = np.maximum(2.0 * ndimage.maximum(depth, labels, index), 1.0)
+    kept = ndimage.sum_labels(skeleton, labels, index)
+    boxes = ndimage.find_objects(labels)
+    for number in index[kept < 0.5 * area / thickness]:
+        box = boxes[number - 1]
+        piece = labels[box] == number
+        skeleton[box] = np.where(piece, thin(piece), skeleton[box])
     return skeleton
 
 
@@ -406,8 +409,8 @@ def centre_lines(
     mask = np.asarray(mask, dtype=bool)
     if not mask.any():
         return []
-    skeleton = _skeleton(mask, line_width)
     radius = ndimage.distance_transform_edt(mask) if depth is None else depth
+    skeleton = _skeleton(mask, radius)
     graph, loops = _trace_branches(pixel_graph(skeleton))
     _merge_close_junctions(graph, radius)
     _prune_spurs(graph, mask, radius, line_width)
