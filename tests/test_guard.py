@@ -102,7 +102,7 @@ def test_a_program_that_deletes_everything_keeps_three_quarters_of_the_ink():
     assert record["deleted_share"] <= 0.25 + 1e-9
     # The budget is for the whole loop: once spent, a later round may delete nothing.
     guard = ShapeGuard(sketch)
-    _, first = _run(sketch, "for s in sketch.new_strokes():\n    s.remove()", guard)
+    _run(sketch, "for s in sketch.new_strokes():\n    s.remove()", guard)
     after, second = _run(done, "for s in sketch.new_strokes():\n    s.remove()", guard)
     assert second["deleted"] == [] and len(after.generated_strokes) == len(done.generated_strokes)
 

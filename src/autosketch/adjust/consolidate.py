@@ -107,11 +107,7 @@ class Raster:
 def line_width_of(chains: list[np.ndarray], widths: list[float]) -> float:
     """Length-weighted median width of the strokes (user units)."""
     lengths = np.array([ops.chain_length(c) for c in chains])
-    order = np.argsort(widths)
-    cumulative = np.cumsum(lengths[order])
-    if cumulative[-1] <= 0:
-        return float(np.median(widths))
-    return float(np.asarray(widths)[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
+    return _weighted_median(widths, lengths) if lengths.sum() > 0 else float(np.median(widths))
 
 
 def _dense(chain: np.ndarray, step: float) -> np.ndarray:
@@ -150,7 +146,7 @@ def _disk(radius: int) -> np.ndarray:
 def ink_mask(darkness: np.ndarray, opacity: float, line_width_px: float) -> np.ndarray:
     """Where the new strokes draw: (H, W) bool, seams narrower than a line closed."""
     mask = darkness >= INK_SHARE * opacity
-    radius = int(round(0.5 * line_width_px))
+    radius = round(0.5 * line_width_px)
     if radius >= 1:
         padded = np.pad(mask, radius + 1)
         mask = ndimage.binary_closing(padded, structure=_disk(radius))[radius + 1 : -radius - 1, radius + 1 : -radius - 1]
@@ -168,7 +164,7 @@ def outline_areas(mask: np.ndarray, depth: np.ndarray, artist_width_px: float) -
     if not core.any():
         return mask
     # The inside: everything deeper than one line width that belongs to an area's core.
-    grow = max(1, int(round((0.5 * AREA_WIDTHS - 1.0) * artist_width_px)))
+    grow = max(1, round((0.5 * AREA_WIDTHS - 1.0) * artist_width_px))
     inside = ndimage.binary_dilation(core, structure=_disk(grow)) & (depth > artist_width_px)
     return mask & ~inside
 
@@ -186,7 +182,7 @@ def fit_line(points: np.ndarray, closed: bool, width: float, pixel: float) -> np
     if closed:
         even[-1] = even[0]
     step = length / count
-    window = max(1, int(round(CORNER_WINDOW_WIDTHS * width / step)))
+    window = max(1, round(CORNER_WINDOW_WIDTHS * width / step))
     corners = ops.corner_samples(ops.gaussian_filter_line(even, pixel / step, closed), window, CORNER_TURN, closed)
     if closed and len(corners):  # open the ring at a corner: it is an end now, and stays put
         even = np.concatenate([np.roll(even[:-1], -corners[0], axis=0), even[corners[0] : corners[0] + 1]])

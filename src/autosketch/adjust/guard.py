@@ -7,7 +7,8 @@ the tolerance):
 
 - **moved away**: every sample of what the round made must lie within ``tolerance`` of
   where the new strokes were when stage 2 began (the *anchor*: the consolidated strokes)
-  or of an input line (a new line's end may be carried on to touch the input's);
+  or of an input line's ink (its centre line and half its width around it: a new line's
+  end may be carried on to touch the input's);
 - **moved off**: every sample of the stroke before the round must lie within
   ``tolerance`` of some new stroke after it, except where the round cut a piece away: a
   stretch at either end of the stroke (trimmed), a stretch between two new ends (cut
@@ -80,8 +81,11 @@ class ShapeGuard:
         self.tolerance = self.tolerance_frac * self.anchor.viewbox.diagonal
         self.step = self.tolerance / SAMPLES_PER_TOLERANCE
         new = [s for s in self.anchor.strokes if is_adjustable(s)]
-        allowed = _samples(new + list(self.anchor.input_strokes), self.step)
-        self._allowed = cKDTree(allowed) if len(allowed) else None
+        given = list(self.anchor.input_strokes)
+        anchor, lines = _samples(new, self.step), _samples(given, self.step)
+        self._anchor = cKDTree(anchor) if len(anchor) else None
+        self._lines = cKDTree(lines) if len(lines) else None
+        self._half_width = 0.5 * float(np.median([s.width for s in given])) if given else 0.0
         self.anchor_length = float(sum(s.length() for s in new))
 
     def check(self, before: Sketch, derived: list[list[Stroke]]) -> tuple[list[list[Stroke]], dict[str, Any]]:
@@ -116,7 +120,7 @@ class ShapeGuard:
         budget = self.max_deleted_share * self.anchor_length - self.deleted
         # Past the budget, the largest deletions come back first, until the rest fits.
         while losses and sum(losses.values()) > budget + 1e-9 * max(self.anchor_length, 1.0):
-            index = max(losses, key=losses.get)
+            index = max(losses, key=lambda i: losses[i])
             rolled.append({"stroke": index, "reason": "deleted too much", "deleted": _rounded(losses[index])})
             groups[index] = [_restored(originals[index], groups[index])]
             losses = self._losses(originals, groups)
@@ -145,7 +149,9 @@ class ShapeGuard:
             changed = [s for s in group if not (s is original or np.array_equal(s.segments, original.segments))]
             if not changed:
                 continue
-            away = float(np.max(_distances(_samples(changed, self.step), self._allowed)))
+            points = _samples(changed, self.step)
+            reach = np.minimum(_distances(points, self._anchor), _distances(points, self._lines) - self._half_width)
+            away = float(np.max(reach))
             points = original.resample(self.step)
             gaps = _distances(points, tree)
             off = 0.0

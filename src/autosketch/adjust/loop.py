@@ -3,8 +3,8 @@ until nothing changes.
 
 First stage 1's soup of short overlapping strokes is consolidated into the clean strokes
 an artist would have drawn (``adjust.consolidate``; both critics get its result). Then,
-each round, the critic sees the intermediate sketch (input strokes blue, new strokes black), its
-compacted SVG, the augmented prompt and the code skeleton; it lists the style
+each round, the critic sees the intermediate sketch (input strokes blue, new strokes
+black), its compacted SVG, the augmented prompt and the code skeleton; it lists the style
 differences and completes the skeleton; the code runs in the sandbox and may change only
 generated strokes. A round whose critic or code fails is recorded and, when a fallback
 critic is given (the analytic one), that critic's program is run instead. After each
@@ -47,8 +47,8 @@ class Stage2Config:
     settle: float = 0.03  # stop once no style measure of the new strokes moves by more than this share
     consolidate: bool = True  # redraw stage 1's strokes as clean centre-line strokes before the first round
     # The shape guard: a new stroke may move at most this fraction of the canvas diagonal
-    # from where stage 2 found it (the bench's strict F1 radius: what moves less is still
-    # "the same line" there) ...
+    # from where stage 2 found it: the most a restyle moves a line (the straightening and
+    # steadying tolerance; about half a line width of 72-unit icon art) ...
     guard_tolerance: float = 0.01
     # ... and the whole loop may delete at most this share of the new strokes' ink (an
     # abstraction may drop details; three quarters of what stage 1 drew stay).

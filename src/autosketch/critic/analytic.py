@@ -18,7 +18,7 @@ from autosketch.sketch import Sketch
 from autosketch.style import StyleProfile, compare_profiles, describe_profile
 
 # The program's steps in the order it runs them (``restyle_program.STEPS``).
-STEP_ORDER = ("meet", "smooth", "corners", "roughen", "width", "opacity", "color")
+STEP_ORDER = ("smooth", "corners", "meet", "roughen", "width", "opacity", "color")
 # The program's text: this module's sibling, read once.
 PROGRAM_SOURCE = resources.files("autosketch.critic").joinpath("restyle_program.py").read_text(encoding="utf-8")
 

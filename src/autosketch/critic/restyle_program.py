@@ -12,13 +12,13 @@ one stroke per drawn line), so it has nothing to chain, cut or drop. Its steps, 
 order, each only for strokes that are clearly off (so that rounds converge), and each
 under the shape guard (``adjust.guard``: no line moves more than 1 % of the diagonal):
 
-- ``meet``: an end that stops just short of an input line, heading at it, is carried on
-  straight to touch it (stage 1 keeps new ink clear of the input's lines);
-- ``smooth``: stage 1's kinks and tremor are smoothed down to the input's steadiness and
-  cornerness, keeping the corners a stroke may have and moving no part of a line more
-  than ``DRIFT`` of the diagonal;
+- ``smooth``: tremor is smoothed down to the input's steadiness, keeping every corner
+  (unless the input draws none) and moving no part of a line more than ``DRIFT`` of the
+  diagonal;
 - ``corners``: an angular input's corners (the finest ``simplify()`` tolerance that gives
   a stroke the cornerness it takes from the input strokes of its kind: closed or open);
+- ``meet``: after those (a straight bridge, not simplified again), an end that stops just short of an input line, heading at it, is carried on
+  straight to touch it (stage 1 keeps new ink clear of the input's lines);
 - ``roughen``: a trembling input's hand tremor;
 - ``width``, ``opacity``: quantile mapping onto the input's (each new stroke keeps its
   rank among the new strokes and takes the input's value at that rank);
@@ -26,10 +26,11 @@ under the shape guard (``adjust.guard``: no line moves more than 1 % of the diag
 """
 
 # Which steps run (the critic appends its own ``STEPS = (...)`` line for each round).
-STEPS = ("meet", "smooth", "corners", "roughen", "width", "opacity", "color")
+STEPS = ("smooth", "corners", "meet", "roughen", "width", "opacity", "color")
 
-MEET_REACH = 0.02  # an end this fraction of the diagonal (plus a width) short of an input line: twice
-# stage 1's guide clearance (1.5 % of the canvas side, about 1.06 % of the diagonal) ...
+MEET_REACH = 0.02  # an end this fraction of the diagonal (plus a width) short of an input line: twice the
+# shape guard's tolerance, the longest bridge whose middle stays within it of the end or of the input's ink,
+# and more than stage 1's guide clearance (1.5 % of the canvas side, about 1.06 % of the diagonal) ...
 MEET_HEADING = 0.9  # ... heading at it (direction cosine; a turn gentler than a corner) is carried on to it
 MEET_MIN_WIDTHS = 4.0  # strokes shorter than this many widths (a speck and a bit) are not carried on
 SMOOTH_ROUNDS = 6  # smoothing passes at most, each a Gaussian of a width on the canvas ...
@@ -37,7 +38,7 @@ SMOOTH_GROWTH = 1.5  # ... this factor wider than the last
 SMOOTH_WIDTH = 0.05  # smoothing Gaussian ~ a tenth of this fraction of the diagonal
 DRIFT = 0.01  # smoothing may move no part of a line further than this fraction of the diagonal (the guard's)
 MAX_DRIFT_SAMPLES = 2000  # points along a stroke where that is checked, at most
-KEEP_TURN = 0.6  # radians: a corner turning more than this survives smoothing (unless the stroke has too many)
+KEEP_TURN = 0.6  # radians: a corner turning more than this survives smoothing
 ROUGH_TREMOR = 0.025  # % of the diagonal: input tremor above this is the hand's, and is copied
 MARGIN = 1.3  # a stroke is changed only when it is this far off the input (so rounds converge)
 TREMOR_FLOOR = 0.005  # % of the diagonal: tremor below this is steady whatever the input
@@ -53,7 +54,7 @@ SEED_PRIMES = (7919, 104729)  # roughen() is seeded from where a stroke starts (
 
 def adjust_sketch(sketch):
     profile = sketch.input_profile
-    x0, y0, width, height = sketch.canvas
+    _, _, width, height = sketch.canvas
     diagonal = (width * width + height * height) ** 0.5
     target_width = profile["width"]
 
@@ -131,37 +132,35 @@ def adjust_sketch(sketch):
                 stroke.points = points + bridge if at_end else bridge[::-1] + points
 
     def smooth():
-        # Steadiness: smooth away kinks and tremor down to a steady line (or the input's
-        # own tremor, when lower); a trembling input's tremor is added back by roughen().
+        # Steadiness: smooth away tremor down to a steady line (or the input's own tremor,
+        # when lower); a trembling input's tremor is added back by roughen(). Corners stay
+        # where and as sharp as they are (consolidated strokes' corners are drawn ones),
+        # unless the input strokes of a stroke's kind draw none: then they are rounded too.
         steady = MARGIN * min(profile["tremor"], STEADY_TREMOR) + TREMOR_FLOOR
-        # Kinks go too, down to the cornerness each stroke takes from the input (the
-        # corner step's quantile mapping, same ranks): corners in the input's range stay.
-        strokes = sorted(sketch.new_strokes(), key=turning)
         targets = corner_targets()
-        for rank, stroke in enumerate(strokes):
+        everyone = sorted(sketch.new_strokes(), key=turning)
+        for rank, stroke in enumerate(everyone):
             target = targets[stroke]
             if target is None:
-                target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(strokes)))
-            angular = target + CORNER_SLACK
+                target = min(1.0, input_quantile("cornerness", (rank + 0.5) / len(everyone)))
+            round_input = target <= CORNER_SLACK
             spread = SMOOTH_WIDTH
             drawn = drawn_samples(stroke)
-            keep = True  # the first pass keeps every corner (tremor makes none at its scale)
-            for _ in range(SMOOTH_ROUNDS):
-                sharp = stroke.cornerness > angular
-                if stroke.tremor <= steady and not sharp:
+            for attempt in range(SMOOTH_ROUNDS):
+                if stroke.tremor <= steady and not (round_input and stroke.cornerness > CORNER_SLACK):
                     break
                 # smooth() scales with the stroke's length; keep the Gaussian's width on
-                # the canvas, widening it for stubborn kinks. Later passes smooth through
-                # the corners of a stroke that has more than it takes from the input.
+                # the canvas, widening it for stubborn tremor or corners. The first pass
+                # keeps every corner (tremor makes none at its scale); later ones round
+                # them where the input draws none.
                 before = stroke.points
                 strength = min(1.0, spread * diagonal / max(stroke.length, 1e-9))
-                stroke.smooth(strength, corners=KEEP_TURN if keep or not sharp else None)
-                # Smoothing is for kinks and tremor, not for the shape: a pass that pulls
+                stroke.smooth(strength, corners=None if round_input and attempt else KEEP_TURN)
+                # Smoothing is for tremor and kinks, not for the shape: a pass that pulls
                 # the line off what was drawn is undone.
                 if stroke.distance(drawn) > DRIFT * diagonal:
                     stroke.points = before
                     break
-                keep = False
                 spread *= SMOOTH_GROWTH
 
     def corners():
