@@ -154,9 +154,13 @@ def test_new_strokes_follow_faint_curvy_and_jittery_inputs(variant):
 
 
 # One completion's median cornerness is mostly its seed's: the median of a few strokes of
-# which some have corners. On the bicycle's straight variant four seeds give 0.51, 0, 0.37
-# and 0 (its plain partial: 0.28, 0, 0, 0), a spread larger than the move the straight
-# variant makes in the input (+0.05). So the straight check compares means over seeds.
+# which some have corners, a spread larger than the move a straight variant makes in its
+# input. So the straight check compares means over seeds. It runs on the cat: its missing
+# strokes (back, belly, legs, tail) bend, and straightening gives the artist's own held-out
+# strokes corners too (bench/score.py's variant_svg on heldout.svg moves their median
+# cornerness by about +0.2). The bicycle's missing strokes are straight lines (frame,
+# handlebars): the same straightening moves the artist's own by 0.00, so no faithful
+# completion follows it there.
 SEEDS = (0, 1, 2, 3)
 
 
@@ -171,7 +175,7 @@ def _seed_mean_cornerness(folder, partial_svg):
 @pytest.mark.slow
 @needs_bench
 def test_new_strokes_follow_straight_inputs_over_seeds():
-    folder = BENCH / "qd_bicycle"
+    folder = BENCH / "qd_cat"
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
     input_move = _stats(straight.strokes, straight).cornerness - _stats(plain.strokes, plain).cornerness
     new_move = _seed_mean_cornerness(folder, folder / "variants" / "partial_straight.svg") - _seed_mean_cornerness(

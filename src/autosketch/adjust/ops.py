@@ -41,6 +41,9 @@ ROUGHEN_KNOT_STEPS = 2
 ROUGHEN_MAX_GAIN = 8.0
 # Newton refinements of the sample parameters in each fitted segment.
 FIT_ITERATIONS = 4
+# A corner turns at least this share of its turn across chords half as long (a curve
+# turns half as much there, a corner as much): between the two.
+CORNER_SHARPNESS = 0.75
 # Ends closer than this fraction of the length make a closed stroke (smoothed around).
 CLOSED_TOLERANCE = 1e-9
 
@@ -165,18 +168,18 @@ def corner_samples(points: np.ndarray, window: int, turn: float, closed: bool) -
     and to ``window`` samples ahead; a corner turns more than ``turn`` radians and is the
     sharpest sample within ``window`` of it. A curve of radius R turns only about
     ``window * step / R`` across the chords, and a small jog (two opposite turns) less
-    than its offset over the window, so neither reads as a corner.
+    than its offset over the window, so neither reads as a corner. A tight curve (a small
+    ring) may turn that much, but it turns in proportion to the chords' length: a corner
+    also turns at least ``CORNER_SHARPNESS`` of its turn across chords half as long.
     """
     n = len(points) - 1 if closed else len(points)
     if window < 1 or (not closed and n < 2 * window + 1):
         return np.zeros(0, dtype=int)
     ring = points[:n]
     index = np.arange(n) if closed else np.arange(window, n - window)
-    here = ring[index % n]
-    back = here - ring[(index - window) % n]
-    ahead = ring[(index + window) % n] - here
-    angle = np.abs(np.mod(np.arctan2(ahead[:, 1], ahead[:, 0]) - np.arctan2(back[:, 1], back[:, 0]) + np.pi,
-                          2 * np.pi) - np.pi)
+    angle = _turn_across(ring, index, window)
+    half = _turn_across(ring, index, max(1, window // 2))
+    angle = np.where(half >= CORNER_SHARPNESS * angle, angle, 0.0)
     picked: list[int] = []
     for k in np.argsort(-angle, kind="stable"):
         if angle[k] <= turn:
@@ -187,6 +190,16 @@ def corner_samples(points: np.ndarray, window: int, turn: float, closed: bool) -
         if not picked or gaps.min() > window:
             picked.append(int(index[k]))
     return np.sort(np.array(picked, dtype=int))
+
+
+def _turn_across(ring: np.ndarray, index: np.ndarray, window: int) -> np.ndarray:
+    """The angle between the chords ``window`` samples back and ahead of each sample of ``index``."""
+    n = len(ring)
+    here = ring[index % n]
+    back = here - ring[(index - window) % n]
+    ahead = ring[(index + window) % n] - here
+    return np.abs(np.mod(np.arctan2(ahead[:, 1], ahead[:, 0]) - np.arctan2(back[:, 1], back[:, 0]) + np.pi,
+                         2 * np.pi) - np.pi)
 
 
 def gaussian_filter_line(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
