@@ -47,8 +47,9 @@ SHAPE_MIN_LENGTH = 0.045  # input strokes this fraction of the diagonal long are
 # 0.5 % of the diagonal apart, the fewest the bench's shape statistics take
 CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is (the bench's noise floor)
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
-LAST_TOLERANCE = 0.01  # ... to this one (the guard's: what moves a line further is not a restyle),
+LAST_TOLERANCE = 0.01  # ... to this one (the guard's; the pieces are then centred on the line, moving it half that),
 TOLERANCE_STEP = 1.35  # ... each this factor coarser
+STRADDLE_PARALLEL = 0.05  # two pieces turning less than this (sine of the turn) meet at their corner moved across
 SEED_PRIMES = (7919, 104729)  # roughen() is seeded from where a stroke starts (a later round repeats it)
 
 
@@ -183,7 +184,59 @@ def adjust_sketch(sketch):
                     break
                 tolerance *= TOLERANCE_STEP
             if best is not None:
+                drawn = drawn_samples(stroke)
                 stroke.simplify(best)
+                straddle(stroke, drawn)
+
+    def straddle(stroke, drawn):
+        # simplify() keeps its corners on the line and lays its straight pieces inside the
+        # curves (chords): each piece moves across by half the gap between it and the line
+        # it replaced, so that line runs through the pieces, no part of it more than half
+        # the tolerance away, and the corners turn as much as before.
+        points = stroke.points
+        corners = [points[k] for k in range(0, len(points), 3)]
+        if len(corners) < 3:
+            return
+        pieces = []  # [start, unit direction, unit normal, length, lowest side, highest side]
+        for a, b in zip(corners, corners[1:]):
+            dx, dy = b[0] - a[0], b[1] - a[1]
+            norm = max((dx * dx + dy * dy) ** 0.5, 1e-12)
+            pieces.append([a, (dx / norm, dy / norm), (-dy / norm, dx / norm), norm, 0.0, 0.0])
+        for px, py in drawn:
+            best, owner = None, pieces[0]
+            for piece in pieces:
+                (ax, ay), (ux, uy), length = piece[0], piece[1], piece[3]
+                along = min(length, max(0.0, (px - ax) * ux + (py - ay) * uy))
+                gap = (px - ax - along * ux) ** 2 + (py - ay - along * uy) ** 2
+                if best is None or gap < best:
+                    best, owner = gap, piece
+            side = (px - owner[0][0]) * owner[2][0] + (py - owner[0][1]) * owner[2][1]
+            owner[4], owner[5] = min(owner[4], side), max(owner[5], side)
+        offsets = [0.5 * (piece[4] + piece[5]) for piece in pieces]
+        moved = [corners[0]]
+        for k in range(1, len(corners) - 1):
+            moved.append(meeting(pieces[k - 1], offsets[k - 1], pieces[k], offsets[k], corners[k]))
+        if closed(stroke):
+            moved[0] = meeting(pieces[-1], offsets[-1], pieces[0], offsets[0], corners[0])
+            moved.append(moved[0])
+        else:
+            moved.append(corners[-1])
+        line = [moved[0]]
+        for a, b in zip(moved, moved[1:]):
+            line.extend([(a[0] + (b[0] - a[0]) / 3, a[1] + (b[1] - a[1]) / 3),
+                         (a[0] + 2 * (b[0] - a[0]) / 3, a[1] + 2 * (b[1] - a[1]) / 3), b])
+        stroke.points = line
+
+    def meeting(first, first_offset, second, second_offset, corner):
+        # Where the two pieces, each moved across by its offset, cross (near ``corner``).
+        (n1x, n1y), (n2x, n2y) = first[2], second[2]
+        c1 = (first[0][0] * n1x + first[0][1] * n1y) + first_offset
+        c2 = (second[0][0] * n2x + second[0][1] * n2y) + second_offset
+        det = n1x * n2y - n1y * n2x
+        if abs(det) < STRADDLE_PARALLEL:
+            shift = 0.5 * (first_offset + second_offset)
+            return (corner[0] + shift * 0.5 * (n1x + n2x), corner[1] + shift * 0.5 * (n1y + n2y))
+        return ((c1 * n2y - c2 * n1y) / det, (n1x * c2 - n2x * c1) / det)
 
     def roughen():
         # Tremor: the input's lines tremble; give the steadier new ones the same tremor.
