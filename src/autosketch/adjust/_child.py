@@ -23,6 +23,7 @@ import ast
 import json
 import sys
 from os import _exit, close, write
+from types import CodeType, FunctionType
 
 import numpy as np
 
@@ -109,6 +110,22 @@ def describe(exc: BaseException) -> str:
         return f"memory limit exceeded (MemoryError{where})"
     message = _one_line(str(exc))
     return f"{type(exc).__name__}{where}: {message}" if message else f"{type(exc).__name__}{where}"
+
+
+def entry_point(namespace: dict, compiled: CodeType) -> FunctionType:
+    """The function the code's own ``def adjust_sketch`` made, once its module body ran.
+
+    A second wall behind ``validate_source`` (which refuses every other binding of the
+    name): whatever else ended up under the name is refused, never called.
+
+    Raises:
+        AdjustmentError: the name is bound to anything but that function.
+    """
+    made = [c for c in compiled.co_consts if isinstance(c, CodeType) and c.co_name == ENTRY_POINT]
+    entry = namespace.get(ENTRY_POINT)
+    if len(made) != 1 or not isinstance(entry, FunctionType) or entry.__code__ is not made[0]:
+        raise AdjustmentError(f"{ENTRY_POINT} was rebound while the code was defined; only its def may bind it")
+    return entry
 
 
 def _load_profile_fn(spec: str | None, canvas: list[float]):
@@ -210,7 +227,10 @@ def main(host_pid: int) -> None:
     guard.armed = True
     try:
         exec(compiled, namespace)  # noqa: S102 - validated code, restricted builtins, locked down
-        namespace[ENTRY_POINT](sketch)  # type: ignore[operator]
+        guard.armed = False  # entry_point reads __code__, an audited attribute; no untrusted code runs in it
+        entry = entry_point(namespace, compiled)
+        guard.armed = True
+        entry(sketch)
     except BaseException as exc:  # noqa: BLE001 - whatever untrusted code raises is reported
         guard.armed = False
         error = describe(exc)

@@ -6,7 +6,13 @@ The first of the sandbox's walls (``adjust.sandbox`` has the others). Code passe
 - it parses, is at most ``MAX_SOURCE_CHARS`` long, ``MAX_NODES`` nodes and ``MAX_DEPTH``
   levels deep;
 - its top level is one ``def adjust_sketch(sketch):`` (one plain positional parameter,
-  no decorator), plus at most a docstring and assignments of literal constants;
+  no decorator), plus at most a docstring and assignments of literal constants; nothing
+  the module body evaluates (values, annotations, defaults, decorators) can run code:
+  values are literals and annotations are type hints (``_is_type_hint``), everywhere
+  (defaults of nested functions and lambdas are evaluated when ``adjust_sketch`` runs,
+  like the rest of its body, so they may be any allowed expression);
+- ``adjust_sketch`` is bound by its ``def`` only: no assignment, walrus, loop target,
+  parameter, handler name or nested function rebinds it;
 - every node is of an allowed type (``ALLOWED_NODES``): no import, class, global /
   nonlocal, with, match, async, yield or ``except*``; lambdas, nested helper functions,
   comprehensions, generator expressions and try / except are allowed;
@@ -147,15 +153,67 @@ def _check_node(node: ast.AST) -> None:
         _check_identifier(node, node.arg, "parameter")
     elif isinstance(node, ast.keyword):
         _check_identifier(node, node.arg, "keyword")
-    elif isinstance(node, (ast.FunctionDef, ast.Lambda)):
-        if isinstance(node, ast.FunctionDef):
-            _check_identifier(node, node.name, "function name")
-            if node.decorator_list:
-                raise _reject(node, "decorators are not allowed")
+    elif isinstance(node, ast.FunctionDef):
+        _check_identifier(node, node.name, "function name")
+        if node.decorator_list:
+            raise _reject(node, "decorators are not allowed")
+        _check_annotations(node)
+    elif isinstance(node, ast.AnnAssign):
+        _check_annotation(node.annotation)
     elif isinstance(node, ast.ExceptHandler):
         _check_identifier(node, node.name, "name")
     elif isinstance(node, ast.comprehension) and node.is_async:
         raise _reject(node.target, "async comprehensions are not allowed")
+
+
+def _check_entry_binding(node: ast.AST) -> None:
+    """Refuse ``node`` if it binds the entry point's name (only its top-level ``def`` may)."""
+    if isinstance(node, ast.Name) and not isinstance(node.ctx, ast.Load):
+        bound = node.id  # assignment, walrus, for / comprehension target, del
+    elif isinstance(node, ast.arg):
+        bound = node.arg
+    elif isinstance(node, ast.ExceptHandler):
+        bound = node.name
+    else:
+        return
+    if bound == ENTRY_POINT:
+        raise _reject(node, f"{ENTRY_POINT} must not be reassigned (only its def may bind the name)")
+
+
+def _is_type_hint(node: ast.AST | None) -> bool:
+    """True for an annotation that names types and computes nothing.
+
+    A name, a constant (``None``, a string), and subscripts, ``|`` unions and tuples of
+    those (``list[tuple[float, float]]``, ``int | None``): evaluating one looks names up
+    and subscripts builtin types, which calls no code the program wrote.
+    """
+    if node is None or isinstance(node, (ast.Name, ast.Constant)):
+        return True
+    if isinstance(node, ast.Subscript):
+        return _is_type_hint(node.value) and _is_type_hint(node.slice)
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.BitOr):
+        return _is_type_hint(node.left) and _is_type_hint(node.right)
+    if isinstance(node, (ast.Tuple, ast.List)):
+        return all(_is_type_hint(e) for e in node.elts)
+    return False
+
+
+def _check_annotation(node: ast.AST | None) -> None:
+    if not _is_type_hint(node):
+        raise _reject(
+            node,
+            "annotations must be plain type hints (a name, a string, list[float], int | None): "
+            "they are evaluated as the code is defined",
+        )
+
+
+def _check_annotations(node: ast.FunctionDef) -> None:
+    """Every parameter and return annotation of ``node`` is a plain type hint."""
+    args = node.args
+    for arg in args.posonlyargs + args.args + args.kwonlyargs + [args.vararg, args.kwarg]:
+        if arg is not None:
+            _check_annotation(arg.annotation)
+    _check_annotation(node.returns)
 
 
 def _is_literal(node: ast.AST) -> bool:
@@ -171,11 +229,19 @@ def _is_literal(node: ast.AST) -> bool:
 
 
 def _check_top_level(tree: ast.Module) -> None:
-    entry = [n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == ENTRY_POINT]
-    if not entry:
+    """The module body only defines: one entry point, a docstring, literal constants.
+
+    ``_check_node`` has already held every annotation to ``_is_type_hint`` and refused
+    decorators; here nothing but the ``def`` may bind the entry point, every value the
+    module body evaluates must be a literal, and the entry point takes no defaults.
+    """
+    entry = [n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == ENTRY_POINT]
+    if not entry or entry[0] not in tree.body:
         raise _reject(None, f"the code does not define {ENTRY_POINT}(sketch) at its top level")
     if len(entry) > 1:
         raise _reject(entry[1], f"{ENTRY_POINT} is defined more than once")
+    for node in ast.walk(tree):
+        _check_entry_binding(node)
     for node in tree.body:
         if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
             continue  # a docstring or a stray string
@@ -184,12 +250,10 @@ def _check_top_level(tree: ast.Module) -> None:
         if isinstance(node, ast.FunctionDef):
             raise _reject(node, f"only {ENTRY_POINT} may be defined at the top level; define '{node.name}' inside it")
         if isinstance(node, ast.Assign) and all(isinstance(t, ast.Name) for t in node.targets):
-            if any(t.id == ENTRY_POINT for t in node.targets):  # type: ignore[attr-defined]
-                raise _reject(node, f"{ENTRY_POINT} must not be reassigned")
             if _is_literal(node.value):
                 continue
         if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.value is not None:
-            if node.target.id != ENTRY_POINT and _is_literal(node.value):
+            if _is_literal(node.value):
                 continue
         raise _reject(
             node,

@@ -1,0 +1,100 @@
+"""Issue 15's stage-2 sandbox findings, one regression test (or a few) per finding.
+
+7: a program's segment budget; 9: nothing the module body evaluates runs code; 12: jail
+folders are cleaned up after signals and swept at the next start; 13: a child's death is
+named truthfully.
+"""
+
+from __future__ import annotations
+
+import textwrap
+
+import numpy as np
+import pytest
+
+from autosketch.adjust import _child
+from autosketch.adjust.sandbox import run_adjustment
+from autosketch.adjust.validate import CODE_FILENAME, code_globals, validate_source
+from autosketch.errors import AdjustmentError, AdjustmentRejected
+from autosketch.sketch import Sketch, Stroke, ViewBox
+
+PROFILE = {"width": 2.0, "opacity": 1.0}
+# Short limits keep the sandbox runs fast (the defaults are 10 s and 512 MB).
+FAST = {"time_limit_s": 3.0, "memory_limit_mb": 128}
+
+
+def body(text: str) -> str:
+    """``text`` as the body of adjust_sketch."""
+    return "def adjust_sketch(sketch):\n" + textwrap.indent(textwrap.dedent(text).strip("\n"), "    ") + "\n"
+
+
+@pytest.fixture(scope="module")
+def sketch() -> Sketch:
+    """A 100 x 100 canvas, two input lines and two new ones."""
+    lines = [((10.0, 10.0), (90.0, 10.0)), ((10.0, 20.0), (10.0, 90.0))]
+    strokes = [Stroke.from_polyline(np.array([a, b]), width=2.0, origin="input") for a, b in lines]
+    new = [Stroke.from_polyline(np.array([(30.0, 50.0), (80.0, 50.0)]), width=3.0),
+           Stroke.from_polyline(np.array([(30.0, 70.0), (60.0, 80.0), (80.0, 70.0)]), width=3.0)]  # fmt: skip
+    return Sketch(ViewBox(0.0, 0.0, 100.0, 100.0), strokes).with_generated(new)
+
+
+# --- 9: annotations, walrus and defaults cannot run code while the module is defined --
+
+BYPASSES = [
+    ("module-annotation", "x: print('ran') = 1\n" + body("pass")),
+    ("walrus-in-annotation", "x: (adjust_sketch := lambda s: s.log('hijacked')) = 1\n" + body("pass")),
+    ("walrus-in-value", "x = (adjust_sketch := 1)\n" + body("pass")),
+    ("parameter-annotation", "def adjust_sketch(sketch: print('x')):\n    pass\n"),
+    ("return-annotation", "def adjust_sketch(sketch) -> print('x'):\n    pass\n"),
+    ("nested-annotation", body("def helper(a: print('x')):\n    pass")),
+    ("nested-return-annotation", body("def helper(a) -> sketch.log('x'):\n    pass")),
+    ("local-annotation", body("y: print('x') = 1")),
+    ("lambda-default-at-top", "f = lambda s=print('x'): s\n" + body("pass")),
+    ("entry-default", "def adjust_sketch(sketch=print('x')):\n    pass\n"),
+    ("kwonly-default", "def adjust_sketch(sketch, *, a=print('x')):\n    pass\n"),
+    ("decorator", "@print\n" + body("pass")),
+    ("class-body", "class C:\n    print('x')\n" + body("pass")),
+    ("walrus-rebinds-entry", body("(adjust_sketch := 1)")),
+    ("for-rebinds-entry", body("for adjust_sketch in range(1):\n    pass")),
+    ("parameter-named-entry", body("f = lambda adjust_sketch: 1")),
+    ("nested-def-named-entry", body("def adjust_sketch(s):\n    pass")),
+    ("only-nested-entry", "def outer(sketch):\n    def adjust_sketch(s):\n        pass\n"),
+    ("handler-named-entry", body("try:\n    pass\nexcept ValueError as adjust_sketch:\n    pass")),
+]
+
+
+@pytest.mark.parametrize("code", [case[1] for case in BYPASSES], ids=[case[0] for case in BYPASSES])
+def test_the_validator_refuses_code_that_runs_as_the_module_is_defined(code):
+    with pytest.raises(AdjustmentRejected):
+        validate_source(code)
+
+
+def test_an_annotation_hijack_never_reaches_the_child(sketch):
+    outcome = run_adjustment(BYPASSES[1][1], sketch, PROFILE, **FAST)
+    assert outcome.error.startswith("rejected: line 1, col 5: annotations must be plain type hints"), outcome.error
+    assert outcome.sketch is sketch and outcome.isolation == ()
+
+
+def test_type_hints_and_nested_defaults_are_still_allowed(sketch):
+    code = (
+        "LIMIT: float = 0.5\nNAMES: tuple[str, ...] = ('a',)\n"
+        "def adjust_sketch(sketch: 'AdjustableSketch') -> None:\n"
+        "    def widen(stroke, factor: float = LIMIT * 4) -> list[float] | None:\n"
+        "        stroke.width = stroke.width * factor\n"
+        "    for stroke in sketch.new_strokes():\n"
+        "        scale = lambda s, f=stroke.width: f\n"
+        "        widen(stroke)\n"
+    )
+    outcome = run_adjustment(code, sketch, PROFILE, **FAST)
+    assert outcome.error is None and outcome.changed, outcome.error
+    assert [s.width for s in outcome.sketch.generated_strokes] == [6.0, 6.0]
+
+
+def test_the_child_calls_only_the_function_its_def_made():
+    compiled = compile(validate_source(body("pass")), CODE_FILENAME, "exec", dont_inherit=True)
+    namespace = code_globals(lambda text: None)
+    exec(compiled, namespace)  # noqa: S102 - our own code
+    assert _child.entry_point(namespace, compiled) is namespace["adjust_sketch"]
+    namespace["adjust_sketch"] = lambda sketch: None
+    with pytest.raises(AdjustmentError, match="adjust_sketch was rebound"):
+        _child.entry_point(namespace, compiled)
