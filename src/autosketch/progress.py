@@ -11,7 +11,7 @@ from autosketch.errors import InputError
 from autosketch.fileio import atomic_write_bytes
 from autosketch.raster.preview import render_sketch
 from autosketch.sketch import Sketch
-from autosketch.svg import svg_text
+from autosketch.svg import svg_bytes
 
 # Frames of the animation: longer side in pixels, and display time per frame.
 GIF_SIZE = 320
@@ -32,7 +32,7 @@ class ProgressRecorder:
 
     def add(self, step: int, sketch: Sketch) -> None:
         """Record the sketch as it is at ``step``."""
-        atomic_write_bytes(self.folder / f"frame_{step:04d}.svg", svg_text(sketch).encode("utf-8"))
+        atomic_write_bytes(self.folder / f"frame_{step:04d}.svg", svg_bytes(sketch))
         self.frames.append(render_sketch(sketch, GIF_SIZE, generated_color=HIGHLIGHT))
 
     def finish(self) -> Path | None:

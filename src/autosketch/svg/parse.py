@@ -25,6 +25,7 @@ from autosketch.svg import shapes, units
 from autosketch.svg.limits import ReadLimits
 from autosketch.svg.render_tree import UID_ATTRIBUTE, ShapeFacts, prepare
 from autosketch.svg.safe_xml import read_document
+from autosketch.svg.write import check_writable
 
 # Size of an SVG without viewBox or usable width/height (the CSS default object size).
 DEFAULT_WIDTH, DEFAULT_HEIGHT = 300.0, 150.0
@@ -58,6 +59,8 @@ def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(
     """
     document = read_document(source, limits)
     name = document.name
+    svg_source = SVGSource(document.text, document.encoding)
+    check_writable(svg_source, name)  # before the expensive work: refuse now what cannot be written
     viewbox = root_viewbox(document.root, limits, name)
     text, facts = prepare(document.root, viewbox)
     with svgelements_boundary(name, "the document"):
@@ -75,7 +78,7 @@ def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(
             f"{name} has no stroked paths to complete; draw at least one stroke "
             "(a path, line or polyline with a stroke colour and a width above 0)."
         )
-    return Sketch(viewbox, tuple(strokes), tuple(fills), SVGSource(document.text, document.encoding))
+    return Sketch(viewbox, tuple(strokes), tuple(fills), svg_source)
 
 
 @contextmanager
@@ -106,7 +109,7 @@ def root_viewbox(root, limits: ReadLimits, name: str) -> ViewBox:
             return ViewBox(*values)
         raise SVGParseError(
             f"{name} has an invalid viewBox {raw!r}; it must be four numbers 'x y width height' "
-            f"with a width and height of at least {MIN_SIZE:g}, each within ±{limits.max_abs_coordinate:g}."
+            f"with a width and height of at least {units.exact(MIN_SIZE)}, each within ±{units.exact(limits.max_abs_coordinate)}."
         )
     width = _length_px(root.get("width"), limits) or DEFAULT_WIDTH
     height = _length_px(root.get("height"), limits) or DEFAULT_HEIGHT
@@ -143,7 +146,7 @@ def _read_shape(
         if not (math.isfinite(width) and width <= limits.max_abs_coordinate):
             raise SVGParseError(
                 f"{name}: {facts.label} has an absurd stroke width "
-                f"{width:g} user units; fix or remove that element."
+                f"{units.exact(width)} user units; fix or remove that element."
             )
         if width > 0 and opacity > 0:
             origin = "generated" if facts.generated else "input"
@@ -179,7 +182,7 @@ def _check_coordinates(chains: list[np.ndarray], limits: ReadLimits, name: str, 
         largest = float(np.abs(chain).max())
         if largest > limits.max_abs_coordinate:
             raise SVGParseError(
-                f"{name}: {label} has a coordinate of {largest:g}, beyond ±{limits.max_abs_coordinate:g} "
+                f"{name}: {label} has a coordinate of {units.exact(largest)}, beyond ±{units.exact(limits.max_abs_coordinate)} "
                 "user units (ReadLimits.max_abs_coordinate); fix or remove that element."
             )
 

@@ -26,12 +26,20 @@ from autosketch.svg.names import SVG_NS
 
 # Accepted root tags: the SVG namespace, or a hand-written ``<svg>`` with no namespace.
 ROOT_TAGS = (f"{{{SVG_NS}}}svg", "svg")
+# How messages name a sketch's document when the writer has no file name for it.
+SOURCE_NAME = "the sketch's source document"
 
 _FEED_CHARS = 1 << 16  # characters per parser feed, so a limit stops parsing early
 _PATH_ATTRIBUTES = ("d", "points")
 _PATH_TOKEN = re.compile(r"[A-Za-z]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _XML_DECLARATION = re.compile(r"""^\s*<\?xml[^>]*?encoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
 _POSITION_SUFFIX = re.compile(r": line \d+, column \d+$")
+# Characters no XML document may contain that expat does not reject in a str: it stops at
+# a NUL, and a lone surrogate cannot even be handed to it (UnicodeEncodeError).
+_NOT_XML_CHARACTER = re.compile("[\x00\ud800-\udfff]")
+# Bytes searched for the XML declaration: it must come first, and its longest legal form
+# (version, a long encoding name, standalone, spaces) fits well within this.
+_DECLARATION_BYTES = 512
 
 # Byte-order marks, longest first; the BOM is kept in the text as U+FEFF.
 _BOMS = (
@@ -41,6 +49,13 @@ _BOMS = (
     (codecs.BOM_UTF16_LE, "utf-16-le"),
     (codecs.BOM_UTF16_BE, "utf-16-be"),
 )
+# Without a BOM, a document in these encodings shows itself by its first code unit
+# (XML 1.0 Appendix F), which must be "<" or white space; UTF-32 first, as its "<" (3C 00 00
+# 00 in little-endian) also starts like UTF-16-LE.
+_WIDE_ENCODINGS = (("utf-32-le", 4), ("utf-32-be", 4), ("utf-16-le", 2), ("utf-16-be", 2))
+_FIRST_CHARACTERS = frozenset("< \t\r\n")
+# Python codecs that strip a BOM when decoding or add one when encoding -> BOM-free forms.
+_BOM_FREE = {"utf-8-sig": "utf-8", "utf-16": "utf-16-be", "utf-32": "utf-32-be"}
 # Magic numbers of files people pass by mistake: (prefix, what it is).
 _NOT_SVG = (
     (b"\x89PNG", "a PNG image"),
@@ -90,6 +105,8 @@ def read_document(source: str | os.PathLike | bytes, limits: ReadLimits) -> Docu
         name = "the SVG text"
         _check_size(len(source.encode("utf-8", "surrogatepass")), limits, name)
         text, encoding = source, _codec(_declared_encoding(source) or "utf-8", name)
+        check_characters(text, name)
+        _check_encodable(text, encoding, name)
     elif isinstance(source, (str, os.PathLike)):
         name = os.fspath(source)
         if isinstance(name, bytes):
@@ -129,36 +146,110 @@ def _declared_encoding(text: str) -> str | None:
 
 
 def _decode(data: bytes, name: str) -> tuple[str, str]:
-    """Bytes -> (text, codec), following the BOM, then the XML declaration, else UTF-8."""
+    """Bytes -> (text, codec) such that ``text.encode(codec) == data``.
+
+    The encoding is the BOM's, else the one the first character reveals (XML 1.0
+    Appendix F: UTF-16 and UTF-32 without a BOM), else the declared one, else UTF-8.
+    """
     if not data.strip():
         raise SVGParseError(f"{name} is empty; expected an SVG document.")
     for magic, what in _NOT_SVG:
         if data.startswith(magic):
             raise SVGParseError(f"{name} is {what}, not an SVG document.")
-    encoding = next((enc for bom, enc in _BOMS if data.startswith(bom)), None)
-    if encoding is None and data.startswith(b"<\x00?\x00"):
-        encoding = "utf-16-le"
-    elif encoding is None and data.startswith(b"\x00<\x00?"):
-        encoding = "utf-16-be"
-    elif encoding is None:
-        declared = _declared_encoding(data[:512].decode("latin-1"))
-        encoding = declared or "utf-8"
-    encoding = _codec(encoding, name)
+    encoding = next((enc for bom, enc in _BOMS if data.startswith(bom)), None) or _sniff_wide(data)
+    declared = None
+    if encoding is None:
+        declared = _declared_encoding(data[:_DECLARATION_BYTES].decode("latin-1"))
+    codec = _codec(encoding or declared or "utf-8", name)
+    text = _decode_with(data, codec, name)
+    if declared is not None and _declared_encoding(text) != declared:
+        raise SVGParseError(
+            f"{name} declares encoding {declared!r}, but its bytes do not read as {declared} "
+            "(the declaration itself comes out garbled); fix the declaration or save the file as UTF-8."
+        )
+    check_characters(text, name)
+    _check_round_trip(text, data, codec, name)
+    return text, codec
+
+
+def _sniff_wide(data: bytes) -> str | None:
+    """UTF-32 or UTF-16 without a BOM, told by the first character ("<" or a space)."""
+    for encoding, unit in _WIDE_ENCODINGS:
+        head = data[:unit]
+        if len(head) == unit and head.decode(encoding, "replace") in _FIRST_CHARACTERS:
+            return encoding
+    return None
+
+
+def _decode_with(data: bytes, codec: str, name: str) -> str:
+    """``data`` decoded with ``codec``; a codec that is not a character encoding is refused."""
     try:
-        text = data.decode(encoding)
+        return data.decode(codec)
     except UnicodeDecodeError as exc:
         raise SVGParseError(
-            f"{name} is not valid {encoding} text (bad byte at offset {exc.start}); is it really an SVG file?"
+            f"{name} is not valid {codec} text (bad byte at offset {exc.start}); is it really an SVG file?"
         ) from exc
-    return text, encoding
+    except LookupError as exc:  # bytes-to-bytes or text-to-text codecs: base64, zlib, rot13...
+        raise SVGParseError(
+            f"{name} declares encoding {codec!r}, which is not a character encoding; save the file as UTF-8."
+        ) from exc
+    except ValueError as exc:  # UnicodeError from codecs such as punycode and idna
+        raise SVGParseError(f"{name} is not valid {codec} text ({exc}); save the file as UTF-8.") from exc
+
+
+def _check_round_trip(text: str, data: bytes, codec: str, name: str) -> None:
+    """Refuse a codec that would not give back the file's own bytes (it could not be kept verbatim)."""
+    try:
+        same = text.encode(codec) == data
+    except (LookupError, ValueError):
+        same = False
+    if not same:
+        raise SVGParseError(
+            f"{name}: encoding {codec!r} does not give back the file's own bytes from its text, so the "
+            "drawing could not be written back unchanged; save the file as UTF-8."
+        )
+
+
+def _check_encodable(text: str, codec: str, name: str) -> None:
+    """Refuse document text that its declared encoding cannot write (and read back) as it is."""
+    try:
+        same = text.encode(codec).decode(codec) == text
+    except (LookupError, ValueError):
+        same = False
+    if not same:
+        raise SVGParseError(
+            f"{name} declares encoding {codec!r}, which cannot write this text back unchanged; "
+            "declare UTF-8 instead."
+        )
+
+
+def check_characters(text: str, name: str) -> None:
+    """Refuse NUL and lone surrogates: not XML characters, and expat misreads them in a str."""
+    match = _NOT_XML_CHARACTER.search(text)
+    if match is None:
+        return
+    line = text.count("\n", 0, match.start()) + 1
+    column = match.start() - (text.rfind("\n", 0, match.start()) + 1) + 1
+    what = "a NUL character" if match.group() == "\x00" else f"a lone surrogate U+{ord(match.group()):04X}"
+    hint = " (a binary file, or UTF-16 that is not marked as such?)" if match.group() == "\x00" else ""
+    raise SVGParseError(
+        f"{name} contains {what} at line {line}, column {column}, which XML does not allow{hint}; "
+        "remove it or save the file as UTF-8."
+    )
 
 
 def _codec(encoding: str, name: str) -> str:
-    """Python's name for ``encoding``."""
+    """Python's name for ``encoding``; BOM-handling codecs become their BOM-free forms.
+
+    The text keeps a BOM as U+FEFF, so the codec must neither strip nor add one: "UTF-8-SIG"
+    reads as UTF-8, and a "UTF-16"/"UTF-32" declaration (whose bytes were not recognised by
+    a BOM or by ``_sniff_wide``) as the big-endian form RFC 2781 assumes without a BOM.
+    """
     try:
-        return codecs.lookup(encoding).name
+        codec = codecs.lookup(encoding).name
     except LookupError as exc:
         raise SVGParseError(f"{name} declares an unknown encoding {encoding!r}; save it as UTF-8.") from exc
+    return _BOM_FREE.get(codec, codec)
 
 
 class _CheckingTreeBuilder(ET.TreeBuilder):
@@ -241,14 +332,15 @@ def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1]
 
 
-def locate_root_end(text: str) -> tuple[int, bool, str]:
+def locate_root_end(text: str, name: str = SOURCE_NAME) -> tuple[int, bool, str]:
     """Where the root element of ``text`` closes: (offset, self_closing, qualified name).
 
     ``offset`` is the character index of the root's end tag ``</svg>``, or of the "/>"
     of a self-closing root. The text is parsed with entity declarations refused.
 
     Raises:
-        SVGParseError: the text is not well-formed XML or declares entities.
+        SVGParseError: the text is not well-formed XML or declares entities (``name``
+            says which document, in the message).
     """
     parser = xml.parsers.expat.ParserCreate()
     state = {"depth": 0, "end": None, "name": None}
@@ -263,8 +355,8 @@ def locate_root_end(text: str) -> tuple[int, bool, str]:
         if state["depth"] == 0:
             state["end"] = parser.CurrentByteIndex
 
-    def refuse_entity(name, *_args):
-        raise SVGParseError(f"the sketch's source document declares the XML entity {name!r}; refusing it.")
+    def refuse_entity(entity, *_args):
+        raise SVGParseError(f"{name} declares the XML entity {entity!r}; refusing it.")
 
     parser.StartElementHandler = on_start
     parser.EndElementHandler = on_end
@@ -274,7 +366,7 @@ def locate_root_end(text: str) -> tuple[int, bool, str]:
         parser.Parse(text, True)
     except xml.parsers.expat.ExpatError as exc:
         raise SVGParseError(
-            f"the sketch's source document is malformed XML at line {exc.lineno}, column {exc.offset + 1}."
+            f"{name} is malformed XML at line {exc.lineno}, column {exc.offset + 1}."
         ) from exc
     raw = text.encode("utf-8", "surrogatepass")
     end = state["end"]
@@ -282,5 +374,5 @@ def locate_root_end(text: str) -> tuple[int, bool, str]:
     if raw.startswith(b"</", end):
         return offset, False, state["name"]
     if not text.startswith("/>", offset - 2):
-        raise SVGParseError("cannot find the end of the sketch's source document's root element.")
+        raise SVGParseError(f"cannot find where the root element of {name} ends, to insert the new strokes.")
     return offset - 2, True, state["name"]

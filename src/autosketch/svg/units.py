@@ -16,6 +16,16 @@ _WIDTH = re.compile(rf"^\s*({_NUMBER})\s*(px|pt|pc|mm|cm|in|em|ex|%)?\s*$")
 _UNIT_INTERVAL = re.compile(rf"^\s*({_NUMBER})\s*(%)?\s*$")
 
 
+def exact(value: float) -> str:
+    """``value`` in the fewest digits that read back as exactly it: 10000001, 0.1, 1e+300.
+
+    Messages compare a value with a limit, so neither may be rounded ("1e+07, beyond
+    ±1e+07" for 10000001 was false on its face).
+    """
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
 def absolute_px(value: str | None) -> float | None:
     """An absolute length ("12", "3cm") in px, or None (missing, relative, invalid)."""
     match = _ABSOLUTE.match(value) if value is not None else None

@@ -4,23 +4,34 @@ With a source document, the output is its text with ONE group of the new strokes
 (``element_index is None``) inserted right before the root's closing tag; everything
 else is untouched, so a completed sketch can be completed again (a second group
 follows the first). Without one, a fresh document holds the fills and input strokes,
-then the generated group. Files are written atomically (temp file + ``os.replace``).
+then the generated group. ``svg_bytes`` encodes the document in the source's encoding,
+keeping the source's own bytes around the group; ``check_writable`` proves at read time
+that this is possible. Files are written atomically (temp file + ``os.replace``).
 """
 
 from __future__ import annotations
 
 import os
 
-from autosketch.errors import InputError
+import numpy as np
+
+from autosketch.errors import InputError, SVGParseError
 from autosketch.fileio import atomic_write_bytes
-from autosketch.sketch import FilledShape, Sketch, Stroke
+from autosketch.sketch import FilledShape, Sketch, Stroke, SVGSource
 from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE, SVG_NS
-from autosketch.svg.safe_xml import locate_root_end
+from autosketch.svg.safe_xml import SOURCE_NAME, locate_root_end
 
 GROUP_OPEN = (
     f'<g xmlns="{SVG_NS}" {GENERATED_ATTRIBUTE}="{GENERATED_VALUE}" fill="none" '
     'stroke-linecap="round" stroke-linejoin="round">'
 )
+# What check_writable inserts to prove a document writable: a stroke whose path has every
+# character the writer emits (digits, "-", ".", the commands, hex colour digits, opacity).
+_SAMPLE_STROKE = Stroke(
+    np.array([[[-0.125, 3.5], [6.75, 8.25], [9.0, -2.5], [4.0, 1.0]]]),
+    width=0.5, opacity=0.5, color=(0.67, 0.8, 0.93), origin="generated",
+)
+_SAMPLE_PRECISION = 3
 
 
 def svg_text(sketch: Sketch, *, precision: int = 3) -> str:
@@ -30,31 +41,34 @@ def svg_text(sketch: Sketch, *, precision: int = 3) -> str:
         ValueError: a new stroke (``element_index is None``) has origin "input" while the
             sketch has a source document: only generated strokes can be added to it.
     """
-    if precision < 0:
-        raise InputError(f"precision must be >= 0, got {precision}")
     if sketch.source is None:
-        return _fresh_document(sketch, precision)
-    new = [s for s in sketch.strokes if s.element_index is None]
-    for stroke in new:
-        if stroke.origin != "generated":
-            raise ValueError(
-                f"cannot add {stroke!r} to the source document: only strokes with origin 'generated' can be "
-                "added (use Sketch.with_generated)"
-            )
-    text = sketch.source.text
-    if not new:
-        return text
-    offset, self_closing, root_name = locate_root_end(text)
-    group = _group(new, precision)
-    if self_closing:
-        return f"{text[:offset]}>{group}</{root_name}>{text[offset + 2:]}"
-    return f"{text[:offset]}{group}{text[offset:]}"
+        return _fresh_document(sketch, _checked_precision(precision))
+    return "".join(_pieces(sketch, precision))
+
+
+def svg_bytes(sketch: Sketch, *, precision: int = 3) -> bytes:
+    """``svg_text(sketch)`` as bytes in the source's encoding (UTF-8 without a source).
+
+    Every byte of the source outside the inserted group is the source file's own byte:
+    the pieces around the group are encoded on their own (``check_writable`` proved at
+    read time that they encode back to the original bytes).
+
+    Raises:
+        InputError: the text cannot be encoded (only for a source not proved writable).
+    """
+    if sketch.source is None:
+        return _fresh_document(sketch, _checked_precision(precision)).encode("utf-8")
+    encoding = sketch.source.encoding
+    try:
+        return _encode(_pieces(sketch, precision), encoding)
+    except (LookupError, ValueError) as exc:
+        raise InputError(f"the sketch's text cannot be encoded as {encoding}: {exc}") from exc
 
 
 def write_svg(
     sketch: Sketch, path: str | os.PathLike, *, precision: int = 3, protect: str | os.PathLike | None = None
 ) -> None:
-    """Write ``svg_text(sketch)`` to ``path`` atomically, in the source's encoding.
+    """Write ``svg_bytes(sketch)`` to ``path`` atomically, in the source's encoding.
 
     Args:
         protect: a path that must not be overwritten, normally the input file the
@@ -65,12 +79,70 @@ def write_svg(
         InputError: ``path`` is the protected file, or it cannot be written (the
             destination is then untouched and no temporary file is left).
     """
-    encoding = sketch.source.encoding if sketch.source is not None else "utf-8"
+    atomic_write_bytes(path, svg_bytes(sketch, precision=precision), protect=protect)
+
+
+def check_writable(source: SVGSource, name: str) -> None:
+    """Prove that a group can be inserted into ``source`` keeping every original byte.
+
+    Checks that the root's end can be found, that the text split there encodes to the
+    same bytes as the whole text, and that the output with a sample group decodes back
+    to the intended text (no codec state leaks across the pieces).
+
+    Raises:
+        SVGParseError: the document could not be written back that way.
+    """
+    text, encoding = source.text, source.encoding
+    pieces = _insert(text, _group([_SAMPLE_STROKE], _SAMPLE_PRECISION), name)
+    before, _, after = pieces
+    original = (before, text[len(before) : len(text) - len(after)], after)
     try:
-        data = svg_text(sketch, precision=precision).encode(encoding)
-    except UnicodeEncodeError as exc:
-        raise InputError(f"the sketch's text cannot be encoded as {encoding}: {exc}") from exc
-    atomic_write_bytes(path, data, protect=protect)
+        kept = _encode(original, encoding) == text.encode(encoding)
+        readable = kept and _encode(pieces, encoding).decode(encoding) == "".join(pieces)
+    except (LookupError, ValueError):
+        readable = False
+    if not readable:
+        raise SVGParseError(
+            f"{name}: its encoding {encoding!r} cannot carry the new strokes while keeping the file's own "
+            "bytes; save the file as UTF-8."
+        )
+
+
+def _checked_precision(precision: int) -> int:
+    if precision < 0:
+        raise InputError(f"precision must be >= 0, got {precision}")
+    return precision
+
+
+def _pieces(sketch: Sketch, precision: int) -> tuple[str, str, str]:
+    """(source text before, inserted text, source text after) for the new strokes."""
+    precision = _checked_precision(precision)
+    new = [s for s in sketch.strokes if s.element_index is None]
+    for stroke in new:
+        if stroke.origin != "generated":
+            raise ValueError(
+                f"cannot add {stroke!r} to the source document: only strokes with origin 'generated' can be "
+                "added (use Sketch.with_generated)"
+            )
+    text = sketch.source.text
+    if not new:
+        return text, "", ""
+    return _insert(text, _group(new, precision))
+
+
+def _insert(text: str, group: str, name: str = SOURCE_NAME) -> tuple[str, str, str]:
+    """``text`` split where ``group`` goes, just before the root closes: (before, inserted, after).
+
+    A self-closing root ``<svg .../>`` loses its "/>" to ``>group</svg>``.
+    """
+    offset, self_closing, root_name = locate_root_end(text, name)
+    if self_closing:
+        return text[:offset], f">{group}</{root_name}>", text[offset + 2 :]
+    return text[:offset], group, text[offset:]
+
+
+def _encode(pieces: tuple[str, ...], encoding: str) -> bytes:
+    return b"".join(piece.encode(encoding) for piece in pieces)
 
 
 def _group(strokes: list[Stroke], precision: int) -> str:
