@@ -7,12 +7,15 @@ named truthfully.
 
 from __future__ import annotations
 
+import json
+import signal
 import textwrap
 
 import numpy as np
 import pytest
 
-from autosketch.adjust import _child
+from autosketch.adjust import _child, sandbox
+from autosketch.adjust.api import sketch_payload
 from autosketch.adjust.sandbox import run_adjustment
 from autosketch.adjust.validate import CODE_FILENAME, code_globals, validate_source
 from autosketch.errors import AdjustmentError, AdjustmentRejected
@@ -98,3 +101,58 @@ def test_the_child_calls_only_the_function_its_def_made():
     namespace["adjust_sketch"] = lambda sketch: None
     with pytest.raises(AdjustmentError, match="adjust_sketch was rebound"):
         _child.entry_point(namespace, compiled)
+
+
+# --- 13: a child's death is named as it is ---------------------------------------------
+
+# A million nested map() iterators: next() recurses through them in C, past the C
+# stack (Python's recursion limit does not count C frames), and the child segfaults.
+SEGFAULT = body("x = [1.0]\nfor i in range(1000000):\n    x = map(abs, x)\nprint(list(x))")
+
+
+def test_a_segfault_is_named_with_its_line_and_no_limit_is_blamed(sketch):
+    outcome = run_adjustment(SEGFAULT, sketch, PROFILE, **FAST)
+    assert outcome.error == "the sandbox process crashed: SIGSEGV (Segmentation fault) at line 5 of the adjustment"
+    assert outcome.sketch is sketch
+
+
+@pytest.mark.parametrize(
+    ("signal_number", "expected"),
+    [
+        (signal.SIGXCPU, "CPU time limit exceeded: the adjustment used more than its 3 s"),
+        (signal.SIGKILL, "killed by SIGKILL from outside the sandbox (the system's out-of-memory killer? "
+                         "the adjustment may use 128 MB)"),
+        (signal.SIGBUS, "the sandbox process crashed: SIGBUS (Bus error)"),
+        (signal.SIGABRT, "the sandbox process crashed: SIGABRT (Aborted)"),
+    ],
+)
+def test_only_the_limit_signals_mention_limits(signal_number, expected):
+    run = sandbox._ChildRun(-signal_number, b"", b"", False, False)
+    message = sandbox._death(run, FAST["time_limit_s"], FAST["memory_limit_mb"])
+    assert expected in message
+    if signal_number not in (signal.SIGXCPU, signal.SIGKILL):
+        assert "limit" not in message and "memory" not in message
+
+
+def test_an_error_whose_message_cannot_be_printed_is_still_the_codes_error(sketch):
+    outcome = run_adjustment(body("raise ValueError(10 ** 5000)"), sketch, PROFILE, **FAST)
+    assert outcome.error == "ValueError at line 2: (its message cannot be shown: ValueError)"
+
+
+def test_a_child_that_fails_itself_says_why_in_its_last_stderr_line(sketch, tmp_path):
+    request = {"code": body("pass"), "payload": sketch_payload(sketch, PROFILE), "limits": {}}
+    run = sandbox._run_child(sandbox.child_command(), json.dumps(request).encode(), 5.0, str(tmp_path))
+    assert run.returncode == 1
+    message = sandbox._death(run, 5.0, 128)
+    assert message == "the sandbox process exited with status 1 without a result: KeyError: 'memory_mb'"
+
+
+def test_a_quoted_stderr_line_is_escaped_and_cut():
+    hostile = "Traceback...\nOSError: \u202egnp.exe \x1b[2J\x9b" + "x" * 500 + "\n\n"
+    run = sandbox._ChildRun(1, b"", hostile.encode(), False, False)
+    message = sandbox._death(run, 3.0, 128)
+    assert message.startswith("the sandbox process exited with status 1 without a result: OSError: ")
+    assert "\\u202egnp.exe \\x1b[2J\\x9bxxx" in message and message.endswith("...")
+    assert message.isprintable() and len(message) < 60 + sandbox.MAX_SHOWN_CHARS
+    silent = sandbox._death(sandbox._ChildRun(1, b"", b"", False, False), 3.0, 128)
+    assert silent == "the sandbox process exited with status 1 without a result (it wrote nothing to stderr)"

@@ -20,6 +20,7 @@ Any attempt the audit hook refused fails the run, even if the code caught the er
 from __future__ import annotations
 
 import ast
+import faulthandler
 import json
 import sys
 from os import _exit, close, write
@@ -102,14 +103,33 @@ def _user_line(exc: BaseException) -> int | None:
     return line
 
 
+def _message(exc: BaseException) -> str:
+    """``str(exc)`` in one line, or why it cannot be shown (the code's own values may refuse ``str``)."""
+    try:
+        return _one_line(str(exc))
+    except Exception as inner:  # noqa: BLE001 - e.g. ValueError(10**5000), a list nested 10**5 deep
+        return f"(its message cannot be shown: {type(inner).__name__})"
+
+
 def describe(exc: BaseException) -> str:
     """One line saying what went wrong in the adjustment code, and where."""
     line = _user_line(exc)
     where = f" at line {line}" if line is not None else ""
     if isinstance(exc, MemoryError):
         return f"memory limit exceeded (MemoryError{where})"
-    message = _one_line(str(exc))
+    message = _message(exc)
     return f"{type(exc).__name__}{where}: {message}" if message else f"{type(exc).__name__}{where}"
+
+
+def _die(exc: BaseException) -> None:
+    """End the process after a failure of the child itself: its one-line cause on fd 2, status 1.
+
+    (``sys.stderr`` is a sink while untrusted code runs, so a traceback would vanish; the
+    host quotes this line.)
+    """
+    line = f"{type(exc).__name__}: {_message(exc)}"
+    write(2, ("\n" + line + "\n").encode("utf-8", "backslashreplace"))
+    _exit(1)
 
 
 def entry_point(namespace: dict, compiled: CodeType) -> FunctionType:
@@ -183,8 +203,23 @@ def warm_up(profile_fn, consolidate: bool = False) -> None:
 
 
 def main(host_pid: int) -> None:
-    """Run the request on stdin; ``host_pid`` is the process that started this one."""
+    """Run the request on stdin; ``host_pid`` is the process that started this one.
+
+    Any failure of the child's own (not the code's, which is reported as a result) ends
+    it with status 1 and its cause as the last line of stderr (``_die``).
+    """
+    try:
+        _serve(host_pid)
+    except BaseException as exc:  # noqa: BLE001 - reported on fd 2, then the process ends
+        _die(exc)
+
+
+def _serve(host_pid: int) -> None:
+    """``main``'s work: steps 1 to 6 of the module docstring."""
     confine.die_with_parent(host_pid)
+    # A crash (SIGSEGV: the C stack overflowed in deeply nested iterators...) prints the
+    # Python stack to fd 2, so the host can name the line of the code it happened in.
+    faulthandler.enable(file=sys.__stderr__)
     np.seterr(all="ignore")  # the API checks finiteness itself; warnings would print
     import warnings
 

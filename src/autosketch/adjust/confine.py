@@ -118,6 +118,7 @@ def die_with_parent(host_pid: int) -> None:
     """Have the kernel kill this process when the host process (``host_pid``) goes away."""
     _prctl(_PR_SET_PDEATHSIG, _SIGKILL)
     if os.getppid() != host_pid:  # the host is already gone (we were re-parented)
+        os.write(2, f"\nthe host process {host_pid} is gone; nothing to run for\n".encode())
         os._exit(1)
 
 

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import selectors
 import shutil
 import signal
@@ -46,7 +47,7 @@ from pathlib import Path
 from typing import Any
 
 from autosketch.adjust.api import DEFAULT_MAX_STROKES, assemble, derived_strokes, sketch_payload
-from autosketch.adjust.validate import validate_source
+from autosketch.adjust.validate import CODE_FILENAME, validate_source
 from autosketch.errors import AdjustmentError, AdjustmentRejected, InputError
 from autosketch.sketch import Sketch, Stroke
 
@@ -54,6 +55,13 @@ from autosketch.sketch import Sketch, Stroke
 MAX_RESULT_BYTES = 64 * 1024 * 1024
 # The child's stderr is kept up to this many bytes (only for a crash's last line).
 MAX_STDERR_BYTES = 64 * 1024
+# Longest line quoted from the child (its stderr's last line, its error message): one
+# terminal line's worth of cause and then some, never a screenful.
+MAX_SHOWN_CHARS = 200
+# Longest error line taken from the child's result: the child's own cap on the code's
+# message (``adjust._child.MAX_ERROR_CHARS``, 300) with room for what it puts around it
+# (exception name, line, "blocked: the code tried ...").
+MAX_ERROR_CHARS = 400
 # The marker before the child's JSON result (``adjust._child.RESULT_MARKER``).
 RESULT_MARKER = b"AUTOSKETCH-ADJUST-RESULT\n"
 # Longest accepted time limit, seconds.
@@ -198,6 +206,47 @@ def _run_child(command: list[str], data: bytes, timeout: float, cwd: str) -> _Ch
     return _ChildRun(returncode, bytes(out), bytes(err), timed_out, overflow)
 
 
+def shown(text: str, limit: int = MAX_SHOWN_CHARS) -> str:
+    """``text`` as one printable line: whitespace runs become one space, other characters
+    that are not printable (control, bidi, ...) backslash escapes, cut to ``limit``."""
+    flat = " ".join(text.split())
+    escaped = "".join(c if c.isprintable() else ascii(c)[1:-1] for c in flat)
+    return escaped if len(escaped) <= limit else escaped[: limit - 3] + "..."
+
+
+def _last_line(stderr: bytes) -> str | None:
+    """The last non-blank line of the child's stderr, escaped and cut (``shown``); None if none."""
+    lines = [line for line in stderr.decode("utf-8", "replace").splitlines() if line.strip()]
+    return shown(lines[-1]) if lines else None
+
+
+def _code_line(stderr: bytes) -> int | None:
+    """The line of the adjustment code a crash happened in (faulthandler's innermost frame there)."""
+    found = re.search(rb'File "' + re.escape(CODE_FILENAME.encode()) + rb'", line (\d+)', stderr)
+    return int(found.group(1)) if found else None
+
+
+def _signal_death(number: int, stderr: bytes, time_limit_s: float, memory_limit_mb: float) -> str:
+    """Why a child killed by signal ``number`` died, naming the signal as it is."""
+    try:
+        name = signal.Signals(number).name
+    except ValueError:
+        name = f"signal {number}"
+    if number == signal.SIGXCPU:
+        return f"CPU time limit exceeded: the adjustment used more than its {time_limit_s:g} s and was stopped"
+    if number == signal.SIGXFSZ:
+        return "stopped: the adjustment tried to write a file"
+    if number == signal.SIGKILL:
+        # The host kills on time-outs and overflows itself (reported before this), and
+        # RLIMIT_AS makes allocations fail with MemoryError; a SIGKILL from elsewhere is
+        # most likely the system's out-of-memory killer.
+        return (f"the sandbox process was killed by SIGKILL from outside the sandbox (the system's "
+                f"out-of-memory killer? the adjustment may use {memory_limit_mb:g} MB)")
+    line = _code_line(stderr)
+    where = f" at line {line} of the adjustment" if line is not None else ""
+    return f"the sandbox process crashed: {name} ({signal.strsignal(number) or 'no description'}){where}"
+
+
 def _death(run: _ChildRun, time_limit_s: float, memory_limit_mb: float) -> str:
     """Why a child ended without a result, in one line."""
     if run.timed_out:
@@ -206,19 +255,10 @@ def _death(run: _ChildRun, time_limit_s: float, memory_limit_mb: float) -> str:
         return f"stopped: the sandbox wrote more than {MAX_RESULT_BYTES // (1024 * 1024)} MB of output"
     code = run.returncode
     if code is not None and code < 0:
-        number = -code
-        try:
-            name = signal.Signals(number).name
-        except ValueError:
-            name = f"signal {number}"
-        if number == signal.SIGXCPU:
-            return f"CPU time limit exceeded: the adjustment used more than its {time_limit_s:g} s and was stopped"
-        if number == signal.SIGXFSZ:
-            return "stopped: the adjustment tried to write a file"
-        return f"the sandbox process was killed by {name} (CPU or memory limit of {memory_limit_mb:g} MB?)"
-    lines = run.stderr.decode("utf-8", "replace").strip().splitlines()
-    last = f": {' '.join(lines[-1].split())[:200]}" if lines else ""
-    return f"the sandbox process exited with status {code} without a result{last}"
+        return _signal_death(-code, run.stderr, time_limit_s, memory_limit_mb)
+    last = _last_line(run.stderr)
+    why = f": {last}" if last else " (it wrote nothing to stderr)"
+    return f"the sandbox process exited with status {code} without a result{why}"
 
 
 def _parse(run: _ChildRun) -> dict[str, Any] | None:
@@ -321,7 +361,7 @@ def run_adjustment(
         return outcome(_death(run, time_limit_s, memory_limit_mb))
     isolation = _strings(message.get("isolation"), 32)
     if not message["ok"]:
-        error = " ".join(str(message.get("error") or "the adjustment failed").split())[:400]
+        error = shown(str(message.get("error") or "the adjustment failed"), MAX_ERROR_CHARS)
         return outcome(error, log=_strings(message.get("log")), isolation=isolation)
     result = message.get("result")
     log = _strings(result.get("log")) if isinstance(result, dict) else []
