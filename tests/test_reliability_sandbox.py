@@ -8,8 +8,14 @@ named truthfully.
 from __future__ import annotations
 
 import json
+import os
 import signal
+import subprocess
+import sys
+import tempfile
 import textwrap
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -156,3 +162,109 @@ def test_a_quoted_stderr_line_is_escaped_and_cut():
     assert message.isprintable() and len(message) < 60 + sandbox.MAX_SHOWN_CHARS
     silent = sandbox._death(sandbox._ChildRun(1, b"", b"", False, False), 3.0, 128)
     assert silent == "the sandbox process exited with status 1 without a result (it wrote nothing to stderr)"
+
+
+# --- 12: jails are removed on signals and swept when a killed host left them --------------
+
+HOST = """
+import sys, threading
+import numpy as np
+from autosketch.adjust.sandbox import run_adjustment
+from autosketch.sketch import Sketch, Stroke, ViewBox
+
+line = Stroke.from_polyline(np.array([(10.0, 10.0), (90.0, 10.0)]))
+sketch = Sketch(ViewBox(0, 0, 100, 100), [line]).with_generated([line])
+forever = "def adjust_sketch(sketch):\\n    while True:\\n        pass\\n"
+if sys.argv[1] == "thread":  # the run in a daemon thread; the main thread ends meanwhile
+    threading.Thread(target=run_adjustment, args=(forever, sketch, {}), daemon=True).start()
+    sys.stdin.readline()
+else:
+    run_adjustment(forever, sketch, {}, time_limit_s=60)
+"""
+# How long a host may take to import the package and make its jail (a loaded machine).
+HOST_START_S = 30.0
+
+
+def jails(folder) -> list:
+    return sorted(p for p in folder.iterdir() if p.name.startswith(sandbox.JAIL_PREFIX))
+
+
+def start_host(tmp_path, mode: str) -> subprocess.Popen:
+    """A host process running a program that never ends, once its jail exists in ``tmp_path``."""
+    script = tmp_path / "host.py"
+    script.write_text(HOST)
+    env = {**os.environ, "TMPDIR": str(tmp_path)}
+    host = subprocess.Popen([sys.executable, str(script), mode], env=env, stdin=subprocess.PIPE)
+    deadline = time.monotonic() + HOST_START_S
+    while not jails(tmp_path):
+        assert host.poll() is None and time.monotonic() < deadline, "the host never started its child"
+        time.sleep(0.05)
+    return host
+
+
+@pytest.mark.parametrize("number", [signal.SIGTERM, signal.SIGHUP], ids=["SIGTERM", "SIGHUP"])
+def test_a_signal_mid_run_removes_the_jail_and_still_ends_the_host(tmp_path, number):
+    host = start_host(tmp_path, "main")
+    host.send_signal(number)
+    assert host.wait(HOST_START_S) == -number  # the signal's default action, as without the handler
+    assert jails(tmp_path) == []
+
+
+def test_a_run_in_a_daemon_thread_is_cleaned_up_when_the_host_exits(tmp_path):
+    host = start_host(tmp_path, "thread")
+    host.communicate(b"\n", timeout=HOST_START_S)
+    assert host.returncode == 0 and jails(tmp_path) == []
+
+
+def test_a_jail_left_by_sigkill_is_swept_by_the_next_run(tmp_path, monkeypatch, sketch):
+    host = start_host(tmp_path, "main")
+    host.kill()
+    host.wait(HOST_START_S)
+    (left,) = jails(tmp_path)  # SIGKILL cannot be caught: the jail stays ...
+    young = sandbox.sweep_stale_jails(str(tmp_path))
+    assert young == [] and left.exists()  # ... and a young one may be in use: kept
+    old = time.time() - sandbox.JAIL_STALE_AGE_S - 1
+    os.utime(left, (old, old))
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    monkeypatch.setattr(sandbox, "_SWEPT", threading.Event())
+    outcome = run_adjustment(body("pass"), sketch, PROFILE, **FAST)
+    assert outcome.error is None and jails(tmp_path) == []
+
+
+def dead_pid() -> int:
+    """The pid of a process that has ended (reaped)."""
+    proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    proc.wait()
+    return proc.pid
+
+
+def test_the_sweep_removes_only_old_jails_that_are_empty_or_ownerless(tmp_path):
+    def jail(name: str, age: float, content: bool = False):
+        path = tmp_path / name
+        path.mkdir()
+        if content:
+            (path / "file").write_text("x")
+        os.utime(path, (time.time() - age, time.time() - age))
+        return path
+
+    stale, fresh = sandbox.JAIL_STALE_AGE_S + 60, sandbox.JAIL_STALE_AGE_S / 2
+    dead, alive = dead_pid(), os.getpid()
+    removed = {
+        jail(f"{sandbox.JAIL_PREFIX}{alive}-old", stale),
+        jail(f"{sandbox.JAIL_PREFIX}{dead}-full", stale, content=True),
+        jail(f"{sandbox.JAIL_PREFIX}nopid", stale),
+    }
+    kept = {
+        jail(f"{sandbox.JAIL_PREFIX}{dead}-young", fresh),
+        jail(f"{sandbox.JAIL_PREFIX}{alive}-in-use", stale, content=True),
+        jail("someone-else-folder", stale),
+    }
+    link = tmp_path / f"{sandbox.JAIL_PREFIX}{dead}-link"
+    link.symlink_to(jail("target", stale))
+    kept |= {link, tmp_path / "target"}
+    if os.geteuid() == 0:  # only root can give a folder away
+        other = jail(f"{sandbox.JAIL_PREFIX}{dead}-other-user", stale)
+        os.chown(other, 12345, 12345)
+        kept.add(other)
+    assert set(sandbox.sweep_stale_jails(str(tmp_path))) == {str(p) for p in removed}
+    assert {p for p in tmp_path.iterdir() if p.name != "host.py"} == kept
