@@ -155,7 +155,7 @@ def test_no_consolidate_turns_off_stage_2s_consolidation(tmp_path, monkeypatch, 
         (["--guide", "image"], "--guide-image"),
         (["--guide", "image", "--guide-image", "{tmp}/nope.png"], "nope.png"),
         (["--preset", "slowest"], "preset"),
-        (["--strokes", "0"], "num_strokes"),
+        (["--strokes", "0"], "--strokes"),
         (["--init", "spiral"], "init"),
     ],
 )

@@ -104,5 +104,5 @@ def test_the_command_prints_the_table_and_writes_json_but_never_over_an_input(tm
     assert "means over seeds 0, 1" in done.output and "| straight | cornerness | higher | 1/1 |" in done.output
     assert json.loads((tmp_path / "seeds.json").read_text())["pass_rates"]["straight"]["passed"] == 1
     refused = runner.invoke(app, ["eval-seeds", *map(str, paths), "--out", str(paths[0])])
-    assert refused.exit_code == 2 and "is one of the results given" in refused.output
+    assert refused.exit_code == 2 and "refusing to overwrite the input file" in refused.output
     assert [p.read_bytes() for p in paths] == before

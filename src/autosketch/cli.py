@@ -16,7 +16,7 @@ from rich.console import Console
 from rich.table import Table
 
 from autosketch import __version__
-from autosketch.errors import AutosketchError, InputError
+from autosketch.errors import AutosketchError, InputError, one_line
 
 EXIT_USER_ERROR = 2
 
@@ -31,10 +31,6 @@ bench_app = typer.Typer(help="Benchmarks that print numbers (speed, memory).", n
 app.add_typer(bench_app, name="bench")
 stdout = Console()
 Command = TypeVar("Command", bound=Callable)
-
-
-def _one_line(message: object) -> str:
-    return " ".join(str(message).split())
 
 
 def _print_result(result: dict, title: str, as_json: bool) -> None:
@@ -56,7 +52,7 @@ def _reports_errors(command: Command) -> Command:
         try:
             return command(*args, **kwargs)
         except AutosketchError as exc:
-            typer.echo(f"error: {_one_line(exc)}", err=True)
+            typer.echo(f"error: {one_line(exc)}", err=True)
             raise typer.Exit(EXIT_USER_ERROR) from None
 
     return wrapper  # type: ignore[return-value]
@@ -75,15 +71,6 @@ def _root(
     """AutoSketch command line."""
 
 
-def _check_output(output: Path, source: Path, suffix: str) -> None:
-    if output.suffix.lower() != suffix:
-        raise InputError(f"output {output} must end in {suffix}")
-    if output.resolve() == source.resolve():
-        raise InputError(f"output {output} is the input file; choose another output path")
-    if not output.resolve().parent.is_dir():
-        raise InputError(f"output folder {output.parent} does not exist")
-
-
 @app.command()
 @_reports_errors
 def render(
@@ -95,18 +82,23 @@ def render(
     ),
 ) -> None:
     """Render an SVG sketch to PNG (strokes and fills; text and images are not drawn)."""
-    from autosketch.fileio import atomic_write_bytes
+    from autosketch.fileio import OutputWriter
+    from autosketch.raster.canvas import CanvasTransform
     from autosketch.raster.preview import encode_png, render_sketch
     from autosketch.svg import read_svg
 
-    _check_output(output, svg, ".png")
+    writer = OutputWriter([svg])
+    writer.check(output, suffix=".png")
     sketch = read_svg(svg)
-    image = render_sketch(sketch, size, generated_color=(0.85, 0.1, 0.1) if highlight_generated else None)
-    atomic_write_bytes(output, encode_png(image), protect=svg)
+    CanvasTransform.fit(sketch.viewbox, size)  # the size is checked before any drawing
+    image = render_sketch(sketch, size, generated_color=HIGHLIGHT if highlight_generated else None)
+    writer.write(output, encode_png(image))
     stdout.print(f"wrote {output} ({image.shape[1]}x{image.shape[0]}, {len(sketch.strokes)} strokes)")
 
 
 STYLE_SETS = ("input", "generated", "all")
+# Generated strokes are drawn in this colour by --highlight-generated and --preview.
+HIGHLIGHT = (0.85, 0.1, 0.1)
 
 
 @app.command()
@@ -208,6 +200,8 @@ def _build_critic(spec: str, base_url: Optional[str]):
     return critic, fallback, note
 
 
+# Longer side (px) of the --preview PNG.
+PREVIEW_SIZE = 512
 # The paper's weights of the CLIP and LPIPS terms (alpha, beta); DiffSketcher's LPIPS weight.
 CLIP_WEIGHT, LPIPS_WEIGHT = 1.0, 0.2
 
@@ -276,17 +270,23 @@ def complete(
 
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from autosketch.fileio import atomic_write_bytes
+    from autosketch.fileio import OutputWriter
     from autosketch.pipeline import SketchPipeline, check_prompt, preset
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import encode_png, render_sketch
-    from autosketch.svg import read_svg, write_svg
+    from autosketch.svg import read_svg, svg_bytes
 
     check_prompt(prompt)
-    _check_output(output, svg, ".svg")
-    for extra, suffix in ((report, ".json"), (preview, ".png")):
+    inputs = [svg] + [p for p in (guide_image, lpips_weights) if p is not None]
+    writer = OutputWriter(inputs)
+    writer.check(output, suffix=".svg")
+    for extra, suffix, what in ((report, ".json", "--report"), (preview, ".png", "--preview")):
         if extra is not None:
-            _check_output(extra, svg, suffix)
+            writer.check(extra, suffix=suffix, what=what)
+    if len({p.resolve() for p in (output, report, preview) if p is not None}) < sum(
+        p is not None for p in (output, report, preview)
+    ):
+        raise InputError("--output, --report and --preview must be different files")
     base = preset(preset_name)
     rounds = base.stage2.max_rounds if style_rounds is None else style_rounds
     stage2 = dataclasses.replace(base.stage2, max_rounds=rounds, consolidate=consolidate)
@@ -301,7 +301,7 @@ def complete(
         config, stage1_loss=fit, critic=chosen_critic, fallback_critic=fallback,
     )
     pipeline.check_inputs(sketch, prompt)
-    recorder = ProgressRecorder(save_progress) if save_progress is not None else None
+    recorder = ProgressRecorder(save_progress, writer) if save_progress is not None else None
 
     with Progress(
         TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
@@ -322,19 +322,19 @@ def complete(
 
         result = pipeline(sketch, prompt, on_event=on_event)
 
-    write_svg(result.sketch, output, protect=svg)
+    writer.write(output, svg_bytes(result.sketch))
     written = [str(output)]
     if recorder is not None:
         gif = recorder.finish()
         written.append(str(gif or save_progress))
     if preview is not None:
-        image = render_sketch(result.sketch, 512, generated_color=(0.85, 0.1, 0.1))
-        atomic_write_bytes(preview, encode_png(image), protect=svg)
+        image = render_sketch(result.sketch, PREVIEW_SIZE, generated_color=HIGHLIGHT)
+        writer.write(preview, encode_png(image), what="--preview")
         written.append(str(preview))
     if report is not None:
         result.report["outputs"] = written
         result.report["critic_choice"] = critic_note
-        atomic_write_bytes(report, json.dumps(result.report, indent=1).encode("utf-8"), protect=svg)
+        writer.write(report, json.dumps(result.report, indent=1).encode("utf-8"), what="--report")
         written.append(str(report))
     kept = len(result.sketch.generated_strokes) - len(sketch.generated_strokes)
     stdout.print(f"added {kept} strokes in {result.report['timings_s']['total']:.1f} s; wrote {', '.join(written)}")
@@ -447,7 +447,7 @@ def eval_command(
         stdout.print(f"style variants: {overall['passed']}/{overall['checked']} checks passed")
     for record in results["runs"]:
         if not record.get("ok"):
-            typer.echo(f"failed: {record['case']}/{record['run']}: {record['error']}", err=True)
+            typer.echo(f"failed: {record['case']}/{record['run']}: {one_line(record['error'])}", err=True)
     written = ["results.json", "results.md", "sheet.png"] + (["variants.png"] if results.get("variants") else [])
     stdout.print(f"{len(results['runs'])} runs in {results['wall_s']:.0f} s; wrote {', '.join(str(out / w) for w in written)}")
 
@@ -464,15 +464,16 @@ def eval_seeds_command(
     from autosketch.eval.harness import json_bytes
     from autosketch.eval.report import variant_table
     from autosketch.eval.seeds import load_results, variant_checks_over_seeds
-    from autosketch.fileio import atomic_write_bytes
+    from autosketch.fileio import OutputWriter
 
-    if out is not None and any(out.resolve() == path.resolve() for path in results_files):
-        raise InputError(f"--out {out} is one of the results given; choose another file")
+    writer = OutputWriter(results_files)
+    if out is not None:
+        writer.check(out, what="--out")
     checks = variant_checks_over_seeds([load_results(path) for path in results_files])
     typer.echo(f"Style-variant checks on the means over seeds {', '.join(str(s) for s in checks['seeds'])}:")
     typer.echo("\n".join(variant_table(checks)))
     if out is not None:
-        atomic_write_bytes(out, json_bytes(checks))
+        writer.write(out, json_bytes(checks), what="--out")
         typer.echo(f"wrote {out}")
 
 

@@ -6,6 +6,8 @@ Every error a user can cause (a bad file, an absurd option, a missing backend) i
 
 from __future__ import annotations
 
+import unicodedata
+
 
 class AutosketchError(Exception):
     """Base class of every error AutoSketch raises on purpose."""
@@ -46,3 +48,20 @@ class AdjustmentError(AutosketchError):
 
 class AdjustmentRejected(AdjustmentError):
     """Stage-2 adjustment code was refused before it ran (it failed validation)."""
+
+
+def one_line(message: object) -> str:
+    """``message`` as one line that is safe to print.
+
+    Whitespace runs become one space; every other control, format, surrogate, private
+    or unassigned character (a terminal escape such as U+009B, a bidirectional override
+    such as U+202E) is shown as its escape (``\\u009b``), so text echoed from an input
+    file can neither move the cursor nor reorder the line.
+    """
+    words = " ".join(str(message).split())
+    return "".join(_escaped(c) if unicodedata.category(c)[0] == "C" else c for c in words)
+
+
+def _escaped(character: str) -> str:
+    code = ord(character)
+    return f"\\u{code:04x}" if code <= 0xFFFF else f"\\U{code:08x}"

@@ -1,49 +1,127 @@
-"""Writing output files atomically, without ever touching the input."""
+"""``OutputWriter``: the one way AutoSketch writes files, and it never touches an input.
+
+Every file a command writes (the completion, preview, report, progress frames and GIF,
+eval results) goes through an ``OutputWriter`` made with the files that command reads.
+A destination that is one of them, under any name (a symlink or hard link to it), is
+refused; every destination is checked writable before the work starts; and writes are
+atomic (a temporary file in the same folder, then a rename), so a reader sees the old
+file or the complete new one and a failure leaves neither a half file nor a temporary.
+"""
 
 from __future__ import annotations
 
+import errno
 import os
+import re
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 from autosketch.errors import InputError
 
+# Temporary files are named by this prefix and suffix (plus tempfile's 8 random
+# characters), never after the destination: a destination name at the file system's
+# length limit must not overflow it.
+TEMP_PREFIX, TEMP_SUFFIX = ".autosketch-", ".tmp"
 
-def atomic_write_bytes(path: str | os.PathLike, data: bytes, *, protect: str | os.PathLike | None = None) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename.
+PathLike = str | os.PathLike
 
-    Readers see either the old file or the complete new one; on failure the destination
-    is untouched and no temporary file is left.
+
+class OutputWriter:
+    """Writes a command's outputs; refuses its inputs.
 
     Args:
-        protect: a file that must never be the destination, normally the user's input
-            (the same file under another name, a symlink or hard link, is refused too).
-
-    Raises:
-        InputError: ``path`` is the protected file, or it cannot be written.
+        inputs: the files the command reads (the sketch, a guide image, results it
+            merges...). Missing ones are kept by path, so a link made later is still
+            recognised by its resolved path.
     """
-    destination = Path(path)
-    if protect is not None and same_file(destination, Path(protect)):
-        raise InputError(f"refusing to overwrite the input file {protect}; choose another output path")
-    try:
-        handle = tempfile.NamedTemporaryFile(
-            "wb", dir=destination.parent, prefix=f".{destination.name}.", suffix=".tmp", delete=False
-        )
-    except OSError as exc:
-        raise InputError(f"cannot write {destination}: {exc.strerror or exc}") from exc
-    temp = Path(handle.name)
-    try:
-        with handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(temp, _new_file_mode(destination))
-        os.replace(temp, destination)
-    except BaseException as exc:
-        temp.unlink(missing_ok=True)
-        if isinstance(exc, OSError):
+
+    def __init__(self, inputs: Iterable[PathLike] = ()) -> None:
+        self.inputs = tuple(Path(p) for p in inputs)
+
+    def check(self, path: PathLike, *, suffix: str | None = None, what: str = "output") -> Path:
+        """Prove ``path`` can be written, before any work; returns it as a ``Path``.
+
+        Raises:
+            InputError: it is an input (or a link to one), lacks ``suffix``, is a
+                folder, its folder is missing or not writable, or its name is too long.
+        """
+        destination = Path(path)
+        if suffix is not None and destination.suffix.lower() != suffix:
+            raise InputError(f"{what} {destination} must end in {suffix}")
+        self._refuse_inputs(destination, what)
+        _check_name(destination, what)
+        if destination.is_dir():
+            raise InputError(f"{what} {destination} is a folder; give a file name")
+        parent = destination.parent
+        if not parent.is_dir():
+            raise InputError(f"{what} folder {parent} does not exist")
+        _probe(parent, what)
+        return destination
+
+    def folder(self, path: PathLike, *, writes: str, what: str) -> Path:
+        """Create (if needed) and prove writable a folder whose files match ``writes``.
+
+        Args:
+            writes: a regular expression of the file names that will be written there;
+                an input in the folder with such a name is refused now, before any work.
+
+        Raises:
+            InputError: the path is a file, cannot be created or written, or an input
+                would be overwritten.
+        """
+        folder = Path(path)
+        if folder.exists() and not folder.is_dir():
+            raise InputError(f"{what} {folder} is a file, not a folder")
+        pattern = re.compile(writes, re.IGNORECASE)  # case-insensitive file systems exist
+        for source in self.inputs:
+            if pattern.fullmatch(source.name) and same_file(source.parent, folder):
+                raise InputError(f"{what} {folder} would overwrite the input file {source}; choose another folder")
+        for existing in _matching_files(folder, pattern):
+            self._refuse_inputs(existing, what)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"cannot create {what} {folder}: {exc.strerror or exc}") from exc
+        _probe(folder, what)
+        return folder
+
+    def write(self, path: PathLike, data: bytes, *, what: str = "output") -> Path:
+        """Write ``data`` to ``path`` atomically, unless ``path`` is an input.
+
+        Raises:
+            InputError: ``path`` is an input (or a link to one), or it cannot be written;
+                the destination is then untouched and no temporary file is left.
+        """
+        destination = Path(path)
+        self._refuse_inputs(destination, what)
+        try:
+            handle = tempfile.NamedTemporaryFile(
+                "wb", dir=destination.parent, prefix=TEMP_PREFIX, suffix=TEMP_SUFFIX, delete=False
+            )
+        except OSError as exc:
             raise InputError(f"cannot write {destination}: {exc.strerror or exc}") from exc
-        raise
+        temp = Path(handle.name)
+        try:
+            with handle:
+                handle.write(data)
+                handle.flush()
+                os.fsync(handle.fileno())
+            os.chmod(temp, _new_file_mode(destination))
+            os.replace(temp, destination)
+        except BaseException as exc:
+            temp.unlink(missing_ok=True)
+            if isinstance(exc, OSError):
+                raise InputError(f"cannot write {destination}: {exc.strerror or exc}") from exc
+            raise
+        return destination
+
+    def _refuse_inputs(self, destination: Path, what: str) -> None:
+        for source in self.inputs:
+            if same_file(destination, source):
+                raise InputError(
+                    f"refusing to overwrite the input file {source}: {what} {destination} names it; choose another path"
+                )
 
 
 def same_file(a: Path, b: Path) -> bool:
@@ -54,6 +132,35 @@ def same_file(a: Path, b: Path) -> bool:
         return a.resolve() == b.resolve()
     except OSError:
         return False
+
+
+def _matching_files(folder: Path, pattern: re.Pattern) -> list[Path]:
+    """The entries of ``folder`` (if it exists) whose names match ``pattern``."""
+    if not folder.is_dir():
+        return []
+    with os.scandir(folder) as entries:
+        return [Path(entry.path) for entry in entries if pattern.fullmatch(entry.name)]
+
+
+def _check_name(destination: Path, what: str) -> None:
+    """Refuse a name the file system cannot hold (stat tells ENAMETOOLONG from ENOENT)."""
+    try:
+        os.stat(destination)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        if exc.errno == errno.ENAMETOOLONG:
+            raise InputError(f"{what} name {destination.name[:40]}... is too long for the file system") from exc
+        raise InputError(f"cannot write {what} {destination}: {exc.strerror or exc}") from exc
+
+
+def _probe(folder: Path, what: str) -> None:
+    """Create and remove a temporary file in ``folder``: the write will work there."""
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=TEMP_PREFIX, suffix=TEMP_SUFFIX):
+            pass
+    except OSError as exc:
+        raise InputError(f"cannot write {what} into {folder}: {exc.strerror or exc}") from exc
 
 
 def _new_file_mode(destination: Path) -> int:

@@ -12,18 +12,18 @@ import numpy as np
 import torch
 
 from autosketch import __version__
+from autosketch.adjust.api import is_adjustable
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
 from autosketch.guide.base import Guide, GuideRequest
+from autosketch.limits import MAX_PROMPT_CHARS, MAX_RENDER_SIZE, MAX_SEED, check_range
 from autosketch.optimize.maps import completion_maps
 from autosketch.optimize.stage1 import Stage1Config, Stage1Event, optimize_strokes
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.sketch import Sketch
 
-# Longest prompt accepted, in characters.
-MAX_PROMPT_CHARS = 2000
 # A pixel counts as input ink in the guide request's mask above this darkness.
 INPUT_MASK_THRESHOLD = 0.25
 # Spacing (px) of the points along existing strokes that the overlap penalty keeps off.
@@ -34,6 +34,10 @@ FIXED_AUGMENTATION = "non-photorealistic styles"
 AUGMENTATION_JOIN = ", drawn in"
 # Longer side (px) of the render a critic sees when it describes the input's style.
 STYLE_RENDER_SIZE = 512
+# Narrowest median input line (px on the optimisation canvas) stage 1 can match: a line
+# of width w < 1 px covers its pixels by w (see raster.soft), so below one 8-bit grey
+# level the input draws nothing the guide, the masks or the fit can see.
+MIN_VISIBLE_WIDTH_PX = 1 / 255
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,8 @@ class CompletionConfig:
     def __post_init__(self) -> None:
         if self.augmentation not in ("critic", "fixed", "none"):
             raise InputError(f"augmentation must be 'critic', 'fixed' or 'none', got {self.augmentation!r}")
+        check_range("canvas_size", self.canvas_size, 1, MAX_RENDER_SIZE)
+        check_range("seed (--seed)", self.seed, 0, MAX_SEED)
 
     def with_overrides(self, **stage1_changes: Any) -> CompletionConfig:
         """A copy with some stage-1 knobs changed (None values are ignored)."""
@@ -124,6 +130,20 @@ def _input_style(sketch: Sketch, canvas: CanvasTransform) -> dict[str, Any]:
     }
 
 
+def _with_unclipped_input(completed: Sketch, document: Sketch) -> Sketch:
+    """``completed`` with the document's own strokes in place of their clipped working copies.
+
+    The strokes adjustment may change (``is_adjustable``) are the completion's; every
+    other stroke is the document's, in its order, exactly as read.
+    """
+    if len(completed.strokes) >= len(document.strokes) and all(
+        a is b for a, b in zip(document.strokes, completed.strokes)
+    ):
+        return completed
+    kept = [s for s in document.strokes if not is_adjustable(s)]
+    return completed.with_strokes(kept + [s for s in completed.strokes if is_adjustable(s)])
+
+
 class SketchPipeline:
     """Completes sketches with one guide and one config.
 
@@ -153,11 +173,27 @@ class SketchPipeline:
         check_prompt(prompt)
         if not sketch.input_strokes:
             raise EmptySketchError("the sketch has no input strokes to complete; draw at least one stroke")
+        visible = sketch.on_canvas().input_strokes
+        if not visible:
+            v = sketch.viewbox
+            raise EmptySketchError(
+                f"no input stroke lies on the canvas (viewBox {v.x:g} {v.y:g} {v.width:g} {v.height:g}); "
+                "draw inside the viewBox or fix the viewBox"
+            )
+        canvas = CanvasTransform.fit(sketch.viewbox, self.config.canvas_size)
+        width_px = float(np.median([s.width for s in visible])) * canvas.scale
+        if width_px < MIN_VISIBLE_WIDTH_PX:
+            raise InputError(
+                f"the sketch's lines are {width_px:.3g} px wide on the {self.config.canvas_size} px canvas, too thin "
+                f"to see (under {MIN_VISIBLE_WIDTH_PX:.3g} px); give them a stroke-width of at least "
+                f"{MIN_VISIBLE_WIDTH_PX / canvas.scale:.3g} user units"
+            )
 
     def __call__(
         self, sketch: Sketch, prompt: str, on_event: Callable[[ProgressEvent], None] | None = None
     ) -> CompletionResult:
         self.check_inputs(sketch, prompt)
+        document, sketch = sketch, sketch.on_canvas()
         emit = on_event or (lambda event: None)
         config = self.config
         started = time.perf_counter()
@@ -245,7 +281,7 @@ class SketchPipeline:
             },
             "machine": {"python": platform.python_version(), "torch": torch.__version__, "threads": torch.get_num_threads()},
         }
-        return CompletionResult(completed, guide_result.image, report)
+        return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report)
 
     def _augment(self, sketch: Sketch, prompt: str) -> tuple[str, str | None]:
         """Stage 1a: the prompt plus a description of the input's style."""

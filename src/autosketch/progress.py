@@ -7,8 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from autosketch.errors import InputError
-from autosketch.fileio import atomic_write_bytes
+from autosketch.fileio import OutputWriter
 from autosketch.raster.preview import render_sketch
 from autosketch.sketch import Sketch
 from autosketch.svg import svg_bytes
@@ -18,21 +17,27 @@ GIF_SIZE = 320
 GIF_FRAME_MS = 120
 # Generated strokes are drawn in this colour in the animation, to tell them apart.
 HIGHLIGHT = (0.85, 0.1, 0.1)
+# The names the recorder writes: frame_NNNN.svg (four or more digits) and the GIF.
+WRITES = r"frame_\d{4,}\.svg|progress\.gif"
 
 
 class ProgressRecorder:
     """Writes ``frame_NNNN.svg`` for every preview and ``progress.gif`` at the end."""
 
-    def __init__(self, folder: str | Path) -> None:
-        self.folder = Path(folder)
-        if self.folder.exists() and not self.folder.is_dir():
-            raise InputError(f"--save-progress {self.folder} is a file, not a folder")
-        self.folder.mkdir(parents=True, exist_ok=True)
+    def __init__(self, folder: str | Path, writer: OutputWriter) -> None:
+        """Create ``folder`` and prove it writable; ``writer`` refuses the run's inputs.
+
+        Raises:
+            InputError: the folder cannot be made or written, or holds an input by one
+                of the names the recorder writes.
+        """
+        self.writer = writer
+        self.folder = writer.folder(folder, writes=WRITES, what="--save-progress folder")
         self.frames: list[np.ndarray] = []
 
     def add(self, step: int, sketch: Sketch) -> None:
         """Record the sketch as it is at ``step``."""
-        atomic_write_bytes(self.folder / f"frame_{step:04d}.svg", svg_bytes(sketch))
+        self.writer.write(self.folder / f"frame_{step:04d}.svg", svg_bytes(sketch), what="progress frame")
         self.frames.append(render_sketch(sketch, GIF_SIZE, generated_color=HIGHLIGHT))
 
     def finish(self) -> Path | None:
@@ -45,5 +50,5 @@ class ProgressRecorder:
         buffer = io.BytesIO()
         images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], duration=GIF_FRAME_MS, loop=0)
         path = self.folder / "progress.gif"
-        atomic_write_bytes(path, buffer.getvalue())
+        self.writer.write(path, buffer.getvalue(), what="progress animation")
         return path

@@ -14,6 +14,8 @@ from typing import Literal
 import numpy as np
 
 from autosketch.geometry.bezier import cubic_bbox, cubic_points, polyline_length, resample_polyline
+from autosketch.geometry.clip import clip_chain
+from autosketch.limits import MAX_RENDER_SIZE
 
 Origin = Literal["input", "generated"]
 RGB = tuple[float, float, float]
@@ -239,6 +241,28 @@ class Sketch:
         new = tuple(s.replace(origin="generated", element_index=None) for s in strokes)
         return self.with_strokes(self.strokes + new)
 
+    def on_canvas(self) -> Sketch:
+        """A copy whose strokes are clipped to what can put ink on the canvas.
+
+        Each stroke keeps the parts of its centre line within its own width of the
+        viewBox (its ink and round caps reach half that), found to within one pixel of
+        the largest render; a stroke cut by the boundary becomes several strokes with
+        its attributes, and one wholly off the canvas is gone. Geometry far beyond the
+        canvas (a line to 1e7 on a 100-unit canvas) then costs the samplers and
+        rasterizers nothing. The document (``source``) is unchanged.
+        """
+        v = self.viewbox
+        pixel = max(v.width, v.height) / MAX_RENDER_SIZE
+        clipped: list[Stroke] = []
+        for stroke in self.strokes:
+            box = (v.x - stroke.width, v.y - stroke.width, v.x + v.width + stroke.width, v.y + v.height + stroke.width)
+            if _within(stroke.bbox(), box):
+                clipped.append(stroke)
+                continue
+            tolerance = max(stroke.width, pixel)
+            clipped.extend(stroke.replace(segments=run) for run in clip_chain(stroke.segments, box, tolerance))
+        return self.with_strokes(clipped)
+
     def bbox(self) -> tuple[float, float, float, float] | None:
         """Bounds of all stroke centre lines, or None without strokes."""
         if not self.strokes:
@@ -250,3 +274,8 @@ class Sketch:
             float(boxes[:, 2].max()),
             float(boxes[:, 3].max()),
         )
+
+
+def _within(inner: tuple[float, float, float, float], outer: tuple[float, float, float, float]) -> bool:
+    """True when box ``inner`` lies inside box ``outer`` (both (xmin, ymin, xmax, ymax))."""
+    return inner[0] >= outer[0] and inner[1] >= outer[1] and inner[2] <= outer[2] and inner[3] <= outer[3]

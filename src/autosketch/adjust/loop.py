@@ -26,6 +26,7 @@ from autosketch.adjust.sandbox import run_adjustment
 from autosketch.critic.base import Critic, CritiqueRequest, Difference
 from autosketch.critic.svgcompact import compact_svg
 from autosketch.errors import AutosketchError, InputError
+from autosketch.limits import MAX_STYLE_ROUNDS, check_range
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.sketch import Sketch
 from autosketch.style import StyleProfile
@@ -55,6 +56,7 @@ class Stage2Config:
     max_deleted_share: float = 0.25
 
     def __post_init__(self) -> None:
+        check_range("max_rounds (--style-rounds)", self.max_rounds, 0, MAX_STYLE_ROUNDS)
         if self.max_rounds < 0 or self.render_size < 16 or self.time_limit_s <= 0 or self.memory_limit_mb < 64:
             raise InputError(
                 "stage 2 needs max_rounds >= 0, render_size >= 16, time_limit_s > 0 and memory_limit_mb >= 64; "

@@ -53,6 +53,11 @@ class Case:
     variants: dict[str, Path] = field(default_factory=dict)
     problem: str | None = None
 
+    def files(self) -> list[Path]:
+        """Every file of the case that a run reads (never to be written)."""
+        named = [self.folder / "meta.json", self.partial, self.heldout, self.full, self.guide, *self.variants.values()]
+        return [path for path in named if path is not None]
+
     def as_dict(self) -> dict:
         """JSON-ready description (paths as strings)."""
         return {

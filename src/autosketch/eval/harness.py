@@ -46,11 +46,13 @@ from autosketch.eval.ink import ink_points, ink_strokes
 from autosketch.eval.metrics import completion_scores, input_verbatim, nearest_distances, touch_tolerance
 from autosketch.eval.register import guide_shift
 from autosketch.eval.style_stats import DISTANCE_FLOORS, style_stats
-from autosketch.fileio import atomic_write_bytes
+from autosketch.fileio import OutputWriter
 from autosketch.sketch import Sketch, Stroke
 
 # The set-up every style variant runs with, and the plain run it is compared against.
 VARIANT_SETUP = "full"
+# The names eval writes under --out: results.*, the sheets, and per run <run>.svg/.json.
+OUTPUT_NAMES = r"[\w.-]+\.(svg|json|md|png)"
 # Thick/thin pass when the new strokes' median width is within this share of the
 # variant input's.
 WIDTH_TOLERANCE = 0.20
@@ -645,6 +647,8 @@ def run_eval(
     out = Path(out_dir)
     if out.resolve().is_relative_to(Path(cases_dir).resolve()):
         raise InputError(f"output folder {out} is inside the cases folder {cases_dir}; choose another --out")
+    writer = OutputWriter(path for case in cases for path in case.files())
+    writer.folder(out, writes=OUTPUT_NAMES, what="--out folder")
     metrics_plan = model_metrics.plan(clip_model, dino_model)
     if variants and VARIANT_SETUP not in names and any(c.variants for c in cases):
         names.insert(0, VARIANT_SETUP)
@@ -657,8 +661,7 @@ def run_eval(
     runs_s = time.perf_counter() - started
 
     add_shape_kept(records)
-    out.mkdir(parents=True, exist_ok=True)
-    guides, svgs = _save_completions(out, records)
+    guides, svgs = _save_completions(writer, out, records)
     metrics = model_metrics.evaluate(metrics_plan, cases, [(records[i], svg) for i, svg in svgs.items()])
     results = {
         "autosketch": __version__,
@@ -675,7 +678,7 @@ def run_eval(
     results["notes"] = report.notes(results)
     results["wall_s"] = round(time.perf_counter() - started, 2)
     results = json_ready(results)
-    report.write_outputs(out, results, cases, guides, svgs)
+    report.write_outputs(writer, out, results, cases, guides, svgs)
     return results
 
 
@@ -685,7 +688,7 @@ def _description(name: str) -> str:
     return ABLATIONS[name].description
 
 
-def _save_completions(out: Path, records: list[dict]) -> tuple[dict[tuple[str, str], np.ndarray], dict[int, str]]:
+def _save_completions(writer: OutputWriter, out: Path, records: list[dict]) -> tuple[dict[tuple[str, str], np.ndarray], dict[int, str]]:
     """Write each run's SVG and report; move the bulky parts out of the records.
 
     Returns:
@@ -703,9 +706,9 @@ def _save_completions(out: Path, records: list[dict]) -> tuple[dict[tuple[str, s
             continue
         svgs[index] = svg
         folder = out / "completions" / record["case"]
-        folder.mkdir(parents=True, exist_ok=True)
-        atomic_write_bytes(folder / f"{record['run']}.svg", svg.encode("utf-8"))
-        atomic_write_bytes(folder / f"{record['run']}.json", json_bytes(run_report))
+        writer.folder(folder, writes=OUTPUT_NAMES, what="completions folder")
+        writer.write(folder / f"{record['run']}.svg", svg.encode("utf-8"))
+        writer.write(folder / f"{record['run']}.json", json_bytes(run_report))
         record["completion"] = str((folder / f"{record['run']}.svg").relative_to(out))
     return guides, svgs
 

@@ -23,7 +23,7 @@ import numpy as np
 from autosketch.eval.cases import VARIANT_NAMES
 from autosketch.eval.harness import SHAPE_KEPT_SETUPS, STRICT_TAU_FRAC
 from autosketch.eval.metrics import TAU_FRAC
-from autosketch.fileio import atomic_write_bytes
+from autosketch.fileio import OutputWriter
 
 # Metrics summarised per set-up: name -> (where in a run record, better: +1 higher, -1 lower, 0 neither).
 METRICS: dict[str, tuple[tuple[str, ...], int]] = {
@@ -540,9 +540,11 @@ def sheets(results: dict, cases: list, guides: dict, svgs: dict[int, str]) -> di
     return out
 
 
-def write_outputs(out: Path, results: dict, cases: list, guides: dict, svgs: dict[int, str]) -> None:
+def write_outputs(
+    writer: OutputWriter, out: Path, results: dict, cases: list, guides: dict, svgs: dict[int, str]
+) -> None:
     """Write ``results.md``, the sheets and (last) ``results.json`` into ``out``."""
-    atomic_write_bytes(out / "results.md", markdown(results).encode("utf-8"))
+    writer.write(out / "results.md", markdown(results).encode("utf-8"))
     for name, png in sheets(results, cases, guides, svgs).items():
-        atomic_write_bytes(out / name, png)
-    atomic_write_bytes(out / "results.json", json.dumps(results, indent=1, allow_nan=False).encode("utf-8"))
+        writer.write(out / name, png)
+    writer.write(out / "results.json", json.dumps(results, indent=1, allow_nan=False).encode("utf-8"))

@@ -523,7 +523,7 @@ def convert_lpips_weights(
     Returns:
         The path written.
     """
-    from autosketch.fileio import atomic_write_bytes
+    from autosketch.fileio import OutputWriter
 
     expected = lpips_state_dict_keys(net)
     backbone = _normalise_lpips_keys(load_state_dict_file(backbone_state_dict_path, what="LPIPS trunk"))
@@ -539,7 +539,7 @@ def convert_lpips_weights(
         merged[key] = source[key].detach().to(torch.float32).contiguous()
     buffer = io.BytesIO()
     torch.save(merged, buffer)
-    atomic_write_bytes(out, buffer.getvalue())
+    OutputWriter([backbone_state_dict_path, lin_state_dict_path]).write(out, buffer.getvalue())
     return Path(out)
 
 

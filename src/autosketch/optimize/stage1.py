@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from autosketch.errors import InputError
+from autosketch.limits import MAX_ITERATIONS, MAX_SEED, MAX_STROKES, check_range
 from autosketch.optimize import losses as L
 from autosketch.optimize.init import sample_strokes, uniform_strokes
 from autosketch.optimize.maps import CompletionMaps
@@ -58,8 +59,9 @@ class Stage1Config:
     seed: int = 0  # fixes the initialisation
 
     def __post_init__(self) -> None:
-        if self.num_strokes < 1 or self.iterations < 0:
-            raise InputError(f"need num_strokes >= 1 and iterations >= 0, got {self.num_strokes}, {self.iterations}")
+        check_range("num_strokes (--strokes)", self.num_strokes, 1, MAX_STROKES)
+        check_range("iterations (--iterations)", self.iterations, 0, MAX_ITERATIONS)
+        check_range("seed (--seed)", self.seed, 0, MAX_SEED)
         if self.init not in ("importance", "uniform"):
             raise InputError(f"init must be 'importance' or 'uniform', got {self.init!r}")
         low, high = self.width_range

@@ -6,11 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from autosketch.errors import InputError
+from autosketch.limits import MAX_RENDER_SIZE, check_range
 from autosketch.sketch import ViewBox
-
-# Largest render side we accept: 8192² RGB float32 is already 800 MB.
-MAX_RENDER_SIZE = 8192
 
 
 @dataclass(frozen=True)
@@ -29,8 +26,7 @@ class CanvasTransform:
     @classmethod
     def fit(cls, viewbox: ViewBox, size: int) -> CanvasTransform:
         """The transform that renders ``viewbox`` with its longer side ``size`` pixels."""
-        if not isinstance(size, (int, np.integer)) or not 1 <= size <= MAX_RENDER_SIZE:
-            raise InputError(f"render size must be an integer in [1, {MAX_RENDER_SIZE}], got {size!r}")
+        size = check_range("the render size (--size)", size, 1, MAX_RENDER_SIZE)
         scale = size / max(viewbox.width, viewbox.height)
         width = max(1, round(viewbox.width * scale))
         height = max(1, round(viewbox.height * scale))

@@ -17,11 +17,14 @@ import skia
 
 from autosketch.raster.canvas import CanvasTransform
 
+from autosketch.limits import MAX_SUPERSAMPLED_PIXELS
+from autosketch.sketch import RGB, FilledShape, Sketch, Stroke
+
 # Strokes are drawn at least this many device pixels wide (by supersampling) ...
 _MIN_DEVICE_WIDTH = 2.0
-# ... but never at more than this many samples per pixel side.
+# ... but never at more than this many samples per pixel side, nor on a surface of more
+# than MAX_SUPERSAMPLED_PIXELS.
 _MAX_SUPERSAMPLE = 4
-from autosketch.sketch import RGB, FilledShape, Sketch, Stroke
 
 
 def _path(chains: Sequence[np.ndarray], close: bool) -> skia.Path:
@@ -82,7 +85,7 @@ def render_strokes(
         image: (H, W, 3) float32 in [0, 1].
     """
     thinnest = min((s.width * transform.scale for s in strokes), default=_MIN_DEVICE_WIDTH)
-    factor = int(min(_MAX_SUPERSAMPLE, max(1, np.ceil(_MIN_DEVICE_WIDTH / max(thinnest, 1e-9)))))
+    factor = _supersampling(thinnest, transform.height * transform.width)
     surface = skia.Surface(transform.width * factor, transform.height * factor)
     canvas = surface.getCanvas()
     canvas.clear(skia.Color4f(*background, 1.0))
@@ -99,9 +102,16 @@ def render_strokes(
         else:
             _draw_fill(canvas, item, transform)
     rgba = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
-    rgb = rgba[..., :3].astype(np.float32) / 255.0
     h, w = transform.height, transform.width
-    return rgb.reshape(h, factor, w, factor, 3).mean(axis=(1, 3))
+    blocks = rgba[..., :3].reshape(h, factor, w, factor, 3)
+    return blocks.mean(axis=(1, 3), dtype=np.float32) / np.float32(255.0)
+
+
+def _supersampling(thinnest_px: float, pixels: int) -> int:
+    """Samples per pixel side that draw the thinnest stroke ``_MIN_DEVICE_WIDTH`` wide, within the caps."""
+    wanted = np.ceil(_MIN_DEVICE_WIDTH / max(thinnest_px, 1e-9)) if thinnest_px > 0 else _MAX_SUPERSAMPLE
+    affordable = int(np.sqrt(MAX_SUPERSAMPLED_PIXELS / max(pixels, 1)))
+    return int(max(1, min(_MAX_SUPERSAMPLE, wanted, affordable)))
 
 
 def render_sketch(
@@ -121,9 +131,10 @@ def encode_png(image: np.ndarray) -> bytes:
         array = np.repeat(array[..., None], 3, axis=-1)
     if array.ndim != 3 or array.shape[-1] != 3:
         raise ValueError(f"image must have shape (H, W, 3) or (H, W), got {array.shape}")
-    rgba = np.concatenate(
-        [np.round(np.clip(array, 0.0, 1.0) * 255.0).astype(np.uint8), np.full(array.shape[:2] + (1,), 255, np.uint8)],
-        axis=-1,
-    )
+    levels = np.clip(array, 0.0, 1.0)  # one float copy, scaled and rounded in place
+    levels *= 255.0
+    np.rint(levels, out=levels)
+    rgba = np.full(array.shape[:2] + (4,), 255, np.uint8)
+    rgba[..., :3] = levels
     image_ = skia.Image.fromarray(np.ascontiguousarray(rgba), colorType=skia.kRGBA_8888_ColorType)
     return bytes(image_.encodeToData(skia.kPNG, 100))

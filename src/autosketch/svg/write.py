@@ -16,7 +16,7 @@ import os
 import numpy as np
 
 from autosketch.errors import InputError, SVGParseError
-from autosketch.fileio import atomic_write_bytes
+from autosketch.fileio import OutputWriter
 from autosketch.sketch import FilledShape, Sketch, Stroke, SVGSource
 from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE, SVG_NS
 from autosketch.svg.safe_xml import SOURCE_NAME, locate_root_end
@@ -79,7 +79,7 @@ def write_svg(
         InputError: ``path`` is the protected file, or it cannot be written (the
             destination is then untouched and no temporary file is left).
     """
-    atomic_write_bytes(path, svg_bytes(sketch, precision=precision), protect=protect)
+    OutputWriter([] if protect is None else [protect]).write(path, svg_bytes(sketch, precision=precision))
 
 
 def check_writable(source: SVGSource, name: str) -> None:
