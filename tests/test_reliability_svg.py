@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from autosketch.errors import SVGLimitError, SVGParseError
+from autosketch.fileio import OutputWriter
 from autosketch.progress import ProgressRecorder
 from autosketch.sketch import Stroke
 from autosketch.svg import ReadLimits, read_svg, svg_bytes, svg_text
@@ -153,7 +154,167 @@ def test_a_coordinate_just_past_the_limit_is_printed_exactly():
 def test_progress_frames_keep_the_documents_encoding(tmp_path):
     data = codecs.BOM_UTF16_LE + declared("UTF-16").encode("utf-16-le")
     sketch = read_svg(data).with_generated([NEW])
-    ProgressRecorder(tmp_path).add(7, sketch)
+    ProgressRecorder(tmp_path, OutputWriter()).add(7, sketch)
     frame = (tmp_path / "frame_0007.svg").read_bytes()
     assert frame == svg_bytes(sketch) == svg_text(sketch).encode("utf-16-le")
     assert len(read_svg(frame).generated_strokes) == 1
+
+
+# Finding 2: style sheets cost elements x rules.
+
+
+def timed_read(text: str, limits: ReadLimits = ReadLimits()):
+    """(sketch or the SVGParseError raised, seconds)."""
+    start = time.perf_counter()
+    try:
+        result = read_svg(text, limits)
+    except SVGParseError as exc:
+        result = exc
+    return result, time.perf_counter() - start
+
+
+def test_repeated_rules_cost_one_step_per_property():
+    text = f"{SVG_OPEN}<style>{'*{stroke:#123456}' * 100_000}</style>{STROKE * 2000}</svg>"
+    sketch, seconds = timed_read(text)
+    assert len(sketch.strokes) == 2000 and sketch.strokes[0].color == pytest.approx((0x12 / 255, 0x34 / 255, 0x56 / 255))
+    assert seconds < 10.0
+
+
+def test_the_cascade_is_unchanged_by_collapsing_rules():
+    sheet = "path{stroke:red} .a{stroke:blue} path{stroke:lime} .a.b{stroke-width:3} #p{stroke-width:5} .a{stroke-width:2}"
+    body = '<path class="a b" d="M0 0 L1 1"/><path id="p" class="a" d="M0 0 L1 1"/><path d="M0 0 L1 1"/>'
+    strokes = read_svg(f"{SVG_OPEN}<style>{sheet}</style>{body}</svg>").strokes
+    assert [s.color for s in strokes] == [(0, 0, 1), (0, 0, 1), (0, 1, 0)]
+    assert [s.width for s in strokes] == [3, 5, 1]
+
+
+def test_matching_an_element_looks_up_a_bounded_number_of_selectors():
+    from autosketch.svg.css import StyleSheet
+
+    classes = [f"c{i}" for i in range(32)]
+    sheet = StyleSheet(["".join(f".{a}.{b}{{stroke-width:2}}" for i, a in enumerate(classes) for b in classes)])
+    looked_up = []
+
+    class CountingRules(dict):
+        def get(self, key, default=None):
+            looked_up.append(key)
+            return super().get(key, default)
+
+    sheet._rules = CountingRules(sheet._rules)
+    assert sheet.declarations_for("path", "p", classes) == "stroke-width:2"
+    assert len(looked_up) <= 4 * (1 + 12 + 66)  # (type or *) x (id or not) x class subsets of 12
+
+
+def test_a_long_value_given_to_every_element_is_refused_early():
+    sheet = "*{stroke:" + "#000 " * 200_000 + "}"  # 1 MB, inlined into 2000 elements: 2 GB
+    error, seconds = timed_read(f"{SVG_OPEN}<style>{sheet}</style>{STROKE * 2000}</svg>")
+    assert isinstance(error, SVGLimitError) and "its <style> rules add more than" in str(error)
+    assert seconds < 10.0
+
+
+@pytest.mark.parametrize("where", ["sheet", "attribute"])
+def test_geometry_from_css_is_ignored(where):
+    long_d = "M0 0" + " L50 50" * 200_000  # would bypass the path-data limits, per element
+    if where == "sheet":
+        text = f"{SVG_OPEN}<style>path{{d:{long_d}}}</style>{STROKE * 100}</svg>"
+    else:
+        path = f"<path style='d:{long_d}' d='M0 0 L1 1' stroke='#000'/>"
+        text = f"{SVG_OPEN}{path * 10}</svg>"
+    sketch, seconds = timed_read(text)
+    assert all(s.segments.shape == (1, 4, 2) for s in sketch.strokes)
+    assert seconds < 10.0
+
+
+# Finding 3: path data must be bounded by its work, counted before svgelements parses it.
+
+
+@pytest.mark.parametrize(
+    "d, limit",
+    [
+        ("M10 10 L20 20 " * 333_000, "max_subpaths"),  # 4.7 MB, 333,000 strokes
+        ("M1 1" + " L2 2" * 660_000, "max_segments"),
+        ("M1 1" + " a1 1 0 1 1 1 0" * 10_000, "max_segments"),  # arcs: 12 cubics each
+        ("1 " * 1_000_000 + "M1 1 L2 2", "max_path_tokens"),  # numbers that draw nothing
+    ],
+    ids=["subpaths", "segments", "arcs", "tokens"],
+)
+def test_path_work_over_a_limit_is_refused_before_parsing(d, limit, monkeypatch):
+    import svgelements
+
+    def never(*_args, **_kwargs):
+        raise AssertionError("svgelements ran")
+
+    monkeypatch.setattr(svgelements.SVG, "parse", staticmethod(never))
+    error, seconds = timed_read(f'{SVG_OPEN}<path stroke="#000" d="{d}"/></svg>')
+    assert isinstance(error, SVGLimitError) and f"ReadLimits.{limit}" in str(error)
+    assert seconds < 10.0
+
+
+def test_path_work_is_summed_over_the_document():
+    one = '<path d="M0 0 L1 1 L2 2 Z M5 5 L6 6" stroke="#000"/>'  # 2 subpaths, 4 segments
+    text = f"{SVG_OPEN}{one * 10}</svg>"
+    assert len(read_svg(text, ReadLimits(max_subpaths=20, max_segments=40)).strokes) == 20
+    with pytest.raises(SVGLimitError, match="more than 19 subpaths in its path data, over ReadLimits.max_subpaths"):
+        read_svg(text, ReadLimits(max_subpaths=19))
+    with pytest.raises(SVGLimitError, match="more than 39 segments .* over ReadLimits.max_segments"):
+        read_svg(text, ReadLimits(max_segments=39))
+
+
+def test_points_count_as_one_subpath_of_lines():
+    text = f'{SVG_OPEN}<polyline points="0,0 1,1 2,0 3,1" stroke="#000" fill="none"/></svg>'
+    assert len(read_svg(text, ReadLimits(max_subpaths=1, max_segments=4)).strokes) == 1
+    with pytest.raises(SVGLimitError, match="ReadLimits.max_segments"):
+        read_svg(text, ReadLimits(max_segments=3))
+
+
+@pytest.mark.parametrize(
+    "d, subpaths, segments",
+    [
+        ("M0 0 L1 1", 1, 1),
+        ("M0 0 1 1 2 2", 1, 2),  # implicit lines after a moveto
+        ("M0 0 L1 1 Z L2 2 Z", 2, 4),  # a drawing command after Z starts a subpath
+        ("M0 0 H1 V2 h3 v4 Z M5 5 C1 2 3 4 5 6 7 8 9 10 11 12", 2, 7),
+        ("M0 0 Q1 1 2 2 T3 3 4 4 S1 1 2 2", 1, 4),
+        ("m0 0 l1 1 m2 2 l1 1", 2, 2),
+        ("M1e2 1E-2 l.5.5", 1, 1),
+    ],
+)
+def test_path_work_counts_what_the_reader_makes(d, subpaths, segments):
+    from autosketch.svg.path_data import path_work
+
+    work = path_work(d)
+    strokes = read_svg(f'{SVG_OPEN}<path d="{d}" stroke="#000" fill="none"/></svg>').strokes
+    assert (work.subpaths, work.segments) == (subpaths, segments)
+    assert (len(strokes), sum(len(s.segments) for s in strokes)) == (subpaths, segments)
+
+
+def test_batched_counts_equal_the_sum_of_each_attribute():
+    from autosketch.svg.path_data import PathWorkCounter, path_work
+
+    paths = ["M0 0 L1 1 Z", "1 2 L3 3", "M0 0 A1 1 0 0 0 2 2", "Z L1 1", "M0 0 C1 1 2 2 3 3"]
+    counter = PathWorkCounter()
+    for d in paths:
+        counter.add_path(d)
+    counter.flush()
+    expected = path_work(paths[0])
+    for d in paths[1:]:
+        expected += path_work(d)
+    assert counter.total == expected
+
+
+# Transforms: a group's transform is applied to every element in it.
+
+
+@pytest.mark.parametrize("where", ["group", "sheet", "attributes"])
+def test_transform_work_is_bounded(where):
+    functions = "rotate(1) " * 10_000
+    if where == "group":
+        text = f'{SVG_OPEN}<g transform="{functions}">{STROKE * 1000}</g></svg>'
+    elif where == "sheet":
+        text = f"{SVG_OPEN}<style>*{{transform:{functions}}}</style>{STROKE * 1000}</svg>"
+    else:
+        path = f"<path transform='{functions[:1000]}' d='M0 0 L1 1' stroke='#000'/>"  # 100 functions
+        text = f"{SVG_OPEN}{path * 4000}</svg>"
+    error, seconds = timed_read(text)
+    assert isinstance(error, SVGLimitError) and "ReadLimits.max_transforms" in str(error)
+    assert seconds < 10.0

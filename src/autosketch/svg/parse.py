@@ -62,7 +62,7 @@ def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(
     svg_source = SVGSource(document.text, document.encoding)
     check_writable(svg_source, name)  # before the expensive work: refuse now what cannot be written
     viewbox = root_viewbox(document.root, limits, name)
-    text, facts = prepare(document.root, viewbox)
+    text, facts = prepare(document.root, viewbox, limits, name)
     with svgelements_boundary(name, "the document"):
         drawn = [e for e in SVG.parse(io.StringIO(text), reify=False).elements() if isinstance(e, Shape)]
     strokes: list[Stroke] = []

@@ -8,7 +8,9 @@ ancestor. So before handing it the document we:
 - keep only rendered structure: ``svg``, ``g``, ``a``, ``switch`` and the seven shapes
   in the root's namespace (everything else, ``use`` included, is dropped from this copy;
   the original text is untouched and written back verbatim);
-- inline the ``<style>`` sheets into each element's ``style`` attribute (``css.py``);
+- inline the ``<style>`` sheets into each element's ``style`` attribute (``css.py``), at
+  most ``ReadLimits.max_bytes`` characters in all, and keep only presentation properties
+  in ``style`` (no geometry from CSS);
 - drop values svgelements crashes on where browsers ignore them: invalid opacities,
   stroke widths (so the parent's value is inherited) and transforms (identity), and
   path data that does not start with a moveto (such a path draws nothing);
@@ -26,9 +28,11 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
+from autosketch.errors import SVGLimitError
 from autosketch.sketch import ViewBox
 from autosketch.svg import units
-from autosketch.svg.css import StyleSheet, declarations
+from autosketch.svg.css import StyleSheet, declarations, presentation
+from autosketch.svg.limits import ReadLimits
 from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE
 
 SHAPE_TAGS = frozenset({"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"})
@@ -55,8 +59,14 @@ class ShapeFacts:
     opacity: float
 
 
-def prepare(root: ET.Element, viewbox: ViewBox) -> tuple[str, dict[int, ShapeFacts]]:
-    """(text for svgelements, facts by element_index). Changes ``root`` in place."""
+def prepare(root: ET.Element, viewbox: ViewBox, limits: ReadLimits, name: str) -> tuple[str, dict[int, ShapeFacts]]:
+    """(text for svgelements, facts by element_index). Changes ``root`` in place.
+
+    Raises:
+        SVGLimitError: the sheets would add more than ``limits.max_bytes`` characters,
+            or the elements' transforms (each counted again for every element below it)
+            come to more than ``limits.max_transforms`` functions.
+    """
     ns = root.tag[: -len("svg")]
     element_index: dict[ET.Element, int] = {}
     sheets: list[str] = []
@@ -67,14 +77,18 @@ def prepare(root: ET.Element, viewbox: ViewBox) -> tuple[str, dict[int, ShapeFac
         elif local == "style" and elem.get("type", "text/css").strip().lower() in ("text/css", ""):
             sheets.append("".join(elem.itertext()))
     sheet = StyleSheet(sheets)
+    budget = _Budget(limits, name)
     facts: dict[int, ShapeFacts] = {}
 
-    def visit(elem: ET.Element, generated: bool, opacity: float) -> None:
+    def visit(elem: ET.Element, generated: bool, opacity: float, transforms_above: int) -> None:
         local = _local(elem.tag, ns)
         if sheet:
             matched = sheet.declarations_for(local, elem.get("id"), elem.get("class", "").split())
+            budget.inline(len(matched))
             if matched:
                 elem.set("style", f"{matched};{elem.get('style', '')}")
+        transforms = transforms_above + _transform_functions(elem)
+        budget.transform(transforms)  # before _sanitize checks them: that costs per function too
         _sanitize(elem, local)
         generated = generated or elem.get(GENERATED_ATTRIBUTE) == GENERATED_VALUE
         opacity *= _own_opacity(elem)
@@ -85,18 +99,52 @@ def prepare(root: ET.Element, viewbox: ViewBox) -> tuple[str, dict[int, ShapeFac
             return
         for child in list(elem):
             if _local(child.tag, ns) in _KEPT_TAGS:
-                visit(child, generated, opacity)
+                visit(child, generated, opacity, transforms)
             else:
                 elem.remove(child)
 
-    visit(root, False, 1.0)
-    for name in _ROOT_VIEWPORT_ATTRIBUTES:
-        root.attrib.pop(name, None)
+    visit(root, False, 1.0, 0)
+    for attribute in _ROOT_VIEWPORT_ATTRIBUTES:
+        root.attrib.pop(attribute, None)
     width, height = repr(viewbox.width), repr(viewbox.height)
     root.set("viewBox", f"0 0 {width} {height}")
     root.set("width", width)
     root.set("height", height)
     return ET.tostring(root, encoding="unicode"), facts
+
+
+class _Budget:
+    """Running totals of the work ``prepare`` hands svgelements, refused past the limits."""
+
+    def __init__(self, limits: ReadLimits, name: str) -> None:
+        self._limits = limits
+        self._name = name
+        self._inlined = 0
+        self._transforms = 0
+
+    def inline(self, characters: int) -> None:
+        """Count characters a sheet adds to one element (the copy may be no larger than a document)."""
+        self._inlined += characters
+        if self._inlined > self._limits.max_bytes:
+            raise SVGLimitError(
+                f"{self._name}: its <style> rules add more than {self._limits.max_bytes} characters to the "
+                "elements they match (ReadLimits.max_bytes); give fewer elements the long values."
+            )
+
+    def transform(self, functions: int) -> None:
+        """Count the transform functions svgelements applies to one element (its and its ancestors')."""
+        self._transforms += functions
+        if self._transforms > self._limits.max_transforms:
+            raise SVGLimitError(
+                f"{self._name} has more than {self._limits.max_transforms} transform functions, counting a "
+                "group's for every element in it (ReadLimits.max_transforms); simplify the transforms."
+            )
+
+
+def _transform_functions(elem: ET.Element) -> int:
+    """Functions in the element's transform, attribute and style (each has one "(")."""
+    style = declarations(elem.get("style", "")).get("transform", "")
+    return elem.get("transform", "").count("(") + style.count("(")
 
 
 def _local(tag, ns: str) -> str | None:
@@ -131,7 +179,7 @@ def _sanitize(elem: ET.Element, local: str) -> None:
             del elem.attrib[key]
     style = elem.get("style")
     if style is not None:
-        decls = declarations(style)
+        decls = presentation(declarations(style))
         kept = {k: v for k, v in decls.items() if k not in _CHECKS or _CHECKS[k](v)}
         elem.set("style", ";".join(f"{k}:{_clamped(k, v)}" for k, v in kept.items()))
     for key in ("opacity", "stroke-opacity", "fill-opacity"):

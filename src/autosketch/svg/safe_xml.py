@@ -3,8 +3,8 @@
 ``read_document`` checks the size before reading, decodes the bytes (keeping the text
 exactly as in the file, so it can be written back byte for byte), and parses it with
 defusedxml (no entities, no external references) while counting elements, depth and
-path tokens against ``ReadLimits``. ``locate_root_end`` finds where the root element
-closes, for the writer.
+the work of path data (``path_data``) against ``ReadLimits``. ``locate_root_end`` finds
+where the root element closes, for the writer.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from defusedxml.ElementTree import DefusedXMLParser
 from autosketch.errors import InputError, SVGLimitError, SVGParseError
 from autosketch.svg.limits import ReadLimits
 from autosketch.svg.names import SVG_NS
+from autosketch.svg.path_data import PathWorkCounter
 
 # Accepted root tags: the SVG namespace, or a hand-written ``<svg>`` with no namespace.
 ROOT_TAGS = (f"{{{SVG_NS}}}svg", "svg")
@@ -30,8 +31,6 @@ ROOT_TAGS = (f"{{{SVG_NS}}}svg", "svg")
 SOURCE_NAME = "the sketch's source document"
 
 _FEED_CHARS = 1 << 16  # characters per parser feed, so a limit stops parsing early
-_PATH_ATTRIBUTES = ("d", "points")
-_PATH_TOKEN = re.compile(r"[A-Za-z]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _XML_DECLARATION = re.compile(r"""^\s*<\?xml[^>]*?encoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
 _POSITION_SUFFIX = re.compile(r": line \d+, column \d+$")
 # Characters no XML document may contain that expat does not reject in a str: it stops at
@@ -92,7 +91,7 @@ def read_document(source: str | os.PathLike | bytes, limits: ReadLimits) -> Docu
 
     Raises:
         InputError: the file cannot be opened or is not a regular file.
-        SVGLimitError: the document is over a size, element, depth or path-token limit.
+        SVGLimitError: the document is over a size, element, depth or path-work limit.
         SVGParseError: it is empty, not text, not well-formed XML, hostile XML
             (entities, external references) or its root is not ``<svg>``.
     """
@@ -261,7 +260,7 @@ class _CheckingTreeBuilder(ET.TreeBuilder):
         self._name = name
         self._elements = 0
         self._depth = 0
-        self._tokens = 0
+        self._paths = PathWorkCounter()
 
     def start(self, tag, attrs):
         self._elements += 1
@@ -280,15 +279,31 @@ class _CheckingTreeBuilder(ET.TreeBuilder):
                 f"{self._name} nests elements more than {self._limits.max_depth} deep "
                 "(ReadLimits.max_depth); flatten its groups."
             )
-        for key in _PATH_ATTRIBUTES:
-            if key in attrs:
-                self._tokens += _PATH_TOKEN.subn("", attrs[key])[1]  # counts without a token list
-        if self._tokens > self._limits.max_path_tokens:
-            raise SVGLimitError(
-                f"{self._name} has more than {self._limits.max_path_tokens} numbers and commands in its "
-                "path data (ReadLimits.max_path_tokens); simplify the paths or raise the limit."
-            )
+        if "points" in attrs:
+            self._paths.add_points(attrs["points"])
+            self._check_path_work()
+        if "d" in attrs and self._paths.add_path(attrs["d"]):
+            self._check_path_work()
         return super().start(tag, attrs)
+
+    def close(self):
+        self._paths.flush()
+        self._check_path_work()
+        return super().close()
+
+    def _check_path_work(self) -> None:
+        """Refuse the document once its path data is over a work limit."""
+        total = self._paths.total
+        for count, limit, what in (
+            (total.subpaths, "max_subpaths", "subpaths in its path data"),
+            (total.segments, "max_segments", "segments in its path data (an arc counting as 12)"),
+            (total.tokens, "max_path_tokens", "numbers and commands in its path data"),
+        ):
+            if count > getattr(self._limits, limit):
+                raise SVGLimitError(
+                    f"{self._name} has more than {getattr(self._limits, limit)} {what}, over "
+                    f"ReadLimits.{limit}; simplify the paths or raise the limit."
+                )
 
     def end(self, tag):
         self._depth -= 1
