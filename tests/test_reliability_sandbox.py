@@ -8,6 +8,7 @@ named truthfully.
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -21,8 +22,10 @@ import numpy as np
 import pytest
 
 from autosketch.adjust import _child, sandbox
-from autosketch.adjust.api import sketch_payload
+from autosketch.adjust.api import DETAIL_STEP_FRAC, MAX_SEGMENTS_PER_STROKE, AdjustableSketch, sketch_payload
+from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.adjust.sandbox import run_adjustment
+from autosketch.critic.base import Difference
 from autosketch.adjust.validate import CODE_FILENAME, code_globals, validate_source
 from autosketch.errors import AdjustmentError, AdjustmentRejected
 from autosketch.sketch import Sketch, Stroke, ViewBox
@@ -268,3 +271,135 @@ def test_the_sweep_removes_only_old_jails_that_are_empty_or_ownerless(tmp_path):
         kept.add(other)
     assert set(sandbox.sweep_stale_jails(str(tmp_path))) == {str(p) for p in removed}
     assert {p for p in tmp_path.iterdir() if p.name != "host.py"} == kept
+
+
+# --- 7: a program may draw only as much as the canvas and the sketch call for ------------
+
+# Within the hard ceilings (4096 strokes, 1024 segments a stroke, 65,536 in all), this
+# program made 96 strokes of 672 on-shape segments each: the guard kept them, and every
+# later step (the next rounds, the style measures, the SVG, the preview) paid for them.
+STALL = body(
+    """
+    while len(sketch.new_strokes()) < 96:
+        longest = max(sketch.new_strokes(), key=lambda s: s.length)
+        longest.split(0.5)
+    per = 65536 // 96 - 10
+    for s in sketch.new_strokes():
+        pts = s.samples(per + 1)
+        cps = [pts[0]]
+        for i in range(per):
+            (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+            dx, dy = (x1 - x0) / 3, (y1 - y0) / 3
+            cps += [(x0 + dx, y0 + dy), (x0 + 2 * dx, y0 + 2 * dy), (x1, y1)]
+        s.points = cps
+    """
+)
+
+
+def on_line(count: int, y: float = 50.0) -> list[tuple[float, float]]:
+    """Control points of ``count`` straight segments along y = ``y``, x from 10 to 90."""
+    xs = np.linspace(10.0, 90.0, 3 * count + 1)
+    return [(float(x), y) for x in xs]
+
+
+def test_the_budget_follows_the_canvas_and_what_the_program_was_given(sketch):
+    adjustable = AdjustableSketch.from_sketch(sketch, PROFILE)
+    budget = adjustable._budget
+    diag = math.hypot(100.0, 100.0)
+    # once around the 100 x 100 canvas (400 units) at one segment per 0.01 of its diagonal
+    assert budget.per_stroke == math.ceil(400.0 / (DETAIL_STEP_FRAC * diag)) < MAX_SEGMENTS_PER_STROKE
+    ink = sum(s.length() for s in sketch.generated_strokes)
+    came_with, inputs = 3, 2
+    assert budget.total == came_with + inputs + math.ceil(ink / (DETAIL_STEP_FRAC * diag)) + 2
+    # in canvas units: the same drawing at twice the size has the same budget ...
+    doubled = Sketch(ViewBox(0.0, 0.0, 200.0, 200.0), [s.replace(segments=s.segments * 2.0) for s in sketch.strokes])
+    same = AdjustableSketch.from_sketch(doubled, PROFILE)._budget
+    assert (same.per_stroke, same.total) == (budget.per_stroke, budget.total)
+    # ... and twice the new ink on the same canvas has more to redraw
+    longer = sketch.with_generated([s.replace(segments=s.segments + [0.0, 10.0]) for s in sketch.generated_strokes])
+    assert AdjustableSketch.from_sketch(longer, PROFILE)._budget.total > budget.total
+
+
+def test_a_stroke_past_its_budget_is_refused_and_keeps_its_points(sketch):
+    stroke = AdjustableSketch.from_sketch(sketch, PROFILE).new_strokes()[0]
+    before = stroke.points
+    limit = stroke._owner._budget.per_stroke
+    with pytest.raises(AdjustmentError, match=f"points would have {limit + 1} segments; at most {limit} "):
+        stroke.points = on_line(limit + 1)
+    assert stroke.points == before
+
+
+def test_the_new_strokes_together_past_the_budget_are_refused(sketch):
+    adjustable = AdjustableSketch.from_sketch(sketch, PROFILE)
+    total = adjustable._budget.total
+    first, second = adjustable.new_strokes()
+    first.points = on_line(total - 10)
+    with pytest.raises(AdjustmentError, match=f"the new strokes would have {total + 1} segments; at most {total}"):
+        second.points = on_line(11, y=70.0)
+
+
+def test_a_stroke_may_keep_the_segments_it_came_with(sketch):
+    dense = Stroke.from_polyline(np.array(on_line(400)[::3]))  # 400 segments: over the canvas's 283
+    adjustable = AdjustableSketch.from_sketch(Sketch(sketch.viewbox, sketch.input_strokes).with_generated([dense]))
+    stroke = adjustable.new_strokes()[0]
+    assert stroke._owner._budget.per_stroke < 400
+    stroke.width = 2.5
+    stroke.points = stroke.points
+    assert stroke.num_segments == 400
+
+
+def test_roughen_draws_no_more_than_a_strokes_budget(sketch):
+    passes = [(10.0, 10.0 + 20.0 * i) if i % 2 == 0 else (90.0, 10.0 + 20.0 * i) for i in range(5)]
+    zigzag = Stroke.from_polyline(np.array([p for a in passes for p in (a, (100.0 - a[0], a[1]))]))
+    adjustable = AdjustableSketch.from_sketch(Sketch(sketch.viewbox, sketch.input_strokes).with_generated([zigzag]))
+    stroke = adjustable.new_strokes()[0]
+    step = DETAIL_STEP_FRAC * math.hypot(100.0, 100.0)
+    assert stroke.length / step > adjustable._budget.per_stroke  # one segment per step would be too many
+    stroke.roughen(0.5, seed=1)
+    assert stroke.num_segments == adjustable._budget.per_stroke
+
+
+def test_the_stalling_program_is_refused_in_the_sandbox(sketch):
+    outcome = run_adjustment(STALL, sketch, PROFILE, **FAST)
+    assert outcome.error is not None and "segments; at most" in outcome.error, outcome.error
+    assert outcome.sketch is sketch and outcome.seconds < FAST["time_limit_s"]
+
+
+def test_the_host_refuses_a_result_past_the_budget(sketch, monkeypatch):
+    strokes = [{"source": i % 2, "segments": [[[10 + j, 50], [10 + j, 50], [11 + j, 50], [11 + j, 50]]
+                                              for j in range(60)], "width": 3.0, "opacity": 1.0, "color": [0, 0, 0]}
+               for i in range(4)]  # fmt: skip
+
+    def forged(command, data, timeout, cwd):
+        message = json.dumps({"ok": True, "result": {"version": 1, "strokes": strokes, "log": []}}).encode()
+        return sandbox._ChildRun(0, sandbox.RESULT_MARKER + message, b"", False, False)
+
+    monkeypatch.setattr(sandbox, "_run_child", forged)
+    outcome = run_adjustment(body("pass"), sketch, PROFILE)
+    assert outcome.error.startswith("the adjustment's result was refused: the result would have 120 segments; at most")
+    assert outcome.sketch is sketch
+
+
+class StallingCritic:
+    """Finds one difference and answers it with ``STALL``."""
+
+    name = "stalling"
+
+    def __init__(self) -> None:
+        self.transcript: list = []
+
+    def describe_style(self, request) -> str:
+        return ""
+
+    def find_differences(self, request) -> list[Difference]:
+        return [Difference("width", "new strokes differ")]
+
+    def write_adjustment(self, request, differences) -> str:
+        return STALL
+
+
+def test_the_loop_records_the_refusal_and_goes_on_with_the_previous_sketch(sketch):
+    config = Stage2Config(max_rounds=2, consolidate=False, time_limit_s=FAST["time_limit_s"])
+    result = adjust_style(sketch, StallingCritic(), "a test", config)
+    assert result.sketch is sketch and len(result.rounds) == 2
+    assert all("AdjustmentError" in r["error"] and "segments; at most" in r["error"] for r in result.rounds)

@@ -22,6 +22,13 @@ Every value is checked when set, and a bad one raises ``AdjustmentError`` naming
 - ``points``: 3k + 1 finite (x, y) pairs, 1 <= k <= ``MAX_SEGMENTS_PER_STROKE``, each
   within ``POINT_MARGIN`` canvas sizes of the canvas (a canvas 100 wide at x = 0
   allows x in [-100, 200]).
+
+What a program may draw is bounded by the canvas and by what it was given
+(``SegmentBudget``): a stroke it changes has at most as many segments as a line once
+around the canvas needs at the API's finest detail (or as it came with), and the new
+strokes together at most what they came with, the input's own count, and their ink
+redrawn at that detail. (Points are 3 per segment plus one: the same bound.) A program
+past either gets an ``AdjustmentError`` and its round is refused.
 """
 
 from __future__ import annotations
@@ -35,6 +42,7 @@ import numpy as np
 from autosketch.adjust import ops
 from autosketch.errors import AdjustmentError, InputError
 from autosketch.geometry.bezier import cubic_bbox
+from autosketch.geometry.shape import STYLE_STEP_FRAC
 from autosketch.sketch import Sketch, Stroke, ViewBox
 
 # Widest allowed stroke, as a fraction of the canvas diagonal.
@@ -42,9 +50,14 @@ MAX_WIDTH_FRACTION = 0.25
 # Control points may lie this many canvas widths (heights) left or right (above or below)
 # of the canvas.
 POINT_MARGIN = 1.0
-# Most cubic segments in one stroke, and in all new strokes together.
+# Most cubic segments in one stroke, and in all new strokes together, whatever the
+# canvas and the sketch (the hard ceilings; ``SegmentBudget`` is tighter).
 MAX_SEGMENTS_PER_STROKE = 1024
 MAX_TOTAL_SEGMENTS = 65_536
+# The finest detail the stroke API draws, as a fraction of the canvas diagonal: one
+# segment per roughen() knot, ROUGHEN_KNOT_STEPS style steps apart (the style measures
+# sample every STYLE_STEP_FRAC of the diagonal, so finer detail shows in none of them).
+DETAIL_STEP_FRAC = ops.ROUGHEN_KNOT_STEPS * STYLE_STEP_FRAC
 # Most points ``stroke.samples(count)`` gives.
 MAX_SAMPLES = 10_000
 # Largest tremor ``stroke.roughen(amount)`` asks for, as a fraction of the canvas diagonal.
@@ -166,6 +179,55 @@ class _Frame:
     @property
     def canvas(self) -> Canvas:
         return (self.x, self.y, self.width, self.height)
+
+
+class SegmentBudget:
+    """How many cubic segments a program may leave: in one stroke it changes, and in all.
+
+    - ``per_stroke``: a line once around the canvas (its perimeter, the longest a stroke
+      draws without going over itself) at one segment per ``DETAIL_STEP_FRAC`` of the
+      diagonal; a stroke may always keep as many as it came with (``stroke_limit``).
+    - ``total``: the segments the new strokes came with, plus the input strokes' (a
+      restyle may match the input's own density), plus their ink redrawn at the finest
+      detail (their length over the detail step, and one per stroke for the rounding:
+      what roughen() makes of every one of them).
+
+    Both at most the hard ceilings (MAX_SEGMENTS_PER_STROKE, MAX_TOTAL_SEGMENTS).
+    """
+
+    __slots__ = ("per_stroke", "total", "_parts")
+
+    def __init__(self, frame: _Frame, new_chains: list[np.ndarray], input_segments: int) -> None:
+        step = DETAIL_STEP_FRAC * frame.diag
+        perimeter = 2.0 * (frame.width + frame.height)
+        self.per_stroke = min(MAX_SEGMENTS_PER_STROKE, math.ceil(perimeter / step))
+        received = sum(len(chain) for chain in new_chains)
+        detail = math.ceil(sum(ops.chain_length(chain) for chain in new_chains) / step) + len(new_chains)
+        self.total = min(MAX_TOTAL_SEGMENTS, received + input_segments + detail)
+        self._parts = (received, input_segments, detail)
+
+    def stroke_limit(self, received: int) -> int:
+        """Most segments of a changed stroke made from one that had ``received``."""
+        return max(self.per_stroke, received)
+
+    def check_stroke(self, count: int, received: int, what: str) -> None:
+        """Raise AdjustmentError if a changed stroke of ``count`` segments is over its limit."""
+        limit = self.stroke_limit(received)
+        if count > limit:
+            raise AdjustmentError(
+                f"{what} would have {count} segments; at most {limit} (a line once around the canvas at one "
+                f"segment per {DETAIL_STEP_FRAC:g} of its diagonal, the finest detail the API draws)"
+            )
+
+    def check_total(self, count: int, what: str = "the new strokes") -> None:
+        """Raise AdjustmentError if ``count`` segments in all is over the budget."""
+        if count > self.total:
+            received, input_segments, detail = self._parts
+            raise AdjustmentError(
+                f"{what} would have {count} segments; at most {self.total} (the {received} they came with, the "
+                f"input's {input_segments}, and {detail} to redraw their ink at one segment per "
+                f"{DETAIL_STEP_FRAC:g} of the diagonal)"
+            )
 
 
 def _points_value(value: object) -> np.ndarray:
@@ -373,7 +435,7 @@ class NewStroke(_StrokeView):
         self._set_segments(ops.chain_from_points(_points_value(value)), "points")
 
     def _set_segments(self, segments: np.ndarray, what: str) -> None:
-        segments = self._frame.check_segments(np.asarray(segments, dtype=np.float64), what)
+        segments = self._owner._check_stroke(np.asarray(segments, dtype=np.float64), self._source, what)
         self._owner._check_total(len(segments) - len(self._segments))
         self._segments = segments
 
@@ -437,7 +499,8 @@ class NewStroke(_StrokeView):
             raise AdjustmentError(f"roughen(amount) needs 0 <= amount <= {limit:.4g} (user units), got {amount:g}")
         if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
             raise AdjustmentError(f"roughen(seed) must be a whole number from 0 to 2**32 - 1, got {_show(seed)}")
-        chain = ops.roughen_chain(self._segments, amount, seed, self._frame.diag, MAX_SEGMENTS_PER_STROKE)
+        limit = self._owner._budget.stroke_limit(self._owner._received[self._source])
+        chain = ops.roughen_chain(self._segments, amount, seed, self._frame.diag, limit)
         self._set_segments(chain, "roughen()")
 
     def split(self, at: float = 0.5) -> tuple[NewStroke, NewStroke]:
@@ -481,7 +544,10 @@ class AdjustableSketch:
     gives the plain data of the new strokes back.
     """
 
-    __slots__ = ("_frame", "_profile", "_new", "_input", "_max_strokes", "_profile_fn", "_log", "_dropped", "_output")
+    __slots__ = (
+        "_frame", "_profile", "_new", "_input", "_max_strokes", "_profile_fn", "_log", "_dropped", "_output",
+        "_received", "_budget",
+    )  # fmt: skip
 
     def __init__(
         self,
@@ -509,6 +575,10 @@ class AdjustableSketch:
         self._new = [NewStroke(self, i, *self._stroke_data(d, f"new stroke {i}")) for i, d in enumerate(new_strokes)]
         if len(self._new) > self._max_strokes:
             raise AdjustmentError(f"{len(self._new)} new strokes; at most {self._max_strokes} are allowed")
+        self._received = [len(s._segments) for s in self._new]  # by source index
+        self._budget = SegmentBudget(
+            self._frame, [s._segments for s in self._new], sum(len(s._segments) for s in self._input)
+        )
         self._check_total(0)
 
     def _stroke_data(self, data: Mapping[str, Any], what: str) -> tuple[np.ndarray, float, float, tuple]:
@@ -582,7 +652,8 @@ class AdjustableSketch:
         self._own(second, "merge()")
         if first is second:
             raise AdjustmentError("merge() needs two different strokes")
-        joined = self._frame.check_segments(ops.join_chains(first._segments, second._segments), "the merged stroke")
+        joined = ops.join_chains(first._segments, second._segments)
+        joined = self._check_stroke(joined, first._source, "the merged stroke")
         self._check_total(len(joined) - len(first._segments) - len(second._segments))
         first._segments = joined
         self._new.remove(second)
@@ -612,10 +683,10 @@ class AdjustableSketch:
             raise AdjustmentError(f"consolidate() would make {len(made)} new strokes; at most {self._max_strokes}")
         replacements = []
         for stroke in made:
-            segments = self._frame.check_segments(stroke.segments, "a consolidated stroke")
+            source = live[stroke.source]._source
+            segments = self._check_stroke(stroke.segments, source, "a consolidated stroke")
             width = min(self._frame.max_width, stroke.width)
-            replacements.append(NewStroke(self, live[stroke.source]._source, segments, width, stroke.opacity,
-                                          stroke.color))
+            replacements.append(NewStroke(self, source, segments, width, stroke.opacity, stroke.color))
         self._check_total(sum(len(r._segments) for r in replacements) - sum(len(s._segments) for s in live))
         for stroke in live:
             stroke._state = "consolidated into new strokes"
@@ -651,10 +722,15 @@ class AdjustableSketch:
             raise AdjustmentError(f"{what} takes strokes from sketch.new_strokes(), got {_show(stroke)}")
         stroke._live()
 
+    def _check_stroke(self, segments: np.ndarray, source: int, what: str) -> np.ndarray:
+        """``segments`` for a changed stroke made from payload stroke ``source``, if within
+        the canvas and the budget (``_Frame.check_segments``, ``SegmentBudget.check_stroke``)."""
+        segments = self._frame.check_segments(segments, what)
+        self._budget.check_stroke(len(segments), self._received[source], what)
+        return segments
+
     def _check_total(self, extra: int) -> None:
-        total = sum(len(s._segments) for s in self._new) + extra
-        if total > MAX_TOTAL_SEGMENTS:
-            raise AdjustmentError(f"the new strokes would have {total} segments; at most {MAX_TOTAL_SEGMENTS}")
+        self._budget.check_total(sum(len(s._segments) for s in self._new) + extra)
 
     def _split(self, stroke: NewStroke, at: float) -> tuple[NewStroke, NewStroke]:
         if len(self._new) + 1 > self._max_strokes:
@@ -790,13 +866,16 @@ def derived_strokes(
         raise AdjustmentError(f"the result has {len(entries)} strokes; at most {max_strokes} are allowed")
     frame = _Frame(_viewbox_tuple(sketch.viewbox))
     originals = tuple(s for s in sketch.strokes if is_adjustable(s))
+    others = sum(s.num_segments for s in sketch.strokes if not is_adjustable(s))
+    budget = SegmentBudget(frame, [s.segments for s in originals], others)
     derived: list[list[Stroke]] = [[] for _ in originals]
     total = 0
     for index, entry in enumerate(entries):
         source, stroke = _result_stroke(entry, index, frame, originals)
+        if stroke is not originals[source]:
+            budget.check_stroke(stroke.num_segments, originals[source].num_segments, f"result stroke {index}")
         total += stroke.num_segments
-        if total > MAX_TOTAL_SEGMENTS:
-            raise AdjustmentError(f"the result has more than {MAX_TOTAL_SEGMENTS} segments")
+        budget.check_total(total, "the result")
         derived[source].append(stroke)
     return derived
 
@@ -873,6 +952,7 @@ __all__ = [
     "NewStroke",
     "POINT_MARGIN",
     "SKELETON",
+    "SegmentBudget",
     "apply_payload",
     "assemble",
     "basic_profile",
