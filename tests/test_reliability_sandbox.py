@@ -156,6 +156,14 @@ def test_a_child_that_fails_itself_says_why_in_its_last_stderr_line(sketch, tmp_
     assert message == "the sandbox process exited with status 1 without a result: KeyError: 'memory_mb'"
 
 
+def test_a_lone_surrogate_is_named_not_blamed_on_nesting():
+    with pytest.raises(AdjustmentRejected) as refused:
+        validate_source(body('x = "ok \ud800"'))
+    assert str(refused.value) == (
+        "line 2, col 13: the code contains \\ud800, a lone surrogate (half of a UTF-16 pair, not a character)"
+    )
+
+
 def test_a_quoted_stderr_line_is_escaped_and_cut():
     hostile = "Traceback...\nOSError: \u202egnp.exe \x1b[2J\x9b" + "x" * 500 + "\n\n"
     run = sandbox._ChildRun(1, b"", hostile.encode(), False, False)

@@ -266,6 +266,20 @@ def _check_top_level(tree: ast.Module) -> None:
         raise _reject(entry[0], f"{ENTRY_POINT} must take exactly one parameter: def {ENTRY_POINT}(sketch):")
 
 
+def _check_encodable(code: str) -> None:
+    """Refuse a lone surrogate (``"\\ud800"``): not a character, so no text, and the parser
+    cannot read it; named with its line and column."""
+    try:
+        code.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        line = code.count("\n", 0, exc.start) + 1
+        col = exc.start - code.rfind("\n", 0, exc.start)
+        raise AdjustmentRejected(
+            f"line {line}, col {col}: the code contains {ascii(code[exc.start])[1:-1]}, a lone surrogate "
+            "(half of a UTF-16 pair, not a character)"
+        ) from None
+
+
 def validate_source(code: str) -> ast.Module:
     """The syntax tree of ``code`` if it keeps the rules above.
 
@@ -278,12 +292,15 @@ def validate_source(code: str) -> ast.Module:
         raise AdjustmentRejected(f"the code is {len(code):,} characters long; at most {MAX_SOURCE_CHARS:,} allowed")
     if "\x00" in code:
         raise AdjustmentRejected("the code contains a NUL character")
+    _check_encodable(code)
     try:
         tree = ast.parse(code, filename=CODE_FILENAME, mode="exec")
     except SyntaxError as exc:
         raise AdjustmentRejected(f"syntax error at line {exc.lineno}, col {exc.offset}: {exc.msg}") from None
-    except (RecursionError, MemoryError, ValueError) as exc:
-        raise AdjustmentRejected(f"the code cannot be parsed ({type(exc).__name__}: nested too deeply?)") from None
+    except (RecursionError, MemoryError) as exc:  # the parser's own stack
+        raise AdjustmentRejected(f"the code cannot be parsed ({type(exc).__name__}: nested too deeply)") from None
+    except ValueError as exc:
+        raise AdjustmentRejected(f"the code cannot be parsed: {exc}") from None
     count = 0
     broken: list[tuple[tuple[int, ...], AdjustmentRejected]] = []
     stack: list[tuple[ast.AST, int]] = [(tree, 0)]
