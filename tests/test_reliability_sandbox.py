@@ -354,6 +354,8 @@ def test_a_stroke_may_keep_the_segments_it_came_with(sketch):
     stroke.width = 2.5
     stroke.points = stroke.points
     assert stroke.num_segments == 400
+    with pytest.raises(AdjustmentError, match=r"would have 401 segments; at most 400 \(as many as it came with\)"):
+        stroke.points = on_line(401)
 
 
 def test_roughen_draws_no_more_than_a_strokes_budget(sketch):

@@ -214,10 +214,12 @@ class SegmentBudget:
         """Raise AdjustmentError if a changed stroke of ``count`` segments is over its limit."""
         limit = self.stroke_limit(received)
         if count > limit:
-            raise AdjustmentError(
-                f"{what} would have {count} segments; at most {limit} (a line once around the canvas at one "
-                f"segment per {DETAIL_STEP_FRAC:g} of its diagonal, the finest detail the API draws)"
-            )
+            why = (
+                "as many as it came with" if limit > self.per_stroke else
+                f"a line once around the canvas at one segment per {DETAIL_STEP_FRAC:g} of its diagonal, "
+                "the finest detail the API draws"
+            )  # fmt: skip
+            raise AdjustmentError(f"{what} would have {count} segments; at most {limit} ({why})")
 
     def check_total(self, count: int, what: str = "the new strokes") -> None:
         """Raise AdjustmentError if ``count`` segments in all is over the budget."""
