@@ -169,7 +169,7 @@ def test_a_quoted_stderr_line_is_escaped_and_cut():
     run = sandbox._ChildRun(1, b"", hostile.encode(), False, False)
     message = sandbox._death(run, 3.0, 128)
     assert message.startswith("the sandbox process exited with status 1 without a result: OSError: ")
-    assert "\\u202egnp.exe \\x1b[2J\\x9bxxx" in message and message.endswith("...")
+    assert "\\u202egnp.exe \\u001b[2J\\u009bxxx" in message and message.endswith("...")
     assert message.isprintable() and len(message) < 60 + sandbox.MAX_SHOWN_CHARS
     silent = sandbox._death(sandbox._ChildRun(1, b"", b"", False, False), 3.0, 128)
     assert silent == "the sandbox process exited with status 1 without a result (it wrote nothing to stderr)"

@@ -256,7 +256,8 @@ class Sketch:
         clipped: list[Stroke] = []
         for stroke in self.strokes:
             box = (v.x - stroke.width, v.y - stroke.width, v.x + v.width + stroke.width, v.y + v.height + stroke.width)
-            if _within(stroke.bbox(), box):
+            hull = stroke.segments.reshape(-1, 2)  # a cubic lies within its control points' hull
+            if _within((*hull.min(axis=0), *hull.max(axis=0)), box):
                 clipped.append(stroke)
                 continue
             tolerance = max(stroke.width, pixel)

@@ -59,7 +59,7 @@ from typing import Any
 
 from autosketch.adjust.api import DEFAULT_MAX_STROKES, assemble, derived_strokes, sketch_payload
 from autosketch.adjust.validate import CODE_FILENAME, validate_source
-from autosketch.errors import AdjustmentError, AdjustmentRejected, InputError
+from autosketch.errors import AdjustmentError, AdjustmentRejected, InputError, one_line
 from autosketch.sketch import Sketch, Stroke
 
 # The child's stdout is read up to this many bytes (its result: strokes as JSON).
@@ -379,10 +379,8 @@ def _sweep_once() -> None:
 
 
 def shown(text: str, limit: int = MAX_SHOWN_CHARS) -> str:
-    """``text`` as one printable line: whitespace runs become one space, other characters
-    that are not printable (control, bidi, ...) backslash escapes, cut to ``limit``."""
-    flat = " ".join(text.split())
-    escaped = "".join(c if c.isprintable() else ascii(c)[1:-1] for c in flat)
+    """``text`` as one printable line (``errors.one_line``), cut to ``limit`` characters."""
+    escaped = one_line(text)
     return escaped if len(escaped) <= limit else escaped[: limit - 3] + "..."
 
 

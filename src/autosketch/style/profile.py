@@ -69,6 +69,7 @@ import numpy as np
 from autosketch.errors import InputError
 from autosketch.eval.ink import INK_STEP_FRAC, stroke_ink
 from autosketch.eval.style_stats import PERCENT, darkness
+from autosketch.geometry.bezier import cubic_bbox
 from autosketch.geometry.shape import (
     MIN_CURVATURE_POINTS,
     MIN_SHAPE_POINTS,
@@ -90,6 +91,12 @@ MIN_BOX_ASPECT = 0.05
 # A drawing box diagonal never counts as less than this fraction of the canvas
 # diagonal in ``detail`` (one tiny stroke is not "infinitely detailed").
 MIN_EXTENT_FRAC = 0.01
+
+# Strokes whose shape (curvature, wobble, tremor, cornerness) is measured, at most: an
+# evenly spaced sample of this many (the rest are NaN, as too-short strokes are) puts
+# each quantile within about 1/sqrt(1024) ~ 3 % of the statistic's spread, under the
+# 0.05 noise floors the comparisons use, and keeps a 20,000-stroke sketch to seconds.
+MAX_SHAPE_STROKES = 1024
 
 # Per-stroke properties that ``values`` / ``quantiles`` accept (colour is (N, 3)).
 PER_STROKE = (
@@ -154,19 +161,16 @@ class StyleProfile:
         Raises:
             InputError: no stroke has positive length (nothing to measure).
         """
-        picked = [(i, s) for i, s in enumerate(strokes) if s.length() > 0.0]
+        lengths = [s.length() for s in strokes]
+        picked = [(i, s) for i, s in enumerate(strokes) if lengths[i] > 0.0]
         if not picked:
             what = "no strokes" if len(strokes) == 0 else f"{len(strokes)} strokes, none of positive length"
             raise InputError(f"cannot measure a style profile: {what}")
         diag = viewbox.diagonal
-        shapes = [stroke_shape(stroke, diag) for _, stroke in picked]
-        boxes = np.array([stroke.bbox() for _, stroke in picked])
-        bbox = (
-            float(boxes[:, 0].min()),
-            float(boxes[:, 1].min()),
-            float(boxes[:, 2].max()),
-            float(boxes[:, 3].max()),
-        )
+        shaped = set(np.linspace(0, len(picked) - 1, min(len(picked), MAX_SHAPE_STROKES)).round().astype(int).tolist())
+        unmeasured = (np.nan,) * 4
+        shapes = [stroke_shape(stroke, diag) if k in shaped else unmeasured for k, (_, stroke) in enumerate(picked)]
+        bbox = tuple(float(v) for v in cubic_bbox(np.concatenate([stroke.segments for _, stroke in picked])))
         chosen = [stroke for _, stroke in picked]
         return cls(
             viewbox=viewbox,
@@ -175,7 +179,7 @@ class StyleProfile:
             opacity=_frozen([s.opacity for s in chosen]),
             color=_frozen([s.color for s in chosen]).reshape(-1, 3),
             darkness=_frozen([darkness(s) for s in chosen]),
-            length=_frozen([s.length() for s in chosen]),
+            length=_frozen([lengths[i] for i, _ in picked]),
             curvature=_frozen([shape[0] for shape in shapes]),
             wobble=_frozen([shape[1] for shape in shapes]),
             tremor=_frozen([shape[2] for shape in shapes]),
