@@ -318,3 +318,52 @@ def test_transform_work_is_bounded(where):
     error, seconds = timed_read(text)
     assert isinstance(error, SVGLimitError) and "ReadLimits.max_transforms" in str(error)
     assert seconds < 10.0
+
+
+# Values that patterns (ours or svgelements') could match in quadratic time.
+
+LONG = 200_000  # characters: quadratic matching would take minutes, linear takes milliseconds
+
+
+@pytest.mark.parametrize(
+    "element",
+    [
+        f'<path d="M0 0 L1 1" stroke="#000" stroke-width="{"1" * LONG}x"/>',
+        f'<path d="M0 0 L1 1" stroke="#000" stroke-width="1{" " * LONG}x"/>',
+        f'<path d="M0 0 L1 1" stroke="#000" opacity="{"1" * LONG}x"/>',
+        f'<path d="M0 0 L1 1" stroke="#000" transform="{"a" * LONG}"/>',
+        f'<path d="M0 0 L1 1" stroke="rgb({"1" * LONG}x"/>',
+        f'<path d="M0 0 L1 1" stroke="hsl({"1" * LONG}%x"/>',
+        f'<path d="M0 0 L1 1 L1 0 Z" stroke="#000" fill="url(#a) rgb({"1" * LONG}x"/>',
+        f'<g color="rgb({"1" * LONG}x"><path d="M0 0 L1 1" stroke="currentColor"/></g>',
+        f'<path d="M0 0 L1 1" style="stroke:rgb({"1" * LONG}x"/>',
+        f'<polyline points="{"1" * LONG}x" stroke="#000"/>',
+    ],
+    ids=["width-digits", "width-spaces", "opacity", "transform", "rgb", "hsl", "fill-url", "color", "style", "points"],
+)
+def test_long_broken_values_are_read_in_linear_time(element):
+    result, seconds = timed_read(f"{SVG_OPEN}{element}{STROKE}</svg>")
+    assert not isinstance(result, SVGLimitError)
+    assert seconds < 5.0
+
+
+def test_shortened_numbers_keep_their_values():
+    zeros = "0" * 30  # a run of digits past EXACT_CHARS: rewritten in its shortest form
+    body = (
+        f'<path d="M0 0 L1 1" stroke="rgb({zeros}10, 20, {zeros}30)"/>'
+        f'<path d="M0 0 L1 1" stroke="#00ff00"/>'
+        f'<polyline points="0,0 {zeros}10,5 20,{zeros}.5" stroke="#000" fill="none"/>'
+    )
+    rgb, hex_, polyline = read_svg(f"{SVG_OPEN}{body}</svg>").strokes
+    assert rgb.color == pytest.approx((10 / 255, 20 / 255, 30 / 255)) and hex_.color == (0, 1, 0)
+    assert polyline.segments[:, 3].tolist() == [[10, 5], [20, 0.5]]
+
+
+def test_messages_cut_long_echoed_values():
+    with pytest.raises(SVGParseError) as info:
+        read_svg(f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{"1 " * 100_000}">{STROKE}</svg>')
+    assert "has an invalid viewBox '1 1 1" in str(info.value) and len(str(info.value)) < 300
+    long_id = "x" * 10_000
+    with pytest.raises(SVGParseError, match=f'<path id="{"x" * 40}..."> \\(shape #0\\) has a coordinate') as info:
+        read_svg(f'{SVG_OPEN}<path id="{long_id}" d="M0 0 L1e30 1" stroke="#000"/></svg>')
+    assert len(str(info.value)) < 300

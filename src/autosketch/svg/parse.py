@@ -23,6 +23,7 @@ from autosketch.geometry.bezier import cubic_points, line_to_cubic
 from autosketch.sketch import FilledShape, Sketch, Stroke, SVGSource, ViewBox
 from autosketch.svg import shapes, units
 from autosketch.svg.limits import ReadLimits
+from autosketch.svg.names import shown
 from autosketch.svg.render_tree import UID_ATTRIBUTE, ShapeFacts, prepare
 from autosketch.svg.safe_xml import read_document
 from autosketch.svg.write import check_writable
@@ -108,7 +109,7 @@ def root_viewbox(root, limits: ReadLimits, name: str) -> ViewBox:
         ):
             return ViewBox(*values)
         raise SVGParseError(
-            f"{name} has an invalid viewBox {raw!r}; it must be four numbers 'x y width height' "
+            f"{name} has an invalid viewBox {shown(raw)!r}; it must be four numbers 'x y width height' "
             f"with a width and height of at least {units.exact(MIN_SIZE)}, each within ±{units.exact(limits.max_abs_coordinate)}."
         )
     width = _length_px(root.get("width"), limits) or DEFAULT_WIDTH

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+from autosketch.svg.units import NUMBER
+
 _NUMBERS = re.compile(NUMBER)
 _NUMBER_MARK = "#"  # each number becomes this one character before counting
 # Command families and the numbers one segment of each takes (implicit repeats alike);

@@ -13,7 +13,8 @@ ancestor. So before handing it the document we:
   in ``style`` (no geometry from CSS);
 - drop values svgelements crashes on where browsers ignore them: invalid opacities,
   stroke widths (so the parent's value is inherited) and transforms (identity), and
-  path data that does not start with a moveto (such a path draws nothing);
+  path data that does not start with a moveto (such a path draws nothing); shorten the
+  numbers of paints and points, which svgelements matches in quadratic time;
 - tag each shape with its ``element_index`` (attribute ``data-autosketch-uid``);
 - make the root's user space the viewport (``viewBox="0 0 W H"``, ``width=W``,
   ``height=H``), so svgelements' matrices are already in root user units.
@@ -33,7 +34,7 @@ from autosketch.sketch import ViewBox
 from autosketch.svg import units
 from autosketch.svg.css import StyleSheet, declarations, presentation
 from autosketch.svg.limits import ReadLimits
-from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE
+from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE, shown
 
 SHAPE_TAGS = frozenset({"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"})
 CONTAINER_TAGS = frozenset({"svg", "g", "a", "switch"})  # a switch draws all its children here
@@ -171,22 +172,37 @@ _CHECKS = {
 }
 
 
+# Values svgelements parses with patterns that are slow on long numbers (units.short_numbers).
+_SHORTENED = {"fill": units.short_paint, "stroke": units.short_paint, "color": units.short_paint}
+
+
 def _sanitize(elem: ET.Element, local: str) -> None:
-    """Remove invalid values of ``_CHECKS`` properties, clamp opacities, empty bad path data."""
+    """Remove invalid values of ``_CHECKS`` properties, clamp opacities, empty bad path data,
+    and shorten the numbers of ``_SHORTENED`` values and of ``points``."""
     for key, valid in _CHECKS.items():
         value = elem.get(key)
         if value is not None and not valid(value):
             del elem.attrib[key]
+    for key, shorten in _SHORTENED.items():
+        if key in elem.attrib:
+            elem.set(key, shorten(elem.get(key)))
+    if "points" in elem.attrib:
+        elem.set("points", units.short_numbers(elem.get("points")))
     style = elem.get("style")
     if style is not None:
         decls = presentation(declarations(style))
         kept = {k: v for k, v in decls.items() if k not in _CHECKS or _CHECKS[k](v)}
-        elem.set("style", ";".join(f"{k}:{_clamped(k, v)}" for k, v in kept.items()))
+        elem.set("style", ";".join(f"{k}:{_styled(k, v)}" for k, v in kept.items()))
     for key in ("opacity", "stroke-opacity", "fill-opacity"):
         if key in elem.attrib:
             elem.set(key, _clamped(key, elem.get(key)))
     if local == "path" and elem.get("d", "").strip()[:1] not in ("", "M", "m"):
         elem.set("d", "")
+
+
+def _styled(key: str, value: str) -> str:
+    """A kept style value as svgelements gets it: clamped, shortened."""
+    return _SHORTENED[key](value) if key in _SHORTENED else _clamped(key, value)
 
 
 def _clamped(key: str, value: str) -> str:
@@ -195,5 +211,5 @@ def _clamped(key: str, value: str) -> str:
 
 def _label(elem: ET.Element, local: str, index: int) -> str:
     element_id = elem.get("id")
-    tag = f'<{local} id="{element_id}">' if element_id else f"<{local}>"
+    tag = f'<{local} id="{shown(element_id)}">' if element_id else f"<{local}>"
     return f"{tag} (shape #{index})"

@@ -22,7 +22,7 @@ from defusedxml.ElementTree import DefusedXMLParser
 
 from autosketch.errors import InputError, SVGLimitError, SVGParseError
 from autosketch.svg.limits import ReadLimits
-from autosketch.svg.names import SVG_NS
+from autosketch.svg.names import SVG_NS, shown
 from autosketch.svg.path_data import PathWorkCounter
 
 # Accepted root tags: the SVG namespace, or a hand-written ``<svg>`` with no namespace.
@@ -247,7 +247,7 @@ def _codec(encoding: str, name: str) -> str:
     try:
         codec = codecs.lookup(encoding).name
     except LookupError as exc:
-        raise SVGParseError(f"{name} declares an unknown encoding {encoding!r}; save it as UTF-8.") from exc
+        raise SVGParseError(f"{name} declares an unknown encoding {shown(encoding)!r}; save it as UTF-8.") from exc
     return _BOM_FREE.get(codec, codec)
 
 
@@ -267,7 +267,7 @@ class _CheckingTreeBuilder(ET.TreeBuilder):
         self._depth += 1
         if self._elements == 1 and tag not in ROOT_TAGS:
             raise SVGParseError(
-                f"{self._name} is not an SVG document: its root element is <{_local(tag)}>, not <svg>."
+                f"{self._name} is not an SVG document: its root element is <{shown(_local(tag))}>, not <svg>."
             )
         if self._elements > self._limits.max_elements:
             raise SVGLimitError(
@@ -323,7 +323,7 @@ def _parse(text: str, limits: ReadLimits, name: str) -> ET.Element:
         return parser.close()
     except EntitiesForbidden as exc:
         raise SVGParseError(
-            f"{name} declares the XML entity {exc.name!r}; entities are refused because they can expand "
+            f"{name} declares the XML entity {shown(exc.name)!r}; entities are refused because they can expand "
             "to huge or outside content (billion laughs, XXE), so remove the <!ENTITY> declarations."
         ) from exc
     except DefusedXmlException as exc:
@@ -371,7 +371,7 @@ def locate_root_end(text: str, name: str = SOURCE_NAME) -> tuple[int, bool, str]
             state["end"] = parser.CurrentByteIndex
 
     def refuse_entity(entity, *_args):
-        raise SVGParseError(f"{name} declares the XML entity {entity!r}; refusing it.")
+        raise SVGParseError(f"{name} declares the XML entity {shown(entity)!r}; refusing it.")
 
     parser.StartElementHandler = on_start
     parser.EndElementHandler = on_end

@@ -5,15 +5,23 @@ from __future__ import annotations
 import math
 import re
 
-_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+# Every pattern here matches in time linear in the value, however long or broken it is:
+# no two adjacent parts can match the same characters (``\d+\.?\d*`` and ``\s*(unit)?\s*$``
+# could split a run of digits or spaces in quadratically many ways before failing).
+NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
 # CSS px per unit (96 per inch); em and ex at the default 16 px font.
 PX_PER_UNIT = {
     "": 1.0, "px": 1.0, "pt": 96 / 72, "pc": 16.0, "mm": 96 / 25.4, "cm": 96 / 2.54, "in": 96.0,
     "em": 16.0, "ex": 8.0,
 }
-_ABSOLUTE = re.compile(rf"^\s*({_NUMBER})\s*(px|pt|pc|mm|cm|in)?\s*$")
-_WIDTH = re.compile(rf"^\s*({_NUMBER})\s*(px|pt|pc|mm|cm|in|em|ex|%)?\s*$")
-_UNIT_INTERVAL = re.compile(rf"^\s*({_NUMBER})\s*(%)?\s*$")
+_ABSOLUTE = re.compile(rf"^\s*({NUMBER})\s*(?:(px|pt|pc|mm|cm|in)\s*)?$")
+_WIDTH = re.compile(rf"^\s*({NUMBER})\s*(?:(px|pt|pc|mm|cm|in|em|ex|%)\s*)?$")
+_UNIT_INTERVAL = re.compile(rf"^\s*({NUMBER})\s*(?:(%)\s*)?$")
+_HEX_LIKE = re.compile(r"\s*#?[0-9A-Fa-f]*\s*")
+# The longest number ``exact`` writes, "-2.2250738585072014e-308"; a longer run of digits
+# holds no more of a double, and is what svgelements' patterns choke on.
+EXACT_CHARS = 24
+_LONG_DIGITS = re.compile(rf"\d{{{EXACT_CHARS + 1}}}")
 
 
 def exact(value: float) -> str:
@@ -24,6 +32,36 @@ def exact(value: float) -> str:
     """
     text = repr(float(value))
     return text[:-2] if text.endswith(".0") else text
+
+
+def short_numbers(value: str) -> str:
+    """``value`` with every number longer than ``EXACT_CHARS`` in its shortest exact form.
+
+    svgelements' number pattern (``[0-9]*\\.?[0-9]+``) takes time quadratic in a run of
+    digits when what follows it fails to match, as it does in broken colours and points
+    ("rgb(" and a million digits ran for hours). Shorter numbers are left as written.
+    """
+    if _LONG_DIGITS.search(value) is None:
+        return value
+    return _NUMBERS.sub(_short_number, value)
+
+
+def short_paint(value: str) -> str:
+    """A fill or stroke value with the numbers of its colour short (``short_numbers``).
+
+    A hex colour (checked by a bounded pattern) and a ``url(...)`` keep their digits.
+    """
+    iri = value[: value.find(")") + 1] if value.lstrip().startswith("url(") else ""
+    colour = value[len(iri) :]
+    return value if _HEX_LIKE.fullmatch(colour) else iri + short_numbers(colour)
+
+
+def _short_number(match: re.Match) -> str:
+    text = match.group()
+    if len(text) <= EXACT_CHARS:
+        return text
+    number = float(text)
+    return exact(number) if math.isfinite(number) else ("1e999" if number > 0 else "-1e999")
 
 
 def absolute_px(value: str | None) -> float | None:
@@ -64,11 +102,11 @@ def unit_interval(value: str | None) -> float | None:
     return min(max(number, 0.0), 1.0) if not math.isnan(number) else None
 
 
-_TRANSFORM = re.compile(r"([A-Za-z]+)\s*\(([^()]*)\)")
+_TRANSFORM = re.compile(r"(?<![A-Za-z])([A-Za-z]+)\s*\(([^()]*)\)")  # names from their first letter
 _TRANSFORM_ARITY = {
     "matrix": (6,), "translate": (1, 2), "scale": (1, 2), "rotate": (1, 3), "skewX": (1,), "skewY": (1,),
 }
-_NUMBERS = re.compile(_NUMBER)
+_NUMBERS = re.compile(NUMBER)
 _SEPARATORS = re.compile(r"^[\s,]*$")
 
 
