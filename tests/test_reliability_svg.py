@@ -367,3 +367,17 @@ def test_messages_cut_long_echoed_values():
     with pytest.raises(SVGParseError, match=f'<path id="{"x" * 40}..."> \\(shape #0\\) has a coordinate') as info:
         read_svg(f'{SVG_OPEN}<path id="{long_id}" d="M0 0 L1e30 1" stroke="#000"/></svg>')
     assert len(str(info.value)) < 300
+
+
+def test_a_long_comment_is_parsed_in_one_pass():
+    import xml.parsers.expat
+
+    from autosketch.svg.safe_xml import read_document
+
+    text = f"{SVG_OPEN}<!--{'x' * 19_000_000}-->{STROKE}</svg>"  # just under ReadLimits.max_bytes
+    start = time.perf_counter()
+    xml.parsers.expat.ParserCreate().Parse(text, True)
+    one_pass = time.perf_counter() - start
+    start = time.perf_counter()
+    read_document(text, ReadLimits())
+    assert time.perf_counter() - start < 5 * one_pass  # fed in 64 K pieces, expat rescanned it: 25x

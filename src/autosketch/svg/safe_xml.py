@@ -30,7 +30,6 @@ ROOT_TAGS = (f"{{{SVG_NS}}}svg", "svg")
 # How messages name a sketch's document when the writer has no file name for it.
 SOURCE_NAME = "the sketch's source document"
 
-_FEED_CHARS = 1 << 16  # characters per parser feed, so a limit stops parsing early
 _XML_DECLARATION = re.compile(r"""^\s*<\?xml[^>]*?encoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
 _POSITION_SUFFIX = re.compile(r": line \d+, column \d+$")
 # Characters no XML document may contain that expat does not reject in a str: it stops at
@@ -318,8 +317,7 @@ def _parse(text: str, limits: ReadLimits, name: str) -> ET.Element:
         target=_CheckingTreeBuilder(limits, name), forbid_dtd=False, forbid_entities=True, forbid_external=True
     )
     try:
-        for start in range(0, len(body), _FEED_CHARS):
-            parser.feed(body[start : start + _FEED_CHARS])
+        parser.feed(body)  # one feed: the builder's checks stop expat as soon as a limit is passed
         return parser.close()
     except EntitiesForbidden as exc:
         raise SVGParseError(
