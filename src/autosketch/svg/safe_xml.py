@@ -103,7 +103,7 @@ def read_document(source: str | os.PathLike | bytes, limits: ReadLimits) -> Docu
         name = "the SVG text"
         _check_size(len(source.encode("utf-8", "surrogatepass")), limits, name)
         text, encoding = source, _codec(_declared_encoding(source) or "utf-8", name)
-        check_characters(text, name)
+        _check_characters(text, name)
         _check_encodable(text, encoding, name)
     elif isinstance(source, (str, os.PathLike)):
         name = os.fspath(source)
@@ -165,7 +165,7 @@ def _decode(data: bytes, name: str) -> tuple[str, str]:
             f"{name} declares encoding {declared!r}, but its bytes do not read as {declared} "
             "(the declaration itself comes out garbled); fix the declaration or save the file as UTF-8."
         )
-    check_characters(text, name)
+    _check_characters(text, name)
     _check_round_trip(text, data, codec, name)
     return text, codec
 
@@ -221,7 +221,7 @@ def _check_encodable(text: str, codec: str, name: str) -> None:
         )
 
 
-def check_characters(text: str, name: str) -> None:
+def _check_characters(text: str, name: str) -> None:
     """Refuse NUL and lone surrogates: not XML characters, and expat misreads them in a str."""
     match = _NOT_XML_CHARACTER.search(text)
     if match is None:
