@@ -298,3 +298,24 @@ def test_one_line_keeps_printable_text_and_escapes_the_rest():
     assert one_line("a\n  b\tc") == "a b c"
     assert one_line("café ✓") == "café ✓"
     assert one_line("x\u200by\ud800z\U000e0001") == "x\\u200by\\ud800z\\U000e0001"
+
+
+# --- complete's own work bounds, below what reading allows ---------------------------------------
+
+def test_a_sketch_over_the_completion_bounds_is_one_line_before_the_run(tmp_path):
+    from autosketch.limits import MAX_INPUT_STROKES
+
+    lines = "".join(f'<path d="M{i % 30} {i % 97} l1 1" stroke="black"/>' for i in range(MAX_INPUT_STROKES + 1))
+    source = _sketch_file(tmp_path, body=f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">{lines}</svg>')
+    line = _one_error(_invoke("complete", source, "-p", "a tree", "-o", tmp_path / "o.svg", *TINY_RUN))
+    assert f"up to {MAX_INPUT_STROKES} strokes" in line
+
+
+def test_the_style_profile_of_the_same_strokes_is_measured_once():
+    from autosketch.style import StyleProfile
+
+    sketch = read_svg(EXAMPLE)
+    first = StyleProfile.measure(sketch.input_strokes, sketch.viewbox)
+    assert StyleProfile.measure(sketch.input_strokes, sketch.viewbox) is first
+    moved = [s.replace(width=s.width * 2) for s in sketch.input_strokes]
+    assert StyleProfile.measure(moved, sketch.viewbox).width[0] == 2 * first.width[0]

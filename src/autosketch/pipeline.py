@@ -17,7 +17,14 @@ from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
 from autosketch.guide.base import Guide, GuideRequest
-from autosketch.limits import MAX_PROMPT_CHARS, MAX_RENDER_SIZE, MAX_SEED, check_range
+from autosketch.limits import (
+    MAX_INPUT_SEGMENTS,
+    MAX_INPUT_STROKES,
+    MAX_PROMPT_CHARS,
+    MAX_RENDER_SIZE,
+    MAX_SEED,
+    check_range,
+)
 from autosketch.optimize.maps import completion_maps
 from autosketch.optimize.stage1 import Stage1Config, Stage1Event, optimize_strokes
 from autosketch.raster.canvas import CanvasTransform
@@ -173,6 +180,12 @@ class SketchPipeline:
         check_prompt(prompt)
         if not sketch.input_strokes:
             raise EmptySketchError("the sketch has no input strokes to complete; draw at least one stroke")
+        segments = sum(s.num_segments for s in sketch.strokes)
+        if len(sketch.strokes) > MAX_INPUT_STROKES or segments > MAX_INPUT_SEGMENTS:
+            raise InputError(
+                f"the sketch has {len(sketch.strokes)} strokes of {segments} segments; completion works on up to "
+                f"{MAX_INPUT_STROKES} strokes and {MAX_INPUT_SEGMENTS} segments (simplify or split the drawing)"
+            )
         visible = sketch.on_canvas().input_strokes
         if not visible:
             v = sketch.viewbox

@@ -61,6 +61,7 @@ A median of a shape statistic with no measurable stroke is 0.0 (as in
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -97,6 +98,10 @@ MIN_EXTENT_FRAC = 0.01
 # each quantile within about 1/sqrt(1024) ~ 3 % of the statistic's spread, under the
 # 0.05 noise floors the comparisons use, and keeps a 20,000-stroke sketch to seconds.
 MAX_SHAPE_STROKES = 1024
+
+# Profiles remembered by ``StyleProfile.measure`` (input and new strokes of a few rounds).
+_REMEMBERED = 8
+_MEASURED: OrderedDict[tuple, tuple[tuple[Stroke, ...], StyleProfile]] = OrderedDict()
 
 # Per-stroke properties that ``values`` / ``quantiles`` accept (colour is (N, 3)).
 PER_STROKE = (
@@ -158,9 +163,25 @@ class StyleProfile:
     def measure(cls, strokes: Sequence[Stroke], viewbox: ViewBox) -> StyleProfile:
         """Measure ``strokes`` drawn on ``viewbox``.
 
+        Strokes are immutable, so the profile of the same stroke objects on the same
+        canvas is remembered (the last ``_REMEMBERED`` of them): stage 2 measures the
+        unchanged input every round.
+
         Raises:
             InputError: no stroke has positive length (nothing to measure).
         """
+        key = (viewbox, tuple(id(s) for s in strokes))
+        if key in _MEASURED:
+            _MEASURED.move_to_end(key)
+            return _MEASURED[key][1]
+        profile = cls._measure(strokes, viewbox)
+        _MEASURED[key] = (tuple(strokes), profile)  # holding the strokes keeps their ids unique
+        while len(_MEASURED) > _REMEMBERED:
+            _MEASURED.popitem(last=False)
+        return profile
+
+    @classmethod
+    def _measure(cls, strokes: Sequence[Stroke], viewbox: ViewBox) -> StyleProfile:
         lengths = [s.length() for s in strokes]
         picked = [(i, s) for i, s in enumerate(strokes) if lengths[i] > 0.0]
         if not picked:
