@@ -15,6 +15,7 @@ import subprocess
 import sys
 import tempfile
 import textwrap
+from pathlib import Path
 import threading
 import time
 
@@ -283,25 +284,8 @@ def test_the_sweep_removes_only_old_jails_that_are_empty_or_ownerless(tmp_path):
 
 # --- 7: a program may draw only as much as the canvas and the sketch call for ------------
 
-# Within the hard ceilings (4096 strokes, 1024 segments a stroke, 65,536 in all), this
-# program made 96 strokes of 672 on-shape segments each: the guard kept them, and every
-# later step (the next rounds, the style measures, the SVG, the preview) paid for them.
-STALL = body(
-    """
-    while len(sketch.new_strokes()) < 96:
-        longest = max(sketch.new_strokes(), key=lambda s: s.length)
-        longest.split(0.5)
-    per = 65536 // 96 - 10
-    for s in sketch.new_strokes():
-        pts = s.samples(per + 1)
-        cps = [pts[0]]
-        for i in range(per):
-            (x0, y0), (x1, y1) = pts[i], pts[i + 1]
-            dx, dy = (x1 - x0) / 3, (y1 - y0) / 3
-            cps += [(x0 + dx, y0 + dy), (x0 + 2 * dx, y0 + 2 * dy), (x1, y1)]
-        s.points = cps
-    """
-)
+# The program that stalled stage 2 within the old fixed caps (see the file's comment).
+STALL = (Path(__file__).parent / "hostile" / "stage2_stall.py").read_text(encoding="utf-8")
 
 
 def on_line(count: int, y: float = 50.0) -> list[tuple[float, float]]:

@@ -80,23 +80,9 @@ def _utf16_progress(d: Path) -> list[str]:
             "--save-progress", str(d / "frames")]
 
 
-# The program that stalled stage 2 within the API's old fixed caps (96 strokes of 672 segments).
-STALL = """
-def adjust_sketch(sketch):
-    while len(sketch.new_strokes()) < 96:
-        longest = max(sketch.new_strokes(), key=lambda s: s.length)
-        longest.split(0.5)
-    per = 65536 // 96 - 10
-    for s in sketch.new_strokes():
-        pts = s.samples(per + 1)
-        cps = [pts[0]]
-        for i in range(per):
-            (x0, y0), (x1, y1) = pts[i], pts[i + 1]
-            dx, dy = (x1 - x0) / 3, (y1 - y0) / 3
-            cps += [(x0 + dx, y0 + dy), (x0 + 2 * dx, y0 + 2 * dy), (x1, y1)]
-        s.points = cps
-    return sketch
-"""
+# The program that stalled stage 2 within the API's old fixed caps (96 strokes of 672
+# segments), from the tests' hostile corpus.
+STALL = (Path(__file__).resolve().parents[1] / "tests" / "hostile" / "stage2_stall.py").read_text(encoding="utf-8")
 
 
 def _stage2_program(code: str) -> str:
