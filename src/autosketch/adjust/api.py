@@ -42,7 +42,6 @@ import numpy as np
 from autosketch.adjust import ops
 from autosketch.errors import AdjustmentError, InputError
 from autosketch.geometry.bezier import cubic_bbox
-from autosketch.geometry.shape import STYLE_STEP_FRAC
 from autosketch.sketch import Sketch, Stroke, ViewBox
 
 # Widest allowed stroke, as a fraction of the canvas diagonal.
@@ -54,10 +53,8 @@ POINT_MARGIN = 1.0
 # canvas and the sketch (the hard ceilings; ``SegmentBudget`` is tighter).
 MAX_SEGMENTS_PER_STROKE = 1024
 MAX_TOTAL_SEGMENTS = 65_536
-# The finest detail the stroke API draws, as a fraction of the canvas diagonal: one
-# segment per roughen() knot, ROUGHEN_KNOT_STEPS style steps apart (the style measures
-# sample every STYLE_STEP_FRAC of the diagonal, so finer detail shows in none of them).
-DETAIL_STEP_FRAC = ops.ROUGHEN_KNOT_STEPS * STYLE_STEP_FRAC
+# The finest detail the stroke API draws, as a fraction of the canvas diagonal.
+DETAIL_STEP_FRAC = ops.DETAIL_STEP_FRAC
 # Most points ``stroke.samples(count)`` gives.
 MAX_SAMPLES = 10_000
 # Largest tremor ``stroke.roughen(amount)`` asks for, as a fraction of the canvas diagonal.

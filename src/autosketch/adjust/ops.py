@@ -38,6 +38,10 @@ ROUGHEN_TOLERANCE = 0.03
 # are this many shape steps apart: a hand's tremor, like the bench's jittery variants,
 # also shows in the coarser wobble measure (about twice its tremor there).
 ROUGHEN_KNOT_STEPS = 2
+# The finest detail the stroke API draws, as a fraction of the canvas diagonal: one
+# segment per roughen() knot, ROUGHEN_KNOT_STEPS style steps apart (the style measures
+# sample every STYLE_STEP_FRAC of the diagonal, so finer detail shows in none of them).
+DETAIL_STEP_FRAC = ROUGHEN_KNOT_STEPS * STYLE_STEP_FRAC
 ROUGHEN_MAX_GAIN = 8.0
 # Newton refinements of the sample parameters in each fitted segment.
 FIT_ITERATIONS = 4

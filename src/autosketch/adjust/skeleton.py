@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import textwrap
 
+from autosketch.adjust.ops import DETAIL_STEP_FRAC
 from autosketch.adjust.validate import EXCEPTION_NAMES, MATH_NAMES, SAFE_BUILTIN_NAMES
 
 MARKER = "# --- your adjustments here ---"
@@ -59,12 +60,16 @@ _RULES = (
     "Rules: no import, no open/eval/exec/getattr/type, no names or attributes starting with '_'; "
     "helper functions go inside adjust_sketch. Builtins: {builtins}. Exceptions: {exceptions}. "
     "math.<name> for {math}. Input strokes cannot be changed; only new strokes can. A bad value "
-    "raises AdjustmentError and the whole adjustment is dropped. Limits: about 10 s and 512 MB."
+    "raises AdjustmentError and the whole adjustment is dropped. Limits: about 10 s and 512 MB; "
+    "a changed stroke may have as many segments as a line once around the canvas at one per {detail:.2g} % "
+    "of the diagonal (or as many as it had), and the new strokes together about what they came with plus "
+    "their ink at that detail."
 )
 
 API_REFERENCE = _API_LINES + "\n" + textwrap.fill(
     _RULES.format(
-        builtins=", ".join(SAFE_BUILTIN_NAMES), exceptions=", ".join(EXCEPTION_NAMES), math=", ".join(MATH_NAMES)
+        builtins=", ".join(SAFE_BUILTIN_NAMES), exceptions=", ".join(EXCEPTION_NAMES), math=", ".join(MATH_NAMES),
+        detail=100 * DETAIL_STEP_FRAC,
     ),
     width=88,
 )
