@@ -135,14 +135,28 @@ def test_complete_writes_every_output_and_leaves_the_input(tmp_path):
 
 def test_outputs_must_be_different_files(tmp_path):
     source = _sketch_file(tmp_path)
-    same = tmp_path / "o.png"
-    result = _invoke("complete", source, "-p", "a tree", "-o", tmp_path / "o.svg", "--preview", same,
-                     "--report", tmp_path / "r.json", *TINY_RUN)
-    assert result.exit_code == 0, result.output
-    link = _link("symlink", tmp_path / "r.json", tmp_path / "r2.json")
-    result = _invoke("complete", source, "-p", "a tree", "-o", tmp_path / "o.svg", "--report", link,
-                     "--preview", same, *TINY_RUN)
-    assert result.exit_code == 0, result.output  # a link to an earlier output is not an input
+    (tmp_path / "r.json").write_text("{}")
+    preview = _link("symlink", tmp_path / "r.json", tmp_path / "p.png")  # one file under two names
+    line = _one_error(_invoke("complete", source, "-p", "a tree", "-o", tmp_path / "o.svg",
+                              "--report", tmp_path / "r.json", "--preview", preview, *TINY_RUN))
+    assert "give each output its own file" in line
+    assert (tmp_path / "r.json").read_text() == "{}"
+
+
+def test_progress_frames_may_not_overwrite_this_runs_output(tmp_path):
+    source = _sketch_file(tmp_path)
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    line = _one_error(_invoke("complete", source, "-p", "a tree", "-o", frames / "frame_0025.svg",
+                              "--save-progress", frames, *TINY_RUN))
+    assert "would overwrite the --output" in line
+
+
+def test_the_writer_refuses_one_destination_claimed_twice(tmp_path):
+    writer = OutputWriter()
+    writer.check(tmp_path / "a.json", what="--report")
+    with pytest.raises(InputError, match="is also the --report"):
+        writer.check(tmp_path / "." / "a.json", what="--out")
 
 
 # --- finding 14: long output names; finding 6: unwritable folders ------------------------------
@@ -319,3 +333,52 @@ def test_the_style_profile_of_the_same_strokes_is_measured_once():
     assert StyleProfile.measure(sketch.input_strokes, sketch.viewbox) is first
     moved = [s.replace(width=s.width * 2) for s in sketch.input_strokes]
     assert StyleProfile.measure(moved, sketch.viewbox).width[0] == 2 * first.width[0]
+
+
+# --- usage mistakes and Ctrl-C through the real entry point ------------------------------------
+
+def _entry_point(*args, **kwargs):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "autosketch", *map(str, args)], capture_output=True, text=True,
+                          timeout=120, **kwargs)
+
+
+@pytest.mark.parametrize(
+    "args, names",
+    [
+        (["render", EXAMPLE, "-o", "x.png", "--size", "abc"], "--size"),
+        (["complete", EXAMPLE, "-o", "x.svg"], "--prompt"),
+        (["complete", EXAMPLE, "-p", "a", "-o", "x.svg", "--bogus"], "--bogus"),
+        (["complete", EXAMPLE, "-p", "a", "-o", "x.svg", "--strokes", "1e5"], "--strokes"),
+    ],
+)
+def test_usage_mistakes_are_one_error_line_through_the_entry_point(tmp_path, args, names):
+    done = _entry_point(*args, cwd=tmp_path)
+    assert done.returncode == EXIT_USER_ERROR
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: ") and names in lines[0], done.stderr
+    assert "--help" in lines[0]
+
+
+@pytest.mark.slow
+def test_ctrl_c_ends_quietly_and_leaves_no_output(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    child = subprocess.Popen([sys.executable, "-m", "autosketch", "complete", EXAMPLE, "-p", "a tree",
+                              "-o", tmp_path / "o.svg", "--quiet", "--save-progress", tmp_path / "frames"],
+                             stderr=subprocess.PIPE, text=True,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 60
+    while not any((tmp_path / "frames").glob("frame_*.svg")) and time.monotonic() < deadline:
+        time.sleep(0.1)  # interrupt mid-optimisation, once the first frame is out
+    child.send_signal(signal.SIGINT)
+    _, stderr = child.communicate(timeout=60)
+    assert child.returncode == 130  # 128 + SIGINT, quietly
+    assert "Traceback" not in stderr, stderr
+    assert not (tmp_path / "o.svg").exists()
+    assert not list(tmp_path.rglob(f"{TEMP_PREFIX}*"))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 import json
+import sys
 from pathlib import Path
 from typing import Callable, Optional, TypeVar
 
@@ -279,14 +280,10 @@ def complete(
     check_prompt(prompt)
     inputs = [svg] + [p for p in (guide_image, lpips_weights) if p is not None]
     writer = OutputWriter(inputs)
-    writer.check(output, suffix=".svg")
+    writer.check(output, suffix=".svg", what="--output")
     for extra, suffix, what in ((report, ".json", "--report"), (preview, ".png", "--preview")):
         if extra is not None:
             writer.check(extra, suffix=suffix, what=what)
-    if len({p.resolve() for p in (output, report, preview) if p is not None}) < sum(
-        p is not None for p in (output, report, preview)
-    ):
-        raise InputError("--output, --report and --preview must be different files")
     base = preset(preset_name)
     rounds = base.stage2.max_rounds if style_rounds is None else style_rounds
     stage2 = dataclasses.replace(base.stage2, max_rounds=rounds, consolidate=consolidate)
@@ -478,8 +475,28 @@ def eval_seeds_command(
 
 
 def run() -> None:
-    """Console-script entry point."""
-    app(prog_name="autosketch")
+    """Console-script entry point.
+
+    Usage mistakes (an unknown option, a value that is not a number, a missing argument)
+    are one ``error:`` line and exit 2 like every other user mistake, not click's usage
+    box. Ctrl-C ends quietly with 130 (typer's answer to KeyboardInterrupt, a shell's code
+    for SIGINT); outputs are only ever written whole, so it leaves none half-written.
+    """
+    try:
+        code = app(prog_name="autosketch", standalone_mode=False)
+    except typer.TyperException as exc:  # click's usage errors (typer's base class for them)
+        if type(exc).__name__ == "NoArgsIsHelpError":  # a bare group: its help, as typer shows it
+            exc.show()
+            sys.exit(EXIT_USER_ERROR)
+        context = getattr(exc, "ctx", None)
+        where = f" (see {context.command_path} --help)" if context is not None else ""
+        message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
+        typer.echo(f"error: {one_line(message)}{where}", err=True)
+        sys.exit(EXIT_USER_ERROR)
+    except typer.Abort:  # click's answer to end-of-input at a prompt
+        typer.echo("error: aborted", err=True)
+        sys.exit(EXIT_USER_ERROR)
+    sys.exit(code if isinstance(code, int) else 0)
 
 
 if __name__ == "__main__":

@@ -38,6 +38,7 @@ class OutputWriter:
 
     def __init__(self, inputs: Iterable[PathLike] = ()) -> None:
         self.inputs = tuple(Path(p) for p in inputs)
+        self.claimed: list[tuple[Path, str]] = []  # (destination, what) proved by ``check``
 
     def check(self, path: PathLike, *, suffix: str | None = None, what: str = "output") -> Path:
         """Prove ``path`` can be written, before any work; returns it as a ``Path``.
@@ -50,6 +51,9 @@ class OutputWriter:
         if suffix is not None and destination.suffix.lower() != suffix:
             raise InputError(f"{what} {destination} must end in {suffix}")
         self._refuse_inputs(destination, what)
+        for other, other_what in self.claimed:
+            if same_file(destination, other):
+                raise InputError(f"{what} {destination} is also the {other_what}; give each output its own file")
         _check_name(destination, what)
         if destination.is_dir():
             raise InputError(f"{what} {destination} is a folder; give a file name")
@@ -57,6 +61,7 @@ class OutputWriter:
         if not parent.is_dir():
             raise InputError(f"{what} folder {parent} does not exist")
         _probe(parent, what)
+        self.claimed.append((destination, what))
         return destination
 
     def folder(self, path: PathLike, *, writes: str, what: str) -> Path:
@@ -79,6 +84,9 @@ class OutputWriter:
                 raise InputError(f"{what} {folder} would overwrite the input file {source}; choose another folder")
         for existing in _matching_files(folder, pattern):
             self._refuse_inputs(existing, what)
+        for output, output_what in self.claimed:
+            if pattern.fullmatch(output.name) and same_file(output.parent, folder):
+                raise InputError(f"{what} {folder} would overwrite the {output_what} {output}; choose another folder")
         try:
             folder.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
