@@ -201,12 +201,20 @@ def jails(folder) -> list:
     return sorted(p for p in folder.iterdir() if p.name.startswith(sandbox.JAIL_PREFIX))
 
 
+def _default_signals() -> None:
+    """In the host: SIGTERM and SIGHUP at their default action, whatever this test runner
+    inherited (under nohup SIGHUP is ignored, and the sandbox leaves ignored signals be)."""
+    for number in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(number, signal.SIG_DFL)
+
+
 def start_host(tmp_path, mode: str) -> subprocess.Popen:
     """A host process running a program that never ends, once its jail exists in ``tmp_path``."""
     script = tmp_path / "host.py"
     script.write_text(HOST)
     env = {**os.environ, "TMPDIR": str(tmp_path)}
-    host = subprocess.Popen([sys.executable, str(script), mode], env=env, stdin=subprocess.PIPE)
+    host = subprocess.Popen([sys.executable, str(script), mode], env=env, stdin=subprocess.PIPE,
+                            preexec_fn=_default_signals)
     deadline = time.monotonic() + HOST_START_S
     while not jails(tmp_path):
         assert host.poll() is None and time.monotonic() < deadline, "the host never started its child"
