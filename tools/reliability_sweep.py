@@ -13,6 +13,7 @@ byte-identical afterwards. Peak memory is the child's own maximum resident set
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import shutil
 import subprocess
@@ -107,6 +108,24 @@ CASES: list[Case] = [
         f'<path stroke="black" d="{"M1 1 L2 2 " * 333_000}"/>'))),
     Case("3 path of 660k segments", _render("seg.svg", svg(
         f'<path stroke="black" d="M1 1 {"L2 2 3 3 " * 330_000}"/>'))),
+    Case("2 style sheet of 100k rotate() x 2k paths", _render(
+        "css_tf.svg", svg("<style>*{transform:" + "rotate(1) " * 100_000 + "}</style>" + LINE * 2000))),
+    Case("2 path data from a style sheet", _render(
+        "css_d.svg", svg("<style>path{d:M0 0" + " L1 1" * 100_000 + "}</style>" + LINE * 2000))),
+    Case("3 path of 100k arcs", _render("arcs.svg", svg(
+        '<path stroke="black" d="M1 1' + " a1 1 0 1 1 1 0" * 100_000 + '"/>'))),
+    Case("3 group of 10k rotate() over 1k paths", _render("group_tf.svg", svg(
+        '<g transform="' + "rotate(1) " * 10_000 + '">' + LINE * 1000 + "</g>"))),
+    Case("3 stroke-width of a million digits", _render("digits.svg", svg(
+        '<path d="M0 0 L1 1" stroke="black" stroke-width="' + "1" * 10**6 + 'x"/>' + LINE))),
+    Case("3 sketch of 1000 strokes (the bound) to complete", _complete("many.svg", svg(
+        "".join(f'<path d="M{i % 30} {i % 97} l1 1" stroke="black"/>' for i in range(1000))))),
+    Case("3 sketch of 1001 strokes to complete", _complete("many.svg", svg(
+        "".join(f'<path d="M{i % 30} {i % 97} l1 1" stroke="black"/>' for i in range(1001))))),
+    Case("3 polyline of 10000 segments (the bound) to complete", _complete("poly.svg", svg(
+        '<polyline fill="none" stroke="black" points="'
+        + " ".join(f"{10 + 20 * math.cos(t / 300):.3f} {50 + 20 * math.sin(t / 170):.3f}" for t in range(10_001))
+        + '"/>'))),
     Case("4 line to 1e7 in a 100 canvas", _complete("far.svg", svg(
         '<path d="M0 0 L9999999 9999999" stroke="black"/>' + LINE))),
     *[Case(f"5 encoding {e}", _render(f"{e}.svg", _declared(e)))

@@ -32,13 +32,14 @@ MAX_SEED = 2**64 - 1
 # Longest prompt accepted, in characters (a VLM prompt, not an essay).
 MAX_PROMPT_CHARS = 2000
 # Strokes and cubic segments of a sketch to complete (input and earlier generated). Every
-# stage samples, measures and renders each input stroke: about 1 ms a stroke and 0.06 ms
-# a segment on the 2-core reference machine, so either bound at its limit adds about 1 s
-# to a run. A partial sketch is tens to hundreds of strokes (Quick, Draw! drawings have
-# under 30); reading a document may allow far more (svg.limits.ReadLimits), but
-# completing it would not finish in reasonable time.
+# stage reads, samples, measures and renders each input stroke: end to end about 2 ms a
+# stroke and 0.15 ms a segment with --preset fast on the 2-core reference machine, so
+# either bound at its limit adds 1.5-2 s to the 7 s of a fast run, inside the 10 s any
+# input must finish in. A partial sketch is tens to hundreds of strokes (Quick, Draw!
+# drawings have under 30); reading a document allows far more (svg.limits.ReadLimits),
+# for render and style, but completing that much would not finish in reasonable time.
 MAX_INPUT_STROKES = 1000
-MAX_INPUT_SEGMENTS = 20_000
+MAX_INPUT_SEGMENTS = 10_000
 
 
 def check_range(name: str, value: object, low: int, high: int) -> int:
