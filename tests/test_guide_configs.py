@@ -14,6 +14,7 @@ import pytest
 from autosketch.errors import InputError
 from autosketch.guide import (
     GUIDE_CONFIGS,
+    AutoGuideConfig,
     ClipartGuideConfig,
     ControlNetGuideConfig,
     DoodleGuideConfig,
@@ -34,6 +35,7 @@ def png(tmp_path):
 
 def test_registry_names_every_guide():
     assert {
+        "auto": AutoGuideConfig,
         "clipart": ClipartGuideConfig,
         "image": ImageGuideConfig,
         "controlnet": ControlNetGuideConfig,
@@ -43,7 +45,9 @@ def test_registry_names_every_guide():
 
 
 def test_unknown_guide_lists_the_choices():
-    with pytest.raises(InputError, match="unknown guide 'photoshop'; choose one of: clipart, image, controlnet"):
+    with pytest.raises(
+        InputError, match="unknown guide 'photoshop'; choose one of: auto, clipart, image, controlnet, doodle"
+    ):
         guide_config("photoshop")
 
 

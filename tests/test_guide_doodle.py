@@ -4,11 +4,24 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from autosketch.errors import InputError
 from autosketch.guide import guide_config
 from autosketch.guide.base import GuideRequest
-from autosketch.guide.doodle_fit import fit_doodle, similarity
+from autosketch.guide.doodle_fit import (
+    START_ANCHORS,
+    START_SCALES,
+    Fit,
+    Ink,
+    agreement,
+    consensus,
+    fit_doodles,
+    pack,
+    resample,
+    screen,
+    similarity,
+)
 from autosketch.guide.doodles import load_library
 from autosketch.raster.preview import render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
@@ -37,24 +50,57 @@ def _placed(strokes, scale=0.6, shift=(40.0, 30.0)):
     return [scale * s + shift for s in strokes]
 
 
-def _ink(strokes, step=1.0):
-    from autosketch.guide.doodle_fit import resample
-
-    return np.concatenate([resample(s, step) for s in strokes])
+def _ink(strokes):
+    sketch = Sketch(ViewBox(0, 0, SIZE, SIZE), tuple(Stroke.from_polyline(s, width=2.0) for s in strokes))
+    return Ink.from_mask((1.0 - render_sketch(sketch, SIZE).mean(axis=-1)) > 0.25)
 
 
 def test_a_doodle_fits_the_part_of_itself_the_user_drew_and_its_other_strokes_are_new():
-    doodle = max(load_library()["house"], key=lambda d: len(d.strokes))
-    drawn = len(doodle.strokes) // 2 + 1
-    ink = _ink(_placed(doodle.strokes[:drawn]))
-    fit = fit_doodle(doodle.strokes, ink, diagonal=SIZE * np.sqrt(2))
+    doodles = load_library()["house"]
+    n = max(range(len(doodles)), key=lambda k: len(doodles[k].strokes))
+    drawn = len(doodles[n].strokes) // 2 + 1
+    ink = _ink(_placed(doodles[n].strokes[:drawn]))
+    fits = fit_doodles(pack([d.strokes for d in doodles]), ink, count=4)
+    fit = next(f for f in fits if f.index == n)  # the doodle drawn from screens among the best
     assert fit.explained > 0.95 and fit.stray < 0.1
-    assert all(fit.matched[:drawn])
-    from scipy.spatial import cKDTree
-
-    truth = cKDTree(_ink(_placed(doodle.strokes), step=0.5))
+    assert all(fit.matched[:drawn]) and not all(fit.matched)
+    truth = cKDTree(np.concatenate([resample(s, 0.5) for s in _placed(doodles[n].strokes)]))
     gaps = truth.query(np.concatenate(fit.strokes))[0]
     assert gaps.max() < 0.05 * SIZE  # the whole doodle lands about where it was drawn from
+
+
+def test_the_screen_scores_every_doodle_at_every_start_pose_like_the_exact_score():
+    doodles = load_library()["house"][:6]
+    packed = pack([d.strokes for d in doodles])
+    ink = _ink(_placed(doodles[0].strokes[:2]))
+    scores, scales, shifts = screen(packed, ink)
+    assert scores.shape == scales.shape == (6, len(START_SCALES) * len(START_ANCHORS)) and shifts.shape[-1] == 2
+    assert np.all(scores <= 1.0) and np.all(scores >= -1.0)
+    # At the pose the exact fit ends at, the screen's estimate is close to the exact score.
+    exact = fit_doodles(packed, ink, count=1)[0]
+    assert exact.index == 0 and scores[0].max() == pytest.approx(exact.score, abs=0.25)
+
+
+def test_a_doodle_that_adds_nothing_screens_zero():
+    doodle = load_library()["house"][0]
+    ink = _ink(_placed(doodle.strokes))  # all of it drawn
+    scores = screen(pack([doodle.strokes]), ink)[0]
+    # The first start pose puts it back where it was drawn: every stroke matched, nothing added.
+    assert START_SCALES[0] == 1.0 and START_ANCHORS[0] == (0.5, 0.5)
+    assert scores[0, 0] == 0.0
+
+
+def test_consensus_prefers_what_most_fits_add_over_one_odd_extra():
+    def fit(index, new):
+        drawn = np.array([(0.0, 0.0), (10.0, 0.0)])
+        return Fit(index, (drawn, new), (True, False), 1.0, 0.0, 1.0)
+
+    body = np.column_stack([np.linspace(0, 100, 30), np.full(30, 50.0)])
+    whiskers = np.column_stack([np.linspace(0, 10, 5), np.full(5, -20.0)])
+    fits = [fit(0, whiskers), fit(1, body), fit(2, body + 1.0), fit(3, body - 1.0)]
+    assert consensus(fits, [1.0, 0.9, 0.9, 0.9], hit=5.0) in (1, 2, 3)
+    assert consensus(fits[:1], [1.0], hit=5.0) == 0
+    assert agreement(body, body + 1.0, hit=5.0) == 1.0 and agreement(body, whiskers, hit=5.0) == 0.0
 
 
 def _request(strokes, prompt):
@@ -115,3 +161,15 @@ def test_categories_fetched_into_the_cache_replace_the_bundled_ones(tmp_path, mo
     assert len(cached["cat"]) == len(load_library()["cat"])  # the others stay bundled
     bundled = guide_config("doodle", semantic=False, use_cache=False).build().library
     assert [d.key_id for d in bundled["sun"]] == [d.key_id for d in load_library()["sun"]]
+
+
+def test_the_doodle_benchmark_times_load_pack_and_match_of_a_stand_in_category(tmp_path, monkeypatch):
+    from autosketch.bench.doodle import bench_doodle
+    from autosketch.data import CACHE_ENV
+
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))  # an empty cache: the stand-in is timed
+    result = bench_doodle("house", count=40)
+    assert result["doodles"] == 40 and result["source"] == "stand-in"
+    assert result["total_s"] >= result["match_s"] > 0 and result["best_explained"] > 0.5
+    with pytest.raises(InputError, match="not a category"):
+        bench_doodle("nope")

@@ -22,8 +22,9 @@ from autosketch.guide import GUIDE_CONFIGS, guide_config
 from autosketch.guide.base import Guide
 from autosketch.optimize.fit_losses import LOSS_CONFIGS, loss_config
 
-# The offline defaults: the embedded clip-art guide, the pixel fit, the analytic critic.
-DEFAULT_GUIDE, DEFAULT_LOSS, DEFAULT_CRITIC = "clipart", "pixel", "analytic"
+# The defaults: the guide chosen per machine and prompt (offline: doodle or clip-art), the
+# pixel fit, the analytic critic.
+DEFAULT_GUIDE, DEFAULT_LOSS, DEFAULT_CRITIC = "auto", "pixel", "analytic"
 
 
 @dataclass(frozen=True, eq=False)

@@ -77,7 +77,7 @@ def complete(
     prompt: str,
     *,
     preset: str = "default",
-    guide: str = "clipart",
+    guide: str = "auto",
     critic: str = "analytic",
     loss: str = "pixel",
     seed: int = 0,
@@ -90,8 +90,9 @@ def complete(
         source: an SVG file's path, SVG text, or a ``Sketch``.
         prompt: what the completed sketch should show.
         preset: "paper", "default" or "fast".
-        guide, critic, loss: the backends by name (offline defaults: the clip-art guide,
-            the analytic critic, the pixel fit; see ``SketchPipeline.from_names``).
+        guide, critic, loss: the backends by name (defaults: the auto guide, offline the
+            doodle or clip-art guide; the analytic critic; the pixel fit; see
+            ``SketchPipeline.from_names``).
         seed: fixes every random choice (the same seed gives the CLI's result).
         progress: called with each ``ProgressEvent`` (guide, stage 1 steps, stage 2 rounds).
         options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend

@@ -17,6 +17,10 @@ class InputError(AutosketchError, ValueError):
     """An argument or option has a value we cannot work with (named in the message)."""
 
 
+class NothingToDrawError(InputError):
+    """An offline guide finds nothing in the prompt that it can draw."""
+
+
 class SVGParseError(AutosketchError):
     """The SVG file cannot be read: malformed, hostile, not SVG, or outside the limits."""
 

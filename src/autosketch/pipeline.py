@@ -233,7 +233,7 @@ class SketchPipeline:
     @classmethod
     def from_names(
         cls,
-        guide: str = "clipart",
+        guide: str = "auto",
         critic: str = "analytic",
         loss: str = "pixel",
         preset: str = "default",
@@ -242,8 +242,9 @@ class SketchPipeline:
         """A pipeline of the named backends and preset.
 
         Args:
-            guide: "clipart" (offline), "image" (``path=``) or "controlnet" (``variant=``,
-                ``controlnet=``, ``model=``, ``device=``...).
+            guide: "auto" (ControlNet when it can run here, else doodle or clipart),
+                "doodle" or "clipart" (offline), "image" (``path=``) or "controlnet"
+                (``variant=``, ``controlnet=``, ``model=``, ``device=``...).
             critic: "analytic" (offline), "openai:MODEL", "gemini:MODEL", "auto" or "none".
             loss: stage 1's fit: "pixel" (offline), "clip" or "clip-lpips" (``lpips_weights=``).
             preset: "paper", "default" or "fast".

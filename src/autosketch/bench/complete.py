@@ -20,7 +20,7 @@ def peak_rss_mb() -> float:
 
 
 def bench_complete(
-    preset_name: str = "default", *, example: str = "house", guide: str = "clipart", critic: str = "analytic"
+    preset_name: str = "default", *, example: str = "house", guide: str = "auto", critic: str = "analytic"
 ) -> dict:
     """Time one completion of a bundled example, both stages (guide and critic set-up included)."""
     started = time.perf_counter()

@@ -44,13 +44,28 @@ def bench_raster_command(
 @reports_errors
 def bench_complete_command(
     preset_name: str = typer.Option("default", "--preset", help="paper, default or fast."),
-    guide: str = typer.Option("clipart", "--guide", help="Guide to time (clipart needs no weights)."),
+    guide: str = typer.Option(
+        "auto", "--guide", help="Guide to time: auto, doodle, clipart (no weights) or controlnet."
+    ),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
 ) -> None:
     """Complete the bundled example end to end; print total_s, stage1_s, iterations, peak_rss_mb."""
     from autosketch.bench.complete import bench_complete
 
     print_result(bench_complete(preset_name, guide=guide), "complete (bundled example)", as_json)
+
+
+@bench_app.command("doodle")
+@reports_errors
+def bench_doodle_command(
+    category: str = typer.Option("cat", "--category", "-c", help="A Quick, Draw! category of the bundled set."),
+    count: int = typer.Option(2000, "--count", "-n", help="Doodles to load and match."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+) -> None:
+    """Load COUNT doodles of a category and fit them to a partial sketch; print load_s, pack_s, match_s."""
+    from autosketch.bench.doodle import bench_doodle
+
+    print_result(bench_doodle(category, count), "doodle guide (one category)", as_json)
 
 
 @app.command("eval")
@@ -73,7 +88,9 @@ def eval_command(
     seed: int = typer.Option(0, "--seed", help="The same seed for every run."),
     iterations: int | None = typer.Option(None, "--iterations", help="Stage-1 steps (overrides the preset)."),
     strokes: int | None = typer.Option(None, "--strokes", help="Strokes to optimise (overrides the preset)."),
-    guide: str = typer.Option("clipart", "--guide", help="Guide of cases without guide.png: clipart or controlnet."),
+    guide: str = typer.Option(
+        "auto", "--guide", help="Guide of cases without guide.png: auto, doodle, clipart or controlnet."
+    ),
     case_guides: bool = typer.Option(True, "--case-guides/--no-case-guides", help="Use each case's guide.png."),
     critic: str = typer.Option(
         "analytic",

@@ -106,7 +106,9 @@ def complete(
     svg: Path = typer.Argument(..., help="The partial sketch (SVG)."),
     prompt: str = typer.Option(..., "--prompt", "-p", help="What the completed sketch should show."),
     output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
-    guide: str = typer.Option("clipart", "--guide", help="Guidance image: clipart (offline), image, controlnet."),
+    guide: str = typer.Option(
+        "auto", "--guide", help="Guidance image: auto (default), doodle or clipart (offline), image, controlnet."
+    ),
     guide_image: Path | None = typer.Option(None, "--guide-image", help="PNG/JPEG for --guide image."),
     controlnet_variant: str | None = typer.Option(
         None, "--controlnet-variant", help="sdxl (the paper's, default) or sd15."

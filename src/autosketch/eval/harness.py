@@ -50,7 +50,7 @@ def run_eval(
     seed: int = 0,
     *,
     critic: str = DEFAULT_CRITIC,
-    guide: str = "clipart",
+    guide: str = "auto",
     case_guides: bool = True,
     iterations: int | None = None,
     strokes: int | None = None,

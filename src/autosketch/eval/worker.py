@@ -49,7 +49,7 @@ class EvalSettings:
     preset: str = "default"
     seed: int = 0
     critic: str = DEFAULT_CRITIC
-    guide: str = "clipart"
+    guide: str = "auto"
     case_guides: bool = True
     iterations: int | None = None
     strokes: int | None = None

@@ -16,6 +16,7 @@ from typing import Any
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
 from autosketch.guide.config import (
     GUIDE_CONFIGS,
+    AutoGuideConfig,
     ClipartGuideConfig,
     ControlNetGuideConfig,
     DoodleGuideConfig,
@@ -23,7 +24,7 @@ from autosketch.guide.config import (
 )
 from autosketch.options import choose_config
 
-GuideConfig = ClipartGuideConfig | ImageGuideConfig | ControlNetGuideConfig | DoodleGuideConfig
+GuideConfig = AutoGuideConfig | ClipartGuideConfig | ImageGuideConfig | ControlNetGuideConfig | DoodleGuideConfig
 
 
 def guide_config(name: str, **options: Any) -> GuideConfig:
@@ -43,6 +44,7 @@ def make_guide(name: str, **options: Any) -> Guide:
 
 __all__ = [
     "GUIDE_CONFIGS",
+    "AutoGuideConfig",
     "ClipartGuideConfig",
     "ControlNetGuideConfig",
     "DoodleGuideConfig",

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from autosketch.errors import BackendUnavailableError, InputError
+from autosketch.errors import BackendUnavailableError, NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.config import ClipartGuideConfig
 from autosketch.guide.embedding import MiniLMEmbedder, TextEmbedder, default_cache_dir, minilm_available
@@ -204,7 +204,7 @@ class ClipartGuide:
         if not objects:
             looked = ", ".join(f"'{p.text}'" for i, p in enumerate(phrases) if i not in drawn) or "no candidate words"
             already = "".join(f"; '{phrases[i].text}' is already drawn" for i in sorted(drawn))
-            raise InputError(
+            raise NothingToDrawError(
                 f"the clipart guide found nothing it can draw in the prompt {prompt!r} (looked for: {looked}{already}); "
                 f"name concrete things such as 'a tree' or 'the sun', or {SUGGESTION}"
             )

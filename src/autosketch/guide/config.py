@@ -20,6 +20,7 @@ from autosketch.guide.matching import DEFAULT_THRESHOLD
 from autosketch.options import BackendConfig, choice, file_path, flag, integer, local_folders, number, source, text
 
 if TYPE_CHECKING:
+    from autosketch.guide.auto import AutoGuide
     from autosketch.guide.clipart import ClipartGuide
     from autosketch.guide.controlnet import ControlNetGuide
     from autosketch.guide.doodle import DoodleGuide
@@ -375,7 +376,56 @@ class DoodleGuideConfig(BackendConfig):
         return DoodleGuide(self)
 
 
+# ---------------------------------------------------------------------- auto
+
+
+@dataclass(frozen=True, kw_only=True)
+class AutoGuideConfig(BackendConfig):
+    """Options of ``AutoGuide``: ControlNet when a CUDA device and its weights are on this
+    machine, else the doodle guide when the prompt names one of its categories, else clip-art.
+
+    Attributes:
+        variant, model, controlnet: the ControlNet weights looked for and used
+            (``ControlNetGuideConfig``'s defaults when None); never downloaded.
+        device: torch device of every model; None: CUDA for ControlNet when present, the
+            CPU for MiniLM.
+        library: the doodle guide's library (``DoodleGuideConfig``).
+        semantic: MiniLM similarity in the doodle and clip-art guides.
+    """
+
+    name: ClassVar[str] = "auto"
+
+    variant: str = "sdxl"
+    model: str | None = None
+    controlnet: str | None = None
+    device: str | None = None
+    library: Path | None = None
+    semantic: bool = True
+
+    def __post_init__(self) -> None:
+        self.parts()  # every value is checked by the config that uses it
+
+    def parts(self) -> tuple[ControlNetGuideConfig, DoodleGuideConfig, ClipartGuideConfig]:
+        """The configs of the guides it chooses from."""
+        minilm = self.device if self.device is not None else "cpu"
+        controlnet = ControlNetGuideConfig(
+            self.variant, self.model, self.controlnet, device=self.device, local_files_only=True
+        )
+        doodle = DoodleGuideConfig(library=self.library, semantic=self.semantic, device=minilm)
+        return controlnet, doodle, ClipartGuideConfig(semantic=self.semantic, device=minilm)
+
+    def input_paths(self) -> tuple[Path, ...]:
+        return tuple(p for part in self.parts() for p in part.input_paths())
+
+    def build(self) -> AutoGuide:
+        """The guide; each guide it chooses is built the first time it is chosen."""
+        from autosketch.guide.auto import AutoGuide
+
+        return AutoGuide(self)
+
+
 # name -> config class: what ``guide_config`` and the CLI's ``--guide`` choose from.
 GUIDE_CONFIGS: dict[str, type[BackendConfig]] = {
-    cls.name: cls for cls in (ClipartGuideConfig, ImageGuideConfig, ControlNetGuideConfig, DoodleGuideConfig)
+    cls.name: cls
+    for cls in (AutoGuideConfig, ClipartGuideConfig, ImageGuideConfig, ControlNetGuideConfig, DoodleGuideConfig)
 }

@@ -2,11 +2,14 @@
 
 The prompt's noun phrases (and the prompt itself) are matched to the library's
 categories by MiniLM similarity (exact names first); the best ``CANDIDATE_CATEGORIES``
-categories' doodles are each fitted to the input's ink (``doodle_fit``). When the best
-fit explains at least ``EXPLAINED_MIN`` of the ink, the user drew part of that doodle: its
-unmatched strokes, placed, are the guide. Otherwise the user's strokes are not part of it
-and the best-matching category's first doodle is drawn whole beside the drawing, at its
-scale, on the side a spatial word names (else where there is most room).
+categories' doodles are screened against the input's ink and the best
+``REFINED_DOODLES`` of each fitted (``doodle_fit``). A fit that explains at least
+``EXPLAINED_MIN`` of the ink and has strokes the user has not drawn completes the
+drawing; of those, the one whose new strokes the others agree with most is chosen
+(``doodle_fit.consensus``), and its new strokes, placed, are the guide. When no fit
+explains the drawing, the user's strokes are not part of any candidate: the best
+category's first doodle is drawn whole beside the drawing, at its scale, on the side a
+spatial word names (else where there is most room).
 """
 
 from __future__ import annotations
@@ -16,10 +19,10 @@ from typing import Any
 
 import numpy as np
 
-from autosketch.errors import InputError
+from autosketch.errors import InputError, NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.clipart import estimate_line_width
-from autosketch.guide.doodle_fit import Fit, fit_doodle
+from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack
 from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.matching import singular_forms
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, RIGHT_OF, parse_prompt
@@ -28,8 +31,8 @@ from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, RIGHT_OF, pa
 CANDIDATE_CATEGORIES = 6
 # A fit explaining at least half of the user's ink means the user drew part of that doodle.
 EXPLAINED_MIN = 0.5
-# Ink points fitted at most (an even subsample of the ink pixels; fitting cost grows with it).
-MAX_INK_POINTS = 300
+# Doodles of each category fitted by ICP after the screen: its best this many.
+REFINED_DOODLES = 8
 # Sides a whole doodle may go to, relative to the drawing's box (dx, dy in box sizes).
 SIDES = {LEFT_OF: (-1.0, 0.0), RIGHT_OF: (1.0, 0.0), BELOW: (0.0, 1.0), ABOVE: (0.0, -1.0)}
 
@@ -46,6 +49,7 @@ class DoodleGuide:
         self._names = sorted(self.library)
         self._vectors: np.ndarray | None = None
         self._embedder: Any = None
+        self._packs: dict[str, DoodlePack] = {}
 
     @property
     def config(self) -> dict[str, Any]:
@@ -54,19 +58,23 @@ class DoodleGuide:
 
     # ------------------------------------------------------------------ categories
 
-    def categories(self, prompt: str) -> list[tuple[str, float]]:
-        """The library categories the prompt names, best first, with their similarity."""
-        phrases = parse_prompt(prompt).phrases
+    def named_categories(self, prompt: str) -> list[str]:
+        """The library categories the prompt names word for word, what is drawn first."""
         exact: list[str] = []
         # A part the prompt adds (a cat's legs) is no category to fit: what it is part of is.
-        wholes = [p for p in phrases if p.part_of is None]
+        wholes = [p for p in parse_prompt(prompt).phrases if p.part_of is None]
         for phrase in sorted(wholes, key=lambda p: not p.drawn):
             for form in (phrase.text, phrase.head, *singular_forms(phrase.head)):
                 if form in self.library and form not in exact:
                     exact.append(form)
+        return exact
+
+    def categories(self, prompt: str) -> list[tuple[str, float]]:
+        """The library categories the prompt names, best first, with their similarity."""
+        exact = self.named_categories(prompt)
         ranked = [(name, 1.0) for name in exact]
         if self.settings.semantic:
-            queries = [p.text for p in phrases] + [prompt]
+            queries = [p.text for p in parse_prompt(prompt).phrases] + [prompt]
             scores = self._similarities(queries).max(axis=0)
             for k in np.argsort(-scores):
                 if self._names[k] not in exact:
@@ -84,35 +92,40 @@ class DoodleGuide:
         assert self._vectors is not None
         return self._embedder.encode(queries) @ self._vectors.T
 
+    def _pack(self, name: str) -> DoodlePack:
+        """The category's doodles packed for fitting (once per guide)."""
+        if name not in self._packs:
+            self._packs[name] = pack([d.strokes for d in self.library[name]])
+        return self._packs[name]
+
     # ------------------------------------------------------------------ the guide
 
     def generate(self, request: GuideRequest) -> GuideResult:
         started = time.perf_counter()
         height, width = request.size
-        diagonal = float(np.hypot(height, width))
-        ys, xs = np.nonzero(request.input_mask)
-        if len(xs) == 0:
+        if not request.input_mask.any():
             raise InputError("the doodle guide fits a doodle to the drawing, and the drawing has no ink")
-        rng = np.random.default_rng(request.seed)
-        pick = rng.choice(len(xs), size=min(MAX_INK_POINTS, len(xs)), replace=False)
-        ink = np.column_stack([xs[pick], ys[pick]]).astype(np.float64) + 0.5
+        ink = Ink.from_mask(request.input_mask, request.seed)
         categories = self.categories(request.prompt)
         if not categories:
-            raise InputError(
+            raise NothingToDrawError(
                 f"no doodle category matches the prompt {request.prompt!r}; use the clipart or controlnet guide, "
                 "or a guide image (path=...)"
             )
-        # A fit counts as much as its category is what the prompt names (an exact name: 1).
-        fits = [(name, doodle, fit_doodle(doodle.strokes, ink, diagonal), similarity)
-                for name, similarity in categories for doodle in self.library[name]]  # fmt: skip
-        name, doodle, best, _ = max(fits, key=lambda f: f[2].score * f[3])
-        fit: Fit | None = best
-        if best.explained >= EXPLAINED_MIN and not all(best.matched):
-            strokes, mode = [s for s, m in zip(best.strokes, best.matched) if not m], "completes the drawing"
+        fits = [(name, fit, similarity) for name, similarity in categories
+                for fit in fit_doodles(self._pack(name), ink, REFINED_DOODLES)]  # fmt: skip
+        # Only a fit that explains the drawing and has strokes the user has not drawn completes it.
+        completing = [f for f in fits if f[1].explained >= EXPLAINED_MIN and not all(f[1].matched)]
+        fit: Fit | None = None
+        if completing:
+            # A fit counts as much as its category is what the prompt names (an exact name: 1).
+            weights = [max(f.score, 0.0) * similarity for _, f, similarity in completing]
+            name, fit, _ = completing[consensus([f for _, f, _ in completing], weights, ink.hit)]
+            doodle = self.library[name][fit.index]
+            strokes, mode = [s for s, m in zip(fit.strokes, fit.matched) if not m], "completes the drawing"
         else:
             name, doodle = categories[0][0], self.library[categories[0][0]][0]
-            strokes, mode = self._whole(doodle.strokes, ink, request, (height, width)), "drawn whole beside it"
-            fit = None
+            strokes, mode = self._whole(doodle.strokes, ink.points, request, (height, width)), "drawn whole beside it"
         line_width = estimate_line_width(request.input_mask, request.input_render)
         image = _draw(request.input_render, strokes, line_width)
         details = {

@@ -1,17 +1,27 @@
-"""Fitting a doodle to the user's ink: a similarity transform by trimmed ICP from several starts.
+"""Fitting doodles to the user's ink: a vectorised screen of many poses, then trimmed ICP.
 
-ShadowDraw's idea (Lee, Zitnick, Cohen, SIGGRAPH 2011), reduced to one drawing at a time:
-a human doodle of the prompt's category is moved, scaled and slightly turned until its
-strokes lie on the user's ink; its strokes that lie on nothing are what the user has not
-drawn yet. A fit scores how much of the user's ink the doodle explains, less how much of
-the doodle's matched strokes lands on nothing.
+ShadowDraw's idea (Lee, Zitnick, Cohen, SIGGRAPH 2011): human doodles of the prompt's
+category are moved, scaled and slightly turned until their strokes lie on the user's ink;
+a doodle's strokes that lie on nothing are what the user has not drawn yet. A fit scores
+how much of the user's ink the doodle explains, less how much of the doodle's matched
+strokes lands on nothing.
+
+Two steps keep thousands of doodles within a second:
+
+1. ``screen``: every doodle of a ``DoodlePack`` at every start pose (a ladder of scales ×
+   the ink box's anchors), scored at once with two distance fields (the doodles' own,
+   precomputed when packed, and the ink's) instead of nearest-neighbour searches.
+2. ``refine``: the best few doodles, each from its best starts, by trimmed ICP (Umeyama
+   similarity) and the exact score.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import distance_transform_edt
 from scipy.spatial import cKDTree
 
 # A point is explained when it lies within this fraction of the canvas diagonal of the
@@ -21,23 +31,117 @@ HIT_FRAC = 0.03
 # A doodle stroke with at least this share of its points on the user's ink is matched
 # (already drawn); the others are new.
 MATCHED_SHARE = 0.5
-# ICP: a few iterations from every start, then more from the best few starts; each keeps
-# this share of the closest correspondences (the rest are the user's strokes that belong
-# to no part of the doodle).
-SCREEN_ITERATIONS = 3
+# ICP: this many iterations from each refined start; each keeps this share of the closest
+# correspondences (the rest are the user's strokes that belong to no part of the doodle).
 REFINE_ITERATIONS = 10
-REFINED_STARTS = 2
 TRIM = 0.8
 # The fit may turn the doodle by at most this much (radians, about 20 degrees): doodles
 # of a category are drawn upright.
 MAX_ROTATION = 0.35
-# Starting scales: the doodle's larger side as this many times the ink's larger side
-# (the ink is the whole object, or a part of it), and the ink box's anchors the doodle's
-# box is aligned to (centre, then the four sides).
-START_SCALES = (1.0, 1.6, 2.5)
-START_ANCHORS = ((0.5, 0.5), (0.0, 0.5), (1.0, 0.5), (0.5, 0.0), (0.5, 1.0))
-# Doodle strokes are resampled every this many grid units (of 256) before fitting.
+# Starting scales: the doodle's larger side as this many times the ink's larger side. A
+# ladder of ratio sqrt(2) from the ink being the whole doodle to the ink being a quarter
+# of its size (a cat's head drawn alone).
+START_SCALES = tuple(float(np.sqrt(2.0) ** k) for k in range(5))
+# The ink box's anchors the doodle's box is aligned to: centre, sides and corners.
+START_ANCHORS = tuple((ax, ay) for ay in (0.5, 0.0, 1.0) for ax in (0.5, 0.0, 1.0))
+# Doodles live on a 256-unit grid. ICP and the exact score resample their strokes every
+# ``DOODLE_STEP`` units; the screen, which only estimates shares, every ``SCREEN_STEP``
+# units: the hit radius of a doodle drawn at the grid's own size (3 % of 256, rounded to a
+# power of two). The doodles' distance fields have cells of that size too, so a field is
+# no coarser than the points it stands for.
+DOODLE_GRID = 256.0
 DOODLE_STEP = 4.0
+SCREEN_STEP = 8.0
+FIELD_CELLS = int(DOODLE_GRID / SCREEN_STEP)
+# Ink points: an even random subsample; ICP and the explained share use this many, the
+# screen the first ``SCREEN_INK_POINTS`` of them (a 32-point sample estimates a share to
+# about +-9 %: enough to rank poses and doodles for ICP, which uses them all).
+MAX_INK_POINTS = 300
+SCREEN_INK_POINTS = 32
+# The screen ranks every pose by the ink's share near the doodle (cheap), then scores each
+# doodle's best this many fully; each refined doodle starts from its best two of those.
+SCORED_POSES = 4
+REFINED_STARTS = 2
+
+
+@dataclass(frozen=True, eq=False)
+class Ink:
+    """The user's ink, as the fitter sees it.
+
+    Attributes:
+        points: (M, 2) float64 (x, y) pixel centres, an even random subsample of the ink.
+        field: (H, W) float32, each pixel's distance in pixels to the nearest ink pixel.
+        diagonal: the canvas diagonal in pixels.
+    """
+
+    points: np.ndarray
+    field: np.ndarray
+    diagonal: float
+
+    @classmethod
+    def from_mask(cls, mask: np.ndarray, seed: int = 0) -> Ink:
+        """The ink of an (H, W) bool mask with at least one True pixel."""
+        ys, xs = np.nonzero(mask)
+        pick = np.random.default_rng(seed).choice(len(xs), size=min(MAX_INK_POINTS, len(xs)), replace=False)
+        points = np.column_stack([xs[pick], ys[pick]]).astype(np.float64) + 0.5
+        field = distance_transform_edt(~mask).astype(np.float32)
+        return cls(points, field, float(np.hypot(*mask.shape)))
+
+    @property
+    def hit(self) -> float:
+        """The hit radius in pixels."""
+        return HIT_FRAC * self.diagonal
+
+    def distance(self, points: np.ndarray) -> np.ndarray:
+        """(..., 2) canvas points -> (...) distance to the ink in pixels (off the canvas:
+        the distance to it added)."""
+        height, width = self.field.shape
+        inside = np.clip(points, 0.0, (width - 1.0, height - 1.0))
+        outside = np.linalg.norm(points - inside, axis=-1)
+        cells = inside.astype(np.int32)
+        return self.field[cells[..., 1], cells[..., 0]] + outside
+
+
+@dataclass(frozen=True, eq=False)
+class DoodlePack:
+    """Doodles resampled and indexed for ``screen`` (build with ``pack``).
+
+    Attributes:
+        strokes: per doodle, its strokes as drawn, each (P, 2) in grid units (``refine``
+            resamples the few it fits every ``DOODLE_STEP``).
+        points: (T, 2) float32, every doodle's points every ``SCREEN_STEP``, doodle after
+            doodle (for the screen, as are the arrays below).
+        doodle: (T,) the doodle each point belongs to.
+        stroke: (T,) the stroke each point belongs to, numbered across the pack.
+        stroke_points: (S,) points per stroke.
+        doodle_points: (N,) points per doodle.
+        low, high: (N, 2) each doodle's box in grid units.
+        fields: (N, FIELD_CELLS, FIELD_CELLS) float32, distance in grid units from each
+            cell to the doodle's nearest point.
+    """
+
+    strokes: tuple[tuple[np.ndarray, ...], ...]
+    points: np.ndarray
+    doodle: np.ndarray
+    stroke: np.ndarray
+    stroke_points: np.ndarray
+    doodle_points: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+    fields: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.strokes)
+
+    def distance(self, points: np.ndarray) -> np.ndarray:
+        """(N, ..., 2) grid-unit points, row n in doodle n's frame -> (N, ...) distance to
+        it (off the grid: the larger of the x and y distances to it added, a lower bound)."""
+        inside = np.clip(points, 0.0, DOODLE_GRID - 1e-3)
+        outside = np.abs(points - inside).max(axis=-1)
+        cells = (inside * (1.0 / SCREEN_STEP)).astype(np.int32)
+        rows = np.arange(len(points)).reshape((-1,) + (1,) * (points.ndim - 2)) * FIELD_CELLS
+        flat = self.fields.reshape(-1, FIELD_CELLS)
+        return flat[rows + cells[..., 1], cells[..., 0]] + outside
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,6 +149,7 @@ class Fit:
     """A doodle placed on the canvas.
 
     Attributes:
+        index: which doodle of the pack.
         strokes: the doodle's strokes in canvas pixels, each (P, 2) (x, y).
         matched: per stroke, True where it lies on the user's ink (already drawn).
         explained: share of the user's ink within the hit radius of the matched strokes.
@@ -52,6 +157,7 @@ class Fit:
         score: explained - stray.
     """
 
+    index: int
     strokes: tuple[np.ndarray, ...]
     matched: tuple[bool, ...]
     explained: float
@@ -70,6 +176,46 @@ def resample(points: np.ndarray, step: float) -> np.ndarray:
     return np.column_stack([np.interp(at, arc, points[:, 0]), np.interp(at, arc, points[:, 1])])
 
 
+def resample_all(strokes: Sequence[np.ndarray], step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Every polyline of ``strokes`` (each (P, 2)) resampled as ``resample`` does, at once.
+
+    Returns:
+        points (T, 2) and, per point, the index of its stroke (T,), strokes in order.
+    """
+    sizes = np.array([len(s) for s in strokes])
+    raw = np.concatenate(strokes).astype(np.float64)
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+    gaps = np.linalg.norm(np.diff(raw, axis=0), axis=1)
+    gaps[starts[1:] - 1] = 1.0  # between strokes: a unit step no sample falls in
+    arc = np.concatenate([[0.0], np.cumsum(gaps)])
+    begin, end = arc[starts], arc[starts + sizes - 1]
+    counts = np.where(sizes < 2, 1, np.maximum(2, np.ceil((end - begin) / step).astype(int) + 1))
+    which = np.repeat(np.arange(len(strokes)), counts)
+    rank = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    at = begin[which] + (end - begin)[which] * rank / np.maximum(counts[which] - 1, 1)
+    points = np.column_stack([np.interp(at, arc, raw[:, 0]), np.interp(at, arc, raw[:, 1])])
+    return points, which
+
+
+def pack(doodles: Sequence[Sequence[np.ndarray]]) -> DoodlePack:
+    """``doodles`` (each a sequence of (P, 2) strokes on the 0-255 grid) made ready to screen."""
+    flat = [np.asarray(s, dtype=np.float64) for d in doodles for s in d]
+    stroke_doodle = np.repeat(np.arange(len(doodles)), [len(d) for d in doodles])
+    strokes = tuple(tuple(np.asarray(s, dtype=np.float64) for s in d) for d in doodles)
+    coarse, stroke = resample_all(flat, SCREEN_STEP)
+    points = coarse.astype(np.float32)
+    doodle = stroke_doodle[stroke]
+    counts = np.bincount(doodle, minlength=len(doodles))
+    first = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    low, high = np.minimum.reduceat(coarse, first), np.maximum.reduceat(coarse, first)
+    occupied = np.zeros((len(doodles), FIELD_CELLS, FIELD_CELLS), dtype=bool)
+    cells = np.clip(points / SCREEN_STEP, 0, FIELD_CELLS - 1).astype(np.int32)
+    occupied[doodle, cells[:, 1], cells[:, 0]] = True
+    fields = np.stack([distance_transform_edt(~grid, sampling=SCREEN_STEP) for grid in occupied]).astype(np.float32)
+    sizes = np.bincount(stroke, minlength=len(flat))
+    return DoodlePack(strokes, points, doodle, stroke, sizes, counts, low, high, fields)
+
+
 def similarity(source: np.ndarray, target: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
     """Umeyama's least-squares (scale, rotation (2, 2), translation (2,)) taking source to target (N, 2)."""
     mu_s, mu_t = source.mean(axis=0), target.mean(axis=0)
@@ -82,34 +228,77 @@ def similarity(source: np.ndarray, target: np.ndarray) -> tuple[float, np.ndarra
     return scale, rotation, mu_t - scale * rotation @ mu_s
 
 
+def start_poses(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray]:
+    """Every doodle's start poses: scales (N, K) and shifts (N, K, 2), K = scales × anchors."""
+    ink_low, ink_high = ink.points.min(axis=0), ink.points.max(axis=0)
+    ink_box = ink_high - ink_low
+    extent = np.maximum((doodles.high - doodles.low).max(axis=1), 1e-9)
+    ink_extent = max(float(ink_box.max()), 1.0)
+    factors = np.repeat(START_SCALES, len(START_ANCHORS))
+    anchors = np.tile(np.array(START_ANCHORS), (len(START_SCALES), 1))
+    scales = factors[None, :] * ink_extent / extent[:, None]
+    doodle_anchor = doodles.low[:, None, :] + (doodles.high - doodles.low)[:, None, :] * anchors[None]
+    shifts = (ink_low + ink_box * anchors)[None] - scales[..., None] * doodle_anchor
+    return scales, shifts
+
+
+def screen(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every doodle at every start pose, scored without search.
+
+    The share of the screen's ink points within the hit radius of the doodle ranks every
+    pose; each doodle's best ``SCORED_POSES`` poses are then scored as ``Fit.score`` is,
+    with distance fields: that share less the share of its matched strokes' points on no
+    ink, 0 where no stroke or every stroke is matched (it adds nothing).
+
+    Returns:
+        scores (N, K), -1 for the poses not scored; the poses' scales (N, K) and shifts (N, K, 2).
+    """
+    scales, shifts = start_poses(doodles, ink)
+    targets = ink.points[:SCREEN_INK_POINTS].astype(np.float32)
+    reach = (ink.hit / scales).astype(np.float32)  # the hit radius in each pose's grid units
+    in_doodle = (targets - shifts[:, :, None].astype(np.float32)) * (1.0 / scales[:, :, None, None]).astype(np.float32)
+    explained = (doodles.distance(in_doodle) <= reach[..., None]).mean(axis=-1)
+    scores = np.full(scales.shape, -1.0)
+    rows = np.arange(len(doodles))
+    for pose in np.argsort(-explained, axis=1)[:, :SCORED_POSES].T:
+        scale, shift = scales[rows, pose], shifts[rows, pose]
+        placed = doodles.points * scale[doodles.doodle, None] + shift[doodles.doodle]
+        on_ink = ink.distance(placed) <= ink.hit
+        share = np.bincount(doodles.stroke, on_ink, minlength=len(doodles.stroke_points)) / doodles.stroke_points
+        matched = (share >= MATCHED_SHARE)[doodles.stroke]
+        matched_points = np.bincount(doodles.doodle, matched, minlength=len(doodles))
+        stray_points = np.bincount(doodles.doodle, matched & ~on_ink, minlength=len(doodles))
+        stray = stray_points / np.maximum(matched_points, 1)
+        adds = (matched_points > 0) & (matched_points < doodles.doodle_points)
+        scores[rows, pose] = np.where(adds, explained[rows, pose] - stray, 0.0)
+    return scores, scales, shifts
+
+
+def refine(doodles: DoodlePack, ink: Ink, screened: tuple[np.ndarray, ...], indices: Sequence[int]) -> list[Fit]:
+    """The doodles ``indices``, each fitted by trimmed ICP from its best ``screened`` starts."""
+    scores, scales, shifts = screened
+    fits = []
+    for n in indices:
+        strokes = [resample(s, DOODLE_STEP) for s in doodles.strokes[n]]
+        points = np.concatenate(strokes)
+        owner = np.repeat(np.arange(len(strokes)), [len(s) for s in strokes])
+        best = []
+        for k in np.argsort(-scores[n])[:REFINED_STARTS]:
+            pose = _icp(points, ink.points, scales[n, k], np.eye(2), shifts[n, k], REFINE_ITERATIONS)
+            best.append(_score(int(n), points, owner, len(strokes), ink, pose))
+        fits.append(max(best, key=lambda f: f.score))
+    return fits
+
+
+def fit_doodles(doodles: DoodlePack, ink: Ink, count: int) -> list[Fit]:
+    """The ``count`` doodles that screen best, fitted."""
+    screened = screen(doodles, ink)
+    order = [int(n) for n in np.argsort(-screened[0].max(axis=1))[:count]]
+    return refine(doodles, ink, screened, order)
+
+
 def _apply(points: np.ndarray, scale: float, rotation: np.ndarray, shift: np.ndarray) -> np.ndarray:
     return scale * points @ rotation.T + shift
-
-
-def fit_doodle(strokes: tuple[np.ndarray, ...], ink: np.ndarray, diagonal: float) -> Fit:
-    """The best placement of a doodle's ``strokes`` (grid units) on ``ink`` (P, 2) canvas pixels."""
-    pieces = [resample(s, DOODLE_STEP) for s in strokes]
-    points = np.concatenate(pieces)
-    owner = np.concatenate([np.full(len(p), k) for k, p in enumerate(pieces)])
-    ink_tree = cKDTree(ink)
-    hit = HIT_FRAC * diagonal
-    low, high = points.min(axis=0), points.max(axis=0)
-    ink_low, ink_high = ink.min(axis=0), ink.max(axis=0)
-    extent = max(float(np.max(high - low)), 1e-9)
-    ink_extent = max(float(np.max(ink_high - ink_low)), 1.0)
-    screened = []
-    for factor in START_SCALES:
-        scale = factor * ink_extent / extent
-        for ax, ay in START_ANCHORS:
-            shift = ink_low + (ink_high - ink_low) * (ax, ay) - scale * (low + (high - low) * (ax, ay))
-            pose = _icp(points, ink, scale, np.eye(2), shift, SCREEN_ITERATIONS)
-            screened.append((_score(points, owner, len(pieces), ink, ink_tree, pose, hit), pose))
-    screened.sort(key=lambda item: -item[0].score)
-    fits = []
-    for _, (scale, rotation, shift) in screened[:REFINED_STARTS]:
-        pose = _icp(points, ink, scale, rotation, shift, REFINE_ITERATIONS)
-        fits.append(_score(points, owner, len(pieces), ink, ink_tree, pose, hit))
-    return max(fits + [screened[0][0]], key=lambda f: f.score)
 
 
 def _icp(points, ink, scale, rotation, shift, iterations):
@@ -127,17 +316,48 @@ def _icp(points, ink, scale, rotation, shift, iterations):
     return scale, rotation, shift
 
 
-def _score(points, owner, count, ink, ink_tree, pose, hit) -> Fit:
+def _score(index: int, points, owner, count, ink: Ink, pose) -> Fit:
     """How well the doodle at ``pose`` (scale, rotation, shift) explains the ink (``Fit``)."""
     placed = _apply(points, *pose)
-    on_ink = ink_tree.query(placed)[0] <= hit
+    on_ink = ink.distance(placed) <= ink.hit
     matched = np.array([on_ink[owner == k].mean() >= MATCHED_SHARE for k in range(count)])
+    strokes = tuple(placed[owner == k] for k in range(count))
     in_matched = matched[owner]
     if not in_matched.any():
-        strokes = tuple(placed[owner == k] for k in range(count))
-        return Fit(strokes, tuple(False for _ in range(count)), 0.0, 0.0, 0.0)
+        return Fit(index, strokes, tuple(False for _ in range(count)), 0.0, 0.0, 0.0)
     # The user's ink is explained by the strokes the user drew: the matched ones.
-    explained = float(np.mean(cKDTree(placed[in_matched]).query(ink)[0] <= hit))
+    explained = float(np.mean(cKDTree(placed[in_matched]).query(ink.points)[0] <= ink.hit))
     stray = float(np.mean(~on_ink[in_matched]))
-    strokes = tuple(placed[owner == k] for k in range(count))
-    return Fit(strokes, tuple(bool(m) for m in matched), explained, stray, explained - stray)
+    return Fit(index, strokes, tuple(bool(m) for m in matched), explained, stray, explained - stray)
+
+
+def new_points(fit: Fit) -> np.ndarray:
+    """(P, 2) the points of the fit's strokes the user has not drawn (empty when none)."""
+    new = [s for s, m in zip(fit.strokes, fit.matched) if not m]
+    return np.concatenate(new) if new else np.zeros((0, 2))
+
+
+def agreement(first: np.ndarray, second: np.ndarray, hit: float) -> float:
+    """F1 of two point sets (P, 2), (Q, 2) at distance ``hit``: how much two completions agree."""
+    if not len(first) or not len(second):
+        return 0.0
+    precision = float(np.mean(cKDTree(second).query(first)[0] <= hit))
+    recall = float(np.mean(cKDTree(first).query(second)[0] <= hit))
+    return 0.0 if precision + recall == 0 else 2 * precision * recall / (precision + recall)
+
+
+def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> int:
+    """Which fit's new strokes agree most with the others' (ShadowDraw's shadow as a medoid).
+
+    Each fit is weighted by ``weights`` (its fit score times its category's similarity);
+    the chosen one maximises its own weight times the weighted agreement of the others
+    with it, so that one doodle's odd extra (a cat's whiskers) loses to what most doodles
+    of the category add (its body). One fit alone is chosen.
+    """
+    if len(fits) == 1:
+        return 0
+    points = [new_points(f) for f in fits]
+    support = [
+        sum(w * agreement(points[i], points[j], hit) for j, w in enumerate(weights) if j != i) for i in range(len(fits))
+    ]
+    return int(np.argmax([w * s for w, s in zip(weights, support)]))

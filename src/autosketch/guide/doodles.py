@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import gzip
 import json
+import os
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -65,14 +66,21 @@ def load_library(path: str | None = None) -> dict[str, tuple[Doodle, ...]]:
 def with_cache(library: dict[str, tuple[Doodle, ...]], per_category: int) -> dict[str, tuple[Doodle, ...]]:
     """``library`` with each category fetched into the user cache (``autosketch data fetch
     quickdraw``) taking its first ``per_category`` cached drawings instead."""
-    from autosketch.data import cached_categories, load_category
+    from autosketch.data import cached_categories
 
     merged = dict(library)
     for name in cached_categories():
-        drawings = load_category(name, per_category)
-        doodles = tuple(
-            Doodle(name, d.key_id, tuple(np.asarray(s, dtype=np.float64).T for s in d.strokes)) for d in drawings
-        )
+        doodles = cached_doodles(name, per_category)
         if doodles:
             merged[name] = doodles
     return merged
+
+
+def cached_doodles(name: str, limit: int | None, cache: str | os.PathLike[str] | None = None) -> tuple[Doodle, ...]:
+    """The first ``limit`` drawings of a category in the fetch cache (``data.load_category``)."""
+    from autosketch.data import load_category
+
+    return tuple(
+        Doodle(name, d.key_id, tuple(np.asarray(s, dtype=np.float64).T for s in d.strokes if s[0]))
+        for d in load_category(name, limit, cache=cache)
+    )

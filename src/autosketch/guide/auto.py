@@ -1,0 +1,129 @@
+"""The auto guide: the best guide this machine and this prompt allow, chosen per request.
+
+1. ControlNet, when a CUDA device and the ControlNet weights are on this machine (a local
+   folder or the Hugging Face cache; nothing is downloaded).
+2. Else the doodle guide, when the prompt names one of its categories (word for word or
+   by MiniLM similarity) and adds no new whole object: it completes what is drawn ("give
+   the cat four legs", "add the right wing"), which only a fit to the strokes can do.
+3. Else the clip-art guide, whose layout places new whole objects by the prompt's spatial
+   words and sizes ("a tree left of the house"); when it finds no icon, the doodle guide
+   draws the named category whole beside the drawing.
+
+The report's ``guide`` says which (``backend``) and why (``why``).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from autosketch.errors import NothingToDrawError
+from autosketch.guide.base import Guide, GuideRequest, GuideResult
+from autosketch.guide.matching import DEFAULT_THRESHOLD, singular_forms
+from autosketch.guide.prompt import parse_prompt
+
+# Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
+# the drawing, "a tree" adds an object.
+MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
+# What to try when no offline guide can draw the prompt.
+NO_OFFLINE_GUIDE = (
+    "fetch its category with `autosketch data fetch quickdraw --categories NAME`, give a guide image "
+    "(the image guide, path=FILE), or use the controlnet guide with its weights"
+)
+
+
+def new_objects(prompt: str, library: Mapping[str, Any]) -> list[str]:
+    """The new whole objects the prompt adds whose head names a doodle category ("a leafy
+    tree" beside a drawn house), marks (``MARKS``: "the ground line") left out."""
+    parsed = parse_prompt(prompt)
+    objects = [p.text for p in parsed.phrases
+               if p.new and p.part_of is None and p.head not in MARKS
+               and any(form in library for form in (p.head, *singular_forms(p.head)))]  # fmt: skip
+    # As the clip-art guide assumes: a prompt without a verb names what is drawn first.
+    return objects[1:] if parsed.verb is None and not parsed.drawn and len(objects) > 1 else objects
+
+
+def controlnet_unavailable(settings: Any) -> str | None:
+    """Why the ControlNet guide of ``settings`` (a resolved ``ControlNetGuideConfig``)
+    cannot run here without downloading anything, or None when it can."""
+    if importlib.util.find_spec("diffusers") is None or importlib.util.find_spec("huggingface_hub") is None:
+        return "diffusers is not installed"
+    import torch
+
+    device = settings.device or "cuda"
+    if not device.startswith("cuda") or not torch.cuda.is_available():
+        return "no CUDA device"
+    missing = [s for s, index in ((settings.model, "model_index.json"), (settings.controlnet, "config.json"))
+               if not _weights_here(s, index)]  # fmt: skip
+    return f"the weights {', '.join(missing)} are not on this machine" if missing else None
+
+
+def _weights_here(source: str, index_file: str) -> bool:
+    """Whether ``source`` (a folder or a hub id) is a local folder or in the hub cache."""
+    if Path(source).expanduser().is_dir():
+        return (Path(source).expanduser() / index_file).is_file()
+    from huggingface_hub import try_to_load_from_cache
+
+    return isinstance(try_to_load_from_cache(source, index_file), str)
+
+
+class AutoGuide:
+    """Chooses ControlNet, doodle or clip-art for each request (module docstring)."""
+
+    name = "auto"
+
+    def __init__(self, settings: Any) -> None:
+        self.settings = settings
+        self._guides: dict[str, Guide] = {}
+
+    @property
+    def config(self) -> dict[str, Any]:
+        """The options, for the run report."""
+        return self.settings.as_dict()
+
+    def choose(self, prompt: str) -> tuple[str, str]:
+        """(guide name, why) for ``prompt``."""
+        controlnet, doodle, _ = self.settings.parts()
+        why_not = controlnet_unavailable(controlnet.resolved())
+        if why_not is None:
+            return "controlnet", "a CUDA device and the ControlNet weights are on this machine"
+        named = self._named(prompt)
+        objects = new_objects(prompt, self._guide("doodle").library)  # type: ignore[attr-defined]
+        adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
+        if (named or adds_parts) and not objects:
+            what = f"a drawn {' or '.join(named[:3])}" if named else "the drawing"
+            return "doodle", f"the prompt completes {what} (ControlNet: {why_not})"
+        if objects:
+            return (
+                "clipart",
+                f"the prompt adds {', '.join(objects)}: the clip-art layout places them (ControlNet: {why_not})",
+            )
+        return "clipart", f"the prompt names no doodle category (ControlNet: {why_not})"
+
+    def generate(self, request: GuideRequest) -> GuideResult:
+        name, why = self.choose(request.prompt)
+        try:
+            result = self._guide(name).generate(request)
+        except NothingToDrawError as exc:
+            if name == "clipart" and self._named(request.prompt):
+                why = f"{why}; no icon matched, so the doodle guide draws it"
+                result = self._guide("doodle").generate(request)
+                return GuideResult(result.image, {**result.details, "why": why})
+            raise NothingToDrawError(
+                f"no offline guide can draw {request.prompt!r}: it names no doodle category and no clip-art "
+                f"icon; {NO_OFFLINE_GUIDE}"
+            ) from exc
+        return GuideResult(result.image, {**result.details, "why": why})
+
+    def _named(self, prompt: str) -> list[str]:
+        """The doodle categories the prompt names, word for word or by similarity."""
+        ranked = self._guide("doodle").categories(prompt)  # type: ignore[attr-defined]
+        return [name for name, similarity in ranked if similarity >= DEFAULT_THRESHOLD]
+
+    def _guide(self, name: str) -> Guide:
+        if name not in self._guides:
+            parts = dict(zip(("controlnet", "doodle", "clipart"), self.settings.parts(), strict=True))
+            self._guides[name] = parts[name].build()
+        return self._guides[name]
