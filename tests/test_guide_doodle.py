@@ -173,3 +173,14 @@ def test_the_doodle_benchmark_times_load_pack_and_match_of_a_stand_in_category(t
     assert result["total_s"] >= result["match_s"] > 0 and result["best_explained"] > 0.5
     with pytest.raises(InputError, match="not a category"):
         bench_doodle("nope")
+
+
+def test_categories_come_from_the_prompt_not_its_style_description_nor_parts_of_named_wholes():
+    guide = guide_config("doodle").build()
+    prompt = "add the right wing and the antennae"
+    styled = f"{prompt}, drawn in medium uniform 5.6 px black lines, fully opaque, smooth and gently curved"
+    assert guide.categories(styled) == guide.categories(prompt)
+    assert "butterfly" in [name for name, _ in guide.categories(prompt)]  # a part of the drawing says what it is
+    snowman = [name for name, _ in guide.categories("give the snowman a hat, a face and stick arms")]
+    assert snowman[0] == "snowman" and "face" not in snowman  # the snowman's face is no face doodle
+    assert "line" not in [name for name, _ in guide.categories("add a door and the ground line")]  # a mark

@@ -31,6 +31,7 @@ from autosketch.guide.prompt import (
     ParsedPrompt,
     Phrase,
     Relation,
+    content_text,
     is_part,
     noun_phrases,
     parse_prompt,
@@ -123,6 +124,12 @@ BENCH = [
 ISSUE = [
     case("add a leafy tree to the left of the house", ["leafy tree"], ["house"], [(LEFT_OF, "leafy tree", "house")]),
     case("give the cat four legs", ["legs"], ["cat"], parts={"legs": "cat"}, counts={"legs": 4}),
+    case(
+        "give the snowman a hat, a face and stick arms",
+        ["hat", "face", "stick arms"],
+        ["snowman"],
+        parts={"hat": "snowman", "face": "snowman", "stick arms": "snowman"},
+    ),  # fmt: skip
     case(
         "add a mast with two triangular sails",
         ["mast", "triangular sails"],
@@ -418,3 +425,16 @@ def test_clipart_says_when_everything_named_is_drawn(guide):
 
     with pytest.raises(InputError, match="'cat' is already drawn"):
         guide.find_objects("finish the cat")
+
+
+@pytest.mark.parametrize(
+    ("prompt", "content"),
+    [
+        ("a cat, drawn in medium uniform 5.6 px black lines, fully opaque", "a cat"),
+        ("add a door and the ground line, drawn in thin lines", "add a door and the ground line"),
+        ("a tree in the style of a woodcut", "a tree"),
+        ("a house with a tree and the sun", "a house with a tree and the sun"),
+    ],
+)
+def test_content_text_is_the_prompt_before_its_style_description(prompt, content):
+    assert content_text(prompt) == content

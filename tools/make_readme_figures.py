@@ -2,13 +2,16 @@
 
     python tools/make_readme_figures.py [../shared/bench/cases]
 
-- ``docs/house-completed.png``: the bundled example, its completion as ``--preview``
-  draws it (new strokes in red) and the output SVG as it is;
+- ``docs/house-completed.png`` (a whole-object prompt: the auto guide picks clip-art) and
+  ``docs/snowman-completed.png`` (a partial freehand drawing: the auto guide picks the
+  doodle guide): each bundled example, its completion as ``--preview`` draws it (new
+  strokes in red) and the output SVG as it is;
 - ``docs/jittery-input.png`` (when the bench is there): the same prompt on the bench's
   ``qd_house`` partial and on its jittery variant.
 
 Each completion is ``autosketch complete``'s with its defaults: the default preset and
-seed, the clip-art guide (``pip install -e '.[clipart]'``) and the analytic critic.
+seed, the auto guide (offline: doodle or clip-art, ``pip install -e '.[clipart]'``) and
+the analytic critic.
 """
 
 from __future__ import annotations
@@ -19,10 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from autosketch import read_svg
-from autosketch.critic import make_critic
 from autosketch.examples import example_path, example_prompt
-from autosketch.guide import make_guide
-from autosketch.pipeline import SketchPipeline, preset
+from autosketch.pipeline import SketchPipeline
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.sketch import Sketch
 
@@ -36,8 +37,7 @@ JITTER_PROMPT = "a house and a tree"
 
 
 def complete(sketch: Sketch, prompt: str) -> Sketch:
-    pipeline = SketchPipeline(make_guide("clipart"), preset("default"), critic=make_critic("analytic"))
-    return pipeline(sketch, prompt).sketch
+    return SketchPipeline.from_names()(sketch, prompt).sketch
 
 
 def side_by_side(panels: list[np.ndarray], gap: int) -> np.ndarray:
@@ -53,14 +53,15 @@ def side_by_side(panels: list[np.ndarray], gap: int) -> np.ndarray:
 
 
 def main(bench: Path) -> None:
-    house = read_svg(example_path("house"))
-    done = complete(house, example_prompt("house"))
-    panels = [
-        render_sketch(house, HOUSE_PANEL_PX),
-        render_sketch(done, HOUSE_PANEL_PX, generated_color=NEW_STROKES),
-        render_sketch(done, HOUSE_PANEL_PX),
-    ]
-    (DOCS / "house-completed.png").write_bytes(encode_png(side_by_side(panels, 12)))
+    for name in ("house", "snowman"):
+        drawing = read_svg(example_path(name))
+        done = complete(drawing, example_prompt(name))
+        panels = [
+            render_sketch(drawing, HOUSE_PANEL_PX),
+            render_sketch(done, HOUSE_PANEL_PX, generated_color=NEW_STROKES),
+            render_sketch(done, HOUSE_PANEL_PX),
+        ]
+        (DOCS / f"{name}-completed.png").write_bytes(encode_png(side_by_side(panels, 12)))
     case = bench / "qd_house"
     if case.is_dir():
         panels = [

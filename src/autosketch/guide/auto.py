@@ -21,12 +21,10 @@ from typing import Any
 
 from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
+from autosketch.guide.doodle import MARKS
 from autosketch.guide.matching import DEFAULT_THRESHOLD, singular_forms
 from autosketch.guide.prompt import parse_prompt
 
-# Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
-# the drawing, "a tree" adds an object.
-MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
 # What to try when no offline guide can draw the prompt.
 NO_OFFLINE_GUIDE = (
     "fetch its category with `autosketch data fetch quickdraw --categories NAME`, give a guide image "

@@ -25,8 +25,11 @@ from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack
 from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.matching import singular_forms
-from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, RIGHT_OF, parse_prompt
+from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, RIGHT_OF, content_text, parse_prompt
 
+# Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
+# the drawing, "a tree" adds an object; a mark is no category to fit or place.
+MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
 # Categories whose doodles are fitted: the best this many by text similarity.
 CANDIDATE_CATEGORIES = 6
 # A fit explaining at least half of the user's ink means the user drew part of that doodle.
@@ -62,7 +65,7 @@ class DoodleGuide:
         """The library categories the prompt names word for word, what is drawn first."""
         exact: list[str] = []
         # A part the prompt adds (a cat's legs) is no category to fit: what it is part of is.
-        wholes = [p for p in parse_prompt(prompt).phrases if p.part_of is None]
+        wholes = [p for p in parse_prompt(prompt).phrases if p.part_of is None and p.head not in MARKS]
         for phrase in sorted(wholes, key=lambda p: not p.drawn):
             for form in (phrase.text, phrase.head, *singular_forms(phrase.head)):
                 if form in self.library and form not in exact:
@@ -74,10 +77,12 @@ class DoodleGuide:
         exact = self.named_categories(prompt)
         ranked = [(name, 1.0) for name in exact]
         if self.settings.semantic:
-            queries = [p.text for p in parse_prompt(prompt).phrases] + [prompt]
-            scores = self._similarities(queries).max(axis=0)
+            # A part of a named whole is no category to fit (a snowman's face is no face
+            # doodle); a part of the unnamed drawing says what it is (a wing: a butterfly?).
+            phrases = [p for p in parse_prompt(prompt).phrases if p.part_of in (None, DRAWING)]
+            scores = self._similarities([p.text for p in phrases] + [content_text(prompt)]).max(axis=0)
             for k in np.argsort(-scores):
-                if self._names[k] not in exact:
+                if self._names[k] not in exact and self._names[k] not in MARKS:
                     ranked.append((self._names[k], float(scores[k])))
                 if len(ranked) >= CANDIDATE_CATEGORIES:
                     break

@@ -371,6 +371,17 @@ def relative_scale(new_word: str, drawn_word: str) -> float | None:
     return new / drawn
 
 
+def content_text(prompt: str) -> str:
+    """The prompt up to where a style description starts, the part ``parse_prompt`` reads
+    ("a cat, drawn in thin lines" → "a cat")."""
+    words = prompt.split()
+    for i, word in enumerate(words):
+        token = re.sub(r"[^\w'-]", "", word.lower())
+        if token in _STYLE_START or (token == "in" and " ".join(words[i : i + 3]).lower() == "in the style"):
+            return " ".join(words[:i]).rstrip(" ,;:")
+    return prompt
+
+
 def parse_prompt(prompt: str) -> ParsedPrompt:
     """Phrases, spatial relations and new/drawn marks of a prompt (see the module docstring)."""
     return _Parser(tokenize(prompt)).run()
@@ -624,7 +635,9 @@ class _Parser:
             self.clause_start = len(self.phrases)
             self.between_open = None
             self.give = None
-            self.owner = self.recipient = None
+            self.owner = None
+            if token != ",":  # "give the snowman a hat, a face and arms": the list goes on
+                self.recipient = None
             if token in _SENTENCE_ENDS:
                 self.verb_kind = None
                 self.sentence_whole = None
