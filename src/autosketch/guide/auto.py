@@ -83,21 +83,20 @@ class AutoGuide:
 
     def choose(self, prompt: str) -> tuple[str, str]:
         """(guide name, why) for ``prompt``."""
-        controlnet, doodle, _ = self.settings.parts()
+        controlnet = self.settings.parts()[0]
         why_not = controlnet_unavailable(controlnet.resolved())
         if why_not is None:
             return "controlnet", "a CUDA device and the ControlNet weights are on this machine"
-        named = self._named(prompt)
-        objects = new_objects(prompt, self._guide("doodle").library)  # type: ignore[attr-defined]
+        doodle: Any = self._guide("doodle")
+        objects = new_objects(prompt, doodle.library)
+        if objects:  # decided without the text model
+            where = "the clip-art layout places them"
+            return "clipart", f"the prompt adds {', '.join(objects)}: {where} (ControlNet: {why_not})"
         adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
-        if (named or adds_parts) and not objects:
+        named = doodle.named_categories(prompt) or ([] if adds_parts else self._named(prompt))
+        if named or adds_parts:
             what = f"a drawn {' or '.join(named[:3])}" if named else "the drawing"
             return "doodle", f"the prompt completes {what} (ControlNet: {why_not})"
-        if objects:
-            return (
-                "clipart",
-                f"the prompt adds {', '.join(objects)}: the clip-art layout places them (ControlNet: {why_not})",
-            )
         return "clipart", f"the prompt names no doodle category (ControlNet: {why_not})"
 
     def generate(self, request: GuideRequest) -> GuideResult:

@@ -89,11 +89,13 @@ class DoodleGuide:
         return ranked[:CANDIDATE_CATEGORIES]
 
     def _similarities(self, queries: list[str]) -> np.ndarray:
-        from autosketch.guide.embedding import MiniLMEmbedder
+        from autosketch.guide.embedding import MiniLMEmbedder, cached_embeddings, default_cache_dir
 
         if self._embedder is None:
             self._embedder = MiniLMEmbedder(self.settings.device)
-            self._vectors = self._embedder.encode(self._names)
+            self._vectors = cached_embeddings(
+                self._embedder, self._names, namespace="doodle-categories", cache_dir=default_cache_dir()
+            )
         assert self._vectors is not None
         return self._embedder.encode(queries) @ self._vectors.T
 
