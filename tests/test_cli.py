@@ -131,6 +131,7 @@ def test_complete_with_an_image_guide_writes_svg_report_preview_and_progress(tmp
         "--quiet",
     )
     assert result.exit_code == 0, result.output
+    assert "with the image guide; wrote" in result.output  # the last line says which guide
     assert EXAMPLE.read_bytes() == before
     completed = read_svg(out)
     original = read_svg(EXAMPLE)
@@ -237,3 +238,13 @@ def test_a_completed_sketch_can_be_completed_again(tmp_path):
     earlier = twice.generated_strokes[: len(once.generated_strokes)]
     assert earlier == once.generated_strokes  # the first run's strokes are kept as they were
     assert len(twice.generated_strokes) > len(once.generated_strokes)
+
+
+def test_the_last_line_says_which_guide_auto_chose_and_why(tmp_path):
+    out = tmp_path / "done.svg"
+    snowman = EXAMPLE.with_name("snowman.svg")
+    result = _invoke("complete", snowman, "-p", "finish the snowman", "-o", out, "--preset", "fast",
+                     "--iterations", 10, "--quiet")  # fmt: skip
+    assert result.exit_code == 0, result.output
+    line = " ".join(result.output.split())  # rich may wrap it
+    assert "with the doodle guide (the prompt completes a drawn snowman; ControlNet: no CUDA device)" in line

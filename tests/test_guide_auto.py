@@ -43,7 +43,7 @@ def _request(prompt):
 )
 def test_without_cuda_it_completes_with_doodles_and_places_new_objects_with_clipart(auto, prompt, chosen):
     name, why = auto.choose(prompt)
-    assert name == chosen and "(ControlNet: no CUDA device)" in why
+    assert name == chosen and "; ControlNet: no CUDA device" in why
 
 
 def test_new_objects_are_whole_new_things_not_parts_marks_or_the_drawn_subject():

@@ -240,4 +240,9 @@ def complete(
         writer.write(report, json.dumps(run_report.as_dict(), indent=1).encode("utf-8"), what="--report")
         written.append(str(report))
     kept = len(result.sketch.generated_strokes) - len(sketch.generated_strokes)
-    stdout.print(f"added {kept} strokes in {result.report.timings_s['total']:.1f} s; wrote {', '.join(written)}")
+    guide_facts = result.report.guide
+    used = f"the {guide_facts.get('backend', guide_facts['name'])} guide"
+    if guide_facts.get("why"):
+        used += f" ({guide_facts['why']})"
+    seconds = result.report.timings_s["total"]
+    stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")

@@ -91,13 +91,13 @@ class AutoGuide:
         objects = new_objects(prompt, doodle.library)
         if objects:  # decided without the text model
             where = "the clip-art layout places them"
-            return "clipart", f"the prompt adds {', '.join(objects)}: {where} (ControlNet: {why_not})"
+            return "clipart", f"the prompt adds {', '.join(objects)}: {where}; ControlNet: {why_not}"
         adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
         named = doodle.named_categories(prompt) or ([] if adds_parts else self._named(prompt))
         if named or adds_parts:
             what = f"a drawn {' or '.join(named[:3])}" if named else "the drawing"
-            return "doodle", f"the prompt completes {what} (ControlNet: {why_not})"
-        return "clipart", f"the prompt names no doodle category (ControlNet: {why_not})"
+            return "doodle", f"the prompt completes {what}; ControlNet: {why_not}"
+        return "clipart", f"the prompt names no doodle category; ControlNet: {why_not}"
 
     def generate(self, request: GuideRequest) -> GuideResult:
         name, why = self.choose(request.prompt)
