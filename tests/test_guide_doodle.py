@@ -121,7 +121,8 @@ def test_the_guide_draws_the_strokes_the_user_has_not_drawn(tmp_path):
     assert result.image.shape == request.input_render.shape and result.image.dtype == np.float32
 
 
-def test_a_doodle_the_drawing_is_no_part_of_is_drawn_whole_beside_it(tmp_path):
+@pytest.mark.parametrize(("prompt", "side"), [("the sun on the right", "right"), ("the sun on top", "above")])
+def test_a_doodle_the_drawing_is_no_part_of_is_drawn_whole_beside_it(tmp_path, prompt, side):
     # A library of one sun (a ring); the drawing is a long line, which no ring explains.
     import json
 
@@ -130,11 +131,11 @@ def test_a_doodle_the_drawing_is_no_part_of_is_drawn_whole_beside_it(tmp_path):
     library = tmp_path / "sun.ndjson"
     library.write_text(json.dumps({"word": "sun", "key_id": "1", "drawing": ring}) + "\n")
     guide = guide_config("doodle", library=library, semantic=False).build()
-    request = _request([np.array([(20.0, 200.0), (120.0, 200.0)])], "the sun on the right")
+    request = _request([np.array([(20.0, 200.0), (120.0, 200.0)])], prompt)
     result = guide.generate(request)
     assert result.details["category"] == "sun" and result.details["mode"] == "drawn whole beside it"
-    new = np.nonzero((result.image.mean(axis=-1) < 0.5) & ~request.input_mask)
-    assert new[1].mean() > 120  # right of the drawing
+    ys, xs = np.nonzero((result.image.mean(axis=-1) < 0.5) & ~request.input_mask)
+    assert xs.mean() > 120 if side == "right" else ys.mean() < 200  # beside the line, on the named side
 
 
 def test_bad_settings_and_prompts_are_clear_errors(tmp_path):
@@ -184,3 +185,16 @@ def test_categories_come_from_the_prompt_not_its_style_description_nor_parts_of_
     snowman = [name for name, _ in guide.categories("give the snowman a hat, a face and stick arms")]
     assert snowman[0] == "snowman" and "face" not in snowman  # the snowman's face is no face doodle
     assert "line" not in [name for name, _ in guide.categories("add a door and the ground line")]  # a mark
+
+
+def test_a_cached_category_is_read_only_when_asked_for(tmp_path, monkeypatch):
+    from autosketch.data import CACHE_ENV, quickdraw_folder
+
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))
+    folder = quickdraw_folder()
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "zebra.ndjson").write_text("not a drawing\n")  # broken, but not asked for
+    guide = guide_config("doodle", semantic=False).build()
+    assert len(guide.library["cat"]) == len(load_library()["cat"]) and "zebra" in guide.library
+    with pytest.raises(InputError, match="zebra"):
+        guide.library["zebra"]

@@ -345,8 +345,8 @@ class DoodleGuideConfig(BackendConfig):
         semantic: rank categories by MiniLM similarity too (else exact names only).
         device: torch device of the MiniLM model (None: sentence-transformers chooses).
         use_cache: categories fetched with ``autosketch data fetch quickdraw`` replace the
-            bundled ones, each with its first ``per_category`` drawings (fitting time
-            grows with that number).
+            bundled ones, each with its first ``per_category`` drawings, read when the
+            prompt first names the category (fitting takes about 0.5 s per 1,000).
     """
 
     name: ClassVar[str] = "doodle"
@@ -355,7 +355,7 @@ class DoodleGuideConfig(BackendConfig):
     semantic: bool = True
     device: str | None = "cpu"
     use_cache: bool = True
-    per_category: int = 25
+    per_category: int = 500
 
     def __post_init__(self) -> None:
         self._set(

@@ -25,7 +25,7 @@ from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack
 from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.matching import singular_forms
-from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, RIGHT_OF, content_text, parse_prompt
+from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, ON, RIGHT_OF, content_text, parse_prompt
 
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
 # the drawing, "a tree" adds an object; a mark is no category to fit or place.
@@ -37,7 +37,7 @@ EXPLAINED_MIN = 0.5
 # Doodles of each category fitted by ICP after the screen: its best this many.
 REFINED_DOODLES = 8
 # Sides a whole doodle may go to, relative to the drawing's box (dx, dy in box sizes).
-SIDES = {LEFT_OF: (-1.0, 0.0), RIGHT_OF: (1.0, 0.0), BELOW: (0.0, 1.0), ABOVE: (0.0, -1.0)}
+SIDES = {LEFT_OF: (-1.0, 0.0), RIGHT_OF: (1.0, 0.0), BELOW: (0.0, 1.0), ABOVE: (0.0, -1.0), ON: (0.0, -1.0)}
 
 
 class DoodleGuide:
@@ -155,21 +155,27 @@ class DoodleGuide:
         height, width = size
         canvas = np.array([width, height], dtype=np.float64)
         low, high = ink.min(axis=0), ink.max(axis=0)
-        box = np.maximum(high - low, 1.0)
-        scale = float(box.max()) / GRID
+        side_px = float(np.maximum(high - low, 1.0).max())
+        scale = side_px / GRID
         named = [r.kind for r in parse_prompt(request.prompt).relations if r.anchor == DRAWING and r.kind in SIDES]
         order = named + [side for side in SIDES if side not in named]
 
-        def room(side: str) -> float:
+        def corner(side: str) -> np.ndarray:
+            """The doodle box's top-left corner: next to the drawing's box on ``side``, standing
+            on its bottom when beside it, centred on it when above or below."""
             dx, dy = SIDES[side]
-            corner = low + box * (dx, dy)
-            inside = np.clip(corner + GRID * scale, 0, canvas) - np.clip(corner, 0, canvas)
+            x = low[0] - side_px if dx < 0 else high[0] if dx > 0 else (low[0] + high[0] - side_px) / 2
+            y = low[1] - side_px if dy < 0 else high[1] if dy > 0 else high[1] - side_px
+            return np.array([x, y])
+
+        def room(side: str) -> float:
+            at = corner(side)
+            inside = np.clip(at + side_px, 0, canvas) - np.clip(at, 0, canvas)
             return float(np.prod(np.maximum(inside, 0.0)))
 
         side = order[0] if named else max(order, key=room)
-        corner = low + box * SIDES[side]
-        corner = np.clip(corner, 0.0, np.maximum(canvas - GRID * scale, 0.0))
-        return [corner + scale * s for s in strokes]
+        at = np.clip(corner(side), 0.0, np.maximum(canvas - side_px, 0.0))
+        return [at + scale * s for s in strokes]
 
 
 def _draw(render: np.ndarray, strokes: list[np.ndarray], line_width: float) -> np.ndarray:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import gzip
 import json
 import os
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -63,17 +64,40 @@ def load_library(path: str | None = None) -> dict[str, tuple[Doodle, ...]]:
     return {name: tuple(doodles) for name, doodles in library.items()}
 
 
-def with_cache(library: dict[str, tuple[Doodle, ...]], per_category: int) -> dict[str, tuple[Doodle, ...]]:
+class CachedLibrary(Mapping[str, tuple[Doodle, ...]]):
+    """A library whose categories fetched into the user cache replace the bundled ones,
+    each read (its first ``per_category`` drawings) only when first asked for."""
+
+    def __init__(self, bundled: Mapping[str, tuple[Doodle, ...]], cached: Iterable[str], per_category: int) -> None:
+        self._bundled = bundled
+        self._cached = frozenset(cached)
+        self._per_category = per_category
+        self._read: dict[str, tuple[Doodle, ...]] = {}
+        self._names = sorted(set(bundled) | self._cached)
+
+    def __getitem__(self, name: str) -> tuple[Doodle, ...]:
+        if name not in self._cached:
+            return self._bundled[name]
+        if name not in self._read:
+            self._read[name] = cached_doodles(name, self._per_category) or self._bundled.get(name, ())
+        return self._read[name]
+
+    def __contains__(self, name: object) -> bool:  # without reading the category
+        return name in self._bundled or name in self._cached
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names)
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+
+def with_cache(library: Mapping[str, tuple[Doodle, ...]], per_category: int) -> Mapping[str, tuple[Doodle, ...]]:
     """``library`` with each category fetched into the user cache (``autosketch data fetch
-    quickdraw``) taking its first ``per_category`` cached drawings instead."""
+    quickdraw``) taking its first ``per_category`` cached drawings instead (read lazily)."""
     from autosketch.data import cached_categories
 
-    merged = dict(library)
-    for name in cached_categories():
-        doodles = cached_doodles(name, per_category)
-        if doodles:
-            merged[name] = doodles
-    return merged
+    return CachedLibrary(library, cached_categories(), per_category)
 
 
 def cached_doodles(name: str, limit: int | None, cache: str | os.PathLike[str] | None = None) -> tuple[Doodle, ...]:
