@@ -21,6 +21,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("sketch",),
     ("measure",),  # ink samples, shape numbers, style statistics: numpy only
     ("svg", "raster"),
+    ("region",),  # where new strokes may go (raster's canvas transform)
     ("progress", "style"),
     ("adjust",),  # the sandbox: stroke API, validator, child, runner
     ("critic",),

@@ -82,6 +82,7 @@ def complete(
     loss: str = "pixel",
     seed: int = 0,
     progress: Callable[[ProgressEvent], None] | None = None,
+    region: Any = None,
     **options: Any,
 ) -> Completion:
     """Complete a partial sketch: add strokes that draw what ``prompt`` asks, in its style.
@@ -95,6 +96,8 @@ def complete(
             ``SketchPipeline.from_names``).
         seed: fixes every random choice (the same seed gives the CLI's result).
         progress: called with each ``ProgressEvent`` (guide, stage 1 steps, stage 2 rounds).
+        region: where the new strokes go: a box ``(x0, y0, x1, y1)`` or "x0,y0,x1,y1" in
+            the SVG's user units, or a mask image's path (white: inside); None: anywhere.
         options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
             options (``path=`` of an image guide, ``device=``, ``base_url=``...).
 
@@ -112,7 +115,7 @@ def complete(
     """
     sketch, path = _read_source(source)
     pipeline = SketchPipeline.from_names(guide=guide, critic=critic, loss=loss, preset=preset, seed=seed, **options)
-    result = pipeline(sketch, prompt, on_event=progress)
+    result = pipeline(sketch, prompt, on_event=progress, region=region)
     before = {id(s) for s in sketch.strokes}
     new = tuple(s for s in result.sketch.strokes if id(s) not in before and s.origin == "generated")
     return Completion(result.sketch, new, result.report, result.guide_image, path)

@@ -17,7 +17,7 @@ from autosketch.adjust.api import is_adjustable
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
-from autosketch.guide.base import Guide, GuideRequest
+from autosketch.guide.base import Guide, GuideRequest, GuideResult
 from autosketch.limits import (
     MAX_INPUT_SEGMENTS,
     MAX_INPUT_STROKES,
@@ -30,6 +30,7 @@ from autosketch.optimize.maps import completion_maps
 from autosketch.optimize.stage1 import Stage1Config, Stage1Event, optimize_strokes
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import encode_png, render_sketch
+from autosketch.region import Region
 from autosketch.run_report import CompletionReport
 from autosketch.sketch import Sketch
 
@@ -303,9 +304,17 @@ class SketchPipeline:
             )
 
     def __call__(
-        self, sketch: Sketch, prompt: str, on_event: Callable[[ProgressEvent], None] | None = None
+        self,
+        sketch: Sketch,
+        prompt: str,
+        on_event: Callable[[ProgressEvent], None] | None = None,
+        *,
+        region: Region | str | tuple[float, float, float, float] | None = None,
     ) -> CompletionResult:
+        """Complete ``sketch`` as ``prompt`` asks; new strokes go inside ``region`` when given
+        (a box x0,y0,x1,y1 in the SVG's user units or a mask image, see ``Region.parse``)."""
         self.check_inputs(sketch, prompt)
+        area = Region.parse(region)
         document, sketch = sketch, sketch.on_canvas()
         emit = on_event or (lambda event: None)
         config = self.config
@@ -314,14 +323,19 @@ class SketchPipeline:
         canvas = CanvasTransform.fit(sketch.viewbox, config.canvas_size)
         style = _input_style(sketch, canvas)
         input_render = render_sketch(sketch, config.canvas_size)
+        mask = (1.0 - input_render.mean(axis=-1)) > INPUT_MASK_THRESHOLD
+        inside = None if area is None else _region_pixels(area, canvas, mask, style["width_px"])
         t0 = time.perf_counter()
         augmented_prompt, style_description = self._augment(sketch, prompt.strip())
         augment_s = time.perf_counter() - t0
 
         emit(ProgressEvent("guide", 0, 1))
         t0 = time.perf_counter()
-        mask = (1.0 - input_render.mean(axis=-1)) > INPUT_MASK_THRESHOLD
-        guide_result = self.guide.generate(GuideRequest(augmented_prompt, input_render, mask, seed=config.seed))
+        request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside)
+        guide_result = self.guide.generate(request)
+        if inside is not None:  # the guide's content outside the region is not asked for
+            kept = (inside | mask)[..., None]
+            guide_result = GuideResult(np.where(kept, guide_result.image, 1.0).astype(np.float32), guide_result.details)
         guide_s = time.perf_counter() - t0
         emit(ProgressEvent("guide", 1, 1))
 
@@ -336,6 +350,7 @@ class SketchPipeline:
             input_aware=config.stage1.input_aware,
             clearance_px=config.stage1.guide_clearance_frac * config.canvas_size,
             line_width_px=style["width_px"] if config.stage1.thin_guide else None,
+            region=inside,
         )
         background = torch.from_numpy(np.ascontiguousarray(input_render.transpose(2, 0, 1)))
         loss_fn = self.stage1_loss(maps, guide_result.image) if self.stage1_loss else None
@@ -412,6 +427,9 @@ class SketchPipeline:
                 "threads": torch.get_num_threads(),
             },
             critic_choice=self.critic_choice,
+            region=None
+            if area is None or inside is None
+            else {**area.as_dict(), "inside_share": _inside_share(completed, sketch, inside)},
         )
         return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report)
 
@@ -425,3 +443,33 @@ class SketchPipeline:
         png = encode_png(render_sketch(sketch, STYLE_RENDER_SIZE))
         description = self.critic.describe_style(StyleRequest(sketch, png, prompt)).strip()
         return (f"{prompt}{AUGMENTATION_JOIN} {description}" if description else prompt), description or None
+
+
+def _region_pixels(region: Region, canvas: CanvasTransform, ink: np.ndarray, width_px: float) -> np.ndarray:
+    """The region on the canvas, (H, W) bool.
+
+    Raises:
+        InputError: it misses the canvas, or the drawing's ink (widened by one line width
+            on each side, where no new line can go) covers all of it.
+    """
+    inside = region.pixels(canvas)
+    from scipy.ndimage import binary_dilation
+
+    covered = binary_dilation(ink, iterations=max(1, round(width_px)))
+    if not (inside & ~covered).any():
+        raise InputError(
+            f"the region {region.describe()} is all covered by the drawing's ink; give one with empty space"
+        )
+    return inside
+
+
+def _inside_share(sketch: Sketch, before: Sketch, inside: np.ndarray) -> float | None:
+    """The share of the ink of the strokes ``sketch`` adds to ``before`` that lies inside
+    the region (None without new ink)."""
+    new_only = Sketch(sketch.viewbox, sketch.generated_strokes[len(before.generated_strokes) :])
+    if not new_only.strokes:
+        return None
+    height, width = inside.shape
+    ink = (1.0 - render_sketch(new_only, max(height, width)).mean(axis=-1)) > INPUT_MASK_THRESHOLD
+    ink = ink[:height, :width]
+    return round(float((ink & inside).sum() / max(int(ink.sum()), 1)), 4)

@@ -26,6 +26,8 @@ class CompletionReport:
         machine: python, torch and thread count.
         critic_choice: which critic was chosen and why (``critic.CriticChoice.note``).
         outputs: the files a command wrote (empty from the Python API).
+        region: where new strokes were asked to go (``Region.as_dict``) and the share of
+            the new ink inside it (``inside_share``), or None.
     """
 
     autosketch: str
@@ -43,6 +45,7 @@ class CompletionReport:
     machine: dict[str, Any]
     critic_choice: str = ""
     outputs: list[str] = field(default_factory=list)
+    region: dict[str, Any] | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The report as plain JSON-ready data."""

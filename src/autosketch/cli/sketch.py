@@ -149,6 +149,12 @@ def complete(
         True, "--overlap-penalty/--no-overlap-penalty", help="Keep new strokes off the input's ink."
     ),
     seed: int = typer.Option(0, "--seed", help="Fixes every random choice."),
+    region_box: str | None = typer.Option(
+        None, "--region", help="Where the new strokes go: x0,y0,x1,y1 in the SVG's user units."
+    ),
+    region_mask: Path | None = typer.Option(
+        None, "--region-mask", help="Where the new strokes go: a mask image over the viewBox (white: inside)."
+    ),
     save_progress: Path | None = typer.Option(None, "--save-progress", help="Folder for SVG frames and progress.gif."),
     report: Path | None = typer.Option(None, "--report", help="Write the run report (JSON) here."),
     preview: Path | None = typer.Option(None, "--preview", help="Also write a PNG of the result (new strokes in red)."),
@@ -163,9 +169,13 @@ def complete(
     from autosketch.pipeline import SketchPipeline, check_prompt, completion_config
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import HIGHLIGHT, encode_png, render_sketch
+    from autosketch.region import Region
     from autosketch.svg import read_svg, svg_bytes
 
     check_prompt(prompt)
+    if region_box is not None and region_mask is not None:
+        raise InputError("give --region or --region-mask, not both")
+    region = Region.parse(region_box if region_box is not None else region_mask)
     options = {
         "path": guide_image,
         "variant": controlnet_variant,
@@ -192,7 +202,7 @@ def complete(
         backends = backend_configs(guide, critic, loss, **{k: v for k, v in options.items() if v is not None})
     except AutosketchError as exc:
         raise type(exc)(with_flags(str(exc), BACKEND_FLAGS)) from exc
-    writer = OutputWriter([svg, *backends.input_paths()])
+    writer = OutputWriter([svg, *backends.input_paths(), *([region_mask] if region_mask is not None else [])])
     writer.check(output, suffix=".svg", what="--output")
     for extra, suffix, what in ((report, ".json", "--report"), (preview, ".png", "--preview")):
         if extra is not None:
@@ -224,7 +234,7 @@ def complete(
             if recorder is not None and event.preview is not None:
                 recorder.add(event.step, event.preview)
 
-        result = pipeline(sketch, prompt, on_event=on_event)
+        result = pipeline(sketch, prompt, on_event=on_event, region=region)
 
     writer.write(output, svg_bytes(result.sketch))
     written = [str(output)]

@@ -24,19 +24,27 @@ class GuideRequest:
         input_render: (H, W, 3) float32 in [0, 1], the partial sketch on white.
         input_mask: (H, W) bool, True where the partial sketch has ink.
         seed: fixes every random choice the guide makes.
+        region: (H, W) bool, where new content may go (None: anywhere). The pipeline
+            blanks the guide's image outside it; guides that lay objects out place them in it.
     """
 
     prompt: str
     input_render: np.ndarray
     input_mask: np.ndarray
     seed: int = 0
+    region: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         h, w = self.input_mask.shape[:2]
-        if self.input_render.shape != (h, w, 3) or self.input_mask.shape != (h, w):
+        if (
+            self.input_render.shape != (h, w, 3)
+            or self.input_mask.shape != (h, w)
+            or (self.region is not None and self.region.shape != (h, w))
+        ):
             raise ShapeError(
-                f"input_render must be (H, W, 3) and input_mask (H, W); got "
-                f"{self.input_render.shape} and {self.input_mask.shape}"
+                f"input_render must be (H, W, 3), input_mask and region (H, W); got "
+                f"{self.input_render.shape}, {self.input_mask.shape} and "
+                f"{None if self.region is None else self.region.shape}"
             )
 
     @property

@@ -308,7 +308,9 @@ class ClipartGuide:
             x0, y0, x1, y1 = art.bbox
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
             items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone))
-        placed = layout_objects(items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed)
+        placed = layout_objects(
+            items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region
+        )
         layer = render_icons(arts, placed.boxes, (height, width), line_width)
         image = np.minimum(np.asarray(request.input_render, dtype=np.float32), layer).clip(0.0, 1.0)
         details = {

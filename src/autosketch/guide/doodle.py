@@ -151,11 +151,15 @@ class DoodleGuide:
         return GuideResult(image, details)
 
     def _whole(self, strokes, ink, request: GuideRequest, size: tuple[int, int]) -> list[np.ndarray]:
-        """``strokes`` (grid units) as big as the drawing, beside it on the named or roomiest side."""
+        """``strokes`` (grid units) as big as the drawing (at most the region), beside it on
+        the named or roomiest side, within the canvas or the region."""
         height, width = size
-        canvas = np.array([width, height], dtype=np.float64)
+        start, stop = np.zeros(2), np.array([width, height], dtype=np.float64)
+        if request.region is not None:
+            ys, xs = np.nonzero(request.region)
+            start, stop = np.array([xs.min(), ys.min()], float), np.array([xs.max() + 1, ys.max() + 1], float)
         low, high = ink.min(axis=0), ink.max(axis=0)
-        side_px = float(np.maximum(high - low, 1.0).max())
+        side_px = min(float(np.maximum(high - low, 1.0).max()), float((stop - start).min()))
         scale = side_px / GRID
         named = [r.kind for r in parse_prompt(request.prompt).relations if r.anchor == DRAWING and r.kind in SIDES]
         order = named + [side for side in SIDES if side not in named]
@@ -170,11 +174,11 @@ class DoodleGuide:
 
         def room(side: str) -> float:
             at = corner(side)
-            inside = np.clip(at + side_px, 0, canvas) - np.clip(at, 0, canvas)
+            inside = np.clip(at + side_px, start, stop) - np.clip(at, start, stop)
             return float(np.prod(np.maximum(inside, 0.0)))
 
         side = order[0] if named else max(order, key=room)
-        at = np.clip(corner(side), 0.0, np.maximum(canvas - side_px, 0.0))
+        at = np.clip(corner(side), start, np.maximum(stop - side_px, start))
         return [at + scale * s for s in strokes]
 
 

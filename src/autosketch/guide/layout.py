@@ -105,6 +105,7 @@ def layout_objects(
     gap: float,
     min_side: float,
     seed: int = 0,
+    allowed: np.ndarray | None = None,
 ) -> Layout:
     """Place ``items`` in the free space of ``ink`` (see the module docstring).
 
@@ -117,6 +118,7 @@ def layout_objects(
         gap: clearance between placed objects, pixels.
         min_side: no object's box is shrunk below this on its longer side, pixels.
         seed: fixes the tie-breaking jitter.
+        allowed: (H, W) bool, where objects may go (a region), None: anywhere.
 
     Raises:
         InputError: some object does not fit anywhere, even at its smallest.
@@ -125,7 +127,10 @@ def layout_objects(
     s = min(h, w)
     drawing = ink_bbox(ink)
     ref = reference_height(drawing, h, w)
-    sizes = [_item_size(item, ref, s) for item in items]
+    # No object is larger than half the space it may go in: the canvas, or the region.
+    space = ink_bbox(allowed) if allowed is not None else None
+    room = s if space is None else min(s, space.width, space.height)
+    sizes = [_item_size(item, ref, room) for item in items]
     notes: list[str] = []
     item_relations = [
         (a, k, b) for a, k, b in relations if b != DRAWING and 0 <= a < len(items) and 0 <= b < len(items)
@@ -139,6 +144,8 @@ def layout_objects(
                 drawing_relations.setdefault(a, k)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
+    if allowed is not None:
+        free &= allowed
     blocked = ~free
     ground_y = drawing.y1 if drawing is not None else 0.85 * h
     rng = np.random.default_rng(seed)

@@ -98,6 +98,15 @@ def overlap_penalty(samples: torch.Tensor, distance_to_input: torch.Tensor, clea
     return F.relu(1.0 - d / clearance_px).pow(2).mean()
 
 
+def region_penalty(samples: torch.Tensor, distance_outside: torch.Tensor, scale_px: float) -> torch.Tensor:
+    """Keeps strokes in a region: each sample pays ``(d / scale)²`` for its distance ``d``
+    outside it (nothing inside), a gradient pointing back in.
+
+    samples: (N, K, 2) pixels; distance_outside: (H, W) px, 0 inside -> scalar (mean per sample).
+    """
+    return (sample_map(distance_outside, samples) / scale_px).pow(2).mean()
+
+
 def bezier_samples(points: torch.Tensor, count: int) -> torch.Tensor:
     """Points along one-segment cubics. points: (N, 4, 2) -> (N, count, 2), ends included."""
     t = torch.linspace(0.0, 1.0, count, device=points.device, dtype=points.dtype)[:, None]

@@ -37,6 +37,8 @@ class CompletionMaps:
             its lines thinned to the new strokes' width when ``line_width_px`` is given.
         target: what the completed raster should look like: the input's own ink near the
             input, the guide's elsewhere (the guide's copy of the input is not asked for).
+        distance_outside_region: distance (px) to the region new strokes must stay in, 0
+            inside it; None without a region.
     """
 
     guide_ink: np.ndarray
@@ -46,6 +48,7 @@ class CompletionMaps:
     distance_to_guide: np.ndarray
     new_ink: np.ndarray
     target: np.ndarray
+    distance_outside_region: np.ndarray | None = None
 
 
 def completion_maps(
@@ -58,6 +61,7 @@ def completion_maps(
     clearance_px: float = 2.0,
     input_aware: bool = True,
     line_width_px: float | None = None,
+    region: np.ndarray | None = None,
 ) -> CompletionMaps:
     """Maps for stage 1 from the guide (H, W, 3) and input render (H, W, 3), both in [0, 1].
 
@@ -75,6 +79,7 @@ def completion_maps(
             thicker than this are thinned to it in ``new_ink`` (``thinned_ink``), so that
             one stroke fills a guide line instead of a bundle of parallel ones. None
             keeps the guide's ink as it is.
+        region: (H, W) bool, where new strokes must stay (``distance_outside_region``).
     """
     if guide.shape != input_render.shape:
         raise ValueError(f"guide {guide.shape} and input render {input_render.shape} differ in size")
@@ -95,7 +100,10 @@ def completion_maps(
     new_ink = np.where(distance_to_input > clearance_px, wanted, 0.0).astype(np.float32) if input_aware else wanted
     distance_to_guide = _distance_to(new_ink > ink_threshold, guide_ink.shape)
     target = np.maximum(new_ink, input_ink).astype(np.float32) if input_aware else guide_ink
-    return CompletionMaps(guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target)
+    outside = None if region is None else _distance_to(region, guide_ink.shape)
+    return CompletionMaps(
+        guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target, outside
+    )
 
 
 def line_half_width(ink: np.ndarray, threshold: float) -> float:

@@ -53,6 +53,9 @@ class Stage1Config:
     overlap_penalty: bool = True  # the paper's overlap term (eq. 3), made differentiable
     weight_overlap: float = 1.0  # γ in the paper
     overlap_clearance: float = 1.5  # keep-out distance, in multiples of the input's median width
+    # With a region: the region penalty's weight, and its distance scale in input widths
+    # (a sample one width outside pays as much as one on the input's centre line).
+    weight_region: float = 1.0
     samples_per_stroke: int = 10  # points per stroke for the penalty and the pull (paper: 10)
     drop_opacity: float = 0.15  # strokes fainter than this are dropped at the end
     drop_length_px: float = 2.0  # strokes shorter than this are dropped
@@ -168,6 +171,8 @@ def optimize_strokes(
     index = torch.arange(n)
     fit = loss_fn or PixelLoss(maps, config)
     distance_to_input = torch.from_numpy(maps.distance_to_input)
+    outside = maps.distance_outside_region
+    outside_region = None if outside is None else torch.from_numpy(outside)
     clearance = config.overlap_clearance * input_width_px
     optimizer = torch.optim.Adam(
         [
@@ -185,11 +190,16 @@ def optimize_strokes(
         optimizer.zero_grad(set_to_none=True)
         image = rasterize(StrokeBatch(points, index, widths, opacities, colors), h, w, background=background)
         loss, parts = fit(image, points)
-        if config.overlap_penalty:
+        if config.overlap_penalty or outside_region is not None:
             samples = L.bezier_samples(points, config.samples_per_stroke)
+        if config.overlap_penalty:
             overlap = config.weight_overlap * L.overlap_penalty(samples, distance_to_input, clearance)
             loss = loss + overlap
             parts = {**parts, "overlap": float(overlap.detach())}
+        if outside_region is not None:
+            off = config.weight_region * L.region_penalty(samples, outside_region, input_width_px)
+            loss = loss + off
+            parts = {**parts, "region": float(off.detach())}
         loss.backward()
         optimizer.step()
         with torch.no_grad():
