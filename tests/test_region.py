@@ -96,3 +96,13 @@ def test_the_cli_takes_a_region_and_refuses_two(tmp_path):
     assert both.exit_code == 2 and "not both" in both.output
     outside = runner.invoke(app, [*args, "--region", "300,300,400,400"])
     assert outside.exit_code == 2 and "outside the canvas" in outside.output and "Traceback" not in outside.output
+
+
+def test_the_eval_region_is_the_held_out_box_widened_by_a_share_of_the_canvas():
+    from autosketch.eval.worker import heldout_box
+    from autosketch.sketch import Sketch, Stroke
+
+    heldout = Sketch(
+        ViewBox(0, 0, 200, 100), (Stroke.from_polyline(np.array([(50.0, 20.0), (80.0, 60.0)]), width=2.0),)
+    )
+    assert heldout_box(heldout, 0.05) == pytest.approx((40.0, 10.0, 90.0, 70.0))

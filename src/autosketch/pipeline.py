@@ -17,7 +17,7 @@ from autosketch.adjust.api import is_adjustable
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
-from autosketch.guide.base import Guide, GuideRequest, GuideResult
+from autosketch.guide.base import Guide, GuideRequest
 from autosketch.limits import (
     MAX_INPUT_SEGMENTS,
     MAX_INPUT_STROKES,
@@ -333,9 +333,6 @@ class SketchPipeline:
         t0 = time.perf_counter()
         request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside)
         guide_result = self.guide.generate(request)
-        if inside is not None:  # the guide's content outside the region is not asked for
-            kept = (inside | mask)[..., None]
-            guide_result = GuideResult(np.where(kept, guide_result.image, 1.0).astype(np.float32), guide_result.details)
         guide_s = time.perf_counter() - t0
         emit(ProgressEvent("guide", 1, 1))
 

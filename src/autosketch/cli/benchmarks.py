@@ -92,6 +92,11 @@ def eval_command(
         "auto", "--guide", help="Guide of cases without guide.png: auto, doodle, clipart or controlnet."
     ),
     case_guides: bool = typer.Option(True, "--case-guides/--no-case-guides", help="Use each case's guide.png."),
+    heldout_region: float | None = typer.Option(
+        None,
+        "--heldout-region",
+        help="Each run's --region: the held-out strokes' box widened by this share of the canvas (e.g. 0.05).",
+    ),
     critic: str = typer.Option(
         "analytic",
         "--critic",
@@ -140,6 +145,7 @@ def eval_command(
             case_guides=case_guides,
             iterations=iterations,
             strokes=strokes,
+            heldout_region=heldout_region,
             clip_model=clip_model,
             dino_model=dino_model,
             on_progress=on_progress,

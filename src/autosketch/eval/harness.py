@@ -54,6 +54,7 @@ def run_eval(
     case_guides: bool = True,
     iterations: int | None = None,
     strokes: int | None = None,
+    heldout_region: float | None = None,
     clip_model: str | None = None,
     dino_model: str | None = None,
     on_progress: ProgressCallback | None = None,
@@ -67,7 +68,8 @@ def run_eval(
         variants: also run ``full`` on every style variant and check the style moved.
             ``full`` is then run on the plain partials too, even if not asked for.
         jobs: worker processes.
-        preset, seed, critic, guide, case_guides, iterations, strokes: see ``EvalSettings``.
+        preset, seed, critic, guide, case_guides, iterations, strokes, heldout_region:
+            see ``EvalSettings``.
         clip_model, dino_model: ids or local folders for the optional model metrics
             (default: the AUTOSKETCH_CLIP_MODEL / AUTOSKETCH_DINO_MODEL variables).
         on_progress: called after each run with (done, total, label, ok).
@@ -91,6 +93,8 @@ def run_eval(
         raise InputError(f"unknown preset {preset!r}; choose one of: {', '.join(PRESETS)}")
     if guide not in GUIDE_CONFIGS or guide == "image":
         raise InputError(f"unknown guide {guide!r} for cases without guide.png; choose one of: clipart, controlnet")
+    if heldout_region is not None and not 0.0 <= heldout_region < 1.0:
+        raise InputError(f"heldout_region is a share of the canvas in [0, 1), got {heldout_region!r}")
     if not isinstance(jobs, int) or jobs < 1:
         raise InputError(f"jobs must be a positive integer, got {jobs!r}")
     cases = discover_cases(cases_dir)
@@ -112,6 +116,7 @@ def run_eval(
         iterations=iterations,
         strokes=strokes,
         threads=threads,
+        heldout_region=heldout_region,
     )
     specs = plan_runs(cases, names, variants, settings)
     started = time.perf_counter()

@@ -44,6 +44,8 @@ class EvalSettings:
         case_guides: use each case's ``guide.png`` through the image guide.
         iterations, strokes: stage-1 overrides of the preset (None: the preset's).
         threads: torch threads per worker process.
+        heldout_region: when given, each run's region (``--region``) is the box of the
+            case's held-out strokes widened by this fraction of the canvas's longer side.
     """
 
     preset: str = "default"
@@ -54,6 +56,7 @@ class EvalSettings:
     iterations: int | None = None
     strokes: int | None = None
     threads: int = 1
+    heldout_region: float | None = None
 
 
 @dataclass(frozen=True)
@@ -183,9 +186,13 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
     config, with_critic = run_config(spec)
     shift = variant_guide_shift(spec, partial)
     pipeline = SketchPipeline.from_configs(run_backends(spec, with_critic, shift), config)
-    result = pipeline(partial, case.prompt)
+    margin = spec.settings.heldout_region
+    region = heldout_box(heldout, margin) if margin is not None and heldout is not None else None
+    result = pipeline(partial, case.prompt, region=region)
     svg = svg_text(result.sketch)
     scores = score_svg_text(partial, heldout, svg)
+    if result.report.region is not None:
+        scores["region_inside"] = result.report.region["inside_share"]
     report = result.report
     guide = np.round(np.clip(result.guide_image, 0.0, 1.0) * 255).astype(np.uint8)
     return {
@@ -199,6 +206,15 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
         "report": report.as_dict(),
         "guide_image": guide,
     }
+
+
+def heldout_box(heldout: Any, margin: float) -> tuple[float, float, float, float]:
+    """The box (x0, y0, x1, y1) of the held-out strokes, widened by ``margin`` of the
+    canvas's longer side."""
+    points = np.concatenate([s.points() for s in heldout.strokes])
+    pad = margin * max(heldout.viewbox.width, heldout.viewbox.height)
+    (x0, y0), (x1, y1) = points.min(axis=0) - pad, points.max(axis=0) + pad
+    return (float(x0), float(y0), float(x1), float(y1))
 
 
 def stage2_summary(stage2: dict[str, Any]) -> dict[str, Any]:

@@ -24,8 +24,8 @@ class GuideRequest:
         input_render: (H, W, 3) float32 in [0, 1], the partial sketch on white.
         input_mask: (H, W) bool, True where the partial sketch has ink.
         seed: fixes every random choice the guide makes.
-        region: (H, W) bool, where new content may go (None: anywhere). The pipeline
-            blanks the guide's image outside it; guides that lay objects out place them in it.
+        region: (H, W) bool, where new content may go (None: anywhere). Stage 1 ignores
+            the guide's content outside it; guides that lay objects out place them in it.
     """
 
     prompt: str

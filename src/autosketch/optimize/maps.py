@@ -79,7 +79,9 @@ def completion_maps(
             thicker than this are thinned to it in ``new_ink`` (``thinned_ink``), so that
             one stroke fills a guide line instead of a bundle of parallel ones. None
             keeps the guide's ink as it is.
-        region: (H, W) bool, where new strokes must stay (``distance_outside_region``).
+        region: (H, W) bool, where new strokes must stay: ``new_ink`` (and so ``target``)
+            is cut to it, after thinning (the guide's line widths are measured on all of
+            it), and ``distance_outside_region`` measures how far a point is out of it.
     """
     if guide.shape != input_render.shape:
         raise ValueError(f"guide {guide.shape} and input render {input_render.shape} differ in size")
@@ -98,6 +100,8 @@ def completion_maps(
     # would leave fringes along the input that ask for strokes of their own.
     wanted = guide_ink if line_width_px is None else thinned_ink(guide_ink, line_width_px, ink_threshold)
     new_ink = np.where(distance_to_input > clearance_px, wanted, 0.0).astype(np.float32) if input_aware else wanted
+    if region is not None:  # the guide's content outside the region is not asked for
+        new_ink = np.where(region, new_ink, 0.0).astype(np.float32)
     distance_to_guide = _distance_to(new_ink > ink_threshold, guide_ink.shape)
     target = np.maximum(new_ink, input_ink).astype(np.float32) if input_aware else guide_ink
     outside = None if region is None else _distance_to(region, guide_ink.shape)
