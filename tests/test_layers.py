@@ -28,7 +28,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("guide", "optimize"),
     ("adjust.loop", "adjust.guard"),  # the stage-2 loop
     ("backends", "run_report"),
-    ("pipeline",),
+    ("pipeline", "restyle"),
     ("completion", ""),  # the front door ("": the package itself)
     ("bench",),
     ("eval",),

@@ -256,3 +256,36 @@ def complete(
         used += f" ({guide_facts['why']})"
     seconds = result.report.timings_s["total"]
     stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")
+
+
+@app.command()
+@reports_errors
+def restyle(
+    svg: Path = typer.Argument(..., help="An earlier output of complete, after you edited your own strokes."),
+    output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
+    prompt: str = typer.Option("", "--prompt", "-p", help="What the sketch shows (context for a VLM critic)."),
+    critic: str = typer.Option("analytic", "--critic", help="analytic (offline), openai:MODEL, gemini:MODEL or auto."),
+    critic_base_url: str | None = typer.Option(None, "--critic-base-url", help="OpenAI-compatible server URL."),
+    style_rounds: int | None = typer.Option(None, "--style-rounds", help="Most stage-2 rounds (default 3)."),
+    report: Path | None = typer.Option(None, "--report", help="Write what changed (JSON) here."),
+) -> None:
+    """Restyle the generated strokes to your edited ones (stage 2 alone; their shapes stay)."""
+    from autosketch.fileio import OutputWriter
+    from autosketch.restyle import restyle as run_restyle
+
+    writer = OutputWriter([svg])
+    writer.check(output, suffix=".svg", what="--output")
+    if report is not None:
+        writer.check(report, suffix=".json", what="--report")
+    options = {"base_url": critic_base_url} if critic_base_url is not None else {}
+    done = run_restyle(svg, prompt, critic=critic, style_rounds=style_rounds, **options)
+    writer.write(output, done.svg_bytes())
+    written = [str(output)]
+    if report is not None:
+        writer.write(report, json.dumps(done.report, indent=1).encode("utf-8"), what="--report")
+        written.append(str(report))
+    facts = done.report
+    stdout.print(
+        f"restyled {facts['strokes']} strokes (width {facts['width_before']:g} -> {facts['width_after']:g}, "
+        f"yours {facts['input_width']:g}) in {facts['seconds']:.1f} s; wrote {', '.join(written)}"
+    )

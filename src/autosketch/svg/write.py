@@ -85,6 +85,28 @@ def write_svg(
     OutputWriter([] if protect is None else [protect]).write(path, svg_bytes(sketch, precision=precision))
 
 
+def without_generated_groups(source: SVGSource) -> SVGSource:
+    """``source`` with every generated group this writer inserted (``GROUP_OPEN`` up to its
+    ``</g>``) cut out, the rest of the text untouched.
+
+    Raises:
+        InputError: a generated group is not as this writer wrote it (another program
+            rewrote the file), so it cannot be cut out without touching the rest.
+    """
+    text, pieces, at = source.text, [], 0
+    while (start := text.find(GROUP_OPEN, at)) >= 0:
+        end = text.find("</g>", start)
+        if end < 0 or "<g" in text[start + len(GROUP_OPEN) : end]:
+            raise InputError("a generated group of the SVG is not as autosketch wrote it; it cannot be replaced")
+        pieces.append(text[at:start])
+        at = end + len("</g>")
+    if not pieces and f'{GENERATED_ATTRIBUTE}="{GENERATED_VALUE}"' in text:
+        raise InputError(
+            "the SVG's generated group was rewritten by another program; restyle needs it as autosketch wrote it"
+        )
+    return SVGSource("".join(pieces) + text[at:], source.encoding)
+
+
 def check_writable(source: SVGSource, name: str) -> None:
     """Prove that a group can be inserted into ``source`` keeping every original byte.
 
