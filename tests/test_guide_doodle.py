@@ -198,3 +198,12 @@ def test_a_cached_category_is_read_only_when_asked_for(tmp_path, monkeypatch):
     assert len(guide.library["cat"]) == len(load_library()["cat"]) and "zebra" in guide.library
     with pytest.raises(InputError, match="zebra"):
         guide.library["zebra"]
+
+
+def test_resampling_every_stroke_at_once_matches_resampling_each():
+    from autosketch.guide.doodle_fit import resample_all
+
+    strokes = [np.asarray(s, float) for d in load_library()["cat"][:5] for s in d.strokes]
+    strokes += [np.array([[3.0, 4.0]]), np.array([[1.0, 1.0], [1.0, 1.0]])]  # a dot, a zero-length line
+    points, owner = resample_all(strokes, 4.0)
+    assert all(np.allclose(points[owner == k], resample(s, 4.0)) for k, s in enumerate(strokes))
