@@ -28,6 +28,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("guide", "optimize"),
     ("adjust.loop", "adjust.guard"),  # the stage-2 loop
     ("backends", "run_report"),
+    ("candidates",),  # ranking candidate completions (optimize's maps, raster, measure)
     ("pipeline", "restyle"),
     ("completion", ""),  # the front door ("": the package itself)
     ("bench",),

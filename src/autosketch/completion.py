@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autosketch.pipeline import ProgressEvent, SketchPipeline
+from autosketch.pipeline import Candidate, ProgressEvent, SketchPipeline
 from autosketch.run_report import CompletionReport
 from autosketch.sketch import Sketch, Stroke
 
@@ -26,6 +26,8 @@ class Completion:
         report: what ran and how long it took (``report.as_dict()`` is the JSON report).
         guide_image: the guidance image stage 1 fitted, (H, W, 3) floats in [0, 1].
         source: the input file, when the sketch was read from one (``save`` refuses it).
+        alternatives: with ``candidates=K``, the other K - 1 candidates, best first (each
+            a ``Candidate``: sketch, seed, rank, score); ``sketch`` is the best one.
     """
 
     sketch: Sketch
@@ -33,6 +35,7 @@ class Completion:
     report: CompletionReport
     guide_image: Any
     source: Path | None = None
+    alternatives: tuple[Candidate, ...] = ()
 
     def svg_text(self) -> str:
         """The completed SVG: the input document verbatim plus one group of new strokes."""
@@ -83,6 +86,7 @@ def complete(
     seed: int = 0,
     progress: Callable[[ProgressEvent], None] | None = None,
     region: Any = None,
+    candidates: int = 1,
     **options: Any,
 ) -> Completion:
     """Complete a partial sketch: add strokes that draw what ``prompt`` asks, in its style.
@@ -98,6 +102,8 @@ def complete(
         progress: called with each ``ProgressEvent`` (guide, stage 1 steps, stage 2 rounds).
         region: where the new strokes go: a box ``(x0, y0, x1, y1)`` or "x0,y0,x1,y1" in
             the SVG's user units, or a mask image's path (white: inside); None: anywhere.
+        candidates: make this many completions (one guide; stage 1 from seeds ``seed``, ``seed + 1``, ...) and
+            keep the best by ``candidates.score_candidate``; the rest are ``alternatives``.
         options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
             options (``path=`` of an image guide, ``device=``, ``base_url=``...).
 
@@ -115,7 +121,7 @@ def complete(
     """
     sketch, path = _read_source(source)
     pipeline = SketchPipeline.from_names(guide=guide, critic=critic, loss=loss, preset=preset, seed=seed, **options)
-    result = pipeline(sketch, prompt, on_event=progress, region=region)
+    result = pipeline(sketch, prompt, on_event=progress, region=region, candidates=candidates)
     before = {id(s) for s in sketch.strokes}
     new = tuple(s for s in result.sketch.strokes if id(s) not in before and s.origin == "generated")
-    return Completion(result.sketch, new, result.report, result.guide_image, path)
+    return Completion(result.sketch, new, result.report, result.guide_image, path, result.alternatives)

@@ -29,6 +29,10 @@ MAX_SUPERSAMPLED_PIXELS = MAX_RENDER_SIZE**2
 # Seeds: torch.manual_seed takes unsigned 64-bit values, numpy any non-negative int;
 # the narrower of the two.
 MAX_SEED = 2**64 - 1
+# Candidate completions of one run (``--candidates``): each gets its own stage 2 and
+# output file; CLIPasso keeps the best of 3 seeds, and 16 is past where a person still
+# compares the results side by side.
+MAX_CANDIDATES = 16
 # Longest prompt accepted, in characters (a VLM prompt, not an essay).
 MAX_PROMPT_CHARS = 2000
 # Strokes and cubic segments of a sketch to complete (input and earlier generated). Every

@@ -6,6 +6,7 @@ import dataclasses
 import platform
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -15,10 +16,12 @@ import torch
 from autosketch import __version__
 from autosketch.adjust.api import is_adjustable
 from autosketch.adjust.loop import Stage2Config, adjust_style
+from autosketch.candidates import CandidateScore, ranked, score_candidate
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
 from autosketch.guide.base import Guide, GuideRequest
 from autosketch.limits import (
+    MAX_CANDIDATES,
     MAX_INPUT_SEGMENTS,
     MAX_INPUT_STROKES,
     MAX_PROMPT_CHARS,
@@ -27,7 +30,7 @@ from autosketch.limits import (
     check_range,
 )
 from autosketch.optimize.maps import completion_maps
-from autosketch.optimize.stage1 import Stage1Config, Stage1Event, optimize_strokes
+from autosketch.optimize.stage1 import Stage1Config, Stage1Event, candidate_seed, optimize_candidates
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.region import Region
@@ -149,12 +152,36 @@ class ProgressEvent:
 
 
 @dataclass(frozen=True, eq=False)
+class Candidate:
+    """One of several candidate completions: its sketch, seed, rank (1 = best) and score."""
+
+    sketch: Sketch
+    seed: int
+    rank: int
+    score: CandidateScore
+
+
+@dataclass(frozen=True, eq=False)
 class CompletionResult:
-    """The completed sketch, the guidance image (H, W, 3) and the run report."""
+    """The completed sketch, the guidance image (H, W, 3) and the run report.
+
+    With several candidates, ``sketch`` is the best one's and ``alternatives`` are the
+    others, best first (``report.candidates`` lists every candidate's score).
+    """
 
     sketch: Sketch
     guide_image: np.ndarray
     report: CompletionReport
+    alternatives: tuple[Candidate, ...] = ()
+
+
+@dataclass(frozen=True, eq=False)
+class _Styled:
+    """One candidate after stage 2: its sketch, stage 2's report and seconds."""
+
+    sketch: Sketch
+    report: dict[str, Any]
+    seconds: float
 
 
 def guard_summary(rounds: list[dict[str, Any]]) -> dict[str, Any]:
@@ -310,10 +337,19 @@ class SketchPipeline:
         on_event: Callable[[ProgressEvent], None] | None = None,
         *,
         region: Region | str | tuple[float, float, float, float] | None = None,
+        candidates: int = 1,
     ) -> CompletionResult:
-        """Complete ``sketch`` as ``prompt`` asks; new strokes go inside ``region`` when given
-        (a box x0,y0,x1,y1 in the SVG's user units or a mask image, see ``Region.parse``)."""
+        """Complete ``sketch`` as ``prompt`` asks.
+
+        Args:
+            region: new strokes go inside it when given (a box x0,y0,x1,y1 in the SVG's
+                user units or a mask image, see ``Region.parse``).
+            candidates: completions to make, all from one guide: stage 1 optimises them
+                together from seeds ``seed``, ``seed + 1``, ..., each gets stage 2, and
+                ``candidates.score_candidate`` ranks them; the best is the result's ``sketch``.
+        """
         self.check_inputs(sketch, prompt)
+        check_range("candidates", candidates, 1, MAX_CANDIDATES)
         area = Region.parse(region)
         document, sketch = sketch, sketch.on_canvas()
         emit = on_event or (lambda event: None)
@@ -358,42 +394,34 @@ class SketchPipeline:
                 preview = sketch.with_generated(event.batch.to_strokes(canvas))
             emit(ProgressEvent("stage1", event.step, event.total, event.loss, preview))
 
-        stage1 = optimize_strokes(
+        runs = optimize_candidates(
             maps,
             background,
             dataclasses.replace(config.stage1, seed=config.seed),
+            candidates,
             input_width_px=style["width_px"],
             input_opacity=style["opacity"],
             color=style["color"],
             loss_fn=loss_fn,
             on_event=forward,
         )
-        completed = sketch.with_generated(stage1.batch.to_strokes(canvas))
-        stage2_report: dict[str, Any] = {"ran": False}
-        if self.critic is not None and config.style_stage:
-            emit(ProgressEvent("stage2", 0, config.stage2.max_rounds))
-            stage2 = adjust_style(
-                completed,
-                self.critic,
-                augmented_prompt,
-                config.stage2,
-                fallback=self.fallback_critic,
-                on_round=lambda n, total: emit(ProgressEvent("stage2", n - 1, total)),
+        # Stage 2 of each candidate in a thread of its own: most of a round is spent waiting
+        # on its sandbox process (or a VLM's answer), so candidates overlap those waits.
+        with ThreadPoolExecutor(max_workers=len(runs)) as pool:
+            styled = list(
+                pool.map(
+                    lambda k: self._style_stage(
+                        sketch.with_generated(runs[k].batch.to_strokes(canvas)), augmented_prompt, emit, k, len(runs)
+                    ),
+                    range(len(runs)),
+                )
             )
-            emit(ProgressEvent("stage2", config.stage2.max_rounds, config.stage2.max_rounds))
-            completed = stage2.sketch
-            stage2_report = {
-                "ran": True,
-                "critic": self.critic.name,
-                "consolidation": stage2.consolidation,
-                "rounds": stage2.rounds,
-                "stopped": stage2.stopped.value,
-                "strokes": len(completed.generated_strokes),
-                "guard": guard_summary(stage2.rounds),
-            }
-            stage2_s = stage2.seconds
-        else:
-            stage2_s = 0.0
+        t0 = time.perf_counter()
+        scores = [score_candidate(done.sketch, sketch, maps, canvas) for done in styled] if candidates > 1 else []
+        order = ranked(scores) if scores else [0]
+        rank_s = time.perf_counter() - t0
+        best, stage1 = styled[order[0]], runs[order[0]]
+        completed, stage2_report = best.sketch, best.report
         report = CompletionReport(
             autosketch=__version__,
             prompt=prompt,
@@ -415,7 +443,8 @@ class SketchPipeline:
                 "augment": round(augment_s, 3),
                 "guide": round(guide_s, 3),
                 "stage1": round(stage1.seconds, 3),
-                "stage2": round(stage2_s, 3),
+                "stage2": round(sum(done.seconds for done in styled), 3),
+                **({"ranking": round(rank_s, 3)} if scores else {}),
                 "total": round(time.perf_counter() - started, 3),
             },
             machine={
@@ -427,8 +456,47 @@ class SketchPipeline:
             region=None
             if area is None or inside is None
             else {**area.as_dict(), "inside_share": _inside_share(completed, sketch, inside)},
+            candidates=[
+                {"rank": rank, "seed": candidate_seed(config.seed, k), "strokes": len(styled[k].sketch.generated_strokes),
+                 **scores[k].as_dict()}
+                for rank, k in enumerate(order, 1)
+            ] if scores else None,
+        )  # fmt: skip
+        alternatives = tuple(
+            Candidate(
+                _with_unclipped_input(styled[k].sketch, document), candidate_seed(config.seed, k), rank, scores[k]
+            )
+            for rank, k in enumerate(order[1:], 2)
         )
-        return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report)
+        return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report, alternatives)
+
+    def _style_stage(self, completed: Sketch, prompt: str, emit: Callable[[ProgressEvent], None], number: int,
+                     count: int) -> _Styled:  # fmt: skip
+        """Stage 2 on candidate ``number`` of ``count`` (its progress steps follow the earlier ones')."""
+        if self.critic is None or not self.config.style_stage:
+            return _Styled(completed, {"ran": False}, 0.0)
+        rounds = self.config.stage2.max_rounds
+        total, offset = rounds * count, rounds * number
+        emit(ProgressEvent("stage2", offset, total))
+        stage2 = adjust_style(
+            completed,
+            self.critic,
+            prompt,
+            self.config.stage2,
+            fallback=self.fallback_critic,
+            on_round=lambda n, _: emit(ProgressEvent("stage2", offset + n - 1, total)),
+        )
+        emit(ProgressEvent("stage2", offset + rounds, total))
+        report = {
+            "ran": True,
+            "critic": self.critic.name,
+            "consolidation": stage2.consolidation,
+            "rounds": stage2.rounds,
+            "stopped": stage2.stopped.value,
+            "strokes": len(stage2.sketch.generated_strokes),
+            "guard": guard_summary(stage2.rounds),
+        }
+        return _Styled(stage2.sketch, report, stage2.seconds)
 
     def _augment(self, sketch: Sketch, prompt: str) -> tuple[str, str | None]:
         """Stage 1a: the prompt plus a description of the input's style."""

@@ -28,6 +28,8 @@ class CompletionReport:
         outputs: the files a command wrote (empty from the Python API).
         region: where new strokes were asked to go (``Region.as_dict``) and the share of
             the new ink inside it (``inside_share``), or None.
+        candidates: with several candidates, each one's rank, seed, strokes and score
+            (``candidates.CandidateScore``), best first; None for one.
     """
 
     autosketch: str
@@ -46,6 +48,7 @@ class CompletionReport:
     critic_choice: str = ""
     outputs: list[str] = field(default_factory=list)
     region: dict[str, Any] | None = None
+    candidates: list[dict[str, Any]] | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The report as plain JSON-ready data."""

@@ -97,6 +97,9 @@ def eval_command(
         "--heldout-region",
         help="Each run's --region: the held-out strokes' box widened by this share of the canvas (e.g. 0.05).",
     ),
+    candidates: int = typer.Option(
+        1, "--candidates", help="Candidates per run: the best is scored, and each one's F1 recorded."
+    ),
     critic: str = typer.Option(
         "analytic",
         "--critic",
@@ -146,6 +149,7 @@ def eval_command(
             iterations=iterations,
             strokes=strokes,
             heldout_region=heldout_region,
+            candidates=candidates,
             clip_model=clip_model,
             dino_model=dino_model,
             on_progress=on_progress,

@@ -155,6 +155,11 @@ def complete(
     region_mask: Path | None = typer.Option(
         None, "--region-mask", help="Where the new strokes go: a mask image over the viewBox (white: inside)."
     ),
+    candidates: int = typer.Option(
+        1,
+        "--candidates",
+        help="Make K completions (one guide, stage 1 from seeds seed..seed+K-1), rank them; the best goes to -o, the others to OUT.2.svg...",
+    ),
     save_progress: Path | None = typer.Option(None, "--save-progress", help="Folder for SVG frames and progress.gif."),
     report: Path | None = typer.Option(None, "--report", help="Write the run report (JSON) here."),
     preview: Path | None = typer.Option(None, "--preview", help="Also write a PNG of the result (new strokes in red)."),
@@ -166,6 +171,7 @@ def complete(
     from autosketch.backends import backend_configs
     from autosketch.completion import PREVIEW_SIZE
     from autosketch.fileio import OutputWriter
+    from autosketch.limits import MAX_CANDIDATES, check_range
     from autosketch.pipeline import SketchPipeline, check_prompt, completion_config
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import HIGHLIGHT, encode_png, render_sketch
@@ -173,6 +179,7 @@ def complete(
     from autosketch.svg import read_svg, svg_bytes
 
     check_prompt(prompt)
+    check_range("candidates", candidates, 1, MAX_CANDIDATES)
     if region_box is not None and region_mask is not None:
         raise InputError("give --region or --region-mask, not both")
     region = Region.parse(region_box if region_box is not None else region_mask)
@@ -204,6 +211,9 @@ def complete(
         raise type(exc)(with_flags(str(exc), BACKEND_FLAGS)) from exc
     writer = OutputWriter([svg, *backends.input_paths(), *([region_mask] if region_mask is not None else [])])
     writer.check(output, suffix=".svg", what="--output")
+    alternative_paths = [candidate_path(output, rank) for rank in range(2, candidates + 1)]
+    for path in alternative_paths:
+        writer.check(path, suffix=".svg", what=f"candidate output {path}")
     for extra, suffix, what in ((report, ".json", "--report"), (preview, ".png", "--preview")):
         if extra is not None:
             writer.check(extra, suffix=suffix, what=what)
@@ -234,10 +244,13 @@ def complete(
             if recorder is not None and event.preview is not None:
                 recorder.add(event.step, event.preview)
 
-        result = pipeline(sketch, prompt, on_event=on_event, region=region)
+        result = pipeline(sketch, prompt, on_event=on_event, region=region, candidates=candidates)
 
     writer.write(output, svg_bytes(result.sketch))
     written = [str(output)]
+    for path, alternative in zip(alternative_paths, result.alternatives):
+        writer.write(path, svg_bytes(alternative.sketch), what=f"candidate output {path}")
+        written.append(str(path))
     if recorder is not None:
         gif = recorder.finish()
         written.append(str(gif or save_progress))
@@ -255,7 +268,15 @@ def complete(
     if guide_facts.get("why"):
         used += f" ({guide_facts['why']})"
     seconds = result.report.timings_s["total"]
+    if result.report.candidates:
+        best = result.report.candidates[0]
+        used += f", the best of {candidates} candidates (seed {best['seed']}, score {best['score']:.3f})"
     stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")
+
+
+def candidate_path(output: Path, rank: int) -> Path:
+    """Where candidate ``rank`` (2 = the second best) of ``--candidates`` goes: OUT.svg -> OUT.2.svg."""
+    return output.with_suffix(f".{rank}{output.suffix}")
 
 
 @app.command()

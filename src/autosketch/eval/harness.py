@@ -35,6 +35,7 @@ from autosketch.eval.summary import summarize
 from autosketch.eval.variants import VARIANT_SETUP, variant_checks
 from autosketch.eval.worker import EvalSettings, guide_label
 from autosketch.fileio import OutputWriter
+from autosketch.limits import MAX_CANDIDATES, check_range
 
 # The names eval writes under --out: results.*, the sheets, and per run <run>.svg/.json.
 OUTPUT_NAMES = r"[\w.-]+\.(svg|json|md|png)"
@@ -55,6 +56,7 @@ def run_eval(
     iterations: int | None = None,
     strokes: int | None = None,
     heldout_region: float | None = None,
+    candidates: int = 1,
     clip_model: str | None = None,
     dino_model: str | None = None,
     on_progress: ProgressCallback | None = None,
@@ -68,8 +70,8 @@ def run_eval(
         variants: also run ``full`` on every style variant and check the style moved.
             ``full`` is then run on the plain partials too, even if not asked for.
         jobs: worker processes.
-        preset, seed, critic, guide, case_guides, iterations, strokes, heldout_region:
-            see ``EvalSettings``.
+        preset, seed, critic, guide, case_guides, iterations, strokes, heldout_region,
+            candidates: see ``EvalSettings``.
         clip_model, dino_model: ids or local folders for the optional model metrics
             (default: the AUTOSKETCH_CLIP_MODEL / AUTOSKETCH_DINO_MODEL variables).
         on_progress: called after each run with (done, total, label, ok).
@@ -95,6 +97,7 @@ def run_eval(
         raise InputError(f"unknown guide {guide!r} for cases without guide.png; choose one of: clipart, controlnet")
     if heldout_region is not None and not 0.0 <= heldout_region < 1.0:
         raise InputError(f"heldout_region is a share of the canvas in [0, 1), got {heldout_region!r}")
+    check_range("candidates", candidates, 1, MAX_CANDIDATES)
     if not isinstance(jobs, int) or jobs < 1:
         raise InputError(f"jobs must be a positive integer, got {jobs!r}")
     cases = discover_cases(cases_dir)
@@ -117,6 +120,7 @@ def run_eval(
         strokes=strokes,
         threads=threads,
         heldout_region=heldout_region,
+        candidates=candidates,
     )
     specs = plan_runs(cases, names, variants, settings)
     started = time.perf_counter()

@@ -100,7 +100,41 @@ def summarize(results: dict) -> dict[str, Any]:
         key: _stats([v for s in per_case.values() if (v := metric_value(s, (key,))) is not None])
         for key in ("style_dist_oracle", "redraw_oracle")
     }
-    return {"setups": table, "oracle": oracle, "stage2_against_stage1": stage2_against_stage1(results)}
+    return {
+        "setups": table,
+        "oracle": oracle,
+        "stage2_against_stage1": stage2_against_stage1(results),
+        "candidates": candidate_ranking(results),
+    }
+
+
+def candidate_ranking(results: dict) -> dict[str, Any] | None:
+    """Does the ranking of ``--candidates`` mean something? Over the plain ``full`` runs with
+    candidates: the runs, and those whose ranked best has F1 (at both radii) at least
+    the median candidate's, with each run's best, median and F1s by rank.
+
+    None when no run made several candidates.
+    """
+    runs = [r for r in plain_runs(results, OURS) if r.get("ok") and r["scores"].get("candidates")]
+    if not runs:
+        return None
+    per_case = {}
+    for record in runs:
+        ranked = record["scores"]["candidates"]
+        entry = {}
+        for metric in ("f1", "f1_strict"):
+            values = [c[metric] for c in ranked if c[metric] is not None and math.isfinite(c[metric])]
+            if len(values) == len(ranked):  # every candidate scored (a held-out file)
+                entry[metric] = {"best": values[0], "median": float(np.median(values)), "by_rank": values}
+        per_case[record["case"]] = entry
+    return {
+        "runs": len(runs),
+        "best_at_least_median": {
+            metric: sum(e[metric]["best"] >= e[metric]["median"] for e in per_case.values() if metric in e)
+            for metric in ("f1", "f1_strict")
+        },
+        "per_case": per_case,
+    }
 
 
 def stage2_against_stage1(results: dict) -> dict[str, Any] | None:

@@ -46,6 +46,8 @@ class EvalSettings:
         threads: torch threads per worker process.
         heldout_region: when given, each run's region (``--region``) is the box of the
             case's held-out strokes widened by this fraction of the canvas's longer side.
+        candidates: candidate completions per run (``--candidates``); with more than
+            one, the run scores the best and records every candidate's held-out scores.
     """
 
     preset: str = "default"
@@ -57,6 +59,7 @@ class EvalSettings:
     strokes: int | None = None
     threads: int = 1
     heldout_region: float | None = None
+    candidates: int = 1
 
 
 @dataclass(frozen=True)
@@ -188,11 +191,13 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
     pipeline = SketchPipeline.from_configs(run_backends(spec, with_critic, shift), config)
     margin = spec.settings.heldout_region
     region = heldout_box(heldout, margin) if margin is not None and heldout is not None else None
-    result = pipeline(partial, case.prompt, region=region)
+    result = pipeline(partial, case.prompt, region=region, candidates=spec.settings.candidates)
     svg = svg_text(result.sketch)
     scores = score_svg_text(partial, heldout, svg)
     if result.report.region is not None:
         scores["region_inside"] = result.report.region["inside_share"]
+    if result.report.candidates:
+        scores["candidates"] = candidate_scores(partial, heldout, result, scores)
     report = result.report
     guide = np.round(np.clip(result.guide_image, 0.0, 1.0) * 255).astype(np.uint8)
     return {
@@ -206,6 +211,24 @@ def _complete_and_score(spec: RunSpec) -> dict[str, Any]:
         "report": report.as_dict(),
         "guide_image": guide,
     }
+
+
+# The held-out scores recorded for each candidate of a run with several.
+CANDIDATE_SCORES = ("f1", "f1_strict", "chamfer")
+
+
+def candidate_scores(
+    partial: Sketch, heldout: Sketch | None, result: Any, best: dict[str, Any]
+) -> list[dict[str, Any]]:
+    """Each candidate's ranking (``report.candidates``) with its held-out scores, best first."""
+    from autosketch.svg import svg_text
+
+    sketches = [None, *(c.sketch for c in result.alternatives)]
+    out = []
+    for entry, sketch in zip(result.report.candidates, sketches):
+        scores = best if sketch is None else score_svg_text(partial, heldout, svg_text(sketch))
+        out.append({**entry, **{name: scores[name] for name in CANDIDATE_SCORES}})
+    return out
 
 
 def heldout_box(heldout: Any, margin: float) -> tuple[float, float, float, float]:

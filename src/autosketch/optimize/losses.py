@@ -1,7 +1,8 @@
 """Stage 1's weight-free losses and the overlap penalty (kornia-style functions).
 
-Images are (1, 1, H, W) darkness maps (0 = white, 1 = full ink); stroke samples are
-(N, K, 2) pixel coordinates (x right, y down).
+Images are (B, 1, H, W) darkness maps (0 = white, 1 = full ink), B = 1 unless several
+candidates are fitted at once; a loss of a batch is the mean of its images' losses.
+Stroke samples are (N, K, 2) pixel coordinates (x right, y down).
 """
 
 from __future__ import annotations
@@ -35,8 +36,9 @@ def multiscale_l2(raster: torch.Tensor, target: torch.Tensor, levels: int = 4) -
     """Mean squared difference at full resolution and ``levels - 1`` average-pooled halvings.
 
     Coarse levels give strokes a gradient towards ink that they do not yet touch.
-    raster, target: (1, 1, H, W) -> scalar.
+    raster: (B, 1, H, W), target: (1, 1, H, W) or (B, 1, H, W) -> scalar (mean over B).
     """
+    target = target.expand_as(raster)
     loss = raster.new_zeros(())
     for level in range(levels):
         if level:
@@ -53,7 +55,9 @@ def _gaussian_taps(size: int, sigma: float, device, dtype) -> torch.Tensor:
 
 
 def ssim_loss(raster: torch.Tensor, target: torch.Tensor, window: int = 11, sigma: float = 1.5) -> torch.Tensor:
-    """1 - mean SSIM with a Gaussian window. raster, target: (1, 1, H, W) in [0, 1] -> scalar.
+    """1 - mean SSIM with a Gaussian window, in [0, 1].
+
+    raster: (B, 1, H, W), target: (1, 1, H, W) or (B, 1, H, W) -> scalar (mean over B).
 
     The five local moments are blurred together as the channels of one depthwise
     convolution, with the window split into two 1-D passes (a batch of one-channel
@@ -61,11 +65,12 @@ def ssim_loss(raster: torch.Tensor, target: torch.Tensor, window: int = 11, sigm
     """
     taps = _gaussian_taps(window, sigma, raster.device, raster.dtype)
     pad = window // 2
-    x, y = raster[0, 0], target[0, 0]
-    moments = torch.stack([x, y, x * x, y * y, x * y])[None]  # (1, 5, H, W)
+    x, y = raster[:, 0], target.expand_as(raster)[:, 0]
+    moments = torch.stack([x, y, x * x, y * y, x * y], dim=1)  # (B, 5, H, W)
     moments = F.pad(moments, (pad, pad, pad, pad), mode="replicate")
     moments = F.conv2d(moments, taps.view(1, 1, 1, window).expand(5, 1, 1, window), groups=5)
-    mu_x, mu_y, xx, yy, xy = F.conv2d(moments, taps.view(1, 1, window, 1).expand(5, 1, window, 1), groups=5)[0]
+    blurred = F.conv2d(moments, taps.view(1, 1, window, 1).expand(5, 1, window, 1), groups=5)
+    mu_x, mu_y, xx, yy, xy = blurred.unbind(dim=1)
     var_x, var_y, cov = xx - mu_x**2, yy - mu_y**2, xy - mu_x * mu_y
     ssim = ((2 * mu_x * mu_y + _SSIM_C1) * (2 * cov + _SSIM_C2)) / (
         (mu_x**2 + mu_y**2 + _SSIM_C1) * (var_x + var_y + _SSIM_C2)

@@ -13,6 +13,8 @@ THIN_ENOUGH_PX = 1.0
 # Guide lines are not thinned below this width (px): narrower, a diagonal line falls apart
 # into separate pixels.
 THINNEST_PX = 1.5
+# A pixel darker than this is ink (the masks of the input, the guide and new strokes).
+INK_THRESHOLD = 0.25
 # Rec. 601 luma weights: how dark a pixel looks.
 _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
@@ -57,7 +59,7 @@ def completion_maps(
     *,
     input_centerlines: np.ndarray | None = None,
     input_half_width_px: float = 0.0,
-    ink_threshold: float = 0.25,
+    ink_threshold: float = INK_THRESHOLD,
     clearance_px: float = 2.0,
     input_aware: bool = True,
     line_width_px: float | None = None,

@@ -4,10 +4,17 @@ Each step renders the new strokes over the fixed render of the input (soft raste
 compares the darkness with the guide's, adds the overlap penalty on samples of every
 new stroke, and takes one Adam step with separate learning rates for control points,
 widths and opacities; widths and opacities are clamped after each step.
+
+Several candidates (``optimize_candidates``: the same run from different seeds) are
+optimised together, as one batch of strokes drawn on one canvas each: one rasterizer
+call and one loss evaluation per step for all of them. The loss minimised is the sum of
+the candidates' own losses, so each candidate's gradient, and so its Adam step, is the
+one it would get alone.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -22,7 +29,7 @@ from autosketch.optimize import losses as L
 from autosketch.optimize.init import sample_strokes, uniform_strokes
 from autosketch.optimize.maps import CompletionMaps
 from autosketch.raster.batch import StrokeBatch
-from autosketch.raster.soft import rasterize
+from autosketch.raster.soft import rasterize_images
 
 
 @dataclass(frozen=True)
@@ -97,9 +104,10 @@ class Stage1Result:
 
 
 def _darkness(image: torch.Tensor) -> torch.Tensor:
-    """(3, H, W) RGB -> (1, 1, H, W) darkness."""
+    """(3, H, W) or (B, 3, H, W) RGB -> (B, 1, H, W) darkness (B = 1 for one image)."""
     luma = torch.tensor([0.299, 0.587, 0.114], device=image.device, dtype=image.dtype)
-    return (1.0 - torch.einsum("chw,c->hw", image, luma))[None, None]
+    images = image if image.dim() == 4 else image[None]
+    return (1.0 - torch.einsum("bchw,c->bhw", images, luma))[:, None]
 
 
 FitLoss = Callable[[torch.Tensor, torch.Tensor], tuple[torch.Tensor, dict[str, float]]]
@@ -115,7 +123,8 @@ class PixelLoss:
         self.pull_scale = config.guide_pull_scale_frac * max(maps.target.shape)
 
     def __call__(self, image: torch.Tensor, points: torch.Tensor) -> tuple[torch.Tensor, dict[str, float]]:
-        """image: (3, H, W) render of input ∪ new; points: (N, 4, 2) -> loss, its parts."""
+        """image: (3, H, W) render of input ∪ new, or (B, 3, H, W) of B candidates;
+        points: (N, 4, 2) of all their strokes -> loss (the mean over candidates), its parts."""
         c = self.config
         dark = _darkness(image)
         samples = L.bezier_samples(points, c.samples_per_stroke)
@@ -129,12 +138,18 @@ class PixelLoss:
 
 
 def initial_points(maps: CompletionMaps, config: Stage1Config) -> np.ndarray:
-    """(N, 4, 2) pixel control points by the configured initialisation."""
+    """(N, 4, 2) pixel control points by the configured initialisation (from ``config.seed``)."""
     rng = np.random.default_rng(config.seed)
     length = config.init_length_frac * max(maps.target.shape)
     if config.init == "uniform":
         return uniform_strokes(maps.target.shape, config.num_strokes, length, rng)
     return sample_strokes(maps, config.num_strokes, length, rng)
+
+
+def candidate_seed(seed: int, candidate: int) -> int:
+    """The stage-1 seed of candidate ``candidate`` (0 first) of a run from ``seed``:
+    ``seed + candidate``, wrapping past MAX_SEED (candidate 0 is the run of ``seed`` alone)."""
+    return (seed + candidate) % (MAX_SEED + 1)
 
 
 def optimize_strokes(
@@ -160,16 +175,88 @@ def optimize_strokes(
             ``PixelLoss`` when None (CLIP + LPIPS with real weights). The overlap penalty is
             added to whichever fit is used.
     """
+    (result,) = optimize_candidates(
+        maps,
+        background,
+        config,
+        1,
+        input_width_px=input_width_px,
+        input_opacity=input_opacity,
+        color=color,
+        loss_fn=loss_fn,
+        on_event=on_event,
+    )
+    return result
+
+
+def optimize_candidates(
+    maps: CompletionMaps,
+    background: torch.Tensor,
+    config: Stage1Config,
+    count: int,
+    *,
+    input_width_px: float,
+    input_opacity: float = 1.0,
+    color: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    loss_fn: FitLoss | None = None,
+    on_event: Callable[[Stage1Event], None] | None = None,
+) -> list[Stage1Result]:
+    """Run stage 1 for ``count`` candidates, candidate k from ``candidate_seed(config.seed, k)``.
+
+    They run in batches of as many as MAX_STROKES strokes allow (the rasterizer's and
+    the optimiser's bound on one run), all of them in one batch when they fit. The
+    arguments are ``optimize_strokes``'s; a custom ``loss_fn`` is called once per
+    candidate image, the embedded ``PixelLoss`` once per batch. ``on_event`` hears the
+    steps of the first batch, its previews showing candidate 0.
+
+    Returns:
+        One ``Stage1Result`` per candidate, in seed order; a batch's ``loss_curve`` (the
+        mean over its candidates) and ``seconds`` are shared by its candidates.
+    """
+    check_range("candidates", count, 1, MAX_STROKES)
+    per_batch = max(1, MAX_STROKES // config.num_strokes)
+    results: list[Stage1Result] = []
+    for first in range(0, count, per_batch):
+        seeds = [candidate_seed(config.seed, k) for k in range(first, min(count, first + per_batch))]
+        results += _optimize_batch(
+            maps,
+            background,
+            config,
+            seeds,
+            input_width_px=input_width_px,
+            input_opacity=input_opacity,
+            color=color,
+            loss_fn=loss_fn,
+            on_event=on_event if first == 0 else None,
+        )
+    return results
+
+
+def _optimize_batch(
+    maps: CompletionMaps,
+    background: torch.Tensor,
+    config: Stage1Config,
+    seeds: list[int],
+    *,
+    input_width_px: float,
+    input_opacity: float,
+    color: tuple[float, float, float],
+    loss_fn: FitLoss | None,
+    on_event: Callable[[Stage1Event], None] | None,
+) -> list[Stage1Result]:
+    """One batch of ``optimize_candidates``: a candidate per seed, optimised together."""
     start = time.perf_counter()
     h, w = maps.target.shape
-    n = config.num_strokes
-    points = torch.from_numpy(initial_points(maps, config)).requires_grad_(True)
+    n, k = config.num_strokes, len(seeds)
+    initial = [initial_points(maps, dataclasses.replace(config, seed=seed)) for seed in seeds]
+    points = torch.from_numpy(np.concatenate(initial)).requires_grad_(True)
     low, high = (f * input_width_px for f in config.width_range)
-    widths = torch.full((n,), float(np.clip(input_width_px, low, high))).requires_grad_(True)
-    opacities = torch.full((n,), float(np.clip(input_opacity, 0.5, 1.0))).requires_grad_(True)
-    colors = torch.tensor([color] * n, dtype=torch.float32)
-    index = torch.arange(n)
-    fit = loss_fn or PixelLoss(maps, config)
+    widths = torch.full((n * k,), float(np.clip(input_width_px, low, high))).requires_grad_(True)
+    opacities = torch.full((n * k,), float(np.clip(input_opacity, 0.5, 1.0))).requires_grad_(True)
+    colors = torch.tensor([color] * (n * k), dtype=torch.float32)
+    index = torch.arange(n * k)
+    image_of_stroke = index // n
+    fit = _batch_fit(loss_fn, k, n) if loss_fn is not None else PixelLoss(maps, config)
     distance_to_input = torch.from_numpy(maps.distance_to_input)
     outside = maps.distance_outside_region
     outside_region = None if outside is None else torch.from_numpy(outside)
@@ -182,14 +269,23 @@ def optimize_strokes(
         ]
     )
 
-    def current() -> StrokeBatch:
-        return StrokeBatch(points.detach().clone(), index, widths.detach().clone(), opacities.detach().clone(), colors)
+    def current(candidate: int = 0, count: int = k) -> StrokeBatch:
+        part = slice(candidate * n, (candidate + count) * n)
+        return StrokeBatch(
+            points.detach()[part].clone(),
+            torch.arange(count * n),
+            widths.detach()[part].clone(),
+            opacities.detach()[part].clone(),
+            colors[part],
+        )
 
     curve: list[float] = []
     for step in range(1, config.iterations + 1):
         optimizer.zero_grad(set_to_none=True)
-        image = rasterize(StrokeBatch(points, index, widths, opacities, colors), h, w, background=background)
-        loss, parts = fit(image, points)
+        strokes = StrokeBatch(points, index, widths, opacities, colors)
+        images = rasterize_images(strokes, image_of_stroke, k, h, w, background=background)
+        # Every term is a mean over the candidates' equal shares (images, samples).
+        loss, parts = fit(images, points)
         if config.overlap_penalty or outside_region is not None:
             samples = L.bezier_samples(points, config.samples_per_stroke)
         if config.overlap_penalty:
@@ -200,7 +296,7 @@ def optimize_strokes(
             off = config.weight_region * L.region_penalty(samples, outside_region, input_width_px)
             loss = loss + off
             parts = {**parts, "region": float(off.detach())}
-        loss.backward()
+        (loss * k).backward()  # the sum of the candidates' losses: each gets its own gradient
         optimizer.step()
         with torch.no_grad():
             widths.clamp_(low, high)
@@ -208,9 +304,29 @@ def optimize_strokes(
         curve.append(float(loss.detach()))
         if on_event is not None:
             preview = config.preview_every and (step % config.preview_every == 0 or step == config.iterations)
-            on_event(Stage1Event(step, config.iterations, curve[-1], parts, current() if preview else None))
-    kept, dropped = drop_dead_strokes(current(), (h, w), config)
-    return Stage1Result(kept, dropped, curve, time.perf_counter() - start)
+            on_event(Stage1Event(step, config.iterations, curve[-1], parts, current(0, 1) if preview else None))
+    seconds = time.perf_counter() - start
+    results = []
+    for candidate in range(k):
+        kept, dropped = drop_dead_strokes(current(candidate, 1), (h, w), config)
+        results.append(Stage1Result(kept, dropped, curve, seconds))
+    return results
+
+
+def _batch_fit(loss_fn: FitLoss, count: int, num_strokes: int) -> FitLoss:
+    """``loss_fn`` of one image applied to each of ``count`` candidates: (B, 3, H, W)
+    images and their (B * N, 4, 2) points -> the mean loss and mean parts."""
+
+    def fit(images: torch.Tensor, points: torch.Tensor) -> tuple[torch.Tensor, dict[str, float]]:
+        losses, parts = [], []
+        for candidate in range(count):
+            loss, part = loss_fn(images[candidate], points[candidate * num_strokes : (candidate + 1) * num_strokes])
+            losses.append(loss)
+            parts.append(part)
+        mean_parts = {name: float(np.mean([p[name] for p in parts])) for name in parts[0]}
+        return torch.stack(losses).mean(), mean_parts
+
+    return fit
 
 
 def drop_dead_strokes(

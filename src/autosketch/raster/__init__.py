@@ -3,7 +3,7 @@
 from autosketch.raster.batch import StrokeBatch
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import encode_png, render_sketch, render_strokes
-from autosketch.raster.soft import RasterStats, SoftRasterizer, rasterize
+from autosketch.raster.soft import RasterStats, SoftRasterizer, rasterize, rasterize_images
 
 __all__ = [
     "CanvasTransform",
@@ -12,6 +12,7 @@ __all__ = [
     "StrokeBatch",
     "encode_png",
     "rasterize",
+    "rasterize_images",
     "render_sketch",
     "render_strokes",
 ]

@@ -163,18 +163,80 @@ def rasterize(
         image: (3, H, W) float in [0, 1], differentiable with respect to the control
         points, widths, opacities, colours and the background.
     """
+    _check_canvas(height, width, piece_length)
+    if background is not None and tuple(background.shape) != (3, height, width):
+        raise ShapeError(f"background must have shape (3, {height}, {width}), got {tuple(background.shape)}")
+    image_of_stroke = torch.zeros(batch.num_strokes, dtype=torch.int64, device=batch.points.device)
+    backgrounds = None if background is None else background[None]
+    images, stats = _render(batch, image_of_stroke, 1, height, width, backgrounds, piece_length)
+    return (images[0], stats) if return_stats else images[0]
+
+
+def rasterize_images(
+    batch: StrokeBatch,
+    image_of_stroke: torch.Tensor,
+    num_images: int,
+    height: int,
+    width: int,
+    background: torch.Tensor | None = None,
+    piece_length: float = 4.0,
+) -> torch.Tensor:
+    """Render strokes onto ``num_images`` separate canvases in one call (one batch of work).
+
+    Each stroke is drawn on its own image only: ink past an image's edge is cut there,
+    as in ``rasterize``, never spilled into a neighbour.
+
+    Args:
+        batch: the strokes of every image; stroke ``i`` is drawn on ``image_of_stroke[i]``.
+        image_of_stroke: (N,) int64 in [0, num_images).
+        background: (3, H, W) under every image or (K, 3, H, W), one each; white when None.
+
+    Returns:
+        (K, 3, H, W) float in [0, 1], differentiable as ``rasterize``'s image.
+    """
+    _check_canvas(height, width, piece_length)
+    if tuple(image_of_stroke.shape) != (batch.num_strokes,):
+        raise ShapeError(f"image_of_stroke must have shape ({batch.num_strokes},), got {tuple(image_of_stroke.shape)}")
+    if num_images < 1:
+        raise InputError(f"num_images must be at least 1, got {num_images}")
+    if batch.num_strokes and not 0 <= int(image_of_stroke.min()) <= int(image_of_stroke.max()) < num_images:
+        raise InputError(f"image_of_stroke must lie in [0, {num_images})")
+    backgrounds = background
+    if background is not None:
+        if tuple(background.shape) == (3, height, width):
+            backgrounds = background[None].expand(num_images, 3, height, width)
+        elif tuple(background.shape) != (num_images, 3, height, width):
+            raise ShapeError(
+                f"background must have shape (3, {height}, {width}) or ({num_images}, 3, {height}, {width}), "
+                f"got {tuple(background.shape)}"
+            )
+    return _render(batch, image_of_stroke, num_images, height, width, backgrounds, piece_length)[0]
+
+
+def _check_canvas(height: int, width: int, piece_length: float) -> None:
     if height < 1 or width < 1:
         raise InputError(f"canvas must be at least 1x1 pixels, got {height}x{width}")
     if piece_length <= 0:
         raise InputError(f"piece_length must be positive, got {piece_length}")
+
+
+def _render(
+    batch: StrokeBatch,
+    image_of_stroke: torch.Tensor,
+    num_images: int,
+    height: int,
+    width: int,
+    backgrounds: torch.Tensor | None,
+    piece_length: float,
+) -> tuple[torch.Tensor, RasterStats]:
+    """The rasterizer (module docstring) over K canvases: backgrounds (K, 3, H, W) or None
+    (white) -> images (K, 3, H, W) and the call's ``RasterStats``."""
     points, device, dtype = batch.points, batch.points.device, batch.points.dtype
-    if background is None:
-        background = torch.ones(3, height, width, device=device, dtype=dtype)
-    elif tuple(background.shape) != (3, height, width):
-        raise ShapeError(f"background must have shape (3, {height}, {width}), got {tuple(background.shape)}")
     n_strokes, n_pixels = batch.num_strokes, height * width
-    if n_strokes * n_pixels >= 2 ** (62 - _DISTANCE_BITS):
-        raise InputError(f"{n_strokes} strokes on a {height}x{width} canvas is more than this rasterizer indexes")
+    if n_strokes * n_pixels * num_images >= 2 ** (62 - _DISTANCE_BITS):
+        raise InputError(
+            f"{n_strokes} strokes on {num_images} canvas(es) of {height}x{width} is more than this rasterizer indexes"
+        )
 
     radius_of_stroke = batch.widths / 2.0 + 0.5  # coverage is zero beyond this distance
     with torch.no_grad():
@@ -190,8 +252,10 @@ def rasterize(
         covered = torch.nonzero(dist < pair_radius).squeeze(1)
         n_candidates = int(pair_piece.shape[0])
         pair_piece = pair_piece.index_select(0, covered)
-        pixel = (row * width + column).index_select(0, covered)
         pair_stroke = stroke.index_select(0, pair_piece)
+        # Pixels are numbered across the images: image k's come after image k - 1's.
+        image_offset = image_of_stroke.index_select(0, pair_stroke) * n_pixels
+        pixel = (row * width + column).index_select(0, covered) + image_offset
         # One sort orders pairs by pixel, then stroke (the compositing order), then distance;
         # the first pair of each (pixel, stroke) run is its nearest piece.
         quantised = (
@@ -234,13 +298,17 @@ def rasterize(
     above = torch.exp(last_inclusive - inclusive).to(dtype)
     ink = batch.colors.index_select(0, entry_stroke) * (alpha * above).unsqueeze(-1)  # (E, 3)
 
-    flat_bg = background.reshape(3, n_pixels).t()  # (H*W, 3)
-    clear = torch.ones(n_pixels, device=device, dtype=dtype)
+    total_pixels = num_images * n_pixels
+    if backgrounds is None:
+        flat_bg = torch.ones(total_pixels, 3, device=device, dtype=dtype)
+    else:  # (K, 3, H, W) -> (K * H * W, 3)
+        flat_bg = backgrounds.reshape(num_images, 3, n_pixels).permute(0, 2, 1).reshape(total_pixels, 3)
+    clear = torch.ones(total_pixels, device=device, dtype=dtype)
     clear = clear.index_put((pixel_ids,), torch.exp(group_total).to(dtype))
     image = flat_bg * clear.unsqueeze(-1)
     image = image.index_add(0, entry_pixel, ink)
-    image = image.t().reshape(3, height, width)
-    return (image, stats) if return_stats else image
+    images = image.reshape(num_images, height, width, 3).permute(0, 3, 1, 2)
+    return images, stats
 
 
 class SoftRasterizer(nn.Module):
