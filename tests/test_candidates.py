@@ -228,3 +228,14 @@ def test_the_eval_summary_counts_the_runs_whose_best_beats_the_median():
     assert summary["best_at_least_median"] == {"f1": 2, "f1_strict": 2}
     assert summary["per_case"]["b"]["f1"]["median"] == 0.4
     assert candidate_ranking({"runs": [run("a", [0.5])] * 0}) is None
+
+
+@pytest.mark.slow
+def test_the_candidates_benchmark_prints_both_timings_and_their_ratio():
+    done = CliRunner().invoke(
+        app, ["bench", "complete", "--preset", "fast", "--candidates", "2", "--repeats", "1", "--json"]
+    )
+    assert done.exit_code == 0, done.output
+    numbers = json.loads(done.stdout)
+    assert numbers["candidates"] == 2 and numbers["one_s"] > 0 and numbers["candidates_s"] > 0
+    assert numbers["ratio"] == pytest.approx(numbers["candidates_s"] / numbers["one_s"], abs=0.02)

@@ -10,7 +10,7 @@ from autosketch.errors import (
     SVGParseError,
 )
 from autosketch.sketch import FilledShape, Sketch, Stroke, SVGSource, ViewBox
-from autosketch.svg import ReadLimits, read_svg, svg_text, write_svg
+from autosketch.svg import ReadLimits, blank_svg, read_svg, svg_text, write_svg
 
 __version__ = "0.1.0"
 
@@ -49,6 +49,7 @@ __all__ = [
     "SketchPipeline",
     "Stroke",
     "ViewBox",
+    "blank_svg",
     "complete",
     "read_svg",
     "svg_text",

@@ -71,8 +71,8 @@ def _read_source(source: str | os.PathLike | Sketch) -> tuple[Sketch, Path | Non
     if isinstance(source, Sketch):
         return source, None
     if isinstance(source, str) and source.lstrip().startswith("<"):
-        return read_svg(source), None
-    return read_svg(source), Path(os.fspath(source))
+        return read_svg(source, blank_ok=True), None
+    return read_svg(source, blank_ok=True), Path(os.fspath(source))
 
 
 def complete(
@@ -87,12 +87,14 @@ def complete(
     progress: Callable[[ProgressEvent], None] | None = None,
     region: Any = None,
     candidates: int = 1,
+    style: str | None = None,
     **options: Any,
 ) -> Completion:
     """Complete a partial sketch: add strokes that draw what ``prompt`` asks, in its style.
 
     Args:
-        source: an SVG file's path, SVG text, or a ``Sketch``.
+        source: an SVG file's path, SVG text, or a ``Sketch``; one that draws nothing
+            (``autosketch.blank_svg(512, 512)``, an empty SVG) is drawn from the prompt alone.
         prompt: what the completed sketch should show.
         preset: "paper", "default" or "fast".
         guide, critic, loss: the backends by name (defaults: the auto guide, offline the
@@ -104,6 +106,8 @@ def complete(
             the SVG's user units, or a mask image's path (white: inside); None: anywhere.
         candidates: make this many completions (one guide; stage 1 from seeds ``seed``, ``seed + 1``, ...) and
             keep the best by ``candidates.score_candidate``; the rest are ``alternatives``.
+        style: on a blank canvas, the new strokes' style in words ("thin grey pencil,
+            1.5 px"; see ``style.spec``); None: a thin black pen.
         options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
             options (``path=`` of an image guide, ``device=``, ``base_url=``...).
 
@@ -121,7 +125,7 @@ def complete(
     """
     sketch, path = _read_source(source)
     pipeline = SketchPipeline.from_names(guide=guide, critic=critic, loss=loss, preset=preset, seed=seed, **options)
-    result = pipeline(sketch, prompt, on_event=progress, region=region, candidates=candidates)
+    result = pipeline(sketch, prompt, on_event=progress, region=region, candidates=candidates, style=style)
     before = {id(s) for s in sketch.strokes}
     new = tuple(s for s in result.sketch.strokes if id(s) not in before and s.origin == "generated")
     return Completion(result.sketch, new, result.report, result.guide_image, path, result.alternatives)

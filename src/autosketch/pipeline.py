@@ -15,6 +15,7 @@ import torch
 
 from autosketch import __version__
 from autosketch.adjust.api import is_adjustable
+from autosketch.adjust.consolidate import consolidate_sketch
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.candidates import CandidateScore, ranked, score_candidate
 from autosketch.critic.base import Critic, StyleRequest
@@ -36,6 +37,7 @@ from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.region import Region
 from autosketch.run_report import CompletionReport
 from autosketch.sketch import Sketch
+from autosketch.style.spec import StyleSpec
 
 if TYPE_CHECKING:
     from autosketch.backends import BackendConfigs
@@ -303,11 +305,20 @@ class SketchPipeline:
             critic_choice=made.critic.note,
         )
 
-    def check_inputs(self, sketch: Sketch, prompt: str) -> None:
-        """Raise a clear error before any work if the sketch or prompt cannot be used."""
+    def check_inputs(self, sketch: Sketch, prompt: str, style: str | None = None) -> StyleSpec | None:
+        """Raise a clear error before any work if the sketch, prompt or style cannot be used.
+
+        Returns:
+            For a blank canvas (no input strokes), the style new strokes take (``style``
+            read by ``StyleSpec.parse``, its default when None); else None.
+        """
         check_prompt(prompt)
         if not sketch.input_strokes:
-            raise EmptySketchError("the sketch has no input strokes to complete; draw at least one stroke")
+            return StyleSpec.parse(style, sketch.viewbox.diagonal)
+        if style is not None:
+            raise InputError(
+                "a style is for a blank canvas; this sketch's own strokes set the style (draw them in the style you want)"
+            )
         segments = sum(s.num_segments for s in sketch.strokes)
         if len(sketch.strokes) > MAX_INPUT_STROKES or segments > MAX_INPUT_SEGMENTS:
             raise InputError(
@@ -329,6 +340,7 @@ class SketchPipeline:
                 f"to see (under {MIN_VISIBLE_WIDTH_PX:.3g} px); give them a stroke-width of at least "
                 f"{MIN_VISIBLE_WIDTH_PX / canvas.scale:.3g} user units"
             )
+        return None
 
     def __call__(
         self,
@@ -338,8 +350,13 @@ class SketchPipeline:
         *,
         region: Region | str | tuple[float, float, float, float] | None = None,
         candidates: int = 1,
+        style: str | None = None,
     ) -> CompletionResult:
         """Complete ``sketch`` as ``prompt`` asks.
+
+        A sketch without input strokes is a blank canvas: the prompt alone is drawn, in
+        ``style`` (words, see ``style.spec``; a thin black pen when None), and stage 2
+        cleans the new strokes and gives them that style (there is no hand to imitate).
 
         Args:
             region: new strokes go inside it when given (a box x0,y0,x1,y1 in the SVG's
@@ -348,7 +365,7 @@ class SketchPipeline:
                 together from seeds ``seed``, ``seed + 1``, ..., each gets stage 2, and
                 ``candidates.score_candidate`` ranks them; the best is the result's ``sketch``.
         """
-        self.check_inputs(sketch, prompt)
+        blank = self.check_inputs(sketch, prompt, style)
         check_range("candidates", candidates, 1, MAX_CANDIDATES)
         area = Region.parse(region)
         document, sketch = sketch, sketch.on_canvas()
@@ -357,12 +374,12 @@ class SketchPipeline:
         started = time.perf_counter()
         torch.manual_seed(config.seed)
         canvas = CanvasTransform.fit(sketch.viewbox, config.canvas_size)
-        style = _input_style(sketch, canvas)
+        line = _input_style(sketch, canvas) if blank is None else _spec_style(blank, canvas)
         input_render = render_sketch(sketch, config.canvas_size)
         mask = (1.0 - input_render.mean(axis=-1)) > INPUT_MASK_THRESHOLD
-        inside = None if area is None else _region_pixels(area, canvas, mask, style["width_px"])
+        inside = None if area is None else _region_pixels(area, canvas, mask, line["width_px"])
         t0 = time.perf_counter()
-        augmented_prompt, style_description = self._augment(sketch, prompt.strip())
+        augmented_prompt, style_description = self._augment(sketch, prompt.strip(), blank)
         augment_s = time.perf_counter() - t0
 
         emit(ProgressEvent("guide", 0, 1))
@@ -373,16 +390,17 @@ class SketchPipeline:
         emit(ProgressEvent("guide", 1, 1))
 
         centerlines = np.concatenate(
-            [canvas.to_pixels(s.resample(CENTERLINE_STEP_PX / canvas.scale)) for s in sketch.strokes]
+            [np.zeros((0, 2))]
+            + [canvas.to_pixels(s.resample(CENTERLINE_STEP_PX / canvas.scale)) for s in sketch.strokes]
         )
         maps = completion_maps(
             guide_result.image,
             input_render,
             input_centerlines=centerlines,
-            input_half_width_px=style["width_px"] / 2,
+            input_half_width_px=line["width_px"] / 2,
             input_aware=config.stage1.input_aware,
             clearance_px=config.stage1.guide_clearance_frac * config.canvas_size,
-            line_width_px=style["width_px"] if config.stage1.thin_guide else None,
+            line_width_px=line["width_px"] if config.stage1.thin_guide else None,
             region=inside,
         )
         background = torch.from_numpy(np.ascontiguousarray(input_render.transpose(2, 0, 1)))
@@ -399,9 +417,9 @@ class SketchPipeline:
             background,
             dataclasses.replace(config.stage1, seed=config.seed),
             candidates,
-            input_width_px=style["width_px"],
-            input_opacity=style["opacity"],
-            color=style["color"],
+            input_width_px=line["width_px"],
+            input_opacity=line["opacity"],
+            color=line["color"],
             loss_fn=loss_fn,
             on_event=forward,
         )
@@ -411,7 +429,12 @@ class SketchPipeline:
             styled = list(
                 pool.map(
                     lambda k: self._style_stage(
-                        sketch.with_generated(runs[k].batch.to_strokes(canvas)), augmented_prompt, emit, k, len(runs)
+                        sketch.with_generated(runs[k].batch.to_strokes(canvas)),
+                        augmented_prompt,
+                        emit,
+                        k,
+                        len(runs),
+                        blank,
                     ),
                     range(len(runs)),
                 )
@@ -429,7 +452,8 @@ class SketchPipeline:
             style_description=style_description,
             config=dataclasses.asdict(config),
             canvas={"height": canvas.height, "width": canvas.width, "scale": canvas.scale},
-            input={"strokes": len(sketch.input_strokes), "style": style},
+            input={"strokes": len(sketch.input_strokes), "style": line,
+                   **({"blank": blank.as_dict()} if blank is not None else {})},
             guide={"name": self.guide.name, **guide_result.details},
             stage1={
                 "strokes_optimised": config.stage1.num_strokes,
@@ -471,8 +495,13 @@ class SketchPipeline:
         return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report, alternatives)
 
     def _style_stage(self, completed: Sketch, prompt: str, emit: Callable[[ProgressEvent], None], number: int,
-                     count: int) -> _Styled:  # fmt: skip
-        """Stage 2 on candidate ``number`` of ``count`` (its progress steps follow the earlier ones')."""
+                     count: int, blank: StyleSpec | None = None) -> _Styled:  # fmt: skip
+        """Stage 2 on candidate ``number`` of ``count`` (its progress steps follow the earlier ones');
+        on a blank canvas, ``blank_style_stage``."""
+        if blank is not None and self.config.style_stage:
+            started = time.perf_counter()
+            done, report = blank_style_stage(completed, blank, self.config.stage2)
+            return _Styled(done, report, time.perf_counter() - started)
         if self.critic is None or not self.config.style_stage:
             return _Styled(completed, {"ran": False}, 0.0)
         rounds = self.config.stage2.max_rounds
@@ -498,9 +527,12 @@ class SketchPipeline:
         }
         return _Styled(stage2.sketch, report, stage2.seconds)
 
-    def _augment(self, sketch: Sketch, prompt: str) -> tuple[str, str | None]:
-        """Stage 1a: the prompt plus a description of the input's style."""
+    def _augment(self, sketch: Sketch, prompt: str, blank: StyleSpec | None) -> tuple[str, str | None]:
+        """Stage 1a: the prompt plus a description of the input's style (a blank canvas's: its style's)."""
         mode = self.config.augmentation
+        if blank is not None and mode != "none":
+            description = blank.describe(sketch.viewbox.diagonal)
+            return f"{prompt}{AUGMENTATION_JOIN} {description}", description
         if mode == "fixed":
             return f"{prompt}{AUGMENTATION_JOIN} {FIXED_AUGMENTATION}", FIXED_AUGMENTATION
         if mode == "none" or self.critic is None:
@@ -508,6 +540,32 @@ class SketchPipeline:
         png = encode_png(render_sketch(sketch, STYLE_RENDER_SIZE))
         description = self.critic.describe_style(StyleRequest(sketch, png, prompt)).strip()
         return (f"{prompt}{AUGMENTATION_JOIN} {description}" if description else prompt), description or None
+
+
+def _spec_style(spec: StyleSpec, canvas: CanvasTransform) -> dict[str, Any]:
+    """``_input_style``'s numbers for a blank canvas: its style's."""
+    return {"width_px": spec.width * canvas.scale, "opacity": spec.opacity, "color": spec.color}
+
+
+def blank_style_stage(sketch: Sketch, spec: StyleSpec, config: Stage2Config) -> tuple[Sketch, dict[str, Any]]:
+    """Stage 2 on a blank canvas: stage 1's strokes consolidated into clean strokes (when
+    ``config.consolidate``), then given ``spec``'s width, opacity and colour.
+
+    Returns:
+        The sketch and stage 2's report (``ran``, ``consolidation``, ``styled_to``).
+    """
+    consolidation: dict[str, Any] = {"ran": False}
+    if config.consolidate and sketch.generated_strokes:
+        before = len(sketch.generated_strokes)
+        sketch = consolidate_sketch(sketch)
+        consolidation = {"ran": True, "strokes_before": before, "strokes_after": len(sketch.generated_strokes)}
+    styled = [
+        s.replace(width=spec.width, opacity=spec.opacity, color=spec.color) if is_adjustable(s) else s
+        for s in sketch.strokes
+    ]
+    report = {"ran": True, "critic": None, "consolidation": consolidation, "styled_to": spec.as_dict(),
+              "strokes": sum(map(is_adjustable, styled))}  # fmt: skip
+    return sketch.with_strokes(styled), report
 
 
 def _region_pixels(region: Region, canvas: CanvasTransform, ink: np.ndarray, width_px: float) -> np.ndarray:

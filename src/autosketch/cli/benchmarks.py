@@ -47,12 +47,23 @@ def bench_complete_command(
     guide: str = typer.Option(
         "auto", "--guide", help="Guide to time: auto, doodle, clipart (no weights) or controlnet."
     ),
+    candidates: int = typer.Option(
+        1, "--candidates", help="K > 1: time K candidates against one (both warm); print both and the ratio."
+    ),
+    repeats: int = typer.Option(2, "--repeats", help="With --candidates: timed runs of each (medians)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
 ) -> None:
     """Complete the bundled example end to end; print total_s, stage1_s, iterations, peak_rss_mb."""
-    from autosketch.bench.complete import bench_complete
+    from autosketch.bench.complete import bench_candidates, bench_complete
+    from autosketch.limits import MAX_CANDIDATES, check_range
 
-    print_result(bench_complete(preset_name, guide=guide), "complete (bundled example)", as_json)
+    check_range("candidates", candidates, 1, MAX_CANDIDATES)
+    if candidates == 1:
+        print_result(bench_complete(preset_name, guide=guide), "complete (bundled example)", as_json)
+        return
+    check_range("repeats", repeats, 1, 100)
+    result = bench_candidates(preset_name, candidates, guide=guide, repeats=repeats)
+    print_result(result, f"complete, 1 against {candidates} candidates (bundled example)", as_json)
 
 
 @bench_app.command("doodle")

@@ -103,7 +103,9 @@ def _style_cell(value: object) -> str:
 @app.command()
 @reports_errors
 def complete(
-    svg: Path = typer.Argument(..., help="The partial sketch (SVG)."),
+    svg: Path | None = typer.Argument(
+        None, help="The partial sketch (SVG); one that draws nothing is a blank canvas. Leave out with --blank."
+    ),
     prompt: str = typer.Option(..., "--prompt", "-p", help="What the completed sketch should show."),
     output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
     guide: str = typer.Option(
@@ -155,6 +157,12 @@ def complete(
     region_mask: Path | None = typer.Option(
         None, "--region-mask", help="Where the new strokes go: a mask image over the viewBox (white: inside)."
     ),
+    blank: str | None = typer.Option(
+        None, "--blank", help="Draw on a blank canvas of WxH px (e.g. 512x512) instead of an SVG: text to sketch."
+    ),
+    style_words: str | None = typer.Option(
+        None, "--style", help='On a blank canvas: the strokes\' style, e.g. "thin grey pencil, 1.5 px".'
+    ),
     candidates: int = typer.Option(
         1,
         "--candidates",
@@ -176,9 +184,15 @@ def complete(
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import HIGHLIGHT, encode_png, render_sketch
     from autosketch.region import Region
-    from autosketch.svg import read_svg, svg_bytes
+    from autosketch.svg import blank_svg, read_svg, svg_bytes
 
     check_prompt(prompt)
+    if svg is None and blank is None:
+        raise InputError("give the sketch to complete (IN.svg), or --blank WxH for a blank canvas")
+    if svg is not None and blank is not None:
+        raise InputError("give the sketch to complete (IN.svg) or --blank WxH, not both")
+    if blank is not None:
+        canvas_size(blank)  # a bad size fails before any work
     check_range("candidates", candidates, 1, MAX_CANDIDATES)
     if region_box is not None and region_mask is not None:
         raise InputError("give --region or --region-mask, not both")
@@ -209,7 +223,8 @@ def complete(
         backends = backend_configs(guide, critic, loss, **{k: v for k, v in options.items() if v is not None})
     except AutosketchError as exc:
         raise type(exc)(with_flags(str(exc), BACKEND_FLAGS)) from exc
-    writer = OutputWriter([svg, *backends.input_paths(), *([region_mask] if region_mask is not None else [])])
+    inputs = [*([svg] if svg is not None else []), *backends.input_paths(), *([region_mask] if region_mask else [])]
+    writer = OutputWriter(inputs)
     writer.check(output, suffix=".svg", what="--output")
     alternative_paths = [candidate_path(output, rank) for rank in range(2, candidates + 1)]
     for path in alternative_paths:
@@ -217,9 +232,9 @@ def complete(
     for extra, suffix, what in ((report, ".json", "--report"), (preview, ".png", "--preview")):
         if extra is not None:
             writer.check(extra, suffix=suffix, what=what)
-    sketch = read_svg(svg)
+    sketch = read_svg(svg, blank_ok=True) if svg is not None else blank_svg(*canvas_size(blank))
     pipeline = SketchPipeline.from_configs(backends, config)
-    pipeline.check_inputs(sketch, prompt)
+    pipeline.check_inputs(sketch, prompt, style_words)
     recorder = ProgressRecorder(save_progress, writer) if save_progress is not None else None
 
     with Progress(
@@ -244,7 +259,7 @@ def complete(
             if recorder is not None and event.preview is not None:
                 recorder.add(event.step, event.preview)
 
-        result = pipeline(sketch, prompt, on_event=on_event, region=region, candidates=candidates)
+        result = pipeline(sketch, prompt, on_event=on_event, region=region, candidates=candidates, style=style_words)
 
     writer.write(output, svg_bytes(result.sketch))
     written = [str(output)]
@@ -272,6 +287,26 @@ def complete(
         best = result.report.candidates[0]
         used += f", the best of {candidates} candidates (seed {best['seed']}, score {best['score']:.3f})"
     stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")
+
+
+def canvas_size(text: str | None) -> tuple[float, float]:
+    """``--blank``'s "WxH" (px) as (width, height).
+
+    Raises:
+        InputError: it is not two numbers joined by x, or a side is out of range.
+    """
+    import re
+
+    from autosketch.limits import MAX_RENDER_SIZE
+
+    found = re.fullmatch(r"\s*(\d+(?:\.\d+)?)\s*[xX×]\s*(\d+(?:\.\d+)?)\s*", text or "")
+    if found is None:
+        raise InputError(f"--blank takes WIDTHxHEIGHT in px, e.g. 512x512; got {text!r}")
+    width, height = float(found.group(1)), float(found.group(2))
+    for side, value in (("width", width), ("height", height)):
+        if not 1 <= value <= MAX_RENDER_SIZE:
+            raise InputError(f"--blank's {side} must be between 1 and {MAX_RENDER_SIZE} px, got {value:g}")
+    return width, height
 
 
 def candidate_path(output: Path, rank: int) -> Path:

@@ -19,11 +19,12 @@ from typing import Any
 
 import numpy as np
 
-from autosketch.errors import InputError, NothingToDrawError
+from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack
 from autosketch.guide.doodles import GRID, load_library, with_cache
+from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, ON, RIGHT_OF, content_text, parse_prompt
 
@@ -110,21 +111,20 @@ class DoodleGuide:
     def generate(self, request: GuideRequest) -> GuideResult:
         started = time.perf_counter()
         height, width = request.size
-        if not request.input_mask.any():
-            raise InputError("the doodle guide fits a doodle to the drawing, and the drawing has no ink")
-        ink = Ink.from_mask(request.input_mask, request.seed)
         categories = self.categories(request.prompt)
         if not categories:
             raise NothingToDrawError(
                 f"no doodle category matches the prompt {request.prompt!r}; use the clipart or controlnet guide, "
                 "or a guide image (path=...)"
             )
-        fits = [(name, fit, similarity) for name, similarity in categories
-                for fit in fit_doodles(self._pack(name), ink, REFINED_DOODLES)]  # fmt: skip
+        blank = not request.input_mask.any()
+        ink = None if blank else Ink.from_mask(request.input_mask, request.seed)
+        fits = [] if ink is None else [(name, fit, similarity) for name, similarity in categories
+                                       for fit in fit_doodles(self._pack(name), ink, REFINED_DOODLES)]  # fmt: skip
         # Only a fit that explains the drawing and has strokes the user has not drawn completes it.
         completing = [f for f in fits if f[1].explained >= EXPLAINED_MIN and not all(f[1].matched)]
         fit: Fit | None = None
-        if completing:
+        if completing and ink is not None:
             # A fit counts as much as its category is what the prompt names (an exact name: 1).
             weights = [max(f.score, 0.0) * similarity for _, f, similarity in completing]
             name, fit, _ = completing[consensus([f for _, f, _ in completing], weights, ink.hit)]
@@ -132,7 +132,11 @@ class DoodleGuide:
             strokes, mode = [s for s, m in zip(fit.strokes, fit.matched) if not m], "completes the drawing"
         else:
             name, doodle = categories[0][0], self.library[categories[0][0]][0]
-            strokes, mode = self._whole(doodle.strokes, ink.points, request, (height, width)), "drawn whole beside it"
+            if ink is None:
+                strokes, mode = _centred(doodle.strokes, request, (height, width)), "drawn whole on the blank canvas"
+            else:
+                strokes = self._whole(doodle.strokes, ink.points, request, (height, width))
+                mode = "drawn whole beside it"
         line_width = estimate_line_width(request.input_mask, request.input_render)
         image = _draw(request.input_render, strokes, line_width)
         details = {
@@ -180,6 +184,19 @@ class DoodleGuide:
         side = order[0] if named else max(order, key=room)
         at = np.clip(corner(side), start, np.maximum(stop - side_px, start))
         return [at + scale * s for s in strokes]
+
+
+def _centred(strokes, request: GuideRequest, size: tuple[int, int]) -> list[np.ndarray]:
+    """``strokes`` (grid units) on a blank canvas: a square as tall as the clip-art layout's
+    reference height (``layout.reference_height``), centred in the canvas or the region."""
+    height, width = size
+    start, stop = np.zeros(2), np.array([width, height], dtype=np.float64)
+    if request.region is not None:
+        ys, xs = np.nonzero(request.region)
+        start, stop = np.array([xs.min(), ys.min()], float), np.array([xs.max() + 1, ys.max() + 1], float)
+    side_px = min(reference_height(None, height, width), float((stop - start).min()))
+    at = (start + stop - side_px) / 2
+    return [at + side_px / GRID * s for s in strokes]
 
 
 def _draw(render: np.ndarray, strokes: list[np.ndarray], line_width: float) -> np.ndarray:

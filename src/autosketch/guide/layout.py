@@ -7,9 +7,9 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   (the inside of a drawn house is not free: only space connected to the canvas edge
   is); a box may not cover anything else, nor come within ``gap`` of a placed box.
 - *Size*: an object's box is ``relative_height × R`` tall, where R is the input
-  drawing's height clamped to [0.25 S, 0.6 S] (0.4 S without a drawing), so a tree
-  stands about as tall as the house that is drawn and the sun is a third of that; the
-  width follows the icon's aspect; no side exceeds 0.5 S. An object (or group) may
+  drawing's height clamped to [0.25 S, 0.6 S], so a tree stands about as tall as the
+  house that is drawn and the sun is a third of that; on a blank canvas the tallest
+  object stands 0.4 S and the others keep their heights relative to it; the width follows the icon's aspect; no side exceeds 0.5 S. An object (or group) may
   shrink by 15 % steps down to ``min_side``: to fit at all, or to stand in a much
   better place (each step costs ``SHRINK_COST`` × the size given up, against the
   place costs below).
@@ -130,7 +130,9 @@ def layout_objects(
     # No object is larger than half the space it may go in: the canvas, or the region.
     space = ink_bbox(allowed) if allowed is not None else None
     room = s if space is None else min(s, space.width, space.height)
-    sizes = [_item_size(item, ref, room) for item in items]
+    # With no drawing to size them against, the tallest object stands the reference height.
+    unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
+    sizes = [_item_size(item, unit, room) for item in items]
     notes: list[str] = []
     item_relations = [
         (a, k, b) for a, k, b in relations if b != DRAWING and 0 <= a < len(items) and 0 <= b < len(items)

@@ -6,7 +6,16 @@ original document byte for byte and adds one group marked ``data-autosketch="gen
 
 from autosketch.svg.limits import ReadLimits
 from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE
-from autosketch.svg.parse import read_svg
+from autosketch.svg.parse import blank_svg, read_svg
 from autosketch.svg.write import svg_bytes, svg_text, write_svg
 
-__all__ = ["GENERATED_ATTRIBUTE", "GENERATED_VALUE", "ReadLimits", "read_svg", "svg_bytes", "svg_text", "write_svg"]
+__all__ = [
+    "GENERATED_ATTRIBUTE",
+    "GENERATED_VALUE",
+    "ReadLimits",
+    "blank_svg",
+    "read_svg",
+    "svg_bytes",
+    "svg_text",
+    "write_svg",
+]

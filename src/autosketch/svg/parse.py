@@ -39,13 +39,15 @@ _SVGELEMENTS_ERRORS = (ValueError, TypeError, IndexError, KeyError, AttributeErr
 _DEGENERATE_AREA = 1e-9
 
 
-def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits()) -> Sketch:
+def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(), *, blank_ok: bool = False) -> Sketch:
     """Read an SVG document into a ``Sketch``.
 
     Args:
         source: a file path (``str`` or ``os.PathLike``); ``bytes`` are document
             content, and so is a ``str`` whose first non-blank character is "<".
         limits: size, element, depth and coordinate bounds for untrusted input.
+        blank_ok: a document that draws nothing at all (no stroke, no fill) is a blank
+            canvas, returned as a sketch without strokes (to draw on from a prompt alone).
 
     Returns:
         The sketch: strokes and fills in document order, in the root's viewBox user
@@ -56,7 +58,7 @@ def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(
         SVGLimitError: the document is outside ``limits``.
         SVGParseError: it is not a well-formed, safe SVG document, or a coordinate or
             width is non-finite or beyond ``limits.max_abs_coordinate``.
-        EmptySketchError: it has no visible stroked shape.
+        EmptySketchError: it has no visible stroked shape (and, with ``blank_ok``, a fill).
     """
     document = read_document(source, limits)
     name = document.name
@@ -74,12 +76,22 @@ def read_svg(source: str | os.PathLike | bytes, limits: ReadLimits = ReadLimits(
         if fill is not None:
             fills.append(fill)
         strokes.extend(stroke_list)
-    if not strokes:
+    if not strokes and not (blank_ok and not fills):
         raise EmptySketchError(
             f"{name} has no stroked paths to complete; draw at least one stroke "
             "(a path, line or polyline with a stroke colour and a width above 0)."
         )
     return Sketch(viewbox, tuple(strokes), tuple(fills), svg_source)
+
+
+def blank_svg(width: float, height: float) -> Sketch:
+    """A blank canvas of ``width`` x ``height`` user units (px), as the document
+    ``<svg viewBox="0 0 W H" width="W" height="H"/>`` read back (so it writes like any input)."""
+    text = (
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {width:g} {height:g}" '
+        f'width="{width:g}" height="{height:g}">\n</svg>\n'
+    )
+    return read_svg(text, blank_ok=True)
 
 
 @contextmanager
