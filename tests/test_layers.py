@@ -31,7 +31,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("pipeline", "restyle"),
     ("completion", ""),  # the front door ("": the package itself)
     ("bench",),
+    ("executor",),  # worker processes: a local pool or Ray tasks (errors only)
     ("eval",),
+    ("batch",),  # autosketch batch: eval's scores, the executor
     ("cli", "__main__"),
 )
 # Where the sandbox child starts (``adjust.sandbox.BOOT``); ``autosketch`` and

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 from rich.table import Table
 
+from autosketch.cli import executors
 from autosketch.cli.app import app, bench_app, print_result, reports_errors, stdout
 from autosketch.errors import InputError, one_line
 
@@ -83,7 +84,10 @@ def eval_command(
         "fixed-aug, random-init, diffsketcher-like. Several may follow one --ablation.",
     ),
     variants: bool = typer.Option(False, "--variants", help="Also run full on each style variant and check the style."),
-    jobs: int = typer.Option(1, "--jobs", "-j", help="Runs in parallel (worker processes)."),
+    jobs: int = typer.Option(1, "--jobs", "-j", help="Runs in parallel (worker processes or Ray tasks)."),
+    executor: str = executors.EXECUTOR,
+    ray_address: str | None = executors.RAY_ADDRESS,
+    gpus_per_task: float = executors.GPUS_PER_TASK,
     preset_name: str = typer.Option("default", "--preset", help="paper, default or fast."),
     seed: int = typer.Option(0, "--seed", help="The same seed for every run."),
     iterations: int | None = typer.Option(None, "--iterations", help="Stage-1 steps (overrides the preset)."),
@@ -148,6 +152,9 @@ def eval_command(
             heldout_region=heldout_region,
             clip_model=clip_model,
             dino_model=dino_model,
+            executor=executor,
+            ray_address=ray_address,
+            gpus_per_task=gpus_per_task,
             on_progress=on_progress,
         )
     table = Table(title=f"autosketch eval: {len(results['cases'])} cases (mean over cases)")

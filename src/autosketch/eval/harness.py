@@ -28,12 +28,13 @@ from autosketch.eval.ablations import check_ablations
 from autosketch.eval.cases import discover_cases
 from autosketch.eval.markdown import markdown
 from autosketch.eval.notes import notes
-from autosketch.eval.runs import ProgressCallback, default_threads, execute, plan_runs
+from autosketch.eval.runs import ProgressCallback, execute, plan_runs
 from autosketch.eval.scoring import add_shape_kept
 from autosketch.eval.sheets import sheets
 from autosketch.eval.summary import summarize
 from autosketch.eval.variants import VARIANT_SETUP, variant_checks
 from autosketch.eval.worker import EvalSettings, guide_label
+from autosketch.executor import make_executor
 from autosketch.fileio import OutputWriter
 
 # The names eval writes under --out: results.*, the sheets, and per run <run>.svg/.json.
@@ -57,6 +58,9 @@ def run_eval(
     heldout_region: float | None = None,
     clip_model: str | None = None,
     dino_model: str | None = None,
+    executor: str = "local",
+    ray_address: str | None = None,
+    gpus_per_task: float = 0.0,
     on_progress: ProgressCallback | None = None,
 ) -> dict[str, Any]:
     """Run the set-ups over every case in ``cases_dir``; write and return the results.
@@ -67,19 +71,24 @@ def run_eval(
         ablations: set-up names (``ablations.ABLATIONS``), in table order.
         variants: also run ``full`` on every style variant and check the style moved.
             ``full`` is then run on the plain partials too, even if not asked for.
-        jobs: worker processes.
+        jobs: runs at once (local: worker processes; ray: tasks in flight).
         preset, seed, critic, guide, case_guides, iterations, strokes, heldout_region:
             see ``EvalSettings``.
         clip_model, dino_model: ids or local folders for the optional model metrics
             (default: the AUTOSKETCH_CLIP_MODEL / AUTOSKETCH_DINO_MODEL variables).
+        executor: "local" (a process pool) or "ray" (Ray tasks of one CPU each; the
+            cases folder must be at the same path on every node).
+        ray_address, gpus_per_task: the Ray cluster to join and each task's GPUs
+            (``executor.make_executor``).
         on_progress: called after each run with (done, total, label, ok).
 
     Returns:
         The results (what ``results.json`` holds, NaN as null).
 
     Raises:
-        InputError: an unknown ablation, critic, guide or preset, bad ``jobs``, a
-            missing cases folder, or an out_dir inside the cases folder.
+        InputError: an unknown ablation, critic, guide, preset or executor, bad ``jobs``,
+            a missing cases folder, or an out_dir inside the cases folder.
+        BackendUnavailableError: the ray executor without Ray installed.
     """
     from autosketch.eval import model_metrics
     from autosketch.eval.ablations import ABLATIONS
@@ -95,8 +104,7 @@ def run_eval(
         raise InputError(f"unknown guide {guide!r} for cases without guide.png; choose one of: clipart, controlnet")
     if heldout_region is not None and not 0.0 <= heldout_region < 1.0:
         raise InputError(f"heldout_region is a share of the canvas in [0, 1), got {heldout_region!r}")
-    if not isinstance(jobs, int) or jobs < 1:
-        raise InputError(f"jobs must be a positive integer, got {jobs!r}")
+    pool = make_executor(executor, jobs=jobs, gpus_per_task=gpus_per_task, address=ray_address)
     cases = discover_cases(cases_dir)
     out = Path(out_dir)
     if out.resolve().is_relative_to(Path(cases_dir).resolve()):
@@ -106,7 +114,6 @@ def run_eval(
     metrics_plan = model_metrics.plan(clip_model, dino_model)
     if variants and VARIANT_SETUP not in names and any(c.variants for c in cases):
         names.insert(0, VARIANT_SETUP)
-    threads = default_threads(jobs)
     settings = EvalSettings(
         preset=preset,
         seed=seed,
@@ -115,12 +122,12 @@ def run_eval(
         case_guides=case_guides,
         iterations=iterations,
         strokes=strokes,
-        threads=threads,
+        threads=pool.threads,
         heldout_region=heldout_region,
     )
     specs = plan_runs(cases, names, variants, settings)
     started = time.perf_counter()
-    records = execute(specs, jobs, threads, on_progress, critic)
+    records = execute(specs, pool, on_progress, critic)
     runs_s = time.perf_counter() - started
 
     add_shape_kept(records)
@@ -129,7 +136,7 @@ def run_eval(
     results: dict[str, Any] = {
         "autosketch": __version__,
         "cases_dir": str(Path(cases_dir).resolve()),
-        "settings": dataclasses.asdict(settings) | {"jobs": jobs, "cpu_count": os.cpu_count()},
+        "settings": dataclasses.asdict(settings) | {"jobs": jobs, "executor": executor, "cpu_count": os.cpu_count()},
         "ablations": {n: _description(n) for n in names},
         "cases": [c.as_dict() | {"guide_used": guide_label(c, settings)} for c in cases],
         "runs": records,

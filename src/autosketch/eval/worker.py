@@ -20,7 +20,7 @@ import numpy as np
 
 from autosketch.backends import DEFAULT_CRITIC
 from autosketch.critic.registry import NO_CRITIC, choose_critic
-from autosketch.errors import AutosketchError, InputError
+from autosketch.errors import AutosketchError, InputError, one_line
 from autosketch.eval.cases import Case
 from autosketch.eval.register import guide_shift
 from autosketch.eval.scoring import score_svg_text
@@ -148,8 +148,9 @@ def _peak_rss_mb() -> float:
     return peak_rss_mb()
 
 
-def _failure(exc: BaseException) -> dict[str, Any]:
-    message = " ".join(f"{type(exc).__name__}: {exc}".split())
+def failure_record(exc: BaseException) -> dict[str, Any]:
+    """``ok: False`` and the error as one line; the last traceback lines too when it is not one of ours."""
+    message = one_line(f"{type(exc).__name__}: {exc}")
     record: dict[str, Any] = {"ok": False, "error": message}
     if not isinstance(exc, AutosketchError):
         record["traceback"] = traceback.format_exc().strip().splitlines()[-TRACEBACK_LINES:]
@@ -165,7 +166,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         record.update(_complete_and_score(spec))
         record["ok"] = True
     except Exception as exc:  # noqa: BLE001 - any failure of one run is recorded; the rest go on
-        record.update(_failure(exc))
+        record.update(failure_record(exc))
     record["task_s"] = round(time.perf_counter() - started, 3)
     record["peak_rss_mb"] = round(_peak_rss_mb(), 1)
     record["peak_rss_scope"] = "run" if per_run_peak else "process"
