@@ -177,14 +177,15 @@ def check_options(options: dict[str, Any]) -> None:
     """
     from autosketch.backends import backend_configs
     from autosketch.pipeline import CONFIG_KNOBS, completion_config
-    from autosketch.region import Region
+    from autosketch.region import MASK_SUFFIXES, Region
 
     rest = dict(options)
     knobs = {k: rest.pop(k) for k in CONFIG_KNOBS if k in rest}
     completion_config(rest.pop("preset", "default"), **knobs)
-    region = Region.parse(rest.pop("region", None))
-    if region is not None and region.box is None:
+    region = rest.pop("region", None)
+    if isinstance(region, str) and Path(region).suffix.lower() in MASK_SUFFIXES:
         raise InputError("region must be a box x0,y0,x1,y1 here: a mask is a file, and workers get no files")
+    Region.parse(region)
     backend_configs(**{k: rest.pop(k) for k in BACKEND_KEYS if k in rest}, **rest)
 
 

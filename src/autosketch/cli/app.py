@@ -52,6 +52,7 @@ FLAGS = {
     "base_url": "--critic-base-url", "num_strokes": "--strokes", "iterations": "--iterations",
     "max_rounds": "--style-rounds", "seed": "--seed", "out_dir": "--out", "render size": "--size",
     "progress folder": "--save-progress", "variants=True": "--variants",
+    "gpus_per_task": "--gpus-per-task", "cpus_per_task": "--cpus-per-task",
 }  # fmt: skip
 BACKEND_FLAGS = {
     "path": "--guide-image", "variant": "--controlnet-variant", "controlnet": "--controlnet-model",

@@ -51,7 +51,7 @@ def batch_command(
 
     given = {"preset": preset_name, "seed": seed, "iterations": iterations}
     defaults = {k: v for k, v in given.items() if v is not None}
-    with Progress(
+    bar = Progress(
         TextColumn("{task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
@@ -60,29 +60,32 @@ def batch_command(
         TextColumn("eta"),
         TimeRemainingColumn(),
         disable=quiet,
-        transient=False,
-    ) as bar:
-        task = bar.add_task("batch rows", total=None, last="")
+    )
+    task = bar.add_task("batch rows", total=None, last="")
 
-        def on_progress(done: int, total: int, row_id: str, ok: bool) -> None:
-            bar.update(task, completed=done, total=total, last=f"{row_id} {'ok' if ok else 'FAILED'}")
+    def on_progress(done: int, total: int, row_id: str, ok: bool) -> None:
+        if done == 1:  # shown from the first finished row: a bad command prints its error line alone
+            bar.start()
+        bar.update(task, completed=done, total=total, last=f"{row_id} {'ok' if ok else 'FAILED'}")
 
-        try:
-            summary = run_batch(
-                manifest,
-                out,
-                executor=executor,
-                jobs=jobs,
-                cpus_per_task=cpus_per_task,
-                gpus_per_task=gpus_per_task,
-                ray_address=ray_address,
-                defaults=defaults,
-                on_progress=on_progress,
-            )
-        except KeyboardInterrupt:
-            bar.stop()
-            typer.echo(f"interrupted: finished rows are in {out / 'results.jsonl'}; run it again to resume", err=True)
-            raise typer.Exit(EXIT_INTERRUPTED) from None
+    try:
+        summary = run_batch(
+            manifest,
+            out,
+            executor=executor,
+            jobs=jobs,
+            cpus_per_task=cpus_per_task,
+            gpus_per_task=gpus_per_task,
+            ray_address=ray_address,
+            defaults=defaults,
+            on_progress=on_progress,
+        )
+    except KeyboardInterrupt:
+        _stop(bar)
+        typer.echo(f"interrupted: finished rows are in {out / 'results.jsonl'}; run it again to resume", err=True)
+        raise typer.Exit(EXIT_INTERRUPTED) from None
+    finally:
+        _stop(bar)
     for row_id, error in summary.failed:
         typer.echo(f"failed: {row_id}: {one_line(error)}", err=True)
     stdout.print(
@@ -91,3 +94,9 @@ def batch_command(
     )
     if summary.failed:
         raise typer.Exit(EXIT_ROWS_FAILED)
+
+
+def _stop(bar) -> None:
+    """Stop the bar if it was shown (stopping one never shown prints an empty line)."""
+    if bar.live.is_started:
+        bar.stop()

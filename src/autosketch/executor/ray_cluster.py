@@ -61,6 +61,8 @@ class RayExecutor:
         self, fn: Callable[[Any], Any], payloads: Sequence[Any], setup: WorkerSetup | None = None
     ) -> Iterator[tuple[int, Any]]:
         """See ``Executor.run``."""
+        if not payloads:
+            return
         ray = self.ray
         started_here = not ray.is_initialized()
         if started_here:
