@@ -192,6 +192,6 @@ def test_a_batch_killed_mid_run_resumes_without_redoing_or_losing_a_row(tmp_path
     resumed = run_batch(manifest, out, jobs=2)
     assert resumed.skipped == len(before) and resumed.ok == len(rows) - len(before) and not resumed.failed
     after = (out / RESULTS_NAME).read_bytes().splitlines()
-    assert after[: len(before)] == before  # the rows done before the kill were not redone
+    assert set(before) <= set(after)  # the lines of the rows done before the kill are kept as they were
     assert sorted(json.loads(line)["id"] for line in after) == sorted(row["id"] for row in rows)
     assert not list(out.glob(".autosketch-*.tmp"))

@@ -10,8 +10,8 @@ from autosketch.errors import InputError
 
 # The executors by name, the default first.
 EXECUTORS = ("local", "ray")
-# How many times a task is started when its worker dies under it (the first try and one more).
-ATTEMPTS = 2
+# How many more times a task is started when its worker died under it.
+RETRIES = 1
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,9 @@
 """The local executor: a ``ProcessPoolExecutor`` of ``spawn``ed worker processes on this machine.
 
-At most ``jobs`` tasks run at once, and a few more wait in the pool's queue, so a long
-run keeps little in memory and a stop cancels little. A worker that dies breaks the
-pool: the tasks it took down are started once more in a fresh pool, then given ``Lost``.
+At most ``jobs`` tasks run at once, and as many more wait in the pool's queue, so a
+long run keeps little in memory and a stop cancels little. A worker that dies breaks
+the pool and fails every task in it: each of those is started again alone in a fresh
+worker (``RETRIES`` times), so only a task that kills its worker itself becomes ``Lost``.
 """
 
 from __future__ import annotations
@@ -10,11 +11,11 @@ from __future__ import annotations
 import concurrent.futures as futures
 import multiprocessing
 import os
-from collections import Counter, deque
+from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
-from autosketch.executor.base import ATTEMPTS, Lost, WorkerSetup
+from autosketch.executor.base import RETRIES, Lost, WorkerSetup
 
 # Tasks handed to the pool per worker process: one running and one waiting, so a worker
 # never idles while the driver handles a result.
@@ -40,44 +41,64 @@ class LocalExecutor:
     ) -> Iterator[tuple[int, Any]]:
         """See ``Executor.run``."""
         waiting = deque(range(len(payloads)))
-        tries: Counter[int] = Counter()
-        context = multiprocessing.get_context("spawn")
         while waiting:
-            initializer, initargs = (setup.function, setup.args) if setup is not None else (None, ())
-            with futures.ProcessPoolExecutor(
-                self.jobs, mp_context=context, initializer=initializer, initargs=initargs
-            ) as pool:
-                yield from self._drain(pool, fn, payloads, waiting, tries)
+            taken_down: list[int] = []
+            with self._pool(self.jobs, setup) as pool:
+                yield from _drain(pool, fn, payloads, waiting, self.jobs * QUEUED_PER_JOB, taken_down)
+            for index in taken_down:
+                yield index, self._alone(fn, payloads[index], setup)
 
-    def _drain(self, pool, fn, payloads, waiting: deque[int], tries: Counter[int]) -> Iterator[tuple[int, Any]]:
-        """Feed ``pool`` from ``waiting`` until it is empty or the pool breaks (its tasks go back to ``waiting``)."""
-        running: dict[futures.Future, int] = {}
-        try:
-            while waiting or running:
-                while waiting and len(running) < self.jobs * QUEUED_PER_JOB:
-                    index = waiting.popleft()
-                    running[pool.submit(fn, payloads[index])] = index
-                done, _ = futures.wait(running, return_when=futures.FIRST_COMPLETED)
-                if any(isinstance(f.exception(), futures.process.BrokenProcessPool) for f in done):
-                    done = set(running)  # a broken pool fails all its tasks: take them all back now
-                    futures.wait(done)
-                broken = []
-                for future in done:
-                    index = running.pop(future)
-                    try:
-                        result = future.result()
-                    except futures.process.BrokenProcessPool as exc:
-                        tries[index] += 1
-                        if tries[index] < ATTEMPTS:
-                            broken.append(index)
-                            continue
-                        result = Lost.of(exc)
-                    except Exception as exc:  # noqa: BLE001 - e.g. a result that cannot be pickled
-                        result = Lost.of(exc)
-                    yield index, result
-                if broken:
-                    waiting.extendleft(sorted(broken, reverse=True))
-                    return
-        except BaseException:  # Ctrl-C or the caller closing the generator: cancel what has not started
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
+    def _pool(self, workers: int, setup: WorkerSetup | None) -> futures.ProcessPoolExecutor:
+        initializer, initargs = (setup.function, setup.args) if setup is not None else (None, ())
+        context = multiprocessing.get_context("spawn")
+        return futures.ProcessPoolExecutor(workers, mp_context=context, initializer=initializer, initargs=initargs)
+
+    def _alone(self, fn: Callable[[Any], Any], payload: Any, setup: WorkerSetup | None) -> Any:
+        """``fn(payload)`` in a fresh pool of one worker, up to ``RETRIES`` times while the worker dies."""
+        for _ in range(RETRIES):
+            with self._pool(1, setup) as pool:
+                outcome = _outcome(pool.submit(fn, payload))
+            if not isinstance(outcome, futures.process.BrokenProcessPool):
+                return outcome
+        return Lost.of(outcome)
+
+
+def _outcome(future: futures.Future) -> Any:
+    """The future's result; its ``BrokenProcessPool`` as it is; ``Lost`` for any other failure."""
+    try:
+        return future.result()
+    except futures.process.BrokenProcessPool as exc:
+        return exc
+    except Exception as exc:  # noqa: BLE001 - e.g. a result that cannot be pickled
+        return Lost.of(exc)
+
+
+def _drain(
+    pool: futures.ProcessPoolExecutor,
+    fn: Callable[[Any], Any],
+    payloads: Sequence[Any],
+    waiting: deque[int],
+    window: int,
+    taken_down: list[int],
+) -> Iterator[tuple[int, Any]]:
+    """Feed ``pool`` from ``waiting`` until it is empty, or the pool breaks (its tasks go to ``taken_down``)."""
+    running: dict[futures.Future, int] = {}
+    try:
+        while waiting or running:
+            while waiting and len(running) < window:
+                index = waiting.popleft()
+                running[pool.submit(fn, payloads[index])] = index
+            done, _ = futures.wait(running, return_when=futures.FIRST_COMPLETED)
+            broken = False
+            for future in done:
+                outcome = _outcome(future)
+                if isinstance(outcome, futures.process.BrokenProcessPool):
+                    broken = True
+                    continue
+                yield running.pop(future), outcome
+            if broken:  # a broken pool fails all the tasks it holds
+                taken_down += sorted(running.values())
+                return
+    except BaseException:  # Ctrl-C or the caller closing the generator: cancel what has not started
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise

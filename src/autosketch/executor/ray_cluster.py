@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from autosketch.errors import BackendUnavailableError, InputError
-from autosketch.executor.base import ATTEMPTS, Lost, WorkerSetup
+from autosketch.executor.base import RETRIES, Lost, WorkerSetup
 
 # Tasks in flight per task slot of the cluster when ``jobs`` is not given: one running,
 # one queued, so a slot never idles while the driver handles a result.
@@ -69,7 +69,7 @@ class RayExecutor:
             self._start()
         running: dict[Any, int] = {}
         try:
-            task = ray.remote(num_cpus=self.threads, num_gpus=self.gpus, max_retries=ATTEMPTS - 1)(_call)
+            task = ray.remote(num_cpus=self.threads, num_gpus=self.gpus, max_retries=RETRIES)(_call)
             window = self.jobs or self._slots() * QUEUED_PER_SLOT
             waiting = deque(range(len(payloads)))
             while waiting or running:
