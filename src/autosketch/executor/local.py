@@ -4,11 +4,13 @@ At most ``jobs`` tasks run at once, and as many more wait in the pool's queue, s
 long run keeps little in memory and a stop cancels little. A worker that dies breaks
 the pool and fails every task in it: each of those is started again alone in a fresh
 worker (``RETRIES`` times), so only a task that kills its worker itself becomes ``Lost``.
+Workers start with ``OMP_NUM_THREADS`` set to their threads, as Ray's tasks do.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as futures
+import contextlib
 import multiprocessing
 import os
 from collections import deque
@@ -20,6 +22,8 @@ from autosketch.executor.base import RETRIES, Lost, WorkerSetup
 # Tasks handed to the pool per worker process: one running and one waiting, so a worker
 # never idles while the driver handles a result.
 QUEUED_PER_JOB = 2
+# The variable OpenMP, and OpenBLAS when its own is unset, take their thread count from.
+THREADS_VARIABLE = "OMP_NUM_THREADS"
 
 
 def default_threads(jobs: int) -> int:
@@ -41,12 +45,13 @@ class LocalExecutor:
     ) -> Iterator[tuple[int, Any]]:
         """See ``Executor.run``."""
         waiting = deque(range(len(payloads)))
-        while waiting:
-            taken_down: list[int] = []
-            with self._pool(self.jobs, setup) as pool:
-                yield from _drain(pool, fn, payloads, waiting, self.jobs * QUEUED_PER_JOB, taken_down)
-            for index in taken_down:
-                yield index, self._alone(fn, payloads[index], setup)
+        with _workers_env(self.threads):
+            while waiting:
+                taken_down: list[int] = []
+                with self._pool(self.jobs, setup) as pool:
+                    yield from _drain(pool, fn, payloads, waiting, self.jobs * QUEUED_PER_JOB, taken_down)
+                for index in taken_down:
+                    yield index, self._alone(fn, payloads[index], setup)
 
     def _pool(self, workers: int, setup: WorkerSetup | None) -> futures.ProcessPoolExecutor:
         initializer, initargs = (setup.function, setup.args) if setup is not None else (None, ())
@@ -61,6 +66,21 @@ class LocalExecutor:
             if not isinstance(outcome, futures.process.BrokenProcessPool):
                 return outcome
         return Lost.of(outcome)
+
+
+@contextlib.contextmanager
+def _workers_env(threads: int) -> Iterator[None]:
+    """``OMP_NUM_THREADS=threads`` for the workers started meanwhile (inherited at their start),
+    unless the user set it: as Ray does for its tasks, so numpy's BLAS and OpenMP code do not
+    run every core in every worker. This process's libraries read it at their start, long gone."""
+    if THREADS_VARIABLE in os.environ:
+        yield
+        return
+    os.environ[THREADS_VARIABLE] = str(threads)
+    try:
+        yield
+    finally:
+        os.environ.pop(THREADS_VARIABLE, None)
 
 
 def _outcome(future: futures.Future) -> Any:
