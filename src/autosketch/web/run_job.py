@@ -1,0 +1,109 @@
+"""One job in a worker process: the completion, its events as JSON-ready data, the result.
+
+Events sent (kind, data): "style" (the critic's description of the drawing's style, as
+soon as it is written), "progress" (stage, step, total, loss), "preview" (stage 1's new
+strokes so far), "done" (the completed SVG and its new group) and "cancelled".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from autosketch.backends import BackendConfigs
+from autosketch.critic.base import Critic, CritiqueRequest, Difference, StyleRequest
+from autosketch.pipeline import ProgressEvent, SketchPipeline
+from autosketch.sketch import Sketch, Stroke
+from autosketch.svg import svg_text
+from autosketch.svg.write import GROUP_OPEN
+from autosketch.web.spec import JobRequest, job_config, read_drawing
+
+Send = Callable[[str, dict[str, Any]], None]
+# Decimals of the coordinates sent to the page: a thousandth of a user unit.
+PRECISION = 3
+
+
+class JobStopped(Exception):
+    """The supervisor asked the running job to stop (cancel or time limit)."""
+
+
+class StyleReporter:
+    """A critic that also reports its style description (stage 1a) the moment it is written."""
+
+    def __init__(self, critic: Critic, report: Callable[[str], None]) -> None:
+        self.critic = critic
+        self.report = report
+        self.name = critic.name
+        self.transcript = critic.transcript  # the same list: the run report reads it
+
+    def describe_style(self, request: StyleRequest) -> str:
+        description = self.critic.describe_style(request)
+        self.report(description)
+        return description
+
+    def find_differences(self, request: CritiqueRequest) -> list[Difference]:
+        return self.critic.find_differences(request)
+
+    def write_adjustment(self, request: CritiqueRequest, differences: list[Difference]) -> str:
+        return self.critic.write_adjustment(request, differences)
+
+
+def stroke_data(stroke: Stroke) -> dict[str, Any]:
+    """A stroke as the page draws it: path data and attributes, in the SVG's user units."""
+    r, g, b = (round(c * 255) for c in stroke.color)
+    return {
+        "d": stroke.to_d(PRECISION),
+        "color": f"#{r:02x}{g:02x}{b:02x}",
+        "width": round(stroke.width, PRECISION),
+        "opacity": round(stroke.opacity, PRECISION),
+    }
+
+
+def new_strokes(sketch: Sketch) -> list[dict[str, Any]]:
+    """The strokes of ``sketch`` not in its document yet (this job's), as ``stroke_data``."""
+    return [stroke_data(s) for s in sketch.strokes if s.element_index is None]
+
+
+def new_group(written: str) -> str:
+    """The group the writer inserted last into ``written`` (it goes before the root closes)."""
+    start = written.rfind(GROUP_OPEN)
+    return written[start : written.index("</g>", start) + len("</g>")]
+
+
+def run_job(
+    spec: dict[str, Any], preset_name: str, backends: BackendConfigs, send: Send, stop: Callable[[], bool]
+) -> None:
+    """Complete the drawing of ``spec`` (a ``JobRequest``'s data), sending events as it goes.
+
+    Raises:
+        AutosketchError: the job cannot be done (its message is the job's error).
+        JobStopped: ``stop()`` turned true at an event.
+    """
+    request = JobRequest.model_validate(spec)
+    pipeline = SketchPipeline.from_configs(backends, job_config(preset_name, request))
+    if pipeline.critic is not None:
+        pipeline.critic = StyleReporter(pipeline.critic, lambda text: send("style", {"description": text}))
+    sketch = read_drawing(request.svg)
+
+    def on_event(event: ProgressEvent) -> None:
+        if stop():
+            raise JobStopped
+        send("progress", {"stage": event.stage, "step": event.step, "total": event.total, "loss": event.loss})
+        if event.preview is not None:
+            send("preview", {"step": event.step, "total": event.total, "strokes": new_strokes(event.preview)})
+
+    result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region)
+    written = svg_text(result.sketch)
+    strokes = new_strokes(result.sketch)
+    report = result.report
+    send(
+        "done",
+        {
+            "svg": written,
+            "group": new_group(written) if strokes else "",
+            "strokes": strokes,
+            "seconds": report.timings_s["total"],
+            "style_description": report.style_description,
+            "report": report.as_dict(),
+        },
+    )

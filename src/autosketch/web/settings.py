@@ -1,0 +1,69 @@
+"""``ServerSettings``: how ``autosketch serve`` runs, and the bounds it puts on each request."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from autosketch.errors import InputError
+from autosketch.limits import check_range
+
+# Largest request body (the drawing's SVG text and the options), in bytes. A drawing of
+# MAX_INPUT_STROKES hand-drawn strokes of ~40 points is ~40 bytes a point, about 1.6 MB;
+# 2 MB is that plus room, and a hundredth of what ``read_svg`` would read from a file.
+MAX_BODY_BYTES = 2 * 1024 * 1024
+# Stage-1 steps and strokes one job may ask for: 2.5x the fast preset's 80 steps and the
+# paper's 512 strokes. 2000 fast steps are ~25 s on the 2-core reference machine, well
+# inside JOB_SECONDS; more is a batch job (``autosketch complete``), not a co-drawing turn.
+MAX_JOB_ITERATIONS = 2000
+MAX_JOB_STROKES = 512
+# A job's wall-clock limit: a default-preset run is ~9 s alone on 2 cores, so 120 s
+# leaves room for a queue of CPU-sharing neighbours; past it the job fails with a message.
+JOB_SECONDS = 120.0
+# How long a finished job's result and events stay fetchable: long enough to accept,
+# download or reconnect after a pause, short enough that a busy server's memory stays flat.
+RESULT_SECONDS = 600.0
+# Stage-1 steps between preview frames: ~15 ms a fast step here, so ~13 frames a second,
+# smooth in the browser and small next to the optimisation itself.
+PREVIEW_EVERY = 5
+# Most worker processes and queued jobs: each worker holds a warm pipeline (~0.5 GB).
+MAX_WORKERS = 32
+MAX_QUEUE = 1000
+
+
+@dataclass(frozen=True)
+class ServerSettings:
+    """The server's knobs (``autosketch serve``'s options).
+
+    Attributes:
+        preset: the completion preset every job starts from ("fast" is interactive).
+        guide, critic, loss: the backends by name, as for ``autosketch complete``.
+        workers: worker processes, each running one job at a time.
+        queue: jobs that may wait for a worker; one more is refused with 429.
+        job_seconds: a job's wall-clock limit.
+        result_seconds: how long a finished job stays fetchable.
+        warm_up: each worker completes a tiny sketch before taking jobs (the first
+            user's preview then arrives as fast as the next one's).
+    """
+
+    preset: str = "fast"
+    guide: str = "auto"
+    critic: str = "analytic"
+    loss: str = "pixel"
+    workers: int = 1
+    queue: int = 8
+    job_seconds: float = JOB_SECONDS
+    result_seconds: float = RESULT_SECONDS
+    warm_up: bool = True
+
+    def __post_init__(self) -> None:
+        check_range("workers", self.workers, 1, MAX_WORKERS)
+        check_range("queue", self.queue, 0, MAX_QUEUE)
+        for name in ("job_seconds", "result_seconds"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"{name} must be a positive number of seconds, got {getattr(self, name)!r}")
+
+    @property
+    def threads_per_worker(self) -> int:
+        """torch CPU threads for each worker: the cores shared out, at least one."""
+        return max(1, (os.cpu_count() or 1) // self.workers)

@@ -1,0 +1,61 @@
+"""A worker process: builds the backends once, warms up, then runs jobs one at a time.
+
+It talks to its supervisor (``web.pool``) over a pipe: it sends ("ready", {}) once warm,
+then each job's events; it receives job specs. A shared event asks the running job to
+stop. A job's own failure is its "error" event; the process keeps serving.
+"""
+
+from __future__ import annotations
+
+from multiprocessing.connection import Connection
+from multiprocessing.synchronize import Event
+from typing import Any
+
+from autosketch.errors import AutosketchError, one_line
+
+# The warm-up job: the bundled example for a few steps (imports, first torch kernels,
+# guide data and caches all loaded before the first user's Complete).
+WARM_UP_ITERATIONS = 2
+
+
+def serve_jobs(conn: Connection, stop: Event, settings: dict[str, Any]) -> None:
+    """The process's main loop (``settings``: a ``ServerSettings``' fields); ends when the pipe closes."""
+    import torch
+
+    from autosketch.backends import backend_configs
+    from autosketch.web.run_job import JobStopped, run_job
+    from autosketch.web.settings import ServerSettings
+
+    config = ServerSettings(**settings)
+    torch.set_num_threads(config.threads_per_worker)
+    backends = backend_configs(config.guide, config.critic, config.loss)
+    if config.warm_up:
+        _warm_up(config.preset, backends)
+    conn.send(("ready", {}))
+
+    def send(kind: str, data: dict[str, Any]) -> None:
+        conn.send((kind, data))
+
+    while True:
+        try:
+            spec = conn.recv()
+        except EOFError:
+            return
+        stop.clear()
+        try:
+            run_job(spec, config.preset, backends, send, stop.is_set)
+        except JobStopped:
+            send("cancelled", {})
+        except AutosketchError as exc:
+            send("error", {"message": one_line(exc)})
+        except Exception as exc:  # a bug must fail its job, not the worker
+            send("error", {"message": f"internal error ({type(exc).__name__}): {one_line(exc)}"})
+
+
+def _warm_up(preset_name: str, backends: Any) -> None:
+    from autosketch.examples import example_path, example_prompt
+    from autosketch.pipeline import SketchPipeline, completion_config
+    from autosketch.svg import read_svg
+
+    config = completion_config(preset_name, iterations=WARM_UP_ITERATIONS)
+    SketchPipeline.from_configs(backends, config)(read_svg(example_path()), example_prompt())
