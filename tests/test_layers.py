@@ -32,6 +32,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("completion", ""),  # the front door ("": the package itself)
     ("bench",),
     ("eval",),
+    ("web",),  # autosketch serve: the app over the front door
     ("cli", "__main__"),
 )
 # Where the sandbox child starts (``adjust.sandbox.BOOT``); ``autosketch`` and

@@ -1,0 +1,43 @@
+"""``autosketch serve``: the co-drawing web app on this machine."""
+
+from __future__ import annotations
+
+import typer
+
+from autosketch.cli.app import app, reports_errors
+from autosketch.errors import BackendUnavailableError
+
+# Hosts that only this machine can reach; any other is warned about (the app has no login).
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
+
+
+@app.command()
+@reports_errors
+def serve(
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to bind (default: this machine only)."),
+    port: int = typer.Option(8000, "--port", help="TCP port."),
+    preset_name: str = typer.Option("fast", "--preset", help="paper, default or fast (interactive)."),
+    guide: str = typer.Option("auto", "--guide", help="Guide of every job: auto, doodle or clipart (offline)..."),
+    critic: str = typer.Option("analytic", "--critic", help="analytic (offline), openai:MODEL, gemini:MODEL or none."),
+    workers: int = typer.Option(1, "--workers", help="Worker processes (jobs run at once)."),
+    queue: int = typer.Option(8, "--queue", help="Jobs that may wait; one more is refused (HTTP 429)."),
+) -> None:
+    """Serve the drawing page and the job API (docs at /docs); Ctrl-C stops it."""
+    from autosketch.limits import check_range
+
+    try:
+        import uvicorn
+
+        from autosketch.web.app import create_app
+        from autosketch.web.settings import ServerSettings
+    except ImportError as exc:
+        raise BackendUnavailableError(
+            f"autosketch serve needs the web extra: pip install -e '.[web]' ({exc})"
+        ) from None
+    check_range("--port", port, 1, 65535)
+    application = create_app(ServerSettings(preset=preset_name, guide=guide, critic=critic, workers=workers,
+                                            queue=queue))  # fmt: skip
+    if host not in LOCAL_HOSTS:
+        typer.echo(f"warning: serving on {host}: anyone who can reach it can use this server (no login)", err=True)
+    typer.echo(f"autosketch serve: http://{host}:{port}/ (API docs at /docs)")
+    uvicorn.run(application, host=host, port=port, log_level="warning")
