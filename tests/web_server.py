@@ -48,3 +48,17 @@ def wait_ready(url: str, workers: int) -> None:
             pass
         time.sleep(0.2)
     raise TimeoutError(f"the server at {url} had no {workers} ready workers in {READY_SECONDS} s")
+
+
+def read_events(url: str, job_id: str, timeout: float = 180) -> list[tuple[str, dict]]:
+    """A job's Server-Sent Events, (kind, data) in order, read until the server ends the stream."""
+    import json
+
+    events, kind = [], ""
+    with httpx.stream("GET", f"{url}/api/jobs/{job_id}/events", timeout=timeout) as stream:
+        for line in stream.iter_lines():
+            if line.startswith("event: "):
+                kind = line[len("event: ") :]
+            elif line.startswith("data: "):
+                events.append((kind, json.loads(line[len("data: ") :])))
+    return events
