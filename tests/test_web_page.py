@@ -1,0 +1,133 @@
+"""The drawing page in a real browser: Playwright driving the system's chromium (never
+``playwright install``; ``.ci/run`` installs Debian's chromium when it is missing).
+
+Draw three strokes with the mouse, complete, watch preview frames arrive, accept, draw a
+region box, complete again, accept, download the SVG and read it back.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from web_server import running_server
+
+from autosketch.examples import example_path
+from autosketch.svg import read_svg
+from autosketch.web.settings import ServerSettings
+
+CHROMIUM = "/usr/bin/chromium"
+# Headless chromium in a container: no sandbox (we are root), no GPU, nothing that calls home.
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run"]  # fmt: skip
+# A fast-preset completion takes seconds; a busy 2-core machine may need minutes.
+JOB_MS = 180_000
+# Set to a path to keep the page's screenshot there (how docs/web-app.png was made).
+SCREENSHOT_ENV = "AUTOSKETCH_WEB_SCREENSHOT"
+GROUP = re.compile(r'<g\b[^>]*data-autosketch="generated"[^>]*>.*?</g>', flags=re.S)
+
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(
+        not Path(CHROMIUM).exists(), reason=f"needs Debian's chromium at {CHROMIUM} (.ci/run installs it)"
+    ),
+]
+
+
+@pytest.fixture(scope="module")
+def page():
+    from playwright.sync_api import sync_playwright
+
+    with running_server(ServerSettings(workers=1, queue=2)) as url, sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_context(accept_downloads=True, viewport={"width": 1100, "height": 780}).new_page()
+        errors: list[str] = []
+        tab.on("pageerror", lambda exc: errors.append(str(exc)))
+        tab.goto(url)
+        yield tab
+        browser.close()
+        assert not errors, f"the page raised: {errors}"
+
+
+def drag(page, points):
+    """Press, move through ``points`` (fractions of the surface), release."""
+    box = page.locator("#surface").bounding_box()
+    at = [(box["x"] + x * box["width"], box["y"] + y * box["height"]) for x, y in points]
+    page.mouse.move(*at[0])
+    page.mouse.down()
+    for x, y in at[1:]:
+        page.mouse.move(x, y, steps=8)
+    page.mouse.up()
+
+
+def count(page, selector):
+    return page.locator(selector).count()
+
+
+def complete_and_wait(page):
+    page.click("#complete")
+    page.wait_for_function("Number(document.getElementById('pending').dataset.frames) > 0", timeout=JOB_MS)
+    page.wait_for_selector("#result:not([hidden])", timeout=JOB_MS)
+    assert count(page, "#pending path") > 0
+    return count(page, "#pending path")
+
+
+def test_draw_complete_accept_region_complete_again_and_download(page, tmp_path):
+    drag(page, [(0.2, 0.85), (0.2, 0.6)])
+    drag(page, [(0.2, 0.6), (0.45, 0.6)])
+    drag(page, [(0.45, 0.6), (0.45, 0.85), (0.2, 0.85)])
+    drag(page, [(0.6, 0.9), (0.7, 0.9)])  # a fourth stroke, then erased whole
+    page.keyboard.press("e")
+    drag(page, [(0.65, 0.9), (0.65, 0.9)])
+    page.keyboard.press("p")
+    assert count(page, "#drawing > path") == 3
+    drawn = [
+        item["markup"]
+        for item in json.loads(page.evaluate("localStorage.getItem('autosketch.drawing.v1')"))["doc"]["items"]
+    ]
+
+    page.fill("#prompt", "a house with a tree and the sun")
+    first = complete_and_wait(page)
+    assert page.inner_text("#style").strip()  # stage 1a's description of the drawn strokes
+    page.click("#accept")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 1 and count(page, "#pending path") == 0
+
+    page.click("#tool-region")
+    drag(page, [(0.55, 0.1), (0.95, 0.5)])
+    assert "Region: " in page.inner_text("#hint") and "none" not in page.inner_text("#hint")
+    second = complete_and_wait(page)
+    if os.environ.get(SCREENSHOT_ENV):
+        page.screenshot(path=os.environ[SCREENSHOT_ENV])
+    page.keyboard.press("a")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 2
+
+    page.keyboard.press("Control+z")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 1
+    page.keyboard.press("Control+Shift+z")
+    page.reload()  # the drawing survives a reload
+    assert count(page, "#drawing > path") == 3 and count(page, "#drawing > g[data-autosketch='generated']") == 2
+    assert not page.is_visible("#result")
+
+    with page.expect_download() as download:
+        page.click("#download-svg")
+    saved = tmp_path / "sketch.svg"
+    shutil.copy(download.value.path(), saved)
+    text = saved.read_text()
+    assert all(markup in text for markup in drawn)  # the drawn strokes verbatim
+    assert len(GROUP.findall(text)) == 2  # one generated group per accepted completion
+    sketch = read_svg(saved)
+    assert len(sketch.input_strokes) == 3 and len(sketch.generated_strokes) == first + second
+
+
+def test_an_svg_loads_by_the_file_picker_through_the_servers_gate(page, tmp_path):
+    page.set_input_files("#load", str(example_path("house")))
+    page.wait_for_function("document.querySelectorAll('#drawing > path').length === 7", timeout=30_000)
+    broken = tmp_path / "broken.svg"
+    broken.write_text("<svg")
+    page.set_input_files("#load", str(broken))
+    page.wait_for_selector("#error:not([hidden])")
+    assert "malformed XML" in page.inner_text("#error") and count(page, "#drawing > path") == 7
