@@ -14,11 +14,11 @@ import shutil
 from pathlib import Path
 
 import pytest
-from web_server import running_server
 
 from autosketch.examples import example_path
 from autosketch.svg import read_svg
 from autosketch.web.settings import ServerSettings
+from web_server import running_server
 
 CHROMIUM = "/usr/bin/chromium"
 # Headless chromium in a container: no sandbox (we are root), no GPU, nothing that calls home.

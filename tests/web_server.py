@@ -4,18 +4,15 @@ from __future__ import annotations
 
 import socket
 import threading
-import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 import httpx
 import uvicorn
 
+from autosketch.bench.serve import wait_ready
 from autosketch.web.app import create_app
 from autosketch.web.settings import ServerSettings
-
-# A worker imports torch and warms up in ~5 s alone; on a busy 2-core machine far more.
-READY_SECONDS = 180
 
 
 @contextmanager
@@ -35,19 +32,6 @@ def running_server(settings: ServerSettings) -> Iterator[str]:
         server.should_exit = True
         thread.join(timeout=30)
         sock.close()
-
-
-def wait_ready(url: str, workers: int) -> None:
-    """Return once ``/api/health`` reports ``workers`` ready workers (bounded wait)."""
-    deadline = time.monotonic() + READY_SECONDS
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"{url}/api/health", timeout=5).json()["ready"] >= workers:
-                return
-        except httpx.HTTPError:
-            pass
-        time.sleep(0.2)
-    raise TimeoutError(f"the server at {url} had no {workers} ready workers in {READY_SECONDS} s")
 
 
 def read_events(url: str, job_id: str, timeout: float = 180) -> list[tuple[str, dict]]:

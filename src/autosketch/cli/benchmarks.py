@@ -55,6 +55,36 @@ def bench_complete_command(
     print_result(bench_complete(preset_name, guide=guide), "complete (bundled example)", as_json)
 
 
+@bench_app.command("serve")
+@reports_errors
+def bench_serve_command(
+    preset_name: str = typer.Option("fast", "--preset", help="paper, default or fast."),
+    repeats: int = typer.Option(3, "--repeats", help="Jobs through the app and CLI runs (medians)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+) -> None:
+    """The bundled example through autosketch serve and through the CLI: first preview, done, CLI time."""
+    from autosketch.bench.serve import bench_serve
+
+    print_result(bench_serve(preset_name, repeats=repeats), "serve vs complete (bundled example)", as_json)
+
+
+@bench_app.command("serve-load")
+@reports_errors
+def bench_serve_load_command(
+    jobs: int = typer.Option(20, "--jobs", help="Jobs submitted at once."),
+    workers: int = typer.Option(2, "--workers", help="The server's worker processes."),
+    queue: int = typer.Option(8, "--queue", help="The server's queue."),
+    iterations: int | None = typer.Option(None, "--iterations", help="Stage-1 steps per job (default: fast's)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+) -> None:
+    """Submit JOBS at once to autosketch serve: completed vs 429, /api/health throughout, peak memory."""
+    from autosketch.bench.serve import bench_serve_load
+
+    print_result(
+        bench_serve_load(jobs, workers=workers, queue=queue, iterations=iterations), "serve under load", as_json
+    )
+
+
 @bench_app.command("doodle")
 @reports_errors
 def bench_doodle_command(
