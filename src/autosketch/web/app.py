@@ -84,8 +84,9 @@ def create_app(settings: ServerSettings) -> FastAPI:
         return FileResponse(str(STATIC / "index.html"))
 
     @app.get("/api/health")
-    def health() -> dict[str, Any]:
-        """The server's state: workers ready and busy, jobs waiting, jobs held by status."""
+    async def health() -> dict[str, Any]:
+        """The server's state: workers ready and busy, jobs waiting, jobs held by status (answered on
+        the event loop, never queued behind requests in the thread pool)."""
         return {"status": "ok", "version": __version__, "preset": settings.preset, **pool.health(),
                 "jobs": board.counts()}  # fmt: skip
 

@@ -117,7 +117,7 @@ class _Slot:
     def __init__(self, pool: WorkerPool, number: int) -> None:
         self.pool = pool
         self.context = multiprocessing.get_context("spawn")  # no fork of a threaded server
-        self.stop = self.context.Event()
+        self.stop = self.context.RawValue("b", 0)  # 1: the running job should stop (shared memory, no lock)
         self.process: Any = None
         self.conn: Connection | None = None
         self.ready = False
@@ -184,7 +184,7 @@ class _Slot:
         while True:
             now = time.monotonic()
             if asked_at is None and (job.cancel_requested or now > deadline):
-                self.stop.set()
+                self.stop.value = 1
                 asked_at = now
             if asked_at is not None and now - asked_at > STOP_GRACE_S:
                 self.kill()

@@ -1,14 +1,13 @@
 """A worker process: builds the backends once, warms up, then runs jobs one at a time.
 
 It talks to its supervisor (``web.pool``) over a pipe: it sends ("ready", {}) once warm,
-then each job's events; it receives job specs. A shared event asks the running job to
+then each job's events; it receives job specs. A shared flag asks the running job to
 stop. A job's own failure is its "error" event; the process keeps serving.
 """
 
 from __future__ import annotations
 
 from multiprocessing.connection import Connection
-from multiprocessing.synchronize import Event
 from typing import Any
 
 from autosketch.errors import AutosketchError, one_line
@@ -18,8 +17,14 @@ from autosketch.errors import AutosketchError, one_line
 WARM_UP_ITERATIONS = 2
 
 
-def serve_jobs(conn: Connection, stop: Event, settings: dict[str, Any]) -> None:
-    """The process's main loop (``settings``: a ``ServerSettings``' fields); ends when the pipe closes."""
+def serve_jobs(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
+    """The process's main loop; ends when the pipe closes.
+
+    Args:
+        conn: the pipe to the supervisor.
+        stop: a shared byte (``multiprocessing.RawValue``): 1 asks the running job to stop.
+        settings: a ``ServerSettings``' fields.
+    """
     import torch
 
     from autosketch.backends import backend_configs
@@ -41,9 +46,9 @@ def serve_jobs(conn: Connection, stop: Event, settings: dict[str, Any]) -> None:
             spec = conn.recv()
         except EOFError:
             return
-        stop.clear()
+        stop.value = 0
         try:
-            run_job(spec, config.preset, backends, send, stop.is_set)
+            run_job(spec, config.preset, backends, send, lambda: bool(stop.value))
         except JobStopped:
             send("cancelled", {})
         except AutosketchError as exc:
