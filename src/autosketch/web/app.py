@@ -26,6 +26,7 @@ from autosketch.backends import backend_configs
 from autosketch.errors import AutosketchError, one_line
 from autosketch.pipeline import preset
 from autosketch.raster.preview import encode_png, render_sketch
+from autosketch.sketch import Sketch
 from autosketch.svg import svg_text
 from autosketch.web.board import Job, JobBoard
 from autosketch.web.body_limit import BodyLimit
@@ -148,7 +149,8 @@ def create_app(settings: ServerSettings) -> FastAPI:
     return app
 
 
-def _read(svg: str) -> Any:
+def _read(svg: str) -> Sketch:
+    """The page's SVG text as a ``Sketch``, or 422 with the reader's one-line reason."""
     try:
         return read_drawing(svg)
     except AutosketchError as exc:
