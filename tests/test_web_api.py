@@ -7,6 +7,7 @@ the fast preset at a few iterations.
 
 from __future__ import annotations
 
+import io
 import os
 import signal
 import threading
@@ -15,6 +16,7 @@ import time
 import httpx
 import pytest
 from fastapi.testclient import TestClient
+from PIL import Image
 from typer.testing import CliRunner
 
 from autosketch.cli import app as cli_app
@@ -144,7 +146,9 @@ def wait_final(url, job_id, timeout=180):
 
 @pytest.mark.slow
 def test_an_sse_stream_read_to_done_holds_previews_and_the_completed_svg(server):
-    events = read_events(server, submit(server, **QUICK))
+    job_id = submit(server, **QUICK)
+    assert httpx.get(f"{server}/api/jobs/{job_id}/progress.gif").status_code == 404  # not done yet
+    events = read_events(server, job_id)
     kinds = [kind for kind, _ in events]
     assert kinds[:2] == ["queued", "started"] and kinds[-1] == "done"
     assert "style" in kinds and "preview" in kinds and kinds.count("progress") >= QUICK["iterations"]
@@ -153,6 +157,8 @@ def test_an_sse_stream_read_to_done_holds_previews_and_the_completed_svg(server)
     assert done["svg"].replace(done["group"] + "\n", "", 1) == HOUSE  # the input verbatim plus one group
     assert len(read_svg(done["svg"].encode()).generated_strokes) == len(done["strokes"])
     assert done["report"]["config"]["stage1"]["iterations"] == QUICK["iterations"]
+    gif = Image.open(io.BytesIO(httpx.get(f"{server}/api/jobs/{job_id}/progress.gif").content))
+    assert gif.format == "GIF" and gif.n_frames == kinds.count("preview") + 1  # each preview, then the result
 
 
 @pytest.mark.slow

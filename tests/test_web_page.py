@@ -104,6 +104,9 @@ def test_draw_complete_accept_region_complete_again_and_download(page, tmp_path)
         page.screenshot(path=os.environ[SCREENSHOT_ENV])
     page.keyboard.press("a")
     assert count(page, "#drawing > g[data-autosketch='generated']") == 2
+    with page.expect_download() as animation:
+        page.click("#download-gif")
+    assert Path(animation.value.path()).read_bytes()[:6] == b"GIF89a"
 
     page.keyboard.press("Control+z")
     assert count(page, "#drawing > g[data-autosketch='generated']") == 1

@@ -36,17 +36,27 @@ class ProgressRecorder:
     def add(self, step: int, sketch: Sketch) -> None:
         """Record the sketch as it is at ``step``."""
         self.writer.write(self.folder / f"frame_{step:04d}.svg", svg_bytes(sketch), what="progress frame")
-        self.frames.append(render_sketch(sketch, GIF_SIZE, generated_color=HIGHLIGHT))
+        self.frames.append(gif_frame(sketch))
 
     def finish(self) -> Path | None:
         """Write the animated GIF of all frames; returns its path (None without frames)."""
-        from PIL import Image
-
         if not self.frames:
             return None
-        images = [Image.fromarray(np.round(f * 255).astype(np.uint8)) for f in self.frames]
-        buffer = io.BytesIO()
-        images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], duration=GIF_FRAME_MS, loop=0)
         path = self.folder / "progress.gif"
-        self.writer.write(path, buffer.getvalue(), what="progress animation")
+        self.writer.write(path, gif_bytes(self.frames), what="progress animation")
         return path
+
+
+def gif_frame(sketch: Sketch) -> np.ndarray:
+    """One frame of the animation: ``sketch`` at ``GIF_SIZE`` px, new strokes in red."""
+    return render_sketch(sketch, GIF_SIZE, generated_color=HIGHLIGHT)
+
+
+def gif_bytes(frames: list[np.ndarray]) -> bytes:
+    """An endlessly looping GIF of ``frames`` ((H, W, 3) floats in [0, 1]; at least one)."""
+    from PIL import Image
+
+    images = [Image.fromarray(np.round(f * 255).astype(np.uint8)) for f in frames]
+    buffer = io.BytesIO()
+    images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], duration=GIF_FRAME_MS, loop=0)
+    return buffer.getvalue()

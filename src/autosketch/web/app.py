@@ -124,6 +124,14 @@ def create_app(settings: ServerSettings) -> FastAPI:
         pool.cancel(job)
         return {"id": job.id, "status": job.status}
 
+    @app.get("/api/jobs/{job_id}/progress.gif", response_class=Response)
+    def animation(job_id: str) -> Response:
+        """The progress animation of a finished job: each preview frame, then the result (new strokes red)."""
+        gif = find(job_id).animation
+        if gif is None:
+            raise HTTPException(404, f"job {job_id!r} has no progress animation (it is not done)")
+        return Response(gif, media_type="image/gif")
+
     @app.get("/api/jobs/{job_id}/events")
     async def events(job_id: str, request: Request) -> StreamingResponse:
         """Server-Sent Events: queued, started, style, progress, preview, then done, error or cancelled."""

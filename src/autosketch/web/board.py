@@ -34,6 +34,7 @@ class Job:
     created: float = field(default_factory=time.monotonic)
     finished_at: float | None = None
     cancel_requested: bool = False
+    animation: bytes | None = None  # the progress GIF, once the job has made it
 
     @property
     def finished(self) -> bool:

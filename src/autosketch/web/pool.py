@@ -200,6 +200,9 @@ class _Slot:
                 return
             if kind == "cancelled":
                 return self._stopped(job)
+            if kind == "animation":
+                job.animation = data["gif"]
+                continue
             job.add(kind, data)
             if kind in ("done", "error"):
                 return

@@ -2,7 +2,8 @@
 
 Events sent (kind, data): "style" (the critic's description of the drawing's style, as
 soon as it is written), "progress" (stage, step, total, loss), "preview" (stage 1's new
-strokes so far), "done" (the completed SVG and its new group) and "cancelled".
+strokes so far), "animation" (the progress GIF's bytes: kept by the supervisor, not
+streamed), "done" (the completed SVG and its new group) and "cancelled".
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import Any
 from autosketch.backends import BackendConfigs
 from autosketch.critic.base import Critic, CritiqueRequest, Difference, StyleRequest
 from autosketch.pipeline import ProgressEvent, SketchPipeline
+from autosketch.progress import gif_bytes, gif_frame
 from autosketch.sketch import Sketch, Stroke
 from autosketch.svg import svg_text
 from autosketch.svg.write import GROUP_OPEN
@@ -84,6 +86,7 @@ def run_job(
     if pipeline.critic is not None:
         pipeline.critic = StyleReporter(pipeline.critic, lambda text: send("style", {"description": text}))
     sketch = read_drawing(request.svg)
+    frames = []
 
     def on_event(event: ProgressEvent) -> None:
         if stop():
@@ -91,8 +94,10 @@ def run_job(
         send("progress", {"stage": event.stage, "step": event.step, "total": event.total, "loss": event.loss})
         if event.preview is not None:
             send("preview", {"step": event.step, "total": event.total, "strokes": new_strokes(event.preview)})
+            frames.append(gif_frame(event.preview))
 
     result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region)
+    send("animation", {"gif": gif_bytes([*frames, gif_frame(result.sketch)])})
     written = svg_text(result.sketch)
     strokes = new_strokes(result.sketch)
     report = result.report

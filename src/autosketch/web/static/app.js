@@ -13,7 +13,7 @@ const surface = $("surface"), drawingLayer = $("drawing"), pendingLayer = $("pen
 // strokes ("stroke") and the generated groups accepted from the server, verbatim ("generated").
 let doc = { viewBox: [0, 0, 512, 512], items: [] };
 let undoStack = [], redoStack = [];
-let tool = "pen", region = null, seed = 0, job = null, result = null;
+let tool = "pen", region = null, seed = 0, job = null, result = null, lastJobId = null;
 
 function serialize(d = doc) {
   const [x, y, w, h] = d.viewBox;
@@ -205,6 +205,8 @@ async function complete() {
   on("preview", (d) => { job.frames += 1; pendingLayer.dataset.frames = job.frames; showStrokes(d.strokes); });
   on("done", (d) => {
     result = d;
+    lastJobId = job.id;
+    $("download-gif").disabled = false;
     showStrokes(d.strokes);
     finishJob(`${d.strokes.length} new strokes in ${d.seconds.toFixed(1)} s: Accept, Reject or Try another.`);
     $("result").hidden = false;
@@ -296,6 +298,11 @@ $("reject").onclick = reject;
 $("another").onclick = another;
 $("download-svg").onclick = () => download(new Blob([serialize()], { type: "image/svg+xml" }), "sketch.svg");
 $("download-png").onclick = downloadPng;
+$("download-gif").onclick = async () => {
+  const response = await fetch(`/api/jobs/${lastJobId}/progress.gif`);
+  if (!response.ok) { fail((await response.json()).detail); return; }
+  download(await response.blob(), "progress.gif");
+};
 $("load").onchange = (e) => { if (e.target.files[0]) loadFile(e.target.files[0]); e.target.value = ""; };
 $("prompt").addEventListener("input", save);
 surface.addEventListener("dragover", (e) => { e.preventDefault(); surface.classList.add("dropping"); });
