@@ -121,6 +121,12 @@ def test_serve_refuses_a_bad_backend_name_in_one_line():
     assert "unknown guide 'bogus'" in result.output and "Traceback" not in result.output
 
 
+def test_serve_without_the_web_extra_says_what_to_install(hide_package):
+    hide_package("uvicorn")
+    result = CliRunner().invoke(cli_app, ["serve"])
+    assert result.exit_code == 2 and "pip install -e '.[web]'" in result.output
+
+
 @pytest.fixture(scope="module")
 def server():
     """A real server: one worker, a queue of one."""

@@ -65,7 +65,11 @@ def served(*options: str, workers: int = 1) -> Iterator[tuple[str, int]]:
         yield url, process.pid
     finally:
         process.terminate()
-        process.wait(timeout=30)
+        try:
+            process.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
 
 
 def timed_job(url: str, body: dict[str, Any]) -> dict[str, float]:
