@@ -20,6 +20,7 @@ def serve(
     guide: str = typer.Option("auto", "--guide", help="Guide of every job: auto, doodle or clipart (offline)..."),
     critic: str = typer.Option("analytic", "--critic", help="analytic (offline), openai:MODEL, gemini:MODEL or none."),
     workers: int = typer.Option(1, "--workers", help="Worker processes (jobs run at once)."),
+    threads: int = typer.Option(1, "--threads", help="torch CPU threads of each worker (see docs/web.md)."),
     queue: int = typer.Option(8, "--queue", help="Jobs that may wait; one more is refused (HTTP 429)."),
 ) -> None:
     """Serve the drawing page and the job API (docs at /docs); Ctrl-C stops it."""
@@ -36,7 +37,7 @@ def serve(
         ) from None
     check_range("--port", port, 1, 65535)
     application = create_app(ServerSettings(preset=preset_name, guide=guide, critic=critic, workers=workers,
-                                            queue=queue))  # fmt: skip
+                                            threads=threads, queue=queue))  # fmt: skip
     if host not in LOCAL_HOSTS:
         typer.echo(f"warning: serving on {host}: anyone who can reach it can use this server (no login)", err=True)
     typer.echo(f"autosketch serve: http://{host}:{port}/ (API docs at /docs)")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 from autosketch.errors import InputError
@@ -29,6 +28,13 @@ PREVIEW_EVERY = 5
 # Most worker processes and queued jobs: each worker holds a warm pipeline (~0.5 GB).
 MAX_WORKERS = 32
 MAX_QUEUE = 1000
+# torch CPU threads per worker. On the 2-core reference machine, busy with other work (load
+# ~5), a warm fast run of the bundled example gave its first preview in 0.26-0.30 s and
+# finished in 3.3 s with one thread, against 0.45-5.9 s and 7-46 s with two: stage 1's many
+# small ops gain little from intra-op threads and lose much when a thread is descheduled.
+# One thread a worker also leaves the other cores to the other workers and the server.
+DEFAULT_THREADS = 1
+MAX_THREADS = 256
 
 
 @dataclass(frozen=True)
@@ -39,6 +45,7 @@ class ServerSettings:
         preset: the completion preset every job starts from ("fast" is interactive).
         guide, critic, loss: the backends by name, as for ``autosketch complete``.
         workers: worker processes, each running one job at a time.
+        threads: torch CPU threads of each worker.
         queue: jobs that may wait for a worker; one more is refused with 429.
         job_seconds: a job's wall-clock limit.
         result_seconds: how long a finished job stays fetchable.
@@ -51,6 +58,7 @@ class ServerSettings:
     critic: str = "analytic"
     loss: str = "pixel"
     workers: int = 1
+    threads: int = DEFAULT_THREADS
     queue: int = 8
     job_seconds: float = JOB_SECONDS
     result_seconds: float = RESULT_SECONDS
@@ -58,12 +66,8 @@ class ServerSettings:
 
     def __post_init__(self) -> None:
         check_range("workers", self.workers, 1, MAX_WORKERS)
+        check_range("threads", self.threads, 1, MAX_THREADS)
         check_range("queue", self.queue, 0, MAX_QUEUE)
         for name in ("job_seconds", "result_seconds"):
             if not getattr(self, name) > 0:
                 raise InputError(f"{name} must be a positive number of seconds, got {getattr(self, name)!r}")
-
-    @property
-    def threads_per_worker(self) -> int:
-        """torch CPU threads for each worker: the cores shared out, at least one."""
-        return max(1, (os.cpu_count() or 1) // self.workers)

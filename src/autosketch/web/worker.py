@@ -32,7 +32,7 @@ def serve_jobs(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
     from autosketch.web.settings import ServerSettings
 
     config = ServerSettings(**settings)
-    torch.set_num_threads(config.threads_per_worker)
+    torch.set_num_threads(config.threads)
     backends = backend_configs(config.guide, config.critic, config.loss)
     if config.warm_up:
         _warm_up(config.preset, backends)
