@@ -90,30 +90,39 @@ def timed_job(url: str, body: dict[str, Any]) -> dict[str, float]:
     return {"first_preview_s": first if first is not None else float("nan"), "done_s": time.perf_counter() - started}
 
 
-def timed_cli(example: str, preset_name: str) -> dict[str, float]:
-    """``autosketch complete`` of the example: wall seconds, and the pipeline's own (its report)."""
+def timed_cli(example: str, preset_name: str, threads: int) -> dict[str, float]:
+    """``autosketch complete`` of the example on ``threads`` torch threads (OMP_NUM_THREADS):
+    wall seconds, the pipeline's own (its report) and the threads it ran on."""
     with tempfile.TemporaryDirectory() as folder:
         out, report = Path(folder) / "out.svg", Path(folder) / "report.json"
         command = [sys.executable, "-m", "autosketch", "complete", str(example_path(example)), "-p",
                    example_prompt(example), "-o", str(out), "--report", str(report), "--preset", preset_name, "-q"]  # fmt: skip
         started = time.perf_counter()
-        subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(
+            command, check=True, stdout=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(threads)}
+        )
         wall = time.perf_counter() - started
-        return {"wall_s": wall, "pipeline_s": json.loads(report.read_text())["timings_s"]["total"]}
+        facts = json.loads(report.read_text())
+        return {"wall_s": wall, "pipeline_s": facts["timings_s"]["total"], "threads": facts["machine"]["threads"]}
 
 
-def bench_serve(preset_name: str = "fast", *, example: str = "house", repeats: int = 3) -> dict[str, Any]:
-    """The example through the app (one warm worker) and through the CLI, medians of ``repeats``."""
+def bench_serve(
+    preset_name: str = "fast", *, example: str = "house", repeats: int = 3, threads: int = 1
+) -> dict[str, Any]:
+    """The example through the app (one warm worker) and through the CLI, both on ``threads``
+    torch threads; medians of ``repeats``."""
     body = {"svg": example_path(example).read_text(), "prompt": example_prompt(example)}
-    with served("--preset", preset_name) as (url, _):
+    with served("--preset", preset_name, "--threads", str(threads)) as (url, _):
         app = [timed_job(url, body) for _ in range(repeats)]
-    cli = [timed_cli(example, preset_name) for _ in range(repeats)]
+    cli = [timed_cli(example, preset_name, threads) for _ in range(repeats)]
     median = {key: statistics.median(run[key] for run in app) for key in app[0]}
     cli_median = {key: statistics.median(run[key] for run in cli) for key in cli[0]}
     return {
         "preset": preset_name,
         "example": example,
         "repeats": repeats,
+        "threads": threads,
+        "cli_threads": cli[0]["threads"],
         "app_first_preview_s": round(median["first_preview_s"], 2),
         "app_done_s": round(median["done_s"], 2),
         "cli_wall_s": round(cli_median["wall_s"], 2),

@@ -60,12 +60,14 @@ def bench_complete_command(
 def bench_serve_command(
     preset_name: str = typer.Option("fast", "--preset", help="paper, default or fast."),
     repeats: int = typer.Option(3, "--repeats", help="Jobs through the app and CLI runs (medians)."),
+    threads: int = typer.Option(1, "--threads", help="torch threads of the server's worker and of the CLI."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
 ) -> None:
     """The bundled example through autosketch serve and through the CLI: first preview, done, CLI time."""
     from autosketch.bench.serve import bench_serve
 
-    print_result(bench_serve(preset_name, repeats=repeats), "serve vs complete (bundled example)", as_json)
+    result = bench_serve(preset_name, repeats=repeats, threads=threads)
+    print_result(result, "serve vs complete (bundled example)", as_json)
 
 
 @bench_app.command("serve-load")
