@@ -35,6 +35,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("executor",),  # worker processes: a local pool or Ray tasks (errors only)
     ("eval",),
     ("batch",),  # autosketch batch: eval's scores, the executor
+    ("web",),  # autosketch serve: the app over the front door
     ("cli", "__main__"),
 )
 # Where the sandbox child starts (``adjust.sandbox.BOOT``); ``autosketch`` and
