@@ -130,7 +130,7 @@ def test_a_custom_fit_is_applied_to_each_candidate_image(scene):
     assert seen == [((3, SIZE, SIZE), (3, 4, 2))] * 4
 
 
-def test_the_score_rewards_the_guides_line_and_penalises_redraw_and_a_foreign_style(scene):
+def test_the_score_rewards_the_guides_line_and_penalises_redraw_then_a_foreign_style(scene):
     vertical, maps, _ = scene
     base = Sketch(ViewBox(0, 0, SIZE, SIZE), [vertical])
     canvas = CanvasTransform.fit(base.viewbox, SIZE)
@@ -146,9 +146,12 @@ def test_the_score_rewards_the_guides_line_and_penalises_redraw_and_a_foreign_st
     assert on_guide.guide_f1 > 0.8 and on_guide.redraw == 0.0 and on_guide.style_distance < 0.05
     assert elsewhere.guide_f1 < 0.2
     assert redrawn.redraw > 0.3 and redrawn.score < on_guide.score
-    assert thick.style_distance > 0.2 and thick.score < on_guide.score  # a quarter of log(8 / 2.5)
+    assert thick.style_distance > 0.2  # a quarter of log(8 / 2.5)
     assert score() == CandidateScore(0.0, 0.0, 0.0)
     assert ranked([elsewhere, on_guide, redrawn]) == [1, 2, 0]
+    # The style distance breaks a tie in the shares.
+    tied = CandidateScore(on_guide.guide_f1, 0.0, thick.style_distance)
+    assert ranked([tied, on_guide]) == [1, 0]
 
 
 @pytest.fixture(scope="module")

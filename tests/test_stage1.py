@@ -53,6 +53,16 @@ def test_pixel_losses_match_finite_differences():
     assert torch.autograd.gradcheck(lambda r: L.ssim_loss(r, target, window=5), (raster,))
 
 
+def test_a_batch_loss_is_the_mean_of_its_images_and_cached_target_moments_change_nothing():
+    torch.manual_seed(0)
+    batch, target = torch.rand(3, 1, 24, 24), torch.rand(1, 1, 24, 24)
+    for loss in (L.multiscale_l2, L.ssim_loss):
+        each = [loss(batch[i : i + 1], target) for i in range(3)]
+        assert loss(batch, target).item() == pytest.approx(float(torch.stack(each).mean()), rel=1e-5)
+    cached = L.ssim_loss(batch, target, moments=L.target_moments(target))
+    assert cached.item() == pytest.approx(L.ssim_loss(batch, target).item(), rel=1e-6)
+
+
 def test_ssim_is_zero_for_identical_images_and_grows_with_difference():
     image = torch.rand(1, 1, 32, 32)
     assert L.ssim_loss(image, image).item() == pytest.approx(0.0, abs=1e-5)

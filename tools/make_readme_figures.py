@@ -7,7 +7,9 @@
   doodle guide): each bundled example, its completion as ``--preview`` draws it (new
   strokes in red) and the output SVG as it is;
 - ``docs/jittery-input.png`` (when the bench is there): the same prompt on the bench's
-  ``qd_house`` partial and on its jittery variant.
+  ``qd_house`` partial and on its jittery variant;
+- ``docs/blank-canvas.png``: text to sketch, ``--blank 512x512`` with a ``--style``, the
+  output SVG as it is.
 
 Each completion is ``autosketch complete``'s with its defaults: the default preset and
 seed, the auto guide (offline: doodle or clip-art, ``pip install -e '.[clipart]'``) and
@@ -21,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from autosketch import read_svg
+from autosketch import blank_svg, read_svg
 from autosketch.examples import example_path, example_prompt
 from autosketch.pipeline import SketchPipeline
 from autosketch.raster.preview import encode_png, render_sketch
@@ -34,10 +36,17 @@ GAP_GREY = 0.85
 HOUSE_PANEL_PX = 384
 JITTER_PANEL_PX = 320
 JITTER_PROMPT = "a house and a tree"
+BLANK_PROMPT, BLANK_STYLE, BLANK_SIZE = "a cat sitting on a mat", "thin grey pencil, 1.5 px", 512
 
 
-def complete(sketch: Sketch, prompt: str) -> Sketch:
-    return SketchPipeline.from_names()(sketch, prompt).sketch
+def complete(sketch: Sketch, prompt: str, style: str | None = None) -> Sketch:
+    return SketchPipeline.from_names()(sketch, prompt, style=style).sketch
+
+
+def blank_figure() -> None:
+    """``docs/blank-canvas.png``: the prompt alone, drawn on a blank canvas in a given style."""
+    done = complete(blank_svg(BLANK_SIZE, BLANK_SIZE), BLANK_PROMPT, BLANK_STYLE)
+    (DOCS / "blank-canvas.png").write_bytes(encode_png(render_sketch(done, HOUSE_PANEL_PX)))
 
 
 def side_by_side(panels: list[np.ndarray], gap: int) -> np.ndarray:
@@ -69,6 +78,7 @@ def main(bench: Path) -> None:
             for path in (case / "partial.svg", case / "variants" / "partial_jittery.svg")
         ]
         (DOCS / "jittery-input.png").write_bytes(encode_png(side_by_side(panels, 10)))
+    blank_figure()
 
 
 if __name__ == "__main__":

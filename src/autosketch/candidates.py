@@ -1,9 +1,9 @@
 """Ranking candidate completions (``--candidates K``): which of K seeds' results is best.
 
-A candidate's score, higher is better, is three numbers on the optimisation canvas, each
-a share in [0, 1] or, for the style, a log-ratio distance of about that size:
+A candidate's score, higher is better, is two shares in [0, 1] measured on the
+optimisation canvas; the style distance breaks ties:
 
-    score = guide_f1 - redraw - style_distance
+    score = guide_f1 - redraw      (then the lower style_distance)
 
 - ``guide_f1``: F1 of the candidate's new ink against the guide's new ink (``maps.new_ink``,
   what stage 1 was asked to draw), a pixel counting as a hit within GUIDE_HIT_FRAC of the
@@ -14,8 +14,12 @@ a share in [0, 1] or, for the style, a log-ratio distance of about that size:
 - ``style_distance``: ``measure.stats.style_distance`` between the new strokes and the
   input's (width, darkness, wobble, cornerness): does it look like the user's hand?
 
-All three are weighted alike: none is a fit to the bench; each is a penalty of the same
-kind (a share of the ink done wrong).
+The two shares weigh alike: each is a share of the ink done wrong (missing or stray,
+or drawn over the user's). The style distance is not added to them: every candidate has
+had stage 2, which gives it the input's style, and what distance is left between
+candidates is mostly the noise of medians over a few strokes (wobble and cornerness of
+one or two strokes). Added with a weight of one, it decided most rankings on the bench
+and picked the candidate furthest from the held-out strokes in three of 13 cases.
 """
 
 from __future__ import annotations
@@ -47,7 +51,7 @@ class CandidateScore:
 
     @property
     def score(self) -> float:
-        return self.guide_f1 - self.redraw - self.style_distance
+        return self.guide_f1 - self.redraw
 
     def as_dict(self) -> dict[str, float]:
         return {
@@ -87,5 +91,5 @@ def score_candidate(completed: Sketch, base: Sketch, maps: CompletionMaps, canva
 
 
 def ranked(scores: list[CandidateScore]) -> list[int]:
-    """Candidate indices, best first (ties keep seed order)."""
-    return sorted(range(len(scores)), key=lambda i: -scores[i].score)
+    """Candidate indices, best first: by score, then by style distance (then seed order)."""
+    return sorted(range(len(scores)), key=lambda i: (-scores[i].score, scores[i].style_distance))

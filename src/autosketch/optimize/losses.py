@@ -54,23 +54,47 @@ def _gaussian_taps(size: int, sigma: float, device, dtype) -> torch.Tensor:
     return g / g.sum()
 
 
-def ssim_loss(raster: torch.Tensor, target: torch.Tensor, window: int = 11, sigma: float = 1.5) -> torch.Tensor:
+def _blur(channels: torch.Tensor, window: int, sigma: float) -> torch.Tensor:
+    """Gaussian blur of each channel. channels: (B, C, H, W) -> (B, C, H, W), edges replicated.
+
+    The channels are blurred together by one depthwise convolution, the window split into
+    two 1-D passes (a batch of one-channel convolutions is ~50x slower on CPU).
+    """
+    c = channels.shape[1]
+    taps = _gaussian_taps(window, sigma, channels.device, channels.dtype)
+    pad = window // 2
+    padded = F.pad(channels, (pad, pad, pad, pad), mode="replicate")
+    rows = F.conv2d(padded, taps.view(1, 1, 1, window).expand(c, 1, 1, window), groups=c)
+    return F.conv2d(rows, taps.view(1, 1, window, 1).expand(c, 1, window, 1), groups=c)
+
+
+def target_moments(target: torch.Tensor, window: int = 11, sigma: float = 1.5) -> torch.Tensor:
+    """The target's local mean and mean square for ``ssim_loss``, computed once for a fixed
+    target: (1, 1, H, W) -> (1, 2, H, W)."""
+    y = target[:, 0]
+    return _blur(torch.stack([y, y * y], dim=1), window, sigma)
+
+
+def ssim_loss(
+    raster: torch.Tensor,
+    target: torch.Tensor,
+    window: int = 11,
+    sigma: float = 1.5,
+    moments: torch.Tensor | None = None,
+) -> torch.Tensor:
     """1 - mean SSIM with a Gaussian window, in [0, 1].
 
     raster: (B, 1, H, W), target: (1, 1, H, W) or (B, 1, H, W) -> scalar (mean over B).
-
-    The five local moments are blurred together as the channels of one depthwise
-    convolution, with the window split into two 1-D passes (a batch of one-channel
-    convolutions is ~50x slower on CPU).
+    moments: ``target_moments(target, window, sigma)`` when the target is fixed (stage 1
+    calls this every step against one target); None computes them here.
     """
-    taps = _gaussian_taps(window, sigma, raster.device, raster.dtype)
-    pad = window // 2
     x, y = raster[:, 0], target.expand_as(raster)[:, 0]
-    moments = torch.stack([x, y, x * x, y * y, x * y], dim=1)  # (B, 5, H, W)
-    moments = F.pad(moments, (pad, pad, pad, pad), mode="replicate")
-    moments = F.conv2d(moments, taps.view(1, 1, 1, window).expand(5, 1, 1, window), groups=5)
-    blurred = F.conv2d(moments, taps.view(1, 1, window, 1).expand(5, 1, window, 1), groups=5)
-    mu_x, mu_y, xx, yy, xy = blurred.unbind(dim=1)
+    mu_y, yy = (
+        (moments if moments is not None else target_moments(target, window, sigma))
+        .expand(raster.shape[0], 2, *raster.shape[2:])
+        .unbind(dim=1)
+    )
+    mu_x, xx, xy = _blur(torch.stack([x, x * x, x * y], dim=1), window, sigma).unbind(dim=1)
     var_x, var_y, cov = xx - mu_x**2, yy - mu_y**2, xy - mu_x * mu_y
     ssim = ((2 * mu_x * mu_y + _SSIM_C1) * (2 * cov + _SSIM_C2)) / (
         (mu_x**2 + mu_y**2 + _SSIM_C1) * (var_x + var_y + _SSIM_C2)

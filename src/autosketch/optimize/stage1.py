@@ -119,6 +119,7 @@ class PixelLoss:
     def __init__(self, maps: CompletionMaps, config: Stage1Config) -> None:
         self.config = config
         self.target = torch.from_numpy(maps.target)[None, None]
+        self.target_moments = L.target_moments(self.target)
         self.distance_to_guide = torch.from_numpy(maps.distance_to_guide)
         self.pull_scale = config.guide_pull_scale_frac * max(maps.target.shape)
 
@@ -130,7 +131,7 @@ class PixelLoss:
         samples = L.bezier_samples(points, c.samples_per_stroke)
         parts = {
             "l2": c.weight_l2 * L.multiscale_l2(dark, self.target),
-            "ssim": c.weight_ssim * L.ssim_loss(dark, self.target),
+            "ssim": c.weight_ssim * L.ssim_loss(dark, self.target, moments=self.target_moments),
             "guide_pull": c.weight_guide_pull * L.guide_pull(samples, self.distance_to_guide, self.pull_scale),
         }
         total = cast(torch.Tensor, sum(parts.values()))  # three tensors: never the empty sum's 0
