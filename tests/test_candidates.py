@@ -10,20 +10,19 @@ import pytest
 import torch
 from typer.testing import CliRunner
 
-from autosketch import Stroke, ViewBox
+from autosketch import ViewBox
 from autosketch.candidates import CandidateScore, ranked, score_candidate
 from autosketch.cli import app
 from autosketch.errors import InputError
 from autosketch.eval.summary import candidate_ranking
 from autosketch.examples import example_path, example_prompt
 from autosketch.optimize import stage1 as S
-from autosketch.optimize.maps import completion_maps
 from autosketch.pipeline import SketchPipeline
-from autosketch.raster import CanvasTransform, StrokeBatch, rasterize, rasterize_images, render_strokes
+from autosketch.raster import CanvasTransform, StrokeBatch, rasterize, rasterize_images
 from autosketch.sketch import Sketch
 from autosketch.svg import read_svg
+from line_scene import SIZE, line, line_scene
 
-SIZE = 96
 HOUSE = example_path("house")
 PROMPT = example_prompt("house")
 
@@ -74,22 +73,9 @@ def test_bad_image_indices_are_refused():
         rasterize_images(batch, torch.tensor([0, 1, 2]), 2, SIZE, SIZE)
 
 
-def _render(strokes):
-    return render_strokes(strokes, CanvasTransform.fit(ViewBox(0, 0, SIZE, SIZE), SIZE))
-
-
-def _line(points, width=2.5):
-    return Stroke.from_polyline(np.asarray(points, float), width=width)
-
-
 @pytest.fixture(scope="module")
 def scene():
-    """Input: a vertical line; guide: it plus a horizontal line touching it."""
-    vertical = _line([[30, 10], [30, 86]])
-    input_render = _render([vertical])
-    guide = _render([vertical, _line([[34, 50], [86, 50]])])
-    maps = completion_maps(guide, input_render, input_centerlines=vertical.resample(0.5), input_half_width_px=1.25)
-    return vertical, maps, torch.from_numpy(input_render.transpose(2, 0, 1).copy())
+    return line_scene()
 
 
 def test_each_candidate_is_the_run_of_its_seed_alone(scene):
@@ -139,10 +125,10 @@ def test_the_score_rewards_the_guides_line_and_penalises_redraw_then_a_foreign_s
         done = base.with_generated(strokes)
         return score_candidate(done, base, maps, canvas)
 
-    on_guide = score(_line([[36, 50], [84, 50]]))
-    elsewhere = score(_line([[40, 80], [88, 80]]))
-    redrawn = score(_line([[30, 12], [30, 84]]), _line([[36, 50], [84, 50]]))
-    thick = score(_line([[36, 50], [84, 50]], width=8.0))
+    on_guide = score(line([[36, 50], [84, 50]]))
+    elsewhere = score(line([[40, 80], [88, 80]]))
+    redrawn = score(line([[30, 12], [30, 84]]), line([[36, 50], [84, 50]]))
+    thick = score(line([[36, 50], [84, 50]], width=8.0))
     assert on_guide.guide_f1 > 0.8 and on_guide.redraw == 0.0 and on_guide.style_distance < 0.05
     assert elsewhere.guide_f1 < 0.2
     assert redrawn.redraw > 0.3 and redrawn.score < on_guide.score

@@ -4,39 +4,26 @@ import numpy as np
 import pytest
 import torch
 
-from autosketch import Stroke, ViewBox
+from autosketch import ViewBox
 from autosketch.errors import InputError
 from autosketch.optimize import losses as L
 from autosketch.optimize.maps import completion_maps
 from autosketch.optimize.stage1 import Stage1Config, drop_dead_strokes, initial_points, optimize_strokes
-from autosketch.raster import CanvasTransform, StrokeBatch, render_strokes
-
-SIZE = 96
-
-
-def _render(strokes):
-    return render_strokes(strokes, CanvasTransform.fit(ViewBox(0, 0, SIZE, SIZE), SIZE))
-
-
-def _line(points, width=2.5):
-    return Stroke.from_polyline(np.asarray(points, float), width=width)
+from autosketch.raster import StrokeBatch
+from line_scene import SIZE, line, line_scene, render_lines
 
 
 @pytest.fixture(scope="module")
 def scene():
-    """Input: a vertical line; guide: that line plus a horizontal line touching it."""
-    vertical = _line([[30, 10], [30, 86]])
-    horizontal = _line([[34, 50], [86, 50]])
-    input_render = _render([vertical])
-    guide = _render([vertical, horizontal])
-    maps = completion_maps(guide, input_render, input_centerlines=vertical.resample(0.5), input_half_width_px=1.25)
-    return maps, torch.from_numpy(input_render.transpose(2, 0, 1).copy())
+    _, maps, background = line_scene()
+    return maps, background
 
 
 def test_maps_separate_new_ink_from_the_inputs_own():
     maps, _ = (
         completion_maps(
-            _render([_line([[30, 10], [30, 86]]), _line([[34, 50], [86, 50]])]), _render([_line([[30, 10], [30, 86]])])
+            render_lines([line([[30, 10], [30, 86]]), line([[34, 50], [86, 50]])]),
+            render_lines([line([[30, 10], [30, 86]])]),
         ),
         None,
     )
@@ -102,7 +89,7 @@ def test_importance_init_starts_on_the_new_ink_and_uniform_does_not(scene):
 
 
 def test_a_guide_without_new_ink_is_a_clear_error():
-    same = _render([_line([[30, 10], [30, 86]])])
+    same = render_lines([line([[30, 10], [30, 86]])])
     with pytest.raises(InputError, match="nothing to add"):
         initial_points(completion_maps(same, same), Stage1Config())
 
@@ -117,9 +104,9 @@ def _redraw_share(batch, maps, tolerance_px):
 def test_optimisation_draws_new_lines_and_the_penalty_keeps_them_off_the_input():
     # The guide redraws the input's line 3 px to the right (as generated guides do), and
     # adds a new line that runs up to it: without the penalty, strokes re-trace the input.
-    vertical = _line([[30, 10], [30, 86]])
-    input_render = _render([vertical])
-    guide = _render([_line([[33, 10], [33, 86]]), _line([[36, 50], [86, 50]])])
+    vertical = line([[30, 10], [30, 86]])
+    input_render = render_lines([vertical])
+    guide = render_lines([line([[33, 10], [33, 86]]), line([[36, 50], [86, 50]])])
     maps = completion_maps(
         guide, input_render, input_centerlines=vertical.resample(0.5), input_half_width_px=1.25, clearance_px=1.0
     )
@@ -189,9 +176,9 @@ def test_bad_config_values_are_named(changes, message):
 
 
 def test_input_unaware_maps_fit_the_whole_guide_for_the_diffsketcher_baseline():
-    vertical = _line([[30, 10], [30, 86]])
-    input_render = _render([vertical])
-    guide = _render([_line([[33, 10], [33, 86]]), _line([[36, 50], [86, 50]])])
+    vertical = line([[30, 10], [30, 86]])
+    input_render = render_lines([vertical])
+    guide = render_lines([line([[33, 10], [33, 86]]), line([[36, 50], [86, 50]])])
     aware = completion_maps(guide, input_render)
     unaware = completion_maps(guide, input_render, input_aware=False)
     assert aware.new_ink[40, 33] == 0.0 and unaware.new_ink[40, 33] > 0.5  # the guide's copy of the input
@@ -202,7 +189,7 @@ def test_line_half_width_reads_the_width_of_the_guides_lines():
     from autosketch.optimize.maps import darkness, line_half_width
 
     for width in (3.0, 8.0, 12.0):
-        ink = darkness(_render([_line([[10, 20], [86, 20]], width), _line([[10, 40], [60, 90]], width)]))
+        ink = darkness(render_lines([line([[10, 20], [86, 20]], width), line([[10, 40], [60, 90]], width)]))
         assert line_half_width(ink, 0.25) == pytest.approx(width / 2, abs=0.75), width
     assert line_half_width(np.zeros((8, 8), np.float32), 0.25) == 0.0
 
@@ -210,23 +197,23 @@ def test_line_half_width_reads_the_width_of_the_guides_lines():
 def test_thinned_ink_pares_thick_lines_to_the_stroke_width_and_leaves_thin_ones():
     from autosketch.optimize.maps import darkness, line_half_width, thinned_ink
 
-    thick = darkness(_render([_line([[10, 30], [86, 30]], 9.0), _line([[20, 40], [70, 90]], 9.0)]))
+    thick = darkness(render_lines([line([[10, 30], [86, 30]], 9.0), line([[20, 40], [70, 90]], 9.0)]))
     thin = thinned_ink(thick, 2.5, 0.25)
     assert line_half_width(thin, 0.25) == pytest.approx(1.25, abs=0.75)
     assert thin[30, 50] == pytest.approx(thick[30, 50])  # the centre line keeps its ink
     assert thin[27, 50] == 0.0 and thick[27, 50] > 0.5  # the flanks are gone
     assert (thin > 0.25).any(axis=1)[[30, 60]].all()  # both lines are still there
-    narrow = darkness(_render([_line([[10, 30], [86, 30]], 3.0)]))
+    narrow = darkness(render_lines([line([[10, 30], [86, 30]], 3.0)]))
     assert thinned_ink(narrow, 2.5, 0.25) is narrow
 
 
 def test_maps_with_a_thick_guide_ask_for_one_thin_line_and_no_fringe_along_the_input():
     vertical, horizontal = [[30, 10], [30, 86]], [[40, 50], [86, 50]]
-    guide = _render([_line(vertical, 9.0), _line(horizontal, 9.0)])
-    input_line = _line(vertical, 2.0)
+    guide = render_lines([line(vertical, 9.0), line(horizontal, 9.0)])
+    input_line = line(vertical, 2.0)
     args = dict(input_centerlines=input_line.resample(0.5), input_half_width_px=1.0)
-    plain = completion_maps(guide, _render([input_line]), **args)
-    thinned = completion_maps(guide, _render([input_line]), line_width_px=2.0, **args)
+    plain = completion_maps(guide, render_lines([input_line]), **args)
+    thinned = completion_maps(guide, render_lines([input_line]), line_width_px=2.0, **args)
     # Without thinning, the guide's 9 px copy of the input line leaves 1.5 px fringes on
     # both sides of it (the clearance is 2 px past the input's own width).
     assert plain.new_ink[30, 25] > 0.25 and plain.new_ink[30, 34] > 0.25
@@ -255,8 +242,8 @@ def test_a_thin_input_under_a_thick_guide_gets_one_stroke_per_line_not_bundles(t
 
     box = ViewBox(0, 0, 200, 200)
     top, cross, down = [[40, 40], [160, 40]], [[30, 120], [170, 130]], [[100, 60], [110, 180]]
-    partial = Sketch(box, (_line(top, 1.2),))
-    guide = Sketch(box, tuple(_line(p, 12.0) for p in (top, cross, down)))  # the guide's lines 10x as wide
+    partial = Sketch(box, (line(top, 1.2),))
+    guide = Sketch(box, tuple(line(p, 12.0) for p in (top, cross, down)))  # the guide's lines 10x as wide
     (tmp_path / "guide.png").write_bytes(encode_png(render_sketch(guide, 256)))
     config = dataclasses.replace(preset("fast").with_overrides(thin_guide=thin_guide), seed=0, style_stage=False)
     done = SketchPipeline(ImageGuide(tmp_path / "guide.png"), config)(partial, "lines").sketch
@@ -284,8 +271,8 @@ def test_a_guide_drawn_slightly_off_the_input_does_not_ask_for_a_second_copy(tmp
 
     box = ViewBox(0, 0, 200, 200)
     top, down = [[40, 40], [160, 40]], [[100, 75], [100, 180]]
-    partial = Sketch(box, (_line(top, 1.5),))
-    guide = Sketch(box, (_line([[40, 42.4], [160, 42.4]], 1.5), _line(down, 1.5)))
+    partial = Sketch(box, (line(top, 1.5),))
+    guide = Sketch(box, (line([[40, 42.4], [160, 42.4]], 1.5), line(down, 1.5)))
     (tmp_path / "guide.png").write_bytes(encode_png(render_sketch(guide, 256)))
     config = preset("fast").with_overrides(guide_clearance_frac=clearance_frac)
     config = dataclasses.replace(config, seed=0, style_stage=False)
