@@ -228,3 +228,16 @@ def test_the_candidates_benchmark_prints_both_timings_and_their_ratio():
     numbers = json.loads(done.stdout)
     assert numbers["candidates"] == 2 and numbers["one_s"] > 0 and numbers["candidates_s"] > 0
     assert numbers["ratio"] == pytest.approx(numbers["candidates_s"] / numbers["one_s"], abs=0.02)
+
+
+def test_stage_2_sends_previews_of_the_first_candidate_round_by_round():
+    events = []
+    pipeline = SketchPipeline.from_names(preset="fast", iterations=5)
+    result = pipeline(read_svg(HOUSE), PROMPT, on_event=events.append, candidates=2)
+    stage2 = [e for e in events if e.stage == "stage2"]
+    shown = [e for e in stage2 if e.preview is not None]
+    rounds = len(result.report.stage2["rounds"]) if result.report.candidates[0]["seed"] == 0 else None
+    assert shown and all(e.step < pipeline.config.stage2.max_rounds + 1 for e in shown)  # candidate 0's steps
+    assert len(shown) <= pipeline.config.stage2.max_rounds + 1
+    assert rounds is None or len(shown) == rounds + 1  # each round's start, then the result
+    assert max(e.total for e in stage2) == 2 * pipeline.config.stage2.max_rounds

@@ -144,7 +144,8 @@ def completion_config(
 
 @dataclass(frozen=True, eq=False)
 class ProgressEvent:
-    """One progress report: ``stage`` is "guide" or "stage1"; ``preview`` a partial result."""
+    """One progress report: ``stage`` is "guide", "stage1" or "stage2"; ``preview`` a partial
+    result (stage 1's strokes every ``preview_every`` steps; stage 2's at each round)."""
 
     stage: str
     step: int
@@ -496,11 +497,17 @@ class SketchPipeline:
 
     def _style_stage(self, completed: Sketch, prompt: str, emit: Callable[[ProgressEvent], None], number: int,
                      count: int, blank: StyleSpec | None = None) -> _Styled:  # fmt: skip
-        """Stage 2 on candidate ``number`` of ``count`` (its progress steps follow the earlier ones');
+        """Stage 2 on candidate ``number`` of ``count`` (its progress steps follow the earlier ones';
+        candidate 0's events carry previews: each round's starting sketch, then the result);
         on a blank canvas, ``blank_style_stage``."""
+
+        def preview(sketch: Sketch) -> Sketch | None:
+            return sketch if number == 0 else None
+
         if blank is not None and self.config.style_stage:
             started = time.perf_counter()
             done, report = blank_style_stage(completed, blank, self.config.stage2)
+            emit(ProgressEvent("stage2", number + 1, count, preview=preview(done)))
             return _Styled(done, report, time.perf_counter() - started)
         if self.critic is None or not self.config.style_stage:
             return _Styled(completed, {"ran": False}, 0.0)
@@ -513,9 +520,11 @@ class SketchPipeline:
             prompt,
             self.config.stage2,
             fallback=self.fallback_critic,
-            on_round=lambda n, _: emit(ProgressEvent("stage2", offset + n - 1, total)),
+            on_round=lambda n, _, current: emit(
+                ProgressEvent("stage2", offset + n - 1, total, preview=preview(current))
+            ),
         )
-        emit(ProgressEvent("stage2", offset + rounds, total))
+        emit(ProgressEvent("stage2", offset + rounds, total, preview=preview(stage2.sketch)))
         report = {
             "ran": True,
             "critic": self.critic.name,

@@ -33,9 +33,11 @@ class ProgressRecorder:
         self.folder = writer.folder(folder, writes=WRITES, what="progress folder")
         self.frames: list[np.ndarray] = []
 
-    def add(self, step: int, sketch: Sketch) -> None:
-        """Record the sketch as it is at ``step``."""
-        self.writer.write(self.folder / f"frame_{step:04d}.svg", svg_bytes(sketch), what="progress frame")
+    def add(self, step: int, sketch: Sketch, stage: str = "stage1") -> None:
+        """Record the sketch as it is at ``step`` of ``stage`` (stage 1's frames are
+        ``frame_NNNN.svg``, a later stage's ``STAGE_NNNN.svg``)."""
+        name = f"frame_{step:04d}.svg" if stage == "stage1" else f"{stage}_{step:04d}.svg"
+        self.writer.write(self.folder / name, svg_bytes(sketch), what="progress frame")
         self.frames.append(gif_frame(sketch))
 
     def finish(self) -> Path | None:

@@ -175,7 +175,7 @@ def adjust_style(
     config: Stage2Config = Stage2Config(),
     *,
     fallback: Critic | None = None,
-    on_round: Callable[[int, int], None] | None = None,
+    on_round: Callable[[int, int, Sketch], None] | None = None,
 ) -> Stage2Result:
     """Run the loop on ``sketch`` (input strokes are never changed).
 
@@ -183,7 +183,8 @@ def adjust_style(
         critic: who finds differences and writes code (a VLM or the analytic critic).
         prompt: the augmented prompt.
         fallback: run this critic's program for a round whose critic or code failed.
-        on_round: called with (round, max_rounds) as each round starts.
+        on_round: called with (round, max_rounds, the sketch the round starts from) as
+            each round starts (round 1's is the consolidated sketch).
     """
     started = time.perf_counter()
     consolidation: dict[str, Any] = {"ran": False}
@@ -203,7 +204,7 @@ def adjust_style(
     stopped = StopReason.MAX_ROUNDS if config.max_rounds else StopReason.NO_ROUNDS
     for number in range(1, config.max_rounds + 1):
         if on_round is not None:
-            on_round(number, config.max_rounds)
+            on_round(number, config.max_rounds, sketch)
         if not sketch.generated_strokes:
             stopped = StopReason.NO_STROKES
             break

@@ -257,7 +257,7 @@ def complete(
             loss = f"loss {event.loss:.4f}" if event.loss is not None else ""
             bar.update(tasks[event.stage], completed=event.step, loss=loss)
             if recorder is not None and event.preview is not None:
-                recorder.add(event.step, event.preview)
+                recorder.add(event.step, event.preview, event.stage)
 
         result = pipeline(sketch, prompt, on_event=on_event, region=region, candidates=candidates, style=style_words)
 

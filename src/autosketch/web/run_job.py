@@ -1,9 +1,10 @@
 """One job in a worker process: the completion, its events as JSON-ready data, the result.
 
 Events sent (kind, data): "style" (the critic's description of the drawing's style, as
-soon as it is written), "progress" (stage, step, total, loss), "preview" (stage 1's new
-strokes so far), "animation" (the progress GIF's bytes: kept by the supervisor, not
-streamed), "done" (the completed SVG and its new group) and "cancelled".
+soon as it is written), "progress" (stage, step, total, loss), "preview" (stage, step and
+the new strokes so far: stage 1's as they converge, then stage 2's at each round),
+"animation" (the progress GIF's bytes: kept by the supervisor, not streamed), "done" (the
+completed SVG and its new group) and "cancelled".
 """
 
 from __future__ import annotations
@@ -93,7 +94,8 @@ def run_job(
             raise JobStopped
         send("progress", {"stage": event.stage, "step": event.step, "total": event.total, "loss": event.loss})
         if event.preview is not None:
-            send("preview", {"step": event.step, "total": event.total, "strokes": new_strokes(event.preview)})
+            strokes = new_strokes(event.preview)
+            send("preview", {"stage": event.stage, "step": event.step, "total": event.total, "strokes": strokes})
             frames.append(gif_frame(event.preview))
 
     result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region)
