@@ -121,6 +121,23 @@ def test_failing_rows_are_recorded_with_their_reason_and_the_others_complete(mix
     assert all(p.read_bytes() == data for p, data in before.items())  # no input written
 
 
+def test_rows_take_candidates_a_blank_canvas_and_a_style(tmp_path):
+    (tmp_path / "blank.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"></svg>')
+    good = case_rows(FIXTURE_CASES, QUICK)[0]
+    rows = [
+        {**good, "id": "two", "options": {**QUICK, "candidates": 2}},
+        {"id": "blank", "svg": "blank.svg", "prompt": "a tree", "options": {**QUICK, "style": "thick blue"}},
+        {"id": "bad-style", "svg": "blank.svg", "prompt": "a tree", "options": {**QUICK, "style": 3}},
+    ]
+    out = tmp_path / "out"
+    result = runner.invoke(app, ["batch", str(write_manifest(tmp_path / "rows.jsonl", rows)), "--out", str(out), "-q"])
+    lines = {r["id"]: r for r in results(out)}
+    assert lines["two"]["status"] == "ok" and lines["blank"]["status"] == "ok", result.output
+    assert len(json.loads((out / "two.json").read_text())["candidates"]) == 2
+    assert all(s.color == (0.0, 0.0, 1.0) for s in read_svg(out / "blank.svg").generated_strokes)
+    assert "style must be words" in lines["bad-style"]["error"]
+
+
 def test_a_rerun_skips_done_rows_and_reruns_changed_and_failed_ones(tmp_path):
     rows = case_rows(FIXTURE_CASES, QUICK) + [{"id": "missing", "svg": "nowhere.svg", "prompt": "a cat"}]
     manifest = write_manifest(tmp_path / "m.jsonl", rows)

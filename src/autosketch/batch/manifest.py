@@ -176,12 +176,17 @@ def check_options(options: dict[str, Any]) -> None:
         InputError: an unknown option or name, a bad value, or a region that is not a box.
     """
     from autosketch.backends import backend_configs
+    from autosketch.limits import MAX_CANDIDATES, check_range
     from autosketch.pipeline import CONFIG_KNOBS, completion_config
     from autosketch.region import MASK_SUFFIXES, Region
 
     rest = dict(options)
     knobs = {k: rest.pop(k) for k in CONFIG_KNOBS if k in rest}
     completion_config(rest.pop("preset", "default"), **knobs)
+    check_range("candidates", rest.pop("candidates", 1), 1, MAX_CANDIDATES)  # only the best is written
+    style = rest.pop("style", None)  # read against the row's canvas on its worker (style.spec)
+    if style is not None and not isinstance(style, str):
+        raise InputError(f"style must be words such as 'thin grey pencil, 1.5 px', got {style!r}")
     region = rest.pop("region", None)
     if isinstance(region, str) and Path(region).suffix.lower() in MASK_SUFFIXES:
         raise InputError("region must be a box x0,y0,x1,y1 here: a mask is a file, and workers get no files")

@@ -35,7 +35,7 @@ def _complete(task: Task) -> dict[str, Any]:
     from autosketch.eval.scoring import score_svg_text
     from autosketch.svg import read_svg
 
-    sketch = read_svg(task.svg)
+    sketch = read_svg(task.svg, blank_ok=True)  # an SVG that draws nothing: the prompt alone
     heldout = read_svg(task.heldout) if task.heldout is not None else None
     done = complete(sketch, task.prompt, **task.options)
     svg = done.svg_text()
