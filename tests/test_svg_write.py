@@ -215,3 +215,13 @@ def test_write_success_leaves_no_temp_files_and_a_normal_mode(tmp_path):
 def test_missing_directory_is_an_input_error(tmp_path):
     with pytest.raises(InputError, match="cannot write"):
         write_svg(completed()[1], tmp_path / "nope" / "out.svg")
+
+
+def test_the_insertion_split_is_where_the_writer_puts_its_group():
+    from autosketch.svg.write import insertion_split
+
+    text = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 9 9"><path d="M1 1 L8 8" stroke="#000"/></svg>\n<!-- end -->'
+    before, after = insertion_split(text)
+    assert before + after == text and after == "</svg>\n<!-- end -->"
+    opened = insertion_split('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 9 9"/>')
+    assert opened == ('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 9 9">', "</svg>")

@@ -92,6 +92,9 @@ def test_import_rewrites_a_file_as_plain_paths_and_render_makes_a_png(gate):
     imported = gate.post("/api/import", json={"svg": HOUSE}).json()
     assert imported["strokes"] == 7 and "<title>" not in imported["svg"]
     assert len(read_svg(imported["svg"].encode()).input_strokes) == 7
+    # The file's own text, split where added strokes go (as the writer puts its group).
+    before, after = imported["source"]["before"], imported["source"]["after"]
+    assert before + after == HOUSE and after.lstrip().startswith("</svg>")
     png = gate.post("/api/render", json={"svg": HOUSE, "size": 64})
     assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
     assert gate.post("/api/render", json={"svg": "<svg"}).status_code == 422

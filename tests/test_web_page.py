@@ -129,8 +129,17 @@ def test_draw_complete_accept_region_complete_again_and_download(page, tmp_path)
 def test_an_svg_loads_by_the_file_picker_through_the_servers_gate(page, tmp_path):
     page.set_input_files("#load", str(example_path("house")))
     page.wait_for_function("document.querySelectorAll('#drawing > path').length === 7", timeout=30_000)
+    drag(page, [(0.8, 0.2), (0.9, 0.3)])
+    with page.expect_download() as download:
+        page.click("#download-svg")
+    saved = Path(download.value.path()).read_text()
+    house = example_path("house").read_text()
+    end = house.rindex("</svg>")
+    # The file's own text verbatim, the drawn stroke added where the CLI's writer adds its group.
+    assert saved.startswith(house[:end]) and saved.endswith(house[end:]) and "<title>" in saved
+    assert len(read_svg(saved.encode()).input_strokes) == 8
     broken = tmp_path / "broken.svg"
     broken.write_text("<svg")
     page.set_input_files("#load", str(broken))
     page.wait_for_selector("#error:not([hidden])")
-    assert "malformed XML" in page.inner_text("#error") and count(page, "#drawing > path") == 7
+    assert "malformed XML" in page.inner_text("#error") and count(page, "#drawing > path") == 8  # unchanged

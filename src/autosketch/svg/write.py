@@ -157,14 +157,23 @@ def _pieces(sketch: Sketch, precision: int) -> tuple[str, str, str]:
 
 
 def _insert(text: str, group: str, name: str = SOURCE_NAME) -> tuple[str, str, str]:
-    """``text`` split where ``group`` goes, just before the root closes: (before, inserted, after).
+    """``text`` split where ``group`` goes, just before the root closes: (before, inserted, after)."""
+    before, after = insertion_split(text, name)
+    return before, group, after
 
-    A self-closing root ``<svg .../>`` loses its "/>" to ``>group</svg>``.
+
+def insertion_split(text: str, name: str = SOURCE_NAME) -> tuple[str, str]:
+    """``text`` as (before, after) the place where added elements go: just before the root
+    closes, as the writer puts its group there. A self-closing root ``<svg .../>`` is
+    opened: (``<svg ...>``, ``</svg>`` and the rest).
+
+    Raises:
+        SVGParseError: ``text`` is not well-formed XML or declares entities.
     """
     offset, self_closing, root_name = locate_root_end(text, name)
     if self_closing:
-        return text[:offset], f">{group}</{root_name}>", text[offset + 2 :]
-    return text[:offset], group, text[offset:]
+        return text[:offset] + ">", f"</{root_name}>" + text[offset + 2 :]
+    return text[:offset], text[offset:]
 
 
 def _encode(pieces: tuple[str, ...], encoding: str) -> bytes:

@@ -28,6 +28,7 @@ from autosketch.pipeline import preset
 from autosketch.raster.preview import encode_png, render_sketch
 from autosketch.sketch import Sketch
 from autosketch.svg import svg_text
+from autosketch.svg.write import insertion_split
 from autosketch.web.board import Job, JobBoard
 from autosketch.web.body_limit import BodyLimit
 from autosketch.web.pool import QueueFull, WorkerPool
@@ -144,9 +145,16 @@ def create_app(settings: ServerSettings) -> FastAPI:
 
     @app.post("/api/import")
     def import_svg(drawing: Drawing) -> dict[str, Any]:
-        """An SVG file read through the same gate as the CLI, rewritten as plain paths for the page."""
+        """An SVG file read through the same gate as the CLI: plain paths for the page to show,
+        and (for a UTF-8 document) its text split where added strokes go, so that the page
+        sends and saves the file's own text with its additions, as the CLI's writer does."""
         sketch = _read(drawing.svg)
-        return {"svg": svg_text(dataclasses.replace(sketch, source=None)), "strokes": len(sketch.strokes)}
+        source = None
+        if sketch.source is not None and sketch.source.encoding == "utf-8":  # what the page sends
+            before, after = insertion_split(sketch.source.text)
+            source = {"before": before, "after": after}
+        plain = svg_text(dataclasses.replace(sketch, source=None))
+        return {"svg": plain, "strokes": len(sketch.strokes), "source": source}
 
     @app.post("/api/render", response_class=Response)
     def render(drawing: Drawing) -> Response:

@@ -11,14 +11,24 @@ const surface = $("surface"), drawingLayer = $("drawing"), pendingLayer = $("pen
 
 // The drawing: a viewBox and its items in order, each an element's markup: the user's
 // strokes ("stroke") and the generated groups accepted from the server, verbatim ("generated").
-let doc = { viewBox: [0, 0, 512, 512], items: [] };
+// A loaded file keeps its own text in `source` (split by the server where additions go): its
+// items are shown ("loaded": true) and the text is what is sent and saved, with the items
+// added since inserted where the CLI's writer puts its group. Erasing one of its strokes
+// drops the text, and the drawing goes on as the shown items.
+let doc = { viewBox: [0, 0, 512, 512], items: [], source: null };
 let undoStack = [], redoStack = [];
 let tool = "pen", region = null, seed = 0, job = null, result = null, lastJobId = null;
 
-function serialize(d = doc) {
+function shown(d = doc) {
   const [x, y, w, h] = d.viewBox;
   const body = d.items.map((item) => item.markup + "\n").join("");
   return `<svg xmlns="${SVG_NS}" viewBox="${x} ${y} ${w} ${h}" width="${w}" height="${h}">\n${body}</svg>\n`;
+}
+
+function serialize(d = doc) {
+  if (!d.source) return shown(d);
+  const added = d.items.filter((item) => !item.loaded).map((item) => item.markup + "\n").join("");
+  return d.source.before + added + d.source.after;
 }
 
 function parseSvg(svgText) {
@@ -34,7 +44,7 @@ function render() {
   surface.setAttribute("viewBox", `${x} ${y} ${w} ${h}`);
   const paper = surface.querySelector(".paper");
   paper.setAttribute("x", x); paper.setAttribute("y", y); paper.setAttribute("width", w); paper.setAttribute("height", h);
-  const root = parseSvg(serialize());
+  const root = parseSvg(shown());
   drawingLayer.replaceChildren(...[...root.children].map((node, index) => {
     const copy = document.importNode(node, true);
     copy.dataset.item = index;
@@ -80,6 +90,7 @@ function eraseAt(event) {
   const top = hit.closest("#drawing > *");
   const index = Number(top.dataset.item);
   change(() => {
+    if (doc.items[index].loaded) forgetSource();
     if (top === hit) { doc.items.splice(index, 1); return; }
     hit.remove(); // a generated stroke: its group loses it, the rest of the group stays
     const group = top.cloneNode(true);
@@ -87,6 +98,11 @@ function eraseAt(event) {
     if (group.querySelector("path")) doc.items[index].markup = new XMLSerializer().serializeToString(group);
     else doc.items.splice(index, 1);
   });
+}
+
+function forgetSource() {
+  doc.source = null;
+  doc.items.forEach((item) => { delete item.loaded; });
 }
 
 surface.addEventListener("pointerdown", (event) => {
@@ -269,8 +285,8 @@ async function loadFile(file) {
   const root = parseSvg(answer.svg);
   const box = root.getAttribute("viewBox").split(/[\s,]+/).map(Number);
   change(() => {
-    doc = { viewBox: box, items: [...root.children].map((node) => ({
-      type: node.tagName === "g" ? "generated" : "stroke",
+    doc = { viewBox: box, source: answer.source, items: [...root.children].map((node) => ({
+      type: node.tagName === "g" ? "generated" : "stroke", loaded: Boolean(answer.source),
       markup: new XMLSerializer().serializeToString(node).replace(node.tagName === "g" ? "" : ` xmlns="${SVG_NS}"`, "") })) };
   });
   setRegion(null);
@@ -290,7 +306,7 @@ $("tool-eraser").onclick = () => setTool("eraser");
 $("tool-region").onclick = () => { setTool("region"); setRegion(null); };
 $("undo").onclick = undo;
 $("redo").onclick = redo;
-$("clear").onclick = () => { if (doc.items.length) change(() => { doc.items = []; }); };
+$("clear").onclick = () => { if (doc.items.length) change(() => { doc.items = []; doc.source = null; }); };
 $("complete").onclick = complete;
 $("cancel").onclick = cancel;
 $("accept").onclick = accept;
