@@ -143,3 +143,23 @@ def test_an_svg_loads_by_the_file_picker_through_the_servers_gate(page, tmp_path
     page.set_input_files("#load", str(broken))
     page.wait_for_selector("#error:not([hidden])")
     assert "malformed XML" in page.inner_text("#error") and count(page, "#drawing > path") == 8  # unchanged
+
+
+def test_the_page_fits_a_phone_and_draws_with_touch(page):
+    # A phone-sized, touch-only view of the same page (the module's server and browser).
+    phone = page.context.browser.new_context(viewport={"width": 390, "height": 844}, has_touch=True, is_mobile=True)
+    tab = phone.new_page()
+    tab.goto(page.url)
+    tab.evaluate("localStorage.clear()")
+    tab.reload()
+    assert tab.evaluate("document.documentElement.scrollWidth <= window.innerWidth + 1")  # no sideways scroll
+    box = tab.locator("#surface").bounding_box()
+    assert box["x"] >= 0 and box["x"] + box["width"] <= 391
+    # A finger stroke, as the browser's own touch input (DevTools' Input.dispatchTouchEvent).
+    touch = phone.new_cdp_session(tab)
+    y = box["y"] + 0.5 * box["height"]
+    for kind, dx in (("touchStart", 0.2), ("touchMove", 0.5), ("touchMove", 0.8), ("touchEnd", 0.8)):
+        points = [] if kind == "touchEnd" else [{"x": box["x"] + dx * box["width"], "y": y}]
+        touch.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": points})
+    assert count(tab, "#drawing > path") == 1
+    phone.close()
