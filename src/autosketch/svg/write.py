@@ -157,23 +157,31 @@ def _pieces(sketch: Sketch, precision: int) -> tuple[str, str, str]:
 
 
 def _insert(text: str, group: str, name: str = SOURCE_NAME) -> tuple[str, str, str]:
-    """``text`` split where ``group`` goes, just before the root closes: (before, inserted, after)."""
-    before, after = insertion_split(text, name)
-    return before, group, after
+    """``text`` split where ``group`` goes, just before the root closes: (before, inserted, after).
+
+    A self-closing root ``<svg .../>`` loses its "/>" to ``>group</svg>``.
+    """
+    offset, self_closing, root_name = locate_root_end(text, name)
+    if self_closing:
+        return text[:offset], f">{group}</{root_name}>", text[offset + 2 :]
+    return text[:offset], group, text[offset:]
+
+
+# Stands for the added elements while ``insertion_split`` splits ``_insert``'s result: a NUL
+# character, which no XML document can contain.
+_ADDED = "\0"
 
 
 def insertion_split(text: str, name: str = SOURCE_NAME) -> tuple[str, str]:
-    """``text`` as (before, after) the place where added elements go: just before the root
-    closes, as the writer puts its group there. A self-closing root ``<svg .../>`` is
-    opened: (``<svg ...>``, ``</svg>`` and the rest).
+    """``text`` as (before, after) the place where added elements go, so that ``before + added
+    + after`` is what the writer makes of ``added`` (a self-closing root is opened).
 
     Raises:
         SVGParseError: ``text`` is not well-formed XML or declares entities.
     """
-    offset, self_closing, root_name = locate_root_end(text, name)
-    if self_closing:
-        return text[:offset] + ">", f"</{root_name}>" + text[offset + 2 :]
-    return text[:offset], text[offset:]
+    before, inserted, after = _insert(text, _ADDED, name)
+    head, tail = inserted.split(_ADDED)
+    return before + head, tail + after
 
 
 def _encode(pieces: tuple[str, ...], encoding: str) -> bytes:
