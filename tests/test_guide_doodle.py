@@ -10,6 +10,8 @@ from autosketch.errors import InputError
 from autosketch.guide import guide_config
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.doodle_fit import (
+    PREFIX_STARTS,
+    SCREEN_STEP,
     START_ANCHORS,
     START_SCALES,
     Fit,
@@ -19,6 +21,7 @@ from autosketch.guide.doodle_fit import (
     fit_doodles,
     pack,
     resample,
+    resample_all,
     screen,
     similarity,
 )
@@ -69,12 +72,43 @@ def test_a_doodle_fits_the_part_of_itself_the_user_drew_and_its_other_strokes_ar
     assert gaps.max() < 0.05 * SIZE  # the whole doodle lands about where it was drawn from
 
 
+def test_prefix_boxes_are_the_boxes_of_each_doodles_first_strokes():
+    doodles = load_library()["cat"][:8]
+    packed = pack([d.strokes for d in doodles])
+    for n, doodle in enumerate(doodles):
+        points, stroke = resample_all(doodle.strokes, SCREEN_STEP)
+        for k in range(PREFIX_STARTS):
+            first = points[stroke <= min(k, len(doodle.strokes) - 1)]
+            assert packed.prefix_low[n, k] == pytest.approx(first.min(axis=0))
+            assert packed.prefix_high[n, k] == pytest.approx(first.max(axis=0))
+
+
+def test_a_drawing_of_a_doodles_first_stroke_alone_is_fitted_at_that_strokes_scale():
+    # The cat whose first stroke (its head, not a dot) is smallest against its whole box:
+    # drawn alone, large, its box is nothing like the doodle's; the drawing-order start fits it.
+    def head_share(doodle):
+        head, whole = np.ptp(doodle.strokes[0], axis=0).max(), np.ptp(np.concatenate(doodle.strokes), axis=0).max()
+        return head / whole
+
+    doodles = [d for d in load_library()["cat"] if len(d.strokes) >= 3 and head_share(d) >= 0.2]
+    doodle = min(doodles, key=head_share)
+    assert head_share(doodle) < 0.3
+    head = doodle.strokes[0]
+    scale = 0.5 * SIZE / np.ptp(head, axis=0).max()
+    shift = np.array([SIZE / 2, SIZE / 4]) - scale * head.mean(axis=0)
+    fit = fit_doodles(pack([doodle.strokes]), _ink([scale * head + shift]), count=1)[0]
+    assert fit.matched[0] and not any(fit.matched[1:]) and fit.explained > 0.9
+    truth = cKDTree(resample(scale * head + shift, 0.5))
+    assert truth.query(fit.strokes[0])[0].max() < 0.03 * SIZE
+
+
 def test_the_screen_scores_every_doodle_at_every_start_pose_like_the_exact_score():
     doodles = load_library()["house"][:6]
     packed = pack([d.strokes for d in doodles])
     ink = _ink(_placed(doodles[0].strokes[:2]))
     scores, scales, shifts = screen(packed, ink)
-    assert scores.shape == scales.shape == (6, len(START_SCALES) * len(START_ANCHORS)) and shifts.shape[-1] == 2
+    poses = len(START_SCALES) * len(START_ANCHORS) + PREFIX_STARTS
+    assert scores.shape == scales.shape == (6, poses) and shifts.shape[-1] == 2
     assert np.all(scores <= 1.0) and np.all(scores >= -1.0)
     # At the pose the exact fit ends at, the screen's estimate is close to the exact score.
     exact = fit_doodles(packed, ink, count=1)[0]

@@ -9,7 +9,7 @@ strokes lands on nothing.
 Two steps keep thousands of doodles within a second:
 
 1. ``screen``: every doodle of a ``DoodlePack`` at every start pose (a ladder of scales ×
-   the ink box's anchors), scored at once with two distance fields (the doodles' own,
+   the ink box's anchors, and the box of the doodle's first strokes on the ink's), scored at once with two distance fields (the doodles' own,
    precomputed when packed, and the ink's) instead of nearest-neighbour searches.
 2. ``refine``: the best few doodles, each from its best starts, by trimmed ICP (Umeyama
    similarity) and the exact score.
@@ -44,6 +44,11 @@ MAX_ROTATION = 0.35
 START_SCALES = tuple(float(np.sqrt(2.0) ** k) for k in range(5))
 # The ink box's anchors the doodle's box is aligned to: centre, sides and corners.
 START_ANCHORS = tuple((ax, ay) for ay in (0.5, 0.0, 1.0) for ax in (0.5, 0.0, 1.0))
+# Drawing-order starts: people draw a thing's main shape first (a cat's head, then its
+# body), so the user's ink may be a doodle's first k strokes; for k = 1 .. this many, a
+# start puts the box of those strokes on the ink's box. Nine in ten bundled doodles have
+# at most eleven strokes; a doodle with fewer repeats its whole box.
+PREFIX_STARTS = 12
 # Doodles live on a 256-unit grid. ICP and the exact score resample their strokes every
 # ``DOODLE_STEP`` units; the screen, which only estimates shares, every ``SCREEN_STEP``
 # units: the hit radius of a doodle drawn at the grid's own size (3 % of 256, rounded to a
@@ -116,6 +121,8 @@ class DoodlePack:
         stroke_points: (S,) points per stroke.
         doodle_points: (N,) points per doodle.
         low, high: (N, 2) each doodle's box in grid units.
+        prefix_low, prefix_high: (N, PREFIX_STARTS, 2) the box of each doodle's first
+            k = 1 .. PREFIX_STARTS strokes (its whole box where it has no more).
         fields: (N, FIELD_CELLS, FIELD_CELLS) float32, distance in grid units from each
             cell to the doodle's nearest point.
     """
@@ -128,6 +135,8 @@ class DoodlePack:
     doodle_points: np.ndarray
     low: np.ndarray
     high: np.ndarray
+    prefix_low: np.ndarray
+    prefix_high: np.ndarray
     fields: np.ndarray
 
     def __len__(self) -> int:
@@ -137,11 +146,12 @@ class DoodlePack:
         """(N, ..., 2) grid-unit points, row n in doodle n's frame -> (N, ...) distance to
         it (off the grid: the larger of the x and y distances to it added, a lower bound)."""
         inside = np.clip(points, 0.0, DOODLE_GRID - 1e-3)
-        outside = np.abs(points - inside).max(axis=-1)
+        gap = np.abs(points - inside)
+        outside = np.maximum(gap[..., 0], gap[..., 1])  # faster than a max over a 2-long axis
         cells = (inside * (1.0 / SCREEN_STEP)).astype(np.int32)
-        rows = np.arange(len(points)).reshape((-1,) + (1,) * (points.ndim - 2)) * FIELD_CELLS
-        flat = self.fields.reshape(-1, FIELD_CELLS)
-        return flat[rows + cells[..., 1], cells[..., 0]] + outside
+        rows = np.arange(len(points), dtype=np.int32).reshape((-1,) + (1,) * (points.ndim - 2)) * FIELD_CELLS
+        flat = (rows + cells[..., 1]) * FIELD_CELLS + cells[..., 0]
+        return np.take(self.fields, flat) + outside
 
 
 @dataclass(frozen=True, eq=False)
@@ -208,12 +218,28 @@ def pack(doodles: Sequence[Sequence[np.ndarray]]) -> DoodlePack:
     counts = np.bincount(doodle, minlength=len(doodles))
     first = np.concatenate([[0], np.cumsum(counts)[:-1]])
     low, high = np.minimum.reduceat(coarse, first), np.maximum.reduceat(coarse, first)
+    prefix_low, prefix_high = _prefix_boxes(coarse, stroke, stroke_doodle)
     occupied = np.zeros((len(doodles), FIELD_CELLS, FIELD_CELLS), dtype=bool)
     cells = np.clip(points / SCREEN_STEP, 0, FIELD_CELLS - 1).astype(np.int32)
     occupied[doodle, cells[:, 1], cells[:, 0]] = True
     fields = np.stack([distance_transform_edt(~grid, sampling=SCREEN_STEP) for grid in occupied]).astype(np.float32)
     sizes = np.bincount(stroke, minlength=len(flat))
-    return DoodlePack(strokes, points, doodle, stroke, sizes, counts, low, high, fields)
+    return DoodlePack(strokes, points, doodle, stroke, sizes, counts, low, high, prefix_low, prefix_high, fields)
+
+
+def _prefix_boxes(points, stroke, stroke_doodle) -> tuple[np.ndarray, np.ndarray]:
+    """(N, PREFIX_STARTS, 2) low and high corners of each doodle's first k strokes' box,
+    from the points (T, 2), their strokes (T,) in order, and each stroke's doodle (S,)."""
+    starts = np.flatnonzero(np.diff(stroke, prepend=-1))  # every stroke has a point
+    stroke_low, stroke_high = np.minimum.reduceat(points, starts), np.maximum.reduceat(points, starts)
+    doodles = np.arange(stroke_doodle[-1] + 1)
+    first = np.searchsorted(stroke_doodle, doodles)
+    last = np.searchsorted(stroke_doodle, doodles, side="right") - 1
+    # Stroke k of each doodle, or its last stroke where it has fewer than k + 1.
+    rank = np.minimum(first[:, None] + np.arange(PREFIX_STARTS)[None], last[:, None])
+    low = np.minimum.accumulate(stroke_low[rank], axis=1)
+    high = np.maximum.accumulate(stroke_high[rank], axis=1)
+    return low, high
 
 
 def similarity(source: np.ndarray, target: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
@@ -229,7 +255,8 @@ def similarity(source: np.ndarray, target: np.ndarray) -> tuple[float, np.ndarra
 
 
 def start_poses(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray]:
-    """Every doodle's start poses: scales (N, K) and shifts (N, K, 2), K = scales × anchors."""
+    """Every doodle's start poses: scales (N, K) and shifts (N, K, 2), K = scales × anchors
+    (the doodle's box on the ink's) + ``PREFIX_STARTS`` (its first strokes' box on the ink's)."""
     ink_low, ink_high = ink.points.min(axis=0), ink.points.max(axis=0)
     ink_box = ink_high - ink_low
     extent = np.maximum((doodles.high - doodles.low).max(axis=1), 1e-9)
@@ -239,7 +266,11 @@ def start_poses(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray]:
     scales = factors[None, :] * ink_extent / extent[:, None]
     doodle_anchor = doodles.low[:, None, :] + (doodles.high - doodles.low)[:, None, :] * anchors[None]
     shifts = (ink_low + ink_box * anchors)[None] - scales[..., None] * doodle_anchor
-    return scales, shifts
+    prefix_extent = np.maximum((doodles.prefix_high - doodles.prefix_low).max(axis=2), 1e-9)
+    prefix_scales = ink_extent / prefix_extent
+    prefix_centre = (doodles.prefix_low + doodles.prefix_high) / 2
+    prefix_shifts = (ink_low + ink_high) / 2 - prefix_scales[..., None] * prefix_centre
+    return np.concatenate([scales, prefix_scales], axis=1), np.concatenate([shifts, prefix_shifts], axis=1)
 
 
 def screen(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
