@@ -20,6 +20,7 @@ from autosketch.guide.doodle_fit import (
     consensus,
     fit_doodles,
     pack,
+    place_share,
     resample,
     resample_all,
     screen,
@@ -170,6 +171,44 @@ def test_a_doodle_the_drawing_is_no_part_of_is_drawn_whole_beside_it(tmp_path, p
     assert result.details["category"] == "sun" and result.details["mode"] == "drawn whole beside it"
     ys, xs = np.nonzero((result.image.mean(axis=-1) < 0.5) & ~request.input_mask)
     assert xs.mean() > 120 if side == "right" else ys.mean() < 200  # beside the line, on the named side
+
+
+def test_place_share_is_the_mean_over_named_parts_of_the_new_ink_in_each_place():
+    ink = np.array([(100.0, 100.0), (150.0, 150.0)])  # the drawing's box
+    below = np.column_stack([np.linspace(110, 140, 10), np.full(10, 200.0)])
+
+    def fit(new):
+        return Fit(0, (ink, new), (True, False), 1.0, 0.0, 1.0)
+
+    assert place_share(fit(below), ink, ["below"]) == 1.0
+    assert place_share(fit(below), ink, ["below", "next_to"]) == 0.5  # legs below, but no tail beside
+    assert place_share(fit(below), ink, ["in"]) == 0.0
+    assert place_share(fit(below + (0.0, -75.0)), ink, ["in"]) == 1.0
+    assert place_share(fit(below), ink, []) == 1.0  # no place named: every fit in place
+    assert place_share(Fit(0, (ink,), (True,), 1.0, 0.0, 1.0), ink, ["below"]) == 0.0  # adds nothing
+
+
+@pytest.mark.parametrize(
+    ("prompt", "chosen"), [("draw the cat's body and legs", "body"), ("add the cat's eyes", "eyes")]
+)
+def test_the_guide_picks_the_doodle_that_adds_the_named_parts_where_they_go(tmp_path, prompt, chosen):
+    # Two cats that explain the drawn head equally well: one adds a body below it, one eyes in it.
+    import json
+
+    def ring(cx, cy, r):
+        t = np.linspace(0, 2 * np.pi, 40)
+        return [[round(cx + r * np.cos(a)) for a in t], [round(cy + r * np.sin(a)) for a in t]]
+
+    head = ring(128, 70, 45)
+    body = [[90, 80, 80, 180, 180, 166], [110, 130, 230, 230, 130, 110]]
+    cats = {"body": [head, body], "eyes": [head, ring(110, 60, 8), ring(146, 60, 8)]}
+    library = tmp_path / "cats.ndjson"
+    library.write_text("".join(json.dumps({"word": "cat", "key_id": k, "drawing": d}) + "\n" for k, d in cats.items()))
+    guide = guide_config("doodle", library=library, semantic=False).build()
+    t = np.linspace(0, 2 * np.pi, 60)
+    drawn = np.column_stack([128 + 45 * np.cos(t), 70 + 45 * np.sin(t)])
+    result = guide.generate(_request([drawn], prompt))
+    assert result.details["mode"] == "completes the drawing" and result.details["doodle"] == chosen
 
 
 def test_bad_settings_and_prompts_are_clear_errors(tmp_path):

@@ -5,7 +5,9 @@ categories by MiniLM similarity (exact names first); the best ``CANDIDATE_CATEGO
 categories' doodles are screened against the input's ink and the best
 ``REFINED_DOODLES`` of each fitted (``doodle_fit``). A fit that explains at least
 ``EXPLAINED_MIN`` of the ink and has strokes the user has not drawn completes the
-drawing; of those, the one whose new strokes the others agree with most is chosen
+drawing; each is weighted by its score, its category's similarity and how much of its
+new ink lies where the prompt's new parts go (``doodle_fit.place_share``: legs below,
+a tail beside), and the one whose new strokes the others agree with most is chosen
 (``doodle_fit.consensus``), and its new strokes, placed, are the guide. When no fit
 explains the drawing, the user's strokes are not part of any candidate: the best
 category's first doodle is drawn whole beside the drawing, at its scale, on the side a
@@ -22,11 +24,21 @@ import numpy as np
 from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.clipart import estimate_line_width
-from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack
+from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack, place_share
 from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
-from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, ON, RIGHT_OF, content_text, parse_prompt
+from autosketch.guide.prompt import (
+    ABOVE,
+    BELOW,
+    DRAWING,
+    LEFT_OF,
+    ON,
+    RIGHT_OF,
+    content_text,
+    parse_prompt,
+    part_place,
+)
 
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
 # the drawing, "a tree" adds an object; a mark is no category to fit or place.
@@ -125,8 +137,12 @@ class DoodleGuide:
         completing = [f for f in fits if f[1].explained >= EXPLAINED_MIN and not all(f[1].matched)]
         fit: Fit | None = None
         if completing and ink is not None:
-            # A fit counts as much as its category is what the prompt names (an exact name: 1).
-            weights = [max(f.score, 0.0) * similarity for _, f, similarity in completing]
+            # A fit counts as much as its category is what the prompt names (an exact name: 1)
+            # and as its new ink lies where the prompt's new parts go (``place_share``).
+            places = new_part_places(request.prompt)
+            weights = [
+                max(f.score, 0.0) * similarity * place_share(f, ink.points, places) for _, f, similarity in completing
+            ]
             name, fit, _ = completing[consensus([f for _, f, _ in completing], weights, ink.hit)]
             doodle = self.library[name][fit.index]
             strokes, mode = [s for s, m in zip(fit.strokes, fit.matched) if not m], "completes the drawing"
@@ -184,6 +200,15 @@ class DoodleGuide:
         side = order[0] if named else max(order, key=room)
         at = np.clip(corner(side), start, np.maximum(stop - side_px, start))
         return [at + scale * s for s in strokes]
+
+
+def new_part_places(prompt: str) -> list[str]:
+    """Where each new part the prompt names goes on its whole (``prompt.part_place``), for
+    the parts with a known place: "draw the cat's body, four legs and tail" -> below,
+    below, next_to."""
+    phrases = parse_prompt(prompt).phrases
+    places = [part_place(p.head) for p in phrases if p.part_of is not None and not p.drawn]
+    return [place for place in places if place is not None]
 
 
 def _centred(strokes, request: GuideRequest, size: tuple[int, int]) -> list[np.ndarray]:

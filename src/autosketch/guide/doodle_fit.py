@@ -24,6 +24,8 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 from scipy.spatial import cKDTree
 
+from autosketch.guide.prompt import ABOVE, BELOW, IN, NEXT_TO, ON
+
 # A point is explained when it lies within this fraction of the canvas diagonal of the
 # other drawing: the bench's hit radius (3 %), since two people's lines of one shape
 # differ by about that much.
@@ -377,13 +379,45 @@ def agreement(first: np.ndarray, second: np.ndarray, hit: float) -> float:
     return 0.0 if precision + recall == 0 else 2 * precision * recall / (precision + recall)
 
 
+def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str]) -> float:
+    """How much of the fit's new ink lies where the prompt's new parts go, in [0, 1].
+
+    Each place is a ``prompt.PART_PLACES`` kind (a cat's legs go below, its ears on, its
+    whiskers in, its tail next to), taken against the box of the user's ink (the drawn
+    whole or part): below its bottom, above its top, inside it, or beside it. The share
+    is the mean over the parts of the share of new points in the part's place, so that a
+    fit adds each named part (legs below *and* a tail beside), not one of them. 1 when no
+    place is named; 0 when the fit adds nothing.
+
+    Args:
+        ink_points: (M, 2) the user's ink points in canvas pixels.
+        places: one kind per new part the prompt names ("body, four legs and tail": three).
+    """
+    if not places:
+        return 1.0
+    new = new_points(fit)
+    if not len(new):
+        return 0.0
+    low, high = ink_points.min(axis=0), ink_points.max(axis=0)
+    x, y = new[:, 0], new[:, 1]
+    regions = {
+        BELOW: y > high[1],
+        ON: y < low[1],
+        ABOVE: y < low[1],
+        IN: np.all((new >= low) & (new <= high), axis=1),
+        NEXT_TO: (x < low[0]) | (x > high[0]),
+    }
+    return float(np.mean([regions[p].mean() if p in regions else 1.0 for p in places]))
+
+
 def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> int:
     """Which fit's new strokes agree most with the others' (ShadowDraw's shadow as a medoid).
 
     Each fit is weighted by ``weights`` (its fit score times its category's similarity);
     the chosen one maximises its own weight times the weighted agreement of the others
     with it, so that one doodle's odd extra (a cat's whiskers) loses to what most doodles
-    of the category add (its body). One fit alone is chosen.
+    of the category add (its body). One fit alone is chosen; where no two fits agree, the
+    heaviest is.
     """
     if len(fits) == 1:
         return 0
@@ -391,4 +425,5 @@ def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> int:
     support = [
         sum(w * agreement(points[i], points[j], hit) for j, w in enumerate(weights) if j != i) for i in range(len(fits))
     ]
-    return int(np.argmax([w * s for w, s in zip(weights, support)]))
+    # Ties (no two fits agree at all) go to the heavier fit.
+    return max(range(len(fits)), key=lambda i: (weights[i] * support[i], weights[i]))
