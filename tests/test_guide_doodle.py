@@ -189,6 +189,21 @@ def test_place_share_is_the_mean_over_named_parts_of_the_new_ink_in_each_place()
 
 
 @pytest.mark.parametrize(
+    ("prompt", "places"),
+    [
+        ("draw the cat's body, four legs and tail attached to the head", ["below", "below", "next_to"]),
+        ("add a door and the ground line", ["in"]),  # a line is a mark, no part
+        ("finish drawing the snowman", []),
+        ("add a tree to the left of the house", []),  # a new whole, no part
+    ],
+)
+def test_the_new_parts_places_come_from_the_prompt(prompt, places):
+    from autosketch.guide.doodle import new_part_places
+
+    assert new_part_places(prompt) == places
+
+
+@pytest.mark.parametrize(
     ("prompt", "chosen"), [("draw the cat's body and legs", "body"), ("add the cat's eyes", "eyes")]
 )
 def test_the_guide_picks_the_doodle_that_adds_the_named_parts_where_they_go(tmp_path, prompt, chosen):
