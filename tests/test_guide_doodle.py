@@ -133,8 +133,10 @@ def test_consensus_prefers_what_most_fits_add_over_one_odd_extra():
     body = np.column_stack([np.linspace(0, 100, 30), np.full(30, 50.0)])
     whiskers = np.column_stack([np.linspace(0, 10, 5), np.full(5, -20.0)])
     fits = [fit(0, whiskers), fit(1, body), fit(2, body + 1.0), fit(3, body - 1.0)]
-    assert consensus(fits, [1.0, 0.9, 0.9, 0.9], hit=5.0) in (1, 2, 3)
-    assert consensus(fits[:1], [1.0], hit=5.0) == 0
+    order = consensus(fits, [1.0, 0.9, 0.9, 0.9], hit=5.0)
+    assert sorted(order) == [0, 1, 2, 3] and order[0] in (1, 2, 3) and order[-1] == 0
+    assert consensus(fits[:1], [1.0], hit=5.0) == [0]
+    assert consensus(fits[:2], [1.0, 0.5], hit=5.0) == [0, 1]  # no agreement: the heavier first
     assert agreement(body, body + 1.0, hit=5.0) == 1.0 and agreement(body, whiskers, hit=5.0) == 0.0
 
 
@@ -223,7 +225,12 @@ def test_the_guide_picks_the_doodle_that_adds_the_named_parts_where_they_go(tmp_
     t = np.linspace(0, 2 * np.pi, 60)
     drawn = np.column_stack([128 + 45 * np.cos(t), 70 + 45 * np.sin(t)])
     result = guide.generate(_request([drawn], prompt))
-    assert result.details["mode"] == "completes the drawing" and result.details["doodle"] == chosen
+    details = result.details
+    assert details["mode"] == "completes the drawing" and details["doodle"] == chosen
+    # The report says how it was chosen and names the other cat as the runner-up.
+    (other,) = details["runners_up"]
+    assert other["doodle"] == ({"body", "eyes"} - {chosen}).pop() and other["weight"] < details["weight"]
+    assert details["parts_in_place"] > 0.5 and details["explained"] > 0.9
 
 
 def test_bad_settings_and_prompts_are_clear_errors(tmp_path):

@@ -49,6 +49,8 @@ CANDIDATE_CATEGORIES = 6
 EXPLAINED_MIN = 0.5
 # Doodles of each category fitted by ICP after the screen: its best this many.
 REFINED_DOODLES = 8
+# The next best fits the report names (category and doodle), for a user who wants another.
+RUNNERS_UP = 3
 # Sides a whole doodle may go to, relative to the drawing's box (dx, dy in box sizes).
 SIDES = {LEFT_OF: (-1.0, 0.0), RIGHT_OF: (1.0, 0.0), BELOW: (0.0, 1.0), ABOVE: (0.0, -1.0), ON: (0.0, -1.0)}
 
@@ -136,6 +138,7 @@ class DoodleGuide:
         # Only a fit that explains the drawing and has strokes the user has not drawn completes it.
         completing = [f for f in fits if f[1].explained >= EXPLAINED_MIN and not all(f[1].matched)]
         fit: Fit | None = None
+        choice: dict[str, Any] = {}  # how the fit was chosen, for the report
         if completing and ink is not None:
             # A fit counts as much as its category is what the prompt names (an exact name: 1)
             # and as its new ink lies where the prompt's new parts go (``place_share``).
@@ -143,7 +146,19 @@ class DoodleGuide:
             weights = [
                 max(f.score, 0.0) * similarity * place_share(f, ink.points, places) for _, f, similarity in completing
             ]
-            name, fit, _ = completing[consensus([f for _, f, _ in completing], weights, ink.hit)]
+            order = consensus([f for _, f, _ in completing], weights, ink.hit)
+            name, fit, _ = completing[order[0]]
+            choice = {
+                "explained": round(fit.explained, 4),
+                "stray": round(fit.stray, 4),
+                "weight": round(weights[order[0]], 4),
+                "parts_in_place": round(place_share(fit, ink.points, places), 4) if places else None,
+                "runners_up": [
+                    {"category": completing[k][0], "doodle": self.library[completing[k][0]][completing[k][1].index].key_id,
+                     "weight": round(weights[k], 4)}
+                    for k in order[1:RUNNERS_UP + 1]
+                ],
+            }  # fmt: skip
             doodle = self.library[name][fit.index]
             strokes, mode = [s for s, m in zip(fit.strokes, fit.matched) if not m], "completes the drawing"
         else:
@@ -161,8 +176,9 @@ class DoodleGuide:
             "doodle": doodle.key_id,
             "mode": mode,
             "candidates": [{"category": c, "similarity": round(s, 4)} for c, s in categories],
-            "explained": round(fit.explained, 4) if fit else None,
-            "stray": round(fit.stray, 4) if fit else None,
+            "explained": None,
+            "stray": None,
+            **choice,
             "new_strokes": len(strokes),
             "line_width_px": round(float(line_width), 3),
             "credit": "Quick, Draw! by Google, CC BY 4.0",

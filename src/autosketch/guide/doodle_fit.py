@@ -410,20 +410,18 @@ def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str]) -> floa
     return float(np.mean([regions[p].mean() if p in regions else 1.0 for p in places]))
 
 
-def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> int:
-    """Which fit's new strokes agree most with the others' (ShadowDraw's shadow as a medoid).
+def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> list[int]:
+    """The fits ranked by how much the others agree with their new strokes, best first
+    (ShadowDraw's shadow as a medoid).
 
-    Each fit is weighted by ``weights`` (its fit score times its category's similarity);
-    the chosen one maximises its own weight times the weighted agreement of the others
-    with it, so that one doodle's odd extra (a cat's whiskers) loses to what most doodles
-    of the category add (its body). One fit alone is chosen; where no two fits agree, the
-    heaviest is.
+    Each fit is weighted by ``weights`` (in the guide: its fit score × its category's
+    similarity × ``place_share``); a fit ranks by its own weight times the weighted
+    agreement of the others with it, so that one doodle's odd extra (a cat's whiskers)
+    loses to what most doodles of the category add (its body). Ties (no two fits agree)
+    go to the heavier fit.
     """
-    if len(fits) == 1:
-        return 0
     points = [new_points(f) for f in fits]
     support = [
         sum(w * agreement(points[i], points[j], hit) for j, w in enumerate(weights) if j != i) for i in range(len(fits))
     ]
-    # Ties (no two fits agree at all) go to the heavier fit.
-    return max(range(len(fits)), key=lambda i: (weights[i] * support[i], weights[i]))
+    return sorted(range(len(fits)), key=lambda i: (weights[i] * support[i], weights[i]), reverse=True)
