@@ -116,6 +116,22 @@ def test_the_screen_scores_every_doodle_at_every_start_pose_like_the_exact_score
     assert exact.index == 0 and scores[0].max() == pytest.approx(exact.score, abs=0.25)
 
 
+def test_the_threaded_screen_equals_one_screen_of_every_doodle(monkeypatch):
+    from autosketch.guide import doodle_fit
+
+    doodles = [d for name in ("cat", "house", "tree") for d in load_library()[name]]
+    packed = pack([d.strokes for d in doodles])
+    ink = _ink(_placed(doodles[3].strokes[:2]))
+    alone = doodle_fit.screen_part(packed, ink)
+    monkeypatch.setattr(doodle_fit, "SCREEN_THREADS", 3)
+    monkeypatch.setattr(doodle_fit, "THREADED_DOODLES", 10)  # three threads of about 25 doodles
+    threaded = screen(packed, ink)
+    assert all(np.array_equal(a, b) for a, b in zip(alone, threaded))
+    part = packed.subset(24, 50)
+    assert len(part) == 26 and part.strokes == packed.strokes[24:50]
+    assert np.array_equal(doodle_fit.screen_part(part, ink)[0], alone[0][24:50])
+
+
 def test_a_doodle_that_adds_nothing_screens_zero():
     doodle = load_library()["house"][0]
     ink = _ink(_placed(doodle.strokes))  # all of it drawn

@@ -17,7 +17,9 @@ Two steps keep thousands of doodles within a second:
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -69,6 +71,11 @@ SCREEN_INK_POINTS = 32
 # doodle's best this many fully; each refined doodle starts from its best two of those.
 SCORED_POSES = 4
 REFINED_STARTS = 2
+# The screen runs in this many threads (the machine's cores, at most two: past that the
+# arrays' memory traffic, not arithmetic, bounds it) when each thread gets at least
+# ``THREADED_DOODLES`` doodles; below that a whole screen takes a few milliseconds.
+SCREEN_THREADS = min(2, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
+THREADED_DOODLES = 256
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,6 +150,26 @@ class DoodlePack:
 
     def __len__(self) -> int:
         return len(self.strokes)
+
+    def subset(self, start: int, stop: int) -> DoodlePack:
+        """Doodles ``start`` to ``stop`` (exclusive) as a pack of their own."""
+        point_starts = np.concatenate([[0], np.cumsum(self.doodle_points)])
+        stroke_starts = np.concatenate([[0], np.cumsum([len(s) for s in self.strokes])])
+        points = slice(point_starts[start], point_starts[stop])
+        first_stroke, last_stroke = stroke_starts[start], stroke_starts[stop]
+        return DoodlePack(
+            self.strokes[start:stop],
+            self.points[points],
+            self.doodle[points] - start,
+            self.stroke[points] - first_stroke,
+            self.stroke_points[first_stroke:last_stroke],
+            self.doodle_points[start:stop],
+            self.low[start:stop],
+            self.high[start:stop],
+            self.prefix_low[start:stop],
+            self.prefix_high[start:stop],
+            self.fields[start:stop],
+        )
 
     def distance(self, points: np.ndarray) -> np.ndarray:
         """(N, ..., 2) grid-unit points, row n in doodle n's frame -> (N, ...) distance to
@@ -276,6 +303,19 @@ def start_poses(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray]:
 
 
 def screen(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``screen_part`` of every doodle, in ``SCREEN_THREADS`` threads of consecutive doodles
+    when there are at least ``THREADED_DOODLES`` (numpy lets go of the GIL in its loops)."""
+    threads = min(SCREEN_THREADS, len(doodles) // THREADED_DOODLES)
+    if threads < 2:
+        return screen_part(doodles, ink)
+    bounds = np.linspace(0, len(doodles), threads + 1).astype(int)
+    parts = [doodles.subset(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        done = list(pool.map(lambda part: screen_part(part, ink), parts))
+    return tuple(np.concatenate(arrays) for arrays in zip(*done))  # type: ignore[return-value]
+
+
+def screen_part(doodles: DoodlePack, ink: Ink) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every doodle at every start pose, scored without search.
 
     The share of the screen's ink points within the hit radius of the doodle ranks every
