@@ -141,6 +141,20 @@ def test_a_doodle_that_adds_nothing_screens_zero():
     assert scores[0, 0] == 0.0
 
 
+def test_refine_keeps_the_start_that_adds_strokes_over_a_doodle_shrunk_onto_the_ink(monkeypatch):
+    from autosketch.guide import doodle_fit
+
+    doodle = load_library()["cat"][0]
+    doodles, ink = pack([doodle.strokes]), _ink(_placed(doodle.strokes[:2]))
+    count = len(doodle.strokes)
+    shrunk = Fit(0, (), (True,) * count, 0.95, 0.0, 0.95)  # all of it on the ink: adds nothing
+    adding = Fit(0, (), (True, True) + (False,) * (count - 2), 0.8, 0.1, 0.7)
+    answers = iter([shrunk, adding])
+    monkeypatch.setattr(doodle_fit, "_score", lambda *args: next(answers))
+    screened = (np.array([[1.0, 0.9]]), np.ones((1, 2)), np.zeros((1, 2, 2)))
+    assert doodle_fit.refine(doodles, ink, screened, [0]) == [adding]
+
+
 def test_consensus_prefers_what_most_fits_add_over_one_odd_extra():
     def fit(index, new):
         drawn = np.array([(0.0, 0.0), (10.0, 0.0)])
@@ -194,16 +208,20 @@ def test_a_doodle_the_drawing_is_no_part_of_is_drawn_whole_beside_it(tmp_path, p
 def test_place_share_is_the_mean_over_named_parts_of_the_new_ink_in_each_place():
     ink = np.array([(100.0, 100.0), (150.0, 150.0)])  # the drawing's box
     below = np.column_stack([np.linspace(110, 140, 10), np.full(10, 200.0)])
+    size = (256, 256)
 
     def fit(new):
         return Fit(0, (ink, new), (True, False), 1.0, 0.0, 1.0)
 
-    assert place_share(fit(below), ink, ["below"]) == 1.0
-    assert place_share(fit(below), ink, ["below", "next_to"]) == 0.5  # legs below, but no tail beside
-    assert place_share(fit(below), ink, ["in"]) == 0.0
-    assert place_share(fit(below + (0.0, -75.0)), ink, ["in"]) == 1.0
-    assert place_share(fit(below), ink, []) == 1.0  # no place named: every fit in place
-    assert place_share(Fit(0, (ink,), (True,), 1.0, 0.0, 1.0), ink, ["below"]) == 0.0  # adds nothing
+    assert place_share(fit(below), ink, ["below"], size) == 1.0
+    assert place_share(fit(below), ink, ["below", "next_to"], size) == 0.5  # legs below, but no tail beside
+    assert place_share(fit(below), ink, ["in"], size) == 0.0
+    assert place_share(fit(below + (0.0, -75.0)), ink, ["in"], size) == 1.0
+    assert place_share(fit(below), ink, [], size) == 1.0  # no place named: every fit in place
+    assert place_share(Fit(0, (ink,), (True,), 1.0, 0.0, 1.0), ink, ["below"], size) == 0.0  # adds nothing
+    # New ink off the canvas is never drawn: legs below the canvas's bottom are in no place.
+    assert place_share(fit(below + (0.0, 80.0)), ink, ["below"], size) == 0.0
+    assert place_share(fit(below), ink, ["below"], (190, 256)) == 0.0
 
 
 @pytest.mark.parametrize(
@@ -296,6 +314,9 @@ def test_categories_come_from_the_prompt_not_its_style_description_nor_parts_of_
     snowman = [name for name, _ in guide.categories("give the snowman a hat, a face and stick arms")]
     assert snowman[0] == "snowman" and "face" not in snowman  # the snowman's face is no face doodle
     assert "line" not in [name for name, _ in guide.categories("add a door and the ground line")]  # a mark
+    # A drawn part word when a whole is named is that whole's: the dog's head, no skull or hat.
+    dog = [name for name, _ in guide.categories("give the dog a body and four legs below the head")]
+    assert dog[0] == "dog" and not {"skull", "hat", "helmet", "face"} & set(dog)
 
 
 def test_a_cached_category_is_read_only_when_asked_for(tmp_path, monkeypatch):

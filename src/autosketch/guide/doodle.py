@@ -36,6 +36,7 @@ from autosketch.guide.prompt import (
     ON,
     RIGHT_OF,
     content_text,
+    is_part,
     parse_prompt,
     part_place,
 )
@@ -93,8 +94,12 @@ class DoodleGuide:
         ranked = [(name, 1.0) for name in exact]
         if self.settings.semantic:
             # A part of a named whole is no category to fit (a snowman's face is no face
-            # doodle); a part of the unnamed drawing says what it is (a wing: a butterfly?).
+            # doodle), nor is a drawn part when a whole is named ("the cat's legs attached
+            # to the head": the cat's head, no skull); a part of the unnamed drawing says
+            # what it is (a wing: a butterfly?).
             phrases = [p for p in parse_prompt(prompt).phrases if p.part_of in (None, DRAWING)]
+            if any(p.part_of is None and not is_part(p.head) for p in phrases):
+                phrases = [p for p in phrases if not (p.drawn and is_part(p.head))]
             scores = self._similarities([p.text for p in phrases] + [content_text(prompt)]).max(axis=0)
             for k in np.argsort(-scores):
                 if self._names[k] not in exact and self._names[k] not in MARKS:
@@ -144,7 +149,8 @@ class DoodleGuide:
             # and as its new ink lies where the prompt's new parts go (``place_share``).
             places = new_part_places(request.prompt)
             weights = [
-                max(f.score, 0.0) * similarity * place_share(f, ink.points, places) for _, f, similarity in completing
+                max(f.score, 0.0) * similarity * place_share(f, ink.points, places, (height, width))
+                for _, f, similarity in completing
             ]
             order = consensus([f for _, f, _ in completing], weights, ink.hit)
             name, fit, _ = completing[order[0]]
@@ -152,7 +158,7 @@ class DoodleGuide:
                 "explained": round(fit.explained, 4),
                 "stray": round(fit.stray, 4),
                 "weight": round(weights[order[0]], 4),
-                "parts_in_place": round(place_share(fit, ink.points, places), 4) if places else None,
+                "parts_in_place": round(place_share(fit, ink.points, places, (height, width)), 4) if places else None,
                 "runners_up": [
                     {"category": completing[k][0], "doodle": self.library[completing[k][0]][completing[k][1].index].key_id,
                      "weight": round(weights[k], 4)}

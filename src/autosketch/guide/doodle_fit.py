@@ -359,8 +359,14 @@ def refine(doodles: DoodlePack, ink: Ink, screened: tuple[np.ndarray, ...], indi
         for k in np.argsort(-scores[n])[:REFINED_STARTS]:
             pose = _icp(points, ink.points, scales[n, k], np.eye(2), shifts[n, k], REFINE_ITERATIONS)
             best.append(_score(int(n), points, owner, len(strokes), ink, pose))
-        fits.append(max(best, key=lambda f: f.score))
+        fits.append(max(best, key=_rank))
     return fits
+
+
+def _rank(fit: Fit) -> float:
+    """A refined start's rank: its score, 0 where every stroke is matched (a doodle shrunk
+    onto the user's ink adds nothing), as the screen ranks its poses."""
+    return 0.0 if all(fit.matched) else fit.score
 
 
 def fit_doodles(doodles: DoodlePack, ink: Ink, count: int) -> list[Fit]:
@@ -419,19 +425,21 @@ def agreement(first: np.ndarray, second: np.ndarray, hit: float) -> float:
     return 0.0 if precision + recall == 0 else 2 * precision * recall / (precision + recall)
 
 
-def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str]) -> float:
+def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str], size: tuple[int, int]) -> float:
     """How much of the fit's new ink lies where the prompt's new parts go, in [0, 1].
 
     Each place is a ``prompt.PART_PLACES`` kind (a cat's legs go below, its ears on, its
     whiskers in, its tail next to), taken against the box of the user's ink (the drawn
-    whole or part): below its bottom, above its top, inside it, or beside it. The share
-    is the mean over the parts of the share of new points in the part's place, so that a
-    fit adds each named part (legs below *and* a tail beside), not one of them. 1 when no
-    place is named; 0 when the fit adds nothing.
+    whole or part): below its bottom, above its top, inside it, or beside it, and on the
+    canvas (new ink off it is never drawn, so it is in no place). The share is the mean
+    over the parts of the share of new points in the part's place, so that a fit adds
+    each named part (legs below *and* a tail beside), not one of them. 1 when no place is
+    named; 0 when the fit adds nothing.
 
     Args:
         ink_points: (M, 2) the user's ink points in canvas pixels.
         places: one kind per new part the prompt names ("body, four legs and tail": three).
+        size: the canvas (height, width) in pixels.
     """
     if not places:
         return 1.0
@@ -440,6 +448,7 @@ def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str]) -> floa
         return 0.0
     low, high = ink_points.min(axis=0), ink_points.max(axis=0)
     x, y = new[:, 0], new[:, 1]
+    drawn = np.all((new >= 0.0) & (new < (size[1], size[0])), axis=1)
     regions = {
         BELOW: y > high[1],
         ON: y < low[1],
@@ -447,7 +456,7 @@ def place_share(fit: Fit, ink_points: np.ndarray, places: Sequence[str]) -> floa
         IN: np.all((new >= low) & (new <= high), axis=1),
         NEXT_TO: (x < low[0]) | (x > high[0]),
     }
-    return float(np.mean([regions[p].mean() if p in regions else 1.0 for p in places]))
+    return float(np.mean([(regions[p] & drawn).mean() if p in regions else 1.0 for p in places]))
 
 
 def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> list[int]:
