@@ -265,6 +265,39 @@ def test_the_guide_picks_the_doodle_that_adds_the_named_parts_where_they_go(tmp_
     (other,) = details["runners_up"]
     assert other["doodle"] == ({"body", "eyes"} - {chosen}).pop() and other["weight"] < details["weight"]
     assert details["parts_in_place"] > 0.5 and details["explained"] > 0.9
+    assert details["blended"] == []  # the other cat draws something else: not blended in
+
+
+def test_a_second_drawing_of_the_same_completion_is_blended_in(tmp_path):
+    # Two cats add about the same body below the drawn head, one of them a tail as well; a
+    # third adds eyes. The guide draws both bodies and the tail, not the eyes.
+    import json
+
+    def ring(cx, cy, r):
+        t = np.linspace(0, 2 * np.pi, 40)
+        return [[round(cx + r * np.cos(a)) for a in t], [round(cy + r * np.sin(a)) for a in t]]
+
+    head = ring(128, 70, 45)
+    body = [[90, 80, 80, 180, 180, 166], [110, 130, 230, 230, 130, 110]]
+    shifted = [[x + 4 for x in body[0]], [y + 3 for y in body[1]]]
+    tail = [[184, 200, 215, 225], [200, 190, 175, 150]]
+    cats = {
+        "body": [head, body],
+        "body+tail": [head, shifted, tail],
+        "eyes": [head, ring(110, 60, 8), ring(146, 60, 8)],
+    }
+    library = tmp_path / "cats.ndjson"
+    library.write_text("".join(json.dumps({"word": "cat", "key_id": k, "drawing": d}) + "\n" for k, d in cats.items()))
+    guide = guide_config("doodle", library=library, semantic=False).build()
+    t = np.linspace(0, 2 * np.pi, 60)
+    request = _request([np.column_stack([128 + 45 * np.cos(t), 70 + 45 * np.sin(t)])], "draw the cat's body and legs")
+    result = guide.generate(request)
+    details = result.details
+    assert {details["doodle"], details["blended"][0]["doodle"]} == {"body", "body+tail"}
+    assert [r["doodle"] for r in details["runners_up"]] == ["eyes"]
+    new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
+    assert new_ink[150:190, 205:230].any()  # the tail, which only the second drawing has
+    assert not new_ink[52:68, 102:118].any()  # no eyes
 
 
 def test_bad_settings_and_prompts_are_clear_errors(tmp_path):

@@ -8,7 +8,8 @@ categories' doodles are screened against the input's ink and the best
 drawing; each is weighted by its score, its category's similarity and how much of its
 new ink lies where the prompt's new parts go (``doodle_fit.place_share``: legs below,
 a tail beside), and the one whose new strokes the others agree with most is chosen
-(``doodle_fit.consensus``), and its new strokes, placed, are the guide. When no fit
+(``doodle_fit.consensus``); its new strokes, placed, and those of the next ranked fit
+when that one draws mostly the same (``BLENDED``) are the guide. When no fit
 explains the drawing, the user's strokes are not part of any candidate: the best
 category's first doodle is drawn whole beside the drawing, at its scale, on the side a
 spatial word names (else where there is most room).
@@ -24,7 +25,16 @@ import numpy as np
 from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.clipart import estimate_line_width
-from autosketch.guide.doodle_fit import DoodlePack, Fit, Ink, consensus, fit_doodles, pack, place_share
+from autosketch.guide.doodle_fit import (
+    DoodlePack,
+    Ink,
+    agreement,
+    consensus,
+    fit_doodles,
+    new_points,
+    pack,
+    place_share,
+)
 from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
@@ -50,6 +60,14 @@ CANDIDATE_CATEGORIES = 6
 EXPLAINED_MIN = 0.5
 # Doodles of each category fitted by ICP after the screen: its best this many.
 REFINED_DOODLES = 8
+# The guide draws the new strokes of the best-ranked fit and of the next ranked up to
+# this many in all, each that has weight and is a second drawing of the same completion:
+# at least ``BLEND_AGREEMENT`` of their new ink agrees (F1 at the hit radius: a majority).
+# Where the two agree a line is drawn twice and stage 1 fits one stroke to it; the second
+# adds what its drawer drew and the first did not (a cat's body to its legs). ShadowDraw's
+# shadow blends many; past two, the strokes pile up (docs/benchmarks.md).
+BLENDED = 2
+BLEND_AGREEMENT = 0.5
 # The next best fits the report names (category and doodle), for a user who wants another.
 RUNNERS_UP = 3
 # Sides a whole doodle may go to, relative to the drawing's box (dx, dy in box sizes).
@@ -142,31 +160,10 @@ class DoodleGuide:
                                        for fit in fit_doodles(self._pack(name), ink, REFINED_DOODLES)]  # fmt: skip
         # Only a fit that explains the drawing and has strokes the user has not drawn completes it.
         completing = [f for f in fits if f[1].explained >= EXPLAINED_MIN and not all(f[1].matched)]
-        fit: Fit | None = None
-        choice: dict[str, Any] = {}  # how the fit was chosen, for the report
+        choice: dict[str, Any] = {}  # how the fits were chosen, for the report
         if completing and ink is not None:
-            # A fit counts as much as its category is what the prompt names (an exact name: 1)
-            # and as its new ink lies where the prompt's new parts go (``place_share``).
-            places = new_part_places(request.prompt)
-            weights = [
-                max(f.score, 0.0) * similarity * place_share(f, ink.points, places, (height, width))
-                for _, f, similarity in completing
-            ]
-            order = consensus([f for _, f, _ in completing], weights, ink.hit)
-            name, fit, _ = completing[order[0]]
-            choice = {
-                "explained": round(fit.explained, 4),
-                "stray": round(fit.stray, 4),
-                "weight": round(weights[order[0]], 4),
-                "parts_in_place": round(place_share(fit, ink.points, places, (height, width)), 4) if places else None,
-                "runners_up": [
-                    {"category": completing[k][0], "doodle": self.library[completing[k][0]][completing[k][1].index].key_id,
-                     "weight": round(weights[k], 4)}
-                    for k in order[1:RUNNERS_UP + 1]
-                ],
-            }  # fmt: skip
-            doodle = self.library[name][fit.index]
-            strokes, mode = [s for s, m in zip(fit.strokes, fit.matched) if not m], "completes the drawing"
+            name, doodle, strokes, choice = self._complete(completing, ink, request.prompt, (height, width))
+            mode = "completes the drawing"
         else:
             name, doodle = categories[0][0], self.library[categories[0][0]][0]
             if ink is None:
@@ -191,6 +188,49 @@ class DoodleGuide:
             "seconds": round(time.perf_counter() - started, 3),
         }
         return GuideResult(image, details)
+
+    def _complete(self, completing, ink: Ink, prompt: str, size: tuple[int, int]):
+        """The completing fits' best (``consensus``) and the fit blended with it (``BLENDED``).
+
+        Args:
+            completing: (category, fit, similarity) of every fit that completes the drawing.
+
+        Returns:
+            the best fit's category and doodle, the new strokes to draw (canvas pixels)
+            and the report's account of the choice.
+        """
+        # A fit counts as much as its category is what the prompt names (an exact name: 1)
+        # and as its new ink lies where the prompt's new parts go (``place_share``).
+        places = new_part_places(prompt)
+        weights = [max(f.score, 0.0) * similarity * place_share(f, ink.points, places, size)
+                   for _, f, similarity in completing]  # fmt: skip
+        order = consensus([f for _, f, _ in completing], weights, ink.hit)
+        best = completing[order[0]][1]
+        new = new_points(best)
+        blended = [
+            k
+            for k in order[1:BLENDED]
+            if weights[k] > 0 and agreement(new, new_points(completing[k][1]), ink.hit) >= BLEND_AGREEMENT
+        ]
+        others = [k for k in order[1:] if k not in blended]
+
+        def named(k: int) -> dict[str, Any]:
+            category, fit, _ = completing[k]
+            return {"category": category, "doodle": self.library[category][fit.index].key_id,
+                    "weight": round(weights[k], 4)}  # fmt: skip
+
+        choice = {
+            "explained": round(best.explained, 4),
+            "stray": round(best.stray, 4),
+            "weight": round(weights[order[0]], 4),
+            "parts_in_place": round(place_share(best, ink.points, places, size), 4) if places else None,
+            "blended": [named(k) for k in blended],
+            "runners_up": [named(k) for k in others[:RUNNERS_UP]],
+        }
+        drawn = [completing[k][1] for k in (order[0], *blended)]
+        strokes = [s for fit in drawn for s, m in zip(fit.strokes, fit.matched) if not m]
+        name = completing[order[0]][0]
+        return name, self.library[name][best.index], strokes, choice
 
     def _whole(self, strokes, ink, request: GuideRequest, size: tuple[int, int]) -> list[np.ndarray]:
         """``strokes`` (grid units) as big as the drawing (at most the region), beside it on
