@@ -4,7 +4,8 @@ Usage:
     python tools/doodle_guide_eval.py bench CASES_DIR       # the qd_*/tu_* cases of a bench folder
     python tools/doodle_guide_eval.py parts [CASES_JSON]    # hand-prompted leave-one-out cases
     python tools/doodle_guide_eval.py loo [--count 60] [--seed 0]   # "finish drawing the X"
-    options: --guide doodle|clipart, --sheet PNG (partial black, held-out green, new ink red)
+    options: --guide doodle|clipart, --sheet PNG (partial black, held-out green, new ink red),
+             --full (score the whole completion, stages 1 and 2, default preset, not the guide alone)
 
 The guide's new ink is its image's ink off the input's (dilated by ``INPUT_MARGIN_PX``).
 Leave-one-out cases take one drawing of the bundled Quick, Draw! set out of the guide's
@@ -14,7 +15,9 @@ prompt] triples whose prompts name the held-out parts, written by looking at eac
 split (``doodle_part_cases.json``: 25 cases, none of the bench's categories). Scores are
 the bench's: F1 at 1 % and 3 % of the canvas diagonal and the symmetric chamfer (mean
 nearest distance both ways, a fraction of the diagonal); a guide that refuses the prompt
-is counted apart and left out of the means.
+is counted apart and left out of the means. With ``--full`` each case is completed by the
+pipeline with that guide (the drawing still left out of its library) and scored as
+``autosketch eval`` scores a run (the SVG text read back; F1 at 3 % and at the strict 1 %).
 """
 
 from __future__ import annotations
@@ -115,6 +118,32 @@ def score(guide, partial: Sketch, heldout: Sketch, prompt: str) -> tuple[dict, n
     return row, picture
 
 
+def score_full(pipeline, partial: Sketch, heldout: Sketch, prompt: str) -> tuple[dict, np.ndarray]:
+    """The whole completion (``pipeline``, its guide as set) against the held-out strokes."""
+    from autosketch.eval.scoring import score_svg_text
+    from autosketch.svg.write import svg_text
+
+    canvas = CanvasTransform.fit(partial.viewbox, SIZE)
+    try:
+        result = pipeline(partial, prompt)
+    except NothingToDrawError:
+        return {"mode": "refused", "category": "-", "f1_3": 0.0, "f1_1": 0.0, "chamfer": float("nan")}, np.zeros(
+            (SIZE, SIZE, 3), np.uint8
+        )
+    scores = score_svg_text(partial, heldout, svg_text(result.sketch))
+    guide = result.report.as_dict().get("guide", {})
+    render = render_sketch(partial, SIZE)
+    picture = (render * 255).astype(np.uint8)
+    held = points(heldout, canvas)
+    inside = np.all((held >= 0) & (held < SIZE), axis=1)
+    picture[held[inside, 1].astype(int), held[inside, 0].astype(int)] = (0, 170, 0)
+    mask = (1.0 - render.mean(axis=-1)) > INK_THRESHOLD
+    done = (1.0 - render_sketch(result.sketch, SIZE).mean(axis=-1)) > INK_THRESHOLD
+    picture[done & ~binary_dilation(mask, iterations=INPUT_MARGIN_PX)] = (230, 0, 0)
+    row = {"mode": str(guide.get("mode", "-")), "category": str(guide.get("category", "-"))}
+    return {**row, "f1_3": scores["f1"], "f1_1": scores["f1_strict"], "chamfer": scores["chamfer"]}, picture
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("which", choices=("bench", "parts", "loo"))
@@ -123,11 +152,17 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0, help="loo: which categories and drawings")
     parser.add_argument("--guide", choices=("doodle", "clipart"), default="doodle")
     parser.add_argument("--sheet", type=Path, help="write a picture of every case here")
+    parser.add_argument("--full", action="store_true", help="score the whole completion, not the guide alone")
     args = parser.parse_args()
 
     bundled = load_library()
     doodle = DoodleGuideConfig(use_cache=False).build()
     guide = doodle if args.guide == "doodle" else ClipartGuideConfig().build()
+    if args.full:
+        from autosketch.pipeline import SketchPipeline
+
+        pipeline = SketchPipeline.from_names(guide="clipart")  # the default preset and critic
+        pipeline.guide = guide  # this guide, whose library leaves each case's drawing out
     if args.which == "bench":
         if args.source is None:
             parser.error("bench needs the cases folder")
@@ -143,7 +178,10 @@ def main() -> None:
             name, index = left_out
             doodle.library = {**bundled, name: bundled[name][:index] + bundled[name][index + 1 :]}
             doodle._packs.pop(name, None)
-        row, picture = score(guide, partial, heldout, prompt)
+        if args.full:
+            row, picture = score_full(pipeline, partial, heldout, prompt)
+        else:
+            row, picture = score(guide, partial, heldout, prompt)
         if left_out is not None:
             doodle.library = bundled
             doodle._packs.pop(left_out[0], None)
