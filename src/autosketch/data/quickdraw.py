@@ -49,6 +49,8 @@ import urllib.parse
 import urllib.request
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -67,6 +69,8 @@ CHUNK = 1 << 16
 MAX_LINE = 1 << 20  # a drawing is a few kB; a longer "line" is not one
 _RETRIED_STATUS = {429, 500, 502, 503, 504}
 _NUMBER = (int, float)
+# Drawings held out for evaluation, one key_id a line (a copy of the bench's list).
+EXCLUDED = "excluded-key-ids.txt"
 
 Stroke = tuple[tuple[float, ...], tuple[float, ...]]
 
@@ -157,6 +161,14 @@ def _files(folder: Path, category: str) -> tuple[Path, Path, Path]:
 # ---------------------------------------------------------------------- reading
 
 
+@lru_cache(maxsize=1)
+def excluded_key_ids() -> frozenset[str]:
+    """The ``key_id``s of the drawings held out for evaluation (the bench's and acceptance's,
+    ``excluded-key-ids.txt`` beside this module): no doodle library read here yields them."""
+    text = resources.files("autosketch.data").joinpath(EXCLUDED).read_text(encoding="utf-8")
+    return frozenset(line.strip() for line in text.splitlines() if line.strip() and not line.startswith("#"))
+
+
 def parse_drawing(line: bytes | str, category: str | None = None) -> Drawing:
     """One line of a category file as a ``Drawing``.
 
@@ -235,12 +247,15 @@ def _read(path: Path, name: str, limit: int | None) -> Iterator[Drawing]:
     if limit == 0:
         return
     count = 0
+    excluded = excluded_key_ids()
     with path.open("rb") as handle:
         for number, line in enumerate(handle, 1):
             try:
                 drawing = parse_drawing(line, name)
             except ValueError as exc:
                 raise InputError(f"{path}: line {number} {exc}; delete the file and fetch the category again") from None
+            if drawing.key_id in excluded:
+                continue
             yield drawing
             count += 1
             if limit is not None and count >= limit:

@@ -1,9 +1,11 @@
 """A library of human doodles by category (Quick, Draw!, CC BY 4.0) for the doodle guide.
 
-The bundled set is ``data/quickdraw-344x25.ndjson.gz``: 8,588 drawings of 344 categories
+The bundled set is ``data/quickdraw-344x25.ndjson.gz``: 8,582 drawings of 344 categories
 (about 25 each) in the dataset's "simplified" format: one JSON object a line, with
 ``word`` (the category) and ``drawing`` (strokes ``[[x...], [y...]]`` on a 0-255 grid).
-Drawings of the bench's cases are not in it.
+Drawings of the bench's cases are not in it, and no library read here (bundled, given
+or fetched) yields a drawing whose ``key_id`` is held out for evaluation
+(``data.excluded_key_ids``).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from autosketch.data.quickdraw import excluded_key_ids
 from autosketch.errors import InputError
 
 # The bundled library, inside the package.
@@ -50,6 +53,7 @@ def load_library(path: str | None = None) -> dict[str, tuple[Doodle, ...]]:
     except (OSError, ValueError) as exc:
         raise InputError(f"cannot read the doodle library {source}: {exc}") from exc
     library: dict[str, list[Doodle]] = {}
+    excluded = excluded_key_ids()
     for number, line in enumerate(lines, 1):
         if not line.strip():
             continue
@@ -59,7 +63,7 @@ def load_library(path: str | None = None) -> dict[str, tuple[Doodle, ...]]:
             word, key = str(record["word"]), str(record["key_id"])
         except (ValueError, KeyError, TypeError, IndexError) as exc:
             raise InputError(f"line {number} of the doodle library {source} is not a drawing: {exc}") from exc
-        if strokes:
+        if strokes and key not in excluded:
             library.setdefault(word, []).append(Doodle(word, key, strokes))
     return {name: tuple(doodles) for name, doodles in library.items()}
 
