@@ -132,6 +132,7 @@ def test_complete_with_an_image_guide_writes_svg_report_preview_and_progress(tmp
     )
     assert result.exit_code == 0, result.output
     assert "with the image guide; wrote" in result.output  # the last line says which guide
+    assert "plan: sun (new object): no box" in result.output  # a line per plan item (the image places it)
     assert EXAMPLE.read_bytes() == before
     completed = read_svg(out)
     original = read_svg(EXAMPLE)
@@ -142,6 +143,7 @@ def test_complete_with_an_image_guide_writes_svg_report_preview_and_progress(tmp
     assert sum(x > 160 and y < 100 for x, y in centres) / len(centres) > 0.8
     numbers = json.loads(report.read_text())
     assert numbers["guide"]["backend"] == "image" and len(numbers["stage1"]["loss_curve"]) == 40
+    assert [(i["what"], i["kind"]) for i in numbers["plan"]["items"]] == [("sun", "object")]
     assert numbers["stage2"]["consolidation"]["ran"]  # stage 2 consolidates first unless told not to
     assert (frames / "progress.gif").stat().st_size > 0 and len(list(frames.glob("frame_*.svg"))) >= 2
     assert preview.stat().st_size > 0

@@ -153,6 +153,11 @@ def wait_final(url, job_id, timeout=180):
     raise TimeoutError(job_id)
 
 
+def done_report(events):
+    """The run report of a job's "done" event."""
+    return events[-1][1]["report"]
+
+
 @pytest.mark.slow
 def test_an_sse_stream_read_to_done_holds_previews_and_the_completed_svg(server):
     job_id = submit(server, **QUICK)
@@ -163,6 +168,10 @@ def test_an_sse_stream_read_to_done_holds_previews_and_the_completed_svg(server)
     assert "style" in kinds and "preview" in kinds and kinds.count("progress") >= QUICK["iterations"]
     stages = [data["stage"] for kind, data in events if kind == "preview"]
     assert "stage1" in stages and stages[-1] == "stage2"  # stage 1 converging, then stage 2's rounds
+    # The plan comes first, before any strokes: what goes where, boxes in the SVG's units.
+    assert kinds.index("plan") < kinds.index("preview")
+    plan = events[kinds.index("plan")][1]
+    assert plan["units"] == "user" and plan["items"] and plan == done_report(events)["plan"]
     done = events[-1][1]
     assert done["strokes"] and done["group"].startswith("<g ") and done["group"] in done["svg"]
     assert done["svg"].replace(done["group"] + "\n", "", 1) == HOUSE  # the input verbatim plus one group

@@ -5,7 +5,8 @@ Usage:
     python tools/doodle_guide_eval.py parts [CASES_JSON]    # hand-prompted leave-one-out cases
     python tools/doodle_guide_eval.py loo [--count 60] [--seed 0]   # "finish drawing the X"
     options: --guide doodle|clipart, --sheet PNG (partial black, held-out green, new ink red),
-             --full (score the whole completion, stages 1 and 2, default preset, not the guide alone)
+             --full (score the whole completion, stages 1 and 2, default preset, not the guide alone),
+             --no-plan (the guide alone, given no plan: every new stroke of the fit is drawn)
 
 The guide's new ink is its image's ink off the input's (dilated by ``INPUT_MARGIN_PX``).
 Leave-one-out cases take one drawing of the bundled Quick, Draw! set out of the guide's
@@ -35,6 +36,7 @@ from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.config import ClipartGuideConfig, DoodleGuideConfig
 from autosketch.guide.doodles import load_library
+from autosketch.guide.plan import make_plan
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
@@ -89,14 +91,17 @@ def points(sketch: Sketch, canvas: CanvasTransform) -> np.ndarray:
     return np.concatenate([canvas.to_pixels(s.resample(1.0 / canvas.scale)) for s in sketch.strokes])
 
 
-def score(guide, partial: Sketch, heldout: Sketch, prompt: str) -> tuple[dict, np.ndarray]:
-    """The guide's new ink against the held-out strokes, and a picture of both."""
+def score(guide, partial: Sketch, heldout: Sketch, prompt: str, planned: bool = True) -> tuple[dict, np.ndarray]:
+    """The guide's new ink against the held-out strokes, and a picture of both; the guide is
+    given the prompt's plan (``guide.plan.make_plan``) as the pipeline gives it, unless not
+    ``planned``."""
     canvas = CanvasTransform.fit(partial.viewbox, SIZE)
     render = render_sketch(partial, SIZE)
     mask = (1.0 - render.mean(axis=-1)) > INK_THRESHOLD
     picture = (render * 255).astype(np.uint8)
     try:
-        result = guide.generate(GuideRequest(prompt, render, mask))
+        plan = make_plan(prompt, mask) if planned else None
+        result = guide.generate(GuideRequest(prompt, render, mask, plan=plan))
     except NothingToDrawError:
         return {"mode": "refused", "category": "-", "f1_3": 0.0, "f1_1": 0.0, "chamfer": float("nan")}, picture
     ink = (1.0 - result.image.mean(axis=-1)) > INK_THRESHOLD
@@ -153,6 +158,7 @@ def main() -> None:
     parser.add_argument("--guide", choices=("doodle", "clipart"), default="doodle")
     parser.add_argument("--sheet", type=Path, help="write a picture of every case here")
     parser.add_argument("--full", action="store_true", help="score the whole completion, not the guide alone")
+    parser.add_argument("--no-plan", action="store_true", help="guide alone: give the guide no plan")
     args = parser.parse_args()
 
     bundled = load_library()
@@ -181,7 +187,7 @@ def main() -> None:
         if args.full:
             row, picture = score_full(pipeline, partial, heldout, prompt)
         else:
-            row, picture = score(guide, partial, heldout, prompt)
+            row, picture = score(guide, partial, heldout, prompt, planned=not args.no_plan)
         if left_out is not None:
             doodle.library = bundled
             doodle._packs.pop(left_out[0], None)

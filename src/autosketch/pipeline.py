@@ -21,6 +21,7 @@ from autosketch.candidates import CandidateScore, ranked, score_candidate
 from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import EmptySketchError, InputError
 from autosketch.guide.base import Guide, GuideRequest
+from autosketch.guide.plan import make_plan
 from autosketch.limits import (
     MAX_CANDIDATES,
     MAX_INPUT_SEGMENTS,
@@ -145,13 +146,16 @@ def completion_config(
 @dataclass(frozen=True, eq=False)
 class ProgressEvent:
     """One progress report: ``stage`` is "guide", "stage1" or "stage2"; ``preview`` a partial
-    result (stage 1's strokes every ``preview_every`` steps; stage 2's at each round)."""
+    result (stage 1's strokes every ``preview_every`` steps; stage 2's at each round);
+    ``plan`` the plan as the guide filled it (``Plan.as_dict``, user units), on the
+    guide's last event: the first thing a user can see of where the new strokes go."""
 
     stage: str
     step: int
     total: int
     loss: float | None = None
     preview: Sketch | None = None
+    plan: dict[str, Any] | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -385,10 +389,12 @@ class SketchPipeline:
 
         emit(ProgressEvent("guide", 0, 1))
         t0 = time.perf_counter()
-        request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside)
+        plan = make_plan(prompt, mask, inside)
+        request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside, plan=plan)
         guide_result = self.guide.generate(request)
+        plan_report = (guide_result.plan or plan).as_dict(canvas.to_user)
         guide_s = time.perf_counter() - t0
-        emit(ProgressEvent("guide", 1, 1))
+        emit(ProgressEvent("guide", 1, 1, plan=plan_report))
 
         centerlines = np.concatenate(
             [np.zeros((0, 2))]
@@ -456,6 +462,7 @@ class SketchPipeline:
             input={"strokes": len(sketch.input_strokes), "style": line,
                    **({"blank": blank.as_dict()} if blank is not None else {})},
             guide={"name": self.guide.name, **guide_result.details},
+            plan=plan_report,
             stage1={
                 "strokes_optimised": config.stage1.num_strokes,
                 "strokes_kept": stage1.batch.num_strokes,

@@ -30,6 +30,8 @@ class CompletionReport:
             the new ink inside it (``inside_share``), or None.
         candidates: with several candidates, each one's rank, seed, strokes and score
             (``candidates.CandidateScore``), best first; None for one.
+        plan: what was to be drawn and where (``guide.plan.Plan.as_dict``, boxes in the
+            SVG's user units), as the guide filled it; None where no plan was made.
     """
 
     autosketch: str
@@ -49,6 +51,7 @@ class CompletionReport:
     outputs: list[str] = field(default_factory=list)
     region: dict[str, Any] | None = None
     candidates: list[dict[str, Any]] | None = None
+    plan: dict[str, Any] | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The report as plain JSON-ready data."""

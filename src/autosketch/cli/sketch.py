@@ -286,6 +286,11 @@ def complete(
     if result.report.candidates:
         best = result.report.candidates[0]
         used += f", the best of {candidates} candidates (seed {best['seed']}, score {best['score']:.3f})"
+    if result.report.plan is not None:
+        from autosketch.guide.plan import plan_lines
+
+        for line in plan_lines(result.report.plan):
+            stdout.print(f"plan: {line}", markup=False, highlight=False)
     stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")
 
 

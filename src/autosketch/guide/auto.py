@@ -21,8 +21,8 @@ from typing import Any
 
 from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
-from autosketch.guide.doodle import MARKS
 from autosketch.guide.matching import DEFAULT_THRESHOLD, singular_forms
+from autosketch.guide.plan import MARKS
 from autosketch.guide.prompt import parse_prompt
 
 # What to try when no offline guide can draw the prompt.
@@ -107,12 +107,12 @@ class AutoGuide:
             if name == "clipart" and self._named(request.prompt):
                 why = f"{why}; no icon matched, so the doodle guide draws it"
                 result = self._guide("doodle").generate(request)
-                return GuideResult(result.image, {**result.details, "why": why})
+                return GuideResult(result.image, {**result.details, "why": why}, result.plan)
             raise NothingToDrawError(
                 f"no offline guide can draw {request.prompt!r}: it names no doodle category and no clip-art "
                 f"icon; {NO_OFFLINE_GUIDE}"
             ) from exc
-        return GuideResult(result.image, {**result.details, "why": why})
+        return GuideResult(result.image, {**result.details, "why": why}, result.plan)
 
     def _named(self, prompt: str) -> list[str]:
         """The doodle categories the prompt names, word for word or by similarity."""

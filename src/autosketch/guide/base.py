@@ -8,11 +8,14 @@ picture of the *whole* completed sketch, input content included: stage 1 fits
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from autosketch.errors import ShapeError
+
+if TYPE_CHECKING:
+    from autosketch.guide.plan import Plan
 
 
 @dataclass(frozen=True, eq=False)
@@ -26,6 +29,8 @@ class GuideRequest:
         seed: fixes every random choice the guide makes.
         region: (H, W) bool, where new content may go (None: anywhere). Stage 1 ignores
             the guide's content outside it; guides that lay objects out place them in it.
+        plan: what to draw and where (``plan.make_plan``), None for no plan: a guide
+            draws each item in its box and nothing else.
     """
 
     prompt: str
@@ -33,6 +38,7 @@ class GuideRequest:
     input_mask: np.ndarray
     seed: int = 0
     region: np.ndarray | None = None
+    plan: Plan | None = None
 
     def __post_init__(self) -> None:
         h, w = self.input_mask.shape[:2]
@@ -60,10 +66,13 @@ class GuideResult:
     Attributes:
         image: (H, W, 3) float32 in [0, 1], the guidance image at the request's size.
         details: JSON-serialisable facts for the run report (backend, model ids, icons...).
+        plan: the request's plan as the guide filled it (new objects laid out, things it
+            could not draw dropped), None when the request had none.
     """
 
     image: np.ndarray
     details: dict[str, Any] = field(default_factory=dict)
+    plan: Plan | None = None
 
 
 @runtime_checkable

@@ -25,6 +25,7 @@ from autosketch.guide.freespace import Box
 from autosketch.guide.layout import FREE, GROUND, HELD_BY, SKY, UNDERSIDE, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatch, IconMatcher
 from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconLibrary, LineArt, openmoji_available
+from autosketch.guide.plan import Dropped, Plan
 from autosketch.guide.prompt import (
     BELOW,
     BETWEEN,
@@ -335,10 +336,23 @@ class ClipartGuide:
             "openmoji_version": library.version,
             "seconds": round(time.perf_counter() - started, 4),
         }
-        return GuideResult(image=image.astype(np.float32), details=details)
+        return GuideResult(
+            image=image.astype(np.float32), details=details, plan=_planned(request.plan, objects, placed.boxes, notes)
+        )
 
     def __repr__(self) -> str:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
+
+
+def _planned(plan: Plan | None, objects: list[dict[str, Any]], boxes: list[Box], notes: list[str]) -> Plan | None:
+    """``plan`` with each laid-out icon's box on its new object and each phrase that found
+    no icon dropped (from the notes of ``find_objects``)."""
+    if plan is None:
+        return None
+    for obj, box in zip(objects, boxes):
+        plan = plan.placed(obj["phrase"], box, f"clip-art icon ({obj['match'].icon.name})")
+    missing = [note.split("'")[1] for note in notes if note.startswith("no icon for '")]
+    return plan.with_dropped([Dropped(what, "no clip-art icon matches it") for what in missing])
 
 
 def _between(subject: int, sides: list[list[int]]) -> list[tuple[int, str, int]]:

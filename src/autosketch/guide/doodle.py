@@ -18,7 +18,7 @@ spatial word names (else where there is most room).
 from __future__ import annotations
 
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -36,8 +36,10 @@ from autosketch.guide.doodle_fit import (
     place_share,
 )
 from autosketch.guide.doodles import GRID, load_library, with_cache
+from autosketch.guide.freespace import Box
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
+from autosketch.guide.plan import MARKS
 from autosketch.guide.prompt import (
     ABOVE,
     BELOW,
@@ -51,9 +53,9 @@ from autosketch.guide.prompt import (
     part_place,
 )
 
-# Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
-# the drawing, "a tree" adds an object; a mark is no category to fit or place.
-MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
+if TYPE_CHECKING:
+    from autosketch.guide.plan import Plan
+
 # Categories whose doodles are fitted: the best this many by text similarity.
 CANDIDATE_CATEGORIES = 6
 # A fit explaining at least half of the user's ink means the user drew part of that doodle.
@@ -171,6 +173,7 @@ class DoodleGuide:
             else:
                 strokes = self._whole(doodle.strokes, ink.points, request, (height, width))
                 mode = "drawn whole beside it"
+        strokes, plan, planned = _planned(strokes, request.plan, mode == "completes the drawing", name)
         line_width = estimate_line_width(request.input_mask, request.input_render)
         image = _draw(request.input_render, strokes, line_width)
         details = {
@@ -183,11 +186,12 @@ class DoodleGuide:
             "stray": None,
             **choice,
             "new_strokes": len(strokes),
+            **planned,
             "line_width_px": round(float(line_width), 3),
             "credit": "Quick, Draw! by Google, CC BY 4.0",
             "seconds": round(time.perf_counter() - started, 3),
         }
-        return GuideResult(image, details)
+        return GuideResult(image, details, plan)
 
     def _complete(self, completing, ink: Ink, prompt: str, size: tuple[int, int]):
         """The completing fits' best (``consensus``) and the fit blended with it (``BLENDED``).
@@ -271,6 +275,27 @@ def new_part_places(prompt: str) -> list[str]:
     phrases = parse_prompt(prompt).phrases
     places = [part_place(p.head) for p in phrases if p.part_of is not None and not p.drawn]
     return [place for place in places if place is not None]
+
+
+def _planned(strokes: list[np.ndarray], plan: Plan | None, completing: bool, category: str):
+    """The strokes (canvas pixels) that enter the guide, the plan as drawn and the report's
+    account: a completion's strokes outside every plan box are left out (``Plan.keep``),
+    unless that leaves none (then all are drawn and the report says so); a doodle drawn
+    whole is the plan's first new object, laid out where it went."""
+    if plan is None or not strokes:
+        return strokes, plan, {}
+    if not completing:
+        points = np.concatenate(strokes)
+        low, high = points.min(axis=0), points.max(axis=0)
+        return strokes, plan.placed(None, Box(low[0], low[1], high[0], high[1]), f"doodle ({category})"), {}
+    keep = plan.keep(strokes)
+    if not any(keep):
+        return (
+            strokes,
+            plan,
+            {"outside_plan": sum(not k for k in keep), "plan_note": "no stroke in a plan box: all drawn"},
+        )
+    return [s for s, k in zip(strokes, keep) if k], plan, {"outside_plan": sum(not k for k in keep)}
 
 
 def _centred(strokes, request: GuideRequest, size: tuple[int, int]) -> list[np.ndarray]:

@@ -1,7 +1,8 @@
 """One job in a worker process: the completion, its events as JSON-ready data, the result.
 
 Events sent (kind, data): "style" (the critic's description of the drawing's style, as
-soon as it is written), "progress" (stage, step, total, loss), "preview" (stage, step and
+soon as it is written), "progress" (stage, step, total, loss), "plan" (what the guide
+will draw and each item's box in the SVG's user units, ``Plan.as_dict``), "preview" (stage, step and
 the new strokes so far: stage 1's as they converge, then stage 2's at each round),
 "animation" (the progress GIF's bytes: kept by the supervisor, not streamed), "done" (the
 completed SVG and its new group) and "cancelled".
@@ -93,6 +94,8 @@ def run_job(
         if stop():
             raise JobStopped
         send("progress", {"stage": event.stage, "step": event.step, "total": event.total, "loss": event.loss})
+        if event.plan is not None:
+            send("plan", event.plan)
         if event.preview is not None:
             strokes = new_strokes(event.preview)
             send("preview", {"stage": event.stage, "step": event.step, "total": event.total, "strokes": strokes})

@@ -194,6 +194,24 @@ function showStrokes(strokes) {
   }));
 }
 
+// The plan's boxes (user units, as the drawing's viewBox): the first preview of where the
+// new strokes go, each labelled with what goes there; the strokes' previews replace them.
+function showPlan(items) {
+  pendingLayer.replaceChildren(...items.filter((item) => item.box).map((item) => {
+    const [x0, y0, x1, y1] = item.box;
+    const group = document.createElementNS(SVG_NS, "g");
+    group.setAttribute("class", "plan-box");
+    const rect = document.createElementNS(SVG_NS, "rect");
+    Object.entries({ x: x0, y: y0, width: x1 - x0, height: y1 - y0 }).forEach(([k, v]) => rect.setAttribute(k, v));
+    const label = document.createElementNS(SVG_NS, "text");
+    label.setAttribute("x", x0 + 4);
+    label.setAttribute("y", y0 + 14);
+    label.textContent = (item.count > 1 && item.kind !== "object" ? `${item.count} × ` : "") + item.what;
+    group.append(rect, label);
+    return group;
+  }));
+}
+
 async function complete() {
   if (job) return;
   clearResult();
@@ -218,6 +236,7 @@ async function complete() {
     say({ guide: "Making the guidance image…", stage1: `Stage 1: fitting strokes, step ${d.step} of ${d.total}`,
           stage2: `Stage 2: restyling, round ${Math.min(d.step + 1, d.total)} of ${d.total}` }[d.stage] || d.stage);
   });
+  on("plan", (d) => showPlan(d.items));
   on("preview", (d) => { job.frames += 1; pendingLayer.dataset.frames = job.frames; showStrokes(d.strokes); });
   on("done", (d) => {
     result = d;

@@ -1,0 +1,356 @@
+"""The plan between the prompt and the guide: what to draw, what it belongs to, where, how many.
+
+``make_plan`` reads the prompt (``prompt.parse_prompt``) against the input's own geometry
+(the box of its ink and its ground line, the canvas) and returns a ``Plan``: one
+``PlanItem`` per thing to draw and a ``Dropped`` for each thing the prompt names that
+will not be drawn, with the reason. A guide fills each item inside its box and nothing
+else (``Plan.keep``); the run report and the CLI's summary show the plan.
+
+Where a part goes, on the box B of what it belongs to (w × h, its larger side s):
+a part lies against its whole, so its box is B grown by at most one whole-size toward
+the side the part goes (``prompt.PART_PLACES``: legs below, a hat on top, a door in,
+a tail beside):
+
+- ``below`` (legs, wheels, a body under a head): B's columns widened by s/2 on each
+  side, from B's top down to s below it (a part fixed below reaches up into its whole:
+  a fork to the handlebars, a neck into the head);
+- ``on`` (a hat, a roof, ears, a crown): the same widths, from s above B down to its
+  bottom;
+- ``in`` (a door, eyes, a mouth): B itself;
+- ``next_to`` (a tail, wings, arms, a handle): s to each side of B, over B's rows
+  widened by s/4 (a part hangs a little above or below what it is fixed to).
+
+"left"/"right" in the part's words ("the right wing") keep the half of that box on that
+side of B's centre. A mark (``MARKS``) named "ground" is a band along the
+ground line (the ink's lowest row), across the canvas; "finish the X" is one item, X's
+rest, in B grown by s all round. New whole objects have no box until their drawer lays
+them out (``Plan.placed``). A region (``--region``) overrides every item's box.
+All boxes are canvas pixels (x0, y0, x1, y1), clipped to the canvas.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.prompt import (
+    BELOW,
+    DRAWING,
+    IN,
+    LEFT_OF,
+    NEXT_TO,
+    ON,
+    RIGHT_OF,
+    ParsedPrompt,
+    Phrase,
+    parse_prompt,
+    part_place,
+)
+
+# How a plan item is filled: from a fitted doodle of the drawn object's category, a
+# library doodle or icon laid out in the free space, or the user's whole drawing extended.
+FITTED, LIBRARY = "fitted doodle", "library"
+# The kinds of thing an item is.
+PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
+# Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
+# the drawing, "a tree" adds an object; a mark is no category to fit or place.
+MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
+# A stroke enters the guide when at least this share of its length lies in an item's
+# box: a majority (a stroke crossing a box's edge belongs to the side most of it is on).
+KEEP_SHARE = 0.5
+# Words that name a side of the whole in a part's phrase ("the right wing").
+_SIDE_WORDS = {"left": LEFT_OF, "right": RIGHT_OF}
+# Words that mark the ground in a mark's phrase ("the ground line").
+_GROUND_WORDS = frozenset({"ground", "floor", "horizon"})
+
+
+@dataclass(frozen=True)
+class PlanItem:
+    """One thing to draw.
+
+    Attributes:
+        what: the prompt's phrase ("front wheel").
+        kind: ``part`` of a drawn object, new ``object``, ``mark`` (a ground line) or the
+            ``rest`` of a drawn object ("finish the cat").
+        belongs_to: what it is part of ("the drawing", "the cat"), None for a new object.
+        place: where it goes on what it belongs to (``below``, ``on``, ``in``,
+            ``next_to``...; ``ground`` for a ground line), or the prompt's relation.
+        count: how many the prompt asks for, None when it does not say.
+        box: (x0, y0, x1, y1) canvas pixels, None until a drawer lays a new object out.
+        scale: the box's height over the drawing's (None without either).
+        source: ``plan`` (from the drawing's geometry), ``region`` (the user's region)
+            or the drawer that laid it out.
+        copy: which copy of a counted new object this is (1 for the first).
+    """
+
+    what: str
+    kind: str
+    belongs_to: str | None
+    place: str | None
+    count: int | None = None
+    box: tuple[float, float, float, float] | None = None
+    scale: float | None = None
+    source: str = "plan"
+    copy: int = 1
+
+
+@dataclass(frozen=True)
+class Dropped:
+    """A thing the prompt names that is not drawn, and why ("no icon for 'mat'")."""
+
+    what: str
+    why: str
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The things to draw (``items``) and those left out (``dropped``).
+
+    ``drawing`` is the input ink's box and ``ground`` its lowest row (canvas pixels; None
+    on a blank canvas); ``size`` the canvas (height, width).
+    """
+
+    items: tuple[PlanItem, ...]
+    dropped: tuple[Dropped, ...] = ()
+    drawing: tuple[float, float, float, float] | None = None
+    ground: float | None = None
+    size: tuple[int, int] = (0, 0)
+    notes: tuple[str, ...] = field(default=())
+
+    @property
+    def boxes(self) -> list[tuple[float, float, float, float]]:
+        """The items' boxes, those that have one."""
+        return [item.box for item in self.items if item.box is not None]
+
+    def keep(self, strokes: Sequence[np.ndarray]) -> list[bool]:
+        """For each stroke ((P, 2) canvas pixels), whether it enters the guide: at least
+        ``KEEP_SHARE`` of its points lie in one item's box, or it starts or ends in one (a
+        part is fixed to where it goes and may reach past it: a blade from its handle).
+        Every stroke is kept when no item has a box (nothing is planned where)."""
+        boxes = np.asarray(self.boxes, dtype=np.float64).reshape(-1, 4)
+        if not len(boxes):
+            return [True] * len(strokes)
+        kept = []
+        for points in strokes:
+            p = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+            inside = ((p[:, None, 0] >= boxes[:, 0]) & (p[:, None, 0] <= boxes[:, 2])
+                      & (p[:, None, 1] >= boxes[:, 1]) & (p[:, None, 1] <= boxes[:, 3]))  # fmt: skip
+            ends = inside[[0, -1]].any() if len(p) else False
+            kept.append(bool(len(p)) and (bool(ends) or float(inside.mean(axis=0).max()) >= KEEP_SHARE))
+        return kept
+
+    def placed(self, what: str | None, box: Box, source: str) -> Plan:
+        """The plan with the first new object ``what`` (None: any) that has no box yet laid
+        out at ``box`` by ``source`` (its drawer); a drawer's object the plan did not have
+        (its own reading of the prompt) is added."""
+        clipped = _clip(box, self.size)
+        scale = _scale(Box(*clipped), self.drawing)
+        same = [i for i in self.items if what in (None, i.what) and i.kind == OBJECT]
+        for k, item in enumerate(self.items):
+            if item in same and item.box is None:
+                laid = replace(item, box=clipped, scale=scale, source=source)
+                return replace(self, items=(*self.items[:k], laid, *self.items[k + 1 :]))
+        if same:  # another copy of a counted object ("two birds")
+            laid = replace(same[0], box=clipped, scale=scale, source=source, copy=len(same) + 1)
+        else:
+            laid = PlanItem(what or "object", OBJECT, None, None, None, clipped, scale, source)
+        return replace(self, items=(*self.items, laid))
+
+    def with_dropped(self, dropped: Sequence[Dropped]) -> Plan:
+        """The plan with ``dropped`` added (a drawer's reasons), each thing once, and the
+        items without a box that they name taken out."""
+        known = {d.what for d in self.dropped}
+        gone = {d.what for d in dropped}
+        items = tuple(i for i in self.items if i.box is not None or i.what not in gone)
+        return replace(self, items=items, dropped=(*self.dropped, *(d for d in dropped if d.what not in known)))
+
+    def as_dict(self, to_user: Any = None) -> dict[str, Any]:
+        """For the run report; boxes in the SVG's user units when ``to_user`` maps (N, 2)
+        canvas pixels to them, else in canvas pixels."""
+
+        def box(b: tuple[float, float, float, float] | None) -> list[float] | None:
+            if b is None:
+                return None
+            corners = np.array([[b[0], b[1]], [b[2], b[3]]])
+            corners = to_user(corners) if to_user is not None else corners
+            return [round(float(v), 2) for v in corners.ravel()]
+
+        return {
+            "items": [{"what": i.what, "kind": i.kind, "belongs_to": i.belongs_to, "place": i.place,
+                       "count": i.count, "copy": i.copy, "box": box(i.box), "scale": i.scale, "source": i.source}
+                      for i in self.items],  # fmt: skip
+            "dropped": [{"what": d.what, "why": d.why} for d in self.dropped],
+            "drawing": box(self.drawing),
+            "ground": None if self.ground is None or to_user is None else round(
+                float(to_user(np.array([[0.0, self.ground]]))[0, 1]), 2),
+            "units": "user" if to_user is not None else "px",
+            "notes": list(self.notes),
+        }  # fmt: skip
+
+
+def plan_lines(plan: dict[str, Any]) -> list[str]:
+    """The CLI's summary of a plan (``Plan.as_dict``): a line per item, then per dropped thing
+    ("4 × legs (part of the cat, below): box 40,90-120,160")."""
+    lines = []
+    for item in plan["items"]:
+        owner = f"part of {item['belongs_to']}" if item["belongs_to"] else "new object"
+        where = f", {item['place'].replace('_', ' ')}" if item["place"] else ""
+        count = f"{item['count']} × " if item["count"] and item["count"] > 1 and item["kind"] != OBJECT else ""
+        if item["kind"] == OBJECT and item["count"] and item["count"] > 1:
+            where += f"; {item['copy']} of {item['count']}"
+        box = "no box" if item["box"] is None else "box {:g},{:g}-{:g},{:g}".format(*item["box"])
+        about = "" if item["kind"] == REST else f" ({owner}{where})"
+        lines.append(f"{count}{item['what']}{about}: {box}")
+    return lines + [f"{d['what']}: not drawn ({d['why']})" for d in plan["dropped"]]
+
+
+def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) -> Plan:
+    """The plan of ``prompt`` on the input whose ink is ``ink`` ((H, W) bool, canvas pixels);
+    ``region`` ((H, W) bool or None) overrides every item's box with the region's box."""
+    size = (int(ink.shape[0]), int(ink.shape[1]))
+    drawing = ink_bbox(np.asarray(ink, dtype=bool))
+    parsed = parse_prompt(prompt)
+    if drawing is not None:
+        parsed = parsed.with_subject_drawn()
+    whole = None if drawing is None else (drawing.x0, drawing.y0, drawing.x1, drawing.y1)
+    ground = None if drawing is None else float(drawing.y1)
+    items: list[PlanItem] = []
+    dropped: list[Dropped] = []
+    for index, phrase in enumerate(parsed.phrases):
+        if phrase.drawn:
+            continue
+        item = _item(index, phrase, parsed, prompt, whole, size)
+        if isinstance(item, Dropped):
+            dropped.append(item)
+        else:
+            items.append(item)
+    if not items and whole is not None and parsed.verb in _COMPLETING_VERBS:
+        items = [_rest(parsed, whole, size)]
+    notes: tuple[str, ...] = ()
+    if region is not None and np.asarray(region).any():
+        area = ink_bbox(np.asarray(region, dtype=bool))
+        assert area is not None
+        box = (area.x0, area.y0, area.x1, area.y1)
+        items = [replace(i, box=box, scale=_scale(Box(*box), drawing), source="region") for i in items]
+        notes = ("the region overrides where every item goes",)
+    return Plan(tuple(items), tuple(dropped), whole, ground, size, notes)
+
+
+# Verbs that complete what is drawn ("finish the cat"): a plan of no new thing is its rest.
+_COMPLETING_VERBS = frozenset({"complete", "completing", "finish", "finishing", "extend"})
+
+
+def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, size) -> PlanItem | Dropped:
+    """The plan item of the new phrase ``index`` (a part, a mark or a new object)."""
+    if phrase.head in MARKS:
+        if whole is None:
+            return Dropped(phrase.text, "a mark needs a drawing to go on")
+        if _GROUND_WORDS & set(phrase.words):
+            return PlanItem(phrase.text, MARK, "the drawing", "ground", phrase.count, _ground_band(whole, size))
+        return PlanItem(
+            phrase.text, MARK, "the drawing", NEXT_TO, phrase.count, _part_box(whole, NEXT_TO, "", (), size)
+        )
+    owner = _owner(phrase, parsed)
+    if owner is None:
+        relation = next((r.kind for r in parsed.relations if r.subject == index), None)
+        return PlanItem(phrase.text, OBJECT, None, relation, phrase.count)
+    if owner != "the drawing" and not _owner_drawn(phrase, parsed):
+        # A part of a new object is drawn with it: the object's item covers it.
+        return PlanItem(phrase.text, PART, owner, part_place(phrase.head), phrase.count)
+    if whole is None:
+        return Dropped(phrase.text, f"it is a part of {owner}, and nothing is drawn")
+    place = part_place(phrase.head) or NEXT_TO
+    box = _part_box(whole, place, prompt, phrase.words, size)
+    side = _side(prompt, phrase.words)
+    what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
+    return PlanItem(what, PART, owner, place, phrase.count, box, _scale(Box(*box), Box(*whole)))
+
+
+def _owner(phrase: Phrase, parsed: ParsedPrompt) -> str | None:
+    """What the phrase is part of, in words ("the drawing", "the cat"), None for a whole."""
+    if phrase.part_of is None:
+        return None
+    if phrase.part_of == DRAWING:
+        return "the drawing"
+    return f"the {parsed.phrases[phrase.part_of].text}"
+
+
+def _owner_drawn(phrase: Phrase, parsed: ParsedPrompt) -> bool:
+    """Whether the whole the phrase is part of is already drawn (followed up its own wholes)."""
+    seen: set[int] = set()
+    at = phrase.part_of
+    while at is not None and at != DRAWING and at not in seen:
+        seen.add(at)
+        if parsed.phrases[at].drawn:
+            return True
+        at = parsed.phrases[at].part_of
+    return at == DRAWING
+
+
+def _rest(parsed: ParsedPrompt, whole, size) -> PlanItem:
+    """ "finish the X": X's rest, anywhere within one whole-size of it."""
+    drawn = [p.text for p in parsed.phrases if p.drawn]
+    owner = f"the {drawn[0]}" if drawn else "the drawing"
+    x0, y0, x1, y1 = whole
+    s = max(x1 - x0, y1 - y0, 1.0)
+    box = _clip(Box(x0 - s, y0 - s, x1 + s, y1 + s), size)
+    return PlanItem(f"the rest of {owner}", REST, owner, None, None, box, None)
+
+
+def _side(prompt: str, words: Sequence[str]) -> str | None:
+    """``left_of``/``right_of`` when the prompt says "left"/"right" just before the part's
+    head word ("the right wing", "the left front leg"), else None."""
+    if not words:
+        return None
+    found = re.search(rf"\b(left|right)\b(?:[ -]+[a-z]+)?[ -]+{re.escape(words[-1])}\b", prompt.lower())
+    return None if found is None else _SIDE_WORDS[found.group(1)]
+
+
+def _part_box(whole, place: str, text: str, words: Sequence[str], size) -> tuple[float, float, float, float]:
+    """Where a part going ``place`` on the box ``whole`` lies (the module docstring)."""
+    x0, y0, x1, y1 = whole
+    w, h = x1 - x0, y1 - y0
+    s = max(w, h, 1.0)
+    if place == BELOW:
+        box = Box(x0 - s / 2, y0, x1 + s / 2, y1 + s)
+    elif place == ON:
+        box = Box(x0 - s / 2, y0 - s, x1 + s / 2, y1)
+    elif place == IN:
+        box = Box(x0, y0, x1, y1)
+    else:
+        box = Box(x0 - s, y0 - s / 4, x1 + s, y1 + s / 4)
+    side = _side(text, words)
+    centre = (x0 + x1) / 2
+    if side == LEFT_OF:
+        box = Box(box.x0, box.y0, centre, box.y1)
+    elif side == RIGHT_OF:
+        box = Box(centre, box.y0, box.x1, box.y1)
+    return _clip(box, size)
+
+
+def _ground_band(whole, size) -> tuple[float, float, float, float]:
+    """A band across the canvas along the drawing's lowest row, a tenth of its height thick
+    each way (a ground line is drawn at the feet of what stands, not exactly on them)."""
+    x0, y0, x1, y1 = whole
+    half = max((y1 - y0) / 10, 1.0)
+    return _clip(Box(0.0, y1 - half, float(size[1]), y1 + half), size)
+
+
+def _clip(box: Box, size) -> tuple[float, float, float, float]:
+    height, width = size
+    x0, x1 = sorted((float(np.clip(box.x0, 0, width)), float(np.clip(box.x1, 0, width))))
+    y0, y1 = sorted((float(np.clip(box.y0, 0, height)), float(np.clip(box.y1, 0, height))))
+    return (round(x0, 2), round(y0, 2), round(x1, 2), round(y1, 2))
+
+
+def _scale(box: Box, drawing: Box | tuple | None) -> float | None:
+    """The box's height over the drawing's."""
+    if drawing is None:
+        return None
+    d = drawing if isinstance(drawing, Box) else Box(*drawing)
+    return round(box.height / d.height, 3) if d.height > 0 else None
