@@ -41,22 +41,15 @@ from autosketch.guide.prompt import (
     part_place,
     relative_scale,
 )
+from autosketch.guide.words import word_sizes
 from autosketch.options import config_from_options
 
 SUGGESTION = "give a guidance image (the image guide, path=FILE), or use the controlnet guide"
 
 # Object sizes (box height as a fraction of the drawing's height R, see ``layout``) and
-# zones, by a word of the icon's name first, then by its subgroup, else DEFAULT_SIZE.
-NAME_SIZES: dict[str, tuple[float, str]] = {
-    "sun": (0.35, SKY), "moon": (0.3, SKY), "star": (0.2, SKY), "stars": (0.25, SKY),
-    "cloud": (0.3, SKY), "rainbow": (0.45, SKY), "comet": (0.25, SKY), "snowflake": (0.15, SKY),
-    "tree": (0.9, GROUND), "cactus": (0.5, GROUND), "snowman": (0.6, GROUND), "umbrella": (0.4, GROUND),
-    "elephant": (0.6, GROUND), "giraffe": (0.8, GROUND), "horse": (0.55, GROUND), "camel": (0.55, GROUND),
-    "cow": (0.5, GROUND), "bear": (0.5, GROUND), "mouse": (0.15, GROUND), "rat": (0.15, GROUND),
-    "chicken": (0.25, GROUND), "rooster": (0.3, GROUND), "penguin": (0.3, GROUND), "duck": (0.22, GROUND),
-    "turkey": (0.3, GROUND), "swan": (0.3, GROUND), "flamingo": (0.4, GROUND), "peacock": (0.35, GROUND),
-    "whale": (0.5, FREE), "dragon": (0.7, GROUND), "dinosaur": (0.7, GROUND), "sauropod": (0.7, GROUND),
-}  # fmt: skip
+# zones, by a word of the icon's name first (data/words.toml's [icon_sizes]), then by its
+# subgroup, else DEFAULT_SIZE.
+NAME_SIZES = word_sizes("icon_sizes", (GROUND, SKY, FREE))
 SUBGROUP_SIZES: dict[str, tuple[float, str]] = {
     "sky-weather": (0.35, SKY), "transport-air": (0.35, SKY), "animal-bird": (0.2, SKY),
     "plant-other": (0.35, GROUND), "plant-flower": (0.3, GROUND),

@@ -50,10 +50,12 @@ from autosketch.guide.prompt import (
     parse_prompt,
     part_place,
 )
+from autosketch.guide.words import word_set
 
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
-# the drawing, "a tree" adds an object; a mark is no category to fit or place.
-MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
+# the drawing, "a tree" adds an object; a mark is no category to fit or place. Listed in
+# data/words.toml (``autosketch.guide.words``).
+MARKS = word_set("marks")
 # Categories whose doodles are fitted: the best this many by text similarity.
 CANDIDATE_CATEGORIES = 6
 # A fit explaining at least half of the user's ink means the user drew part of that doodle.

@@ -31,6 +31,7 @@ import numpy as np
 from autosketch.guide.embedding import TextEmbedder, cached_embeddings
 from autosketch.guide.openmoji import Icon, IconLibrary
 from autosketch.guide.prompt import Phrase
+from autosketch.guide.words import word_map
 
 # Default cosine similarity a semantic match needs. Measured with all-MiniLM-L6-v2 on
 # OpenMoji names: synonyms and hyponyms score 0.6-0.9 (kitten-cat 0.79, puppy-dog 0.80,
@@ -38,32 +39,12 @@ from autosketch.guide.prompt import Phrase
 # "zzz", asdf 0.54 with "asterisk", blorp 0.47).
 DEFAULT_THRESHOLD = 0.6
 NON_PLAIN_PENALTY = 0.05
-# Generic words whose icons all carry a qualifier, and the icon a sketch wants for them.
-PREFERRED = {
-    "tree": "deciduous tree",
-    "car": "automobile",
-    "flower": "blossom",
-    "man": "man standing",
-    "woman": "woman standing",
-    "person": "person standing",
-    "human": "person standing",
-    "boat": "sailboat",
-    "plane": "airplane",
-    "star": "star",
-    "bike": "bicycle",
-    "house": "house",
-    "home": "house",
-    "mountain": "mountain",
-    "fish": "fish",
-}
+# Generic words whose icons all carry a qualifier, and the icon a sketch wants for them
+# (data/words.toml's [preferred_icons]).
+PREFERRED = word_map("preferred_icons")
 _EXACT_SCORES = {"preferred": 1.0, "name": 1.0, "head": 0.9, "tag": 0.8}
-_IRREGULAR_PLURALS = {
-    "men": "man", "women": "woman", "people": "person", "children": "child", "mice": "mouse",
-    "geese": "goose", "feet": "foot", "teeth": "tooth", "oxen": "ox", "sheep": "sheep",
-    "fish": "fish", "deer": "deer", "leaves": "leaf", "wolves": "wolf", "knives": "knife",
-    "lives": "life", "wives": "wife", "halves": "half", "shelves": "shelf", "loaves": "loaf",
-    "cacti": "cactus", "fungi": "fungus", "octopi": "octopus", "dice": "die", "puppies": "puppy",
-}  # fmt: skip
+# Irregular plurals ("mice" → mouse): [icon_plurals].
+_IRREGULAR_PLURALS = word_map("icon_plurals")
 
 
 @dataclass(frozen=True)

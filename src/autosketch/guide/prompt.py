@@ -9,6 +9,10 @@ sky"...) become relations between the phrases around them; numbers ("two birds",
 of windows") become counts. Parsing stops at words that start a style description
 ("drawn in thin strokes", "in the style of").
 
+The word tables (spatial phrases, verbs, numbers, stop words, ``PART_PLACES``,
+``TYPICAL_HEIGHTS``...) are in ``guide/data/words.toml``, read and checked by
+``autosketch.guide.words``: a word, a phrase or a part is added there.
+
 Relations, "X under Y" meaning X's box goes below Y's:
 
 - the *subjects* are the phrases since the start of the current clause (a comma, a verb,
@@ -48,6 +52,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from autosketch.guide.words import phrase_kinds, word_counts, word_heights, word_list, word_map, word_set
+
 # Relation kinds (X kind Y): X's box is left of / right of / above / below / beside Y's;
 # ON rests on top of Y; IN is inside Y's box; BETWEEN is between two anchors (or between
 # the copies of one plural anchor); HOLDING: X holds Y (Y beside X's upper half).
@@ -57,175 +63,41 @@ RELATION_KINDS = (LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO, ON, IN, BETWEEN, HOL
 # Anchor index meaning "the existing drawing" (the input strokes' bounding box).
 DRAWING = -1
 
-# Spatial phrases followed by an anchor, longest first within each kind.
-_RELATIONAL = [
-    ("to the left of", LEFT_OF), ("on the left of", LEFT_OF), ("on the left side of", LEFT_OF),
-    ("left of", LEFT_OF), ("to the right of", RIGHT_OF), ("on the right of", RIGHT_OF),
-    ("on the right side of", RIGHT_OF), ("right of", RIGHT_OF),
-    ("above", ABOVE), ("over", ABOVE),
-    ("on top of", ON), ("on", ON), ("onto", ON), ("atop", ON), ("upon", ON),
-    ("underneath", BELOW), ("beneath", BELOW), ("below", BELOW), ("under", BELOW),
-    ("next to", NEXT_TO), ("beside", NEXT_TO), ("besides", NEXT_TO), ("near", NEXT_TO),
-    ("close to", NEXT_TO), ("alongside", NEXT_TO), ("in front of", NEXT_TO), ("behind", NEXT_TO),
-    ("in", IN), ("inside", IN), ("inside of", IN), ("within", IN), ("into", IN),
-    ("between", BETWEEN), ("in between", BETWEEN),
-    ("holding", HOLDING), ("holds", HOLDING), ("carrying", HOLDING), ("carries", HOLDING),
-]  # fmt: skip
-# Spatial phrases without an anchor: relative to the existing drawing.
-_ABSOLUTE = [
-    ("on the left", LEFT_OF), ("to the left", LEFT_OF), ("at the left", LEFT_OF),
-    ("on the right", RIGHT_OF), ("to the right", RIGHT_OF), ("at the right", RIGHT_OF),
-    ("in the sky", ABOVE), ("at the top", ABOVE), ("up above", ABOVE), ("on top", ON),
-    ("at the bottom", BELOW), ("below", BELOW), ("beneath", BELOW),
-    ("nearby", NEXT_TO), ("next to it", NEXT_TO), ("beside it", NEXT_TO), ("inside", IN),
-]  # fmt: skip
+# The word tables, from data/words.toml (``autosketch.guide.words``; each is described there).
+# Spatial phrases followed by an anchor ("left of the house"), longest first within each kind.
+_RELATIONAL = phrase_kinds("relational", RELATION_KINDS)
+# Spatial phrases without an anchor ("on the left"): relative to the existing drawing.
+_ABSOLUTE = phrase_kinds("absolute", RELATION_KINDS)
 # Words that name the whole of the phrases before them: "a handle to the cup".
 # "for" and "attached to" always; "to" and "along" after a verb; "of" after a part word.
-_WHOLE_ALWAYS = ["for", "attached to", "connected to", "fixed to", "joined to", "stuck to"]
-_WHOLE_AFTER_VERB = ["to", "along"]
+_WHOLE_ALWAYS = word_list("whole_always")
+_WHOLE_AFTER_VERB = word_list("whole_after_verb")
 # Verbs: what they make of their objects.
 _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
-_VERBS = {
-    "add": _PLACE, "adding": _PLACE, "put": _PLACE, "putting": _PLACE, "place": _PLACE, "placing": _PLACE,
-    "give": _PLACE, "giving": _PLACE, "attach": _PLACE, "attaching": _PLACE, "insert": _PLACE,
-    "draw": _CREATE, "make": _CREATE, "making": _CREATE, "create": _CREATE, "creating": _CREATE,
-    "include": _CREATE, "show": _CREATE, "depict": _CREATE, "paint": _CREATE, "sketch": _CREATE,
-    "complete": _COMPLETE, "completing": _COMPLETE, "finish": _COMPLETE, "finishing": _COMPLETE,
-    "connect": _COMPLETE, "connecting": _COMPLETE, "join": _COMPLETE, "extend": _COMPLETE,
-}  # fmt: skip
-_CONNECT_VERBS = {"connect", "connecting", "join"}
-# Words after which a part word belongs to the phrase before them ("a cat with four legs").
-_OWNER_WORDS = {"with", "wearing", "wears", "has", "having"}
-# Determiners that make a phrase definite ("the house", "its tail").
-_DEFINITE = {"the", "this", "that", "these", "those", "its", "his", "her", "their", "my", "our", "your"}
-# Pronouns that mean the existing drawing as the recipient of "give" ("give it a hat").
-_GIVE_PRONOUNS = {"it", "him", "them"}
-# Nouns that mean the existing drawing when they are a relation's anchor.
-_DRAWING_WORDS = {"drawing", "sketch", "picture", "image", "input", "it", "this", "scene", "doodle"}
-# Words that start a style description: parsing stops there.
-_STYLE_START = {"drawn", "style", "styled", "sketched", "rendered", "stroke", "strokes", "linework", "lineart"}
-_NUMBERS = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "couple": 2, "pair": 2, "several": 3, "few": 3, "many": 4,
-}  # fmt: skip
-# "a row of windows": a count for the phrase after "of".
-_QUANTITIES = {"row": 3, "line": 3, "bunch": 3, "group": 3, "flock": 3, "herd": 3, "pile": 3, "stack": 3, "lots": 4}
+_VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
+_CONNECT_VERBS = word_set("connect_verbs")
+_OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
+_DEFINITE = word_set("definite")  # "the house", "its tail"
+_GIVE_PRONOUNS = word_set("give_pronouns")  # "give it a hat"
+_DRAWING_WORDS = word_set("drawing_words")  # "next to the drawing"
+_STYLE_START = word_set("style_start")  # parsing stops there
+_NUMBERS = word_counts("numbers")  # "two birds"
+_QUANTITIES = word_counts("quantities")  # "a row of windows"
 # Words that end a clause (a new clause resets the subjects of the next relation); the
 # sentence ends also forget the whole named in it.
-_CLAUSE_BREAKS = {",", ";", ".", ":", "!", "?"}
-_SENTENCE_ENDS = {";", ".", "!", "?"}
-_CONJUNCTIONS = {"and", "with", "plus", "&", "or", "while", "then", "also"}
-_STOP_WORDS = {
-    # articles, determiners, pronouns
-    "a", "an", "the", "some", "any", "this", "that", "these", "those", "its", "his", "her",
-    "their", "my", "our", "your", "it", "he", "she", "they", "them", "him", "there", "here",
-    "each", "every", "another", "other", "which", "who", "whom", "whose", "what", "where",
-    "you", "me", "we", "us", "let", "lets", "now", "own",
-    # prepositions that carry no layout here
-    "of", "in", "at", "to", "for", "from", "into", "onto", "up", "down", "out", "off", "around",
-    "through", "across", "along", "against", "between", "among", "inside", "outside", "within",
-    "toward", "towards", "about", "like", "as", "than", "by", "via", "per",
-    # auxiliaries, common verbs of prompts
-    "is", "are", "was", "were", "be", "been", "being", "am", "has", "have", "had", "having",
-    "do", "does", "did", "can", "could", "will", "would", "should", "may", "might", "must",
-    "draw", "add", "make", "show", "complete", "include", "including", "create", "depict",
-    "sits", "stands", "walks", "runs", "flies", "holds", "plays", "looks", "chases", "rides",
-    "eats", "sleeps", "lies", "jumps", "swims", "grows", "shines", "hangs", "carries", "sitting",
-    "standing", "lying", "flying", "shining", "hanging", "floating", "growing", "watching",
-    "attached", "connected", "fixed", "joined", "stuck",
-    # fillers and degree words
-    "very", "really", "quite", "just", "only", "too", "so", "not", "no", "please", "maybe",
-    "more", "most", "less", "all", "both", "either", "neither", "nice", "beautiful", "cute",
-    "pretty", "lovely", "simple", "little", "tiny", "small", "big", "large", "huge", "giant",
-    # words about the picture rather than its content
-    "drawing", "sketch", "picture", "image", "scene", "doodle", "illustration", "background",
-    "foreground", "left", "right", "top", "bottom", "middle", "center", "centre", "side", "corner",
-}  # fmt: skip
+_CLAUSE_BREAKS = word_set("clause_breaks")
+_SENTENCE_ENDS = word_set("sentence_ends")
+_CONJUNCTIONS = word_set("conjunctions")
+_STOP_WORDS = word_set("stop_words")
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]")
 
 # Parts of things, and where a part usually goes on its whole (a relation kind: legs go
 # below the body, a hat on the head, a door in the house; NEXT_TO: at its side).
-PART_PLACES: dict[str, str] = {
-    # bodies
-    "leg": BELOW, "foot": BELOW, "paw": BELOW, "hoof": BELOW, "claw": BELOW, "body": BELOW,
-    "neck": BELOW, "tail": NEXT_TO, "wing": NEXT_TO, "arm": NEXT_TO, "hand": NEXT_TO,
-    "fin": NEXT_TO, "flipper": NEXT_TO, "tentacle": BELOW, "head": ON, "ear": ON, "horn": ON,
-    "antenna": ON, "antler": ON, "mane": NEXT_TO, "hair": ON, "beak": NEXT_TO, "trunk": BELOW,
-    "eye": IN, "nose": IN, "mouth": IN, "whisker": IN, "tooth": IN, "tongue": IN, "spot": IN,
-    "stripe": IN, "shell": ON, "feather": NEXT_TO,
-    # plants
-    "crown": ON, "branch": NEXT_TO, "leaf": ON, "root": BELOW, "petal": NEXT_TO, "stem": BELOW,
-    "stalk": BELOW, "fruit": IN,
-    # clothes and accessories
-    "hat": ON, "cap": ON, "scarf": BELOW, "collar": BELOW, "button": IN, "pocket": IN,
-    # buildings
-    "door": IN, "window": IN, "roof": ON, "chimney": ON, "step": BELOW,
-    "porch": BELOW, "balcony": IN,
-    # objects and vehicles
-    "handle": NEXT_TO, "lid": ON, "spout": NEXT_TO, "strap": NEXT_TO,
-    "wheel": BELOW, "tire": BELOW, "tyre": BELOW, "spoke": IN, "pedal": BELOW,
-    "seat": ON, "saddle": ON, "handlebar": ON, "frame": IN, "mast": ON, "sail": ON,
-    "hull": BELOW, "deck": ON, "propeller": NEXT_TO, "engine": IN, "exhaust": BELOW,
-    "flame": BELOW, "nozzle": BELOW, "fuselage": IN, "cockpit": ON, "rotor": ON, "bumper": BELOW,
-    "headlight": IN, "blade": ON, "bristle": BELOW,
-    "dial": IN, "needle": IN, "numbers": IN, "digit": IN, "hands": IN, "knob": IN,
-}  # fmt: skip
+PART_PLACES: dict[str, str] = word_map("part_places", RELATION_KINDS)
 # Irregular plurals of the words in the tables here.
-_IRREGULAR = {
-    "feet": "foot", "teeth": "tooth", "hooves": "hoof", "leaves": "leaf", "antennae": "antenna",
-    "men": "man", "women": "woman", "children": "child", "people": "person", "mice": "mouse",
-    "geese": "goose", "knives": "knife", "wolves": "wolf", "shelves": "shelf", "cacti": "cactus",
-    "fish": "fish", "sheep": "sheep", "deer": "deer", "calves": "calf",
-}  # fmt: skip
-
+_IRREGULAR = word_map("irregular_plurals")
 # Usual heights of things in metres (standing, as drawn): ``relative_scale`` divides two.
-# Sky things (sun, moon, clouds, stars) have no comparable height and are not listed.
-TYPICAL_HEIGHTS: dict[str, float] = {
-    # people
-    "person": 1.7, "man": 1.75, "woman": 1.65, "boy": 1.3, "girl": 1.3, "child": 1.2, "kid": 1.2,
-    "baby": 0.6, "parent": 1.7, "mother": 1.65, "father": 1.75, "mom": 1.65, "dad": 1.75,
-    "king": 1.75, "queen": 1.65, "princess": 1.6, "prince": 1.75, "knight": 1.8, "pirate": 1.75,
-    "astronaut": 1.8, "clown": 1.75, "witch": 1.7, "wizard": 1.8, "robot": 1.5, "snowman": 1.6,
-    "scarecrow": 1.8, "ghost": 1.7,
-    # plants
-    "tree": 8.0, "palm": 8.0, "pine": 10.0, "oak": 12.0, "bush": 1.0, "shrub": 1.0, "hedge": 1.2,
-    "flower": 0.4, "rose": 0.5, "tulip": 0.4, "daisy": 0.3, "sunflower": 1.8, "cactus": 2.0,
-    "mushroom": 0.1, "grass": 0.2, "plant": 0.5,
-    # buildings and places
-    "house": 7.0, "home": 7.0, "cabin": 5.0, "cottage": 6.0, "hut": 3.0, "barn": 8.0,
-    "castle": 25.0, "tower": 30.0, "church": 20.0, "building": 20.0, "skyscraper": 150.0,
-    "lighthouse": 20.0, "windmill": 15.0, "tent": 1.5, "igloo": 2.0, "kennel": 1.0,
-    "doghouse": 1.0, "fence": 1.2, "gate": 1.8, "wall": 2.5, "bridge": 10.0, "mountain": 1000.0,
-    "hill": 50.0, "volcano": 1000.0, "rock": 0.5, "stone": 0.2, "well": 1.0, "mailbox": 1.2,
-    "lamppost": 4.0, "streetlight": 4.0, "swing": 2.2, "slide": 2.0,
-    # furniture and things
-    "chair": 0.9, "table": 0.75, "desk": 0.75, "bed": 0.6, "sofa": 0.8, "couch": 0.8,
-    "bench": 0.8, "lamp": 1.5, "door": 2.1, "window": 1.2, "ladder": 3.0, "umbrella": 1.0,
-    "cup": 0.1, "mug": 0.1, "glass": 0.15, "bottle": 0.3, "vase": 0.3, "teapot": 0.2,
-    "kettle": 0.25, "bowl": 0.1, "plate": 0.03, "pot": 0.3, "bucket": 0.3, "basket": 0.3,
-    "box": 0.4, "suitcase": 0.7, "bag": 0.4, "book": 0.25, "ball": 0.22, "balloon": 0.4,
-    "kite": 1.0, "hat": 0.2, "guitar": 1.0, "clock": 0.3, "candle": 0.2, "key": 0.06,
-    "phone": 0.15, "television": 0.6, "computer": 0.5, "laptop": 0.3, "apple": 0.08,
-    "banana": 0.2, "cake": 0.15, "pizza": 0.03, "shovel": 1.2, "broom": 1.4, "sword": 1.0,
-    "crown": 0.2, "flag": 2.0, "snowflake": 0.005, "fire": 0.8, "campfire": 0.8,
-    # vehicles
-    "car": 1.5, "bus": 3.0, "truck": 3.0, "van": 2.0, "tractor": 2.5, "train": 4.0,
-    "bicycle": 1.0, "bike": 1.0, "motorcycle": 1.1, "scooter": 1.0, "skateboard": 0.1,
-    "boat": 3.0, "sailboat": 8.0, "ship": 30.0, "canoe": 0.5, "submarine": 10.0,
-    "airplane": 10.0, "plane": 10.0, "helicopter": 4.0, "rocket": 50.0,
-    # animals
-    "dog": 0.6, "puppy": 0.3, "cat": 0.3, "kitten": 0.2, "mouse": 0.05, "rat": 0.1,
-    "rabbit": 0.3, "bunny": 0.3, "hamster": 0.06, "horse": 1.6, "pony": 1.2, "donkey": 1.3,
-    "cow": 1.5, "bull": 1.6, "pig": 0.9, "sheep": 0.9, "lamb": 0.6, "goat": 0.8, "chicken": 0.4,
-    "hen": 0.4, "rooster": 0.5, "duck": 0.4, "goose": 0.7, "swan": 1.0, "bird": 0.2, "owl": 0.4,
-    "parrot": 0.4, "eagle": 0.8, "penguin": 0.7, "flamingo": 1.3, "elephant": 3.0, "giraffe": 5.0,
-    "bear": 1.5, "lion": 1.2, "tiger": 1.1, "zebra": 1.4, "deer": 1.2, "fox": 0.5, "wolf": 0.8,
-    "monkey": 0.6, "gorilla": 1.7, "camel": 2.0, "kangaroo": 1.5, "hippo": 1.5, "rhino": 1.8,
-    "crocodile": 0.5, "dinosaur": 5.0, "dragon": 5.0, "unicorn": 1.6, "snail": 0.05,
-    "butterfly": 0.05, "bee": 0.02, "spider": 0.02, "ant": 0.005, "ladybug": 0.01,
-    "fish": 0.3, "shark": 2.0, "whale": 5.0, "dolphin": 1.0, "octopus": 1.0, "crab": 0.2,
-    "frog": 0.1, "turtle": 0.3, "snake": 0.2, "lizard": 0.1,
-}  # fmt: skip
+TYPICAL_HEIGHTS: dict[str, float] = word_heights("typical_heights")
 
 
 @dataclass(frozen=True)
