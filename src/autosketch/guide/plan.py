@@ -51,6 +51,7 @@ from autosketch.guide.prompt import (
     parse_prompt,
     part_place,
 )
+from autosketch.guide.words import word_set
 
 # How a plan item is filled: from a fitted doodle of the drawn object's category, a
 # library doodle or icon laid out in the free space, or the user's whole drawing extended.
@@ -58,8 +59,9 @@ FITTED, LIBRARY = "fitted doodle", "library"
 # The kinds of thing an item is.
 PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
-# the drawing, "a tree" adds an object; a mark is no category to fit or place.
-MARKS = frozenset({"line", "circle", "square", "triangle", "hexagon", "octagon", "zigzag", "squiggle"})
+# the drawing, "a tree" adds an object; a mark is no category to fit or place. Listed in
+# data/words.toml (``autosketch.guide.words``).
+MARKS = word_set("marks")
 # A stroke enters the guide when at least this share of its length lies in an item's
 # box: a majority (a stroke crossing a box's edge belongs to the side most of it is on).
 KEEP_SHARE = 0.5
