@@ -32,9 +32,9 @@ def _items(prompt: str) -> dict[str, PlanItem]:
 def test_parts_go_where_they_sit_on_what_is_drawn():
     legs = _items("give the cat four legs")["legs"]
     assert legs.kind == PART and legs.belongs_to == "the cat" and legs.place == "below" and legs.count == 4
-    assert legs.box[1] <= Y0 and legs.box[3] > Y1  # reaches below the drawing
+    assert Y0 < legs.box[1] < Y1 < legs.box[3]  # from its middle to below it
     hat = _items("put a hat on the snowman")["hat"]
-    assert hat.place == "on" and hat.box[1] < Y0 and hat.box[3] <= Y1  # reaches above it
+    assert hat.place == "on" and hat.box[1] < Y0 < hat.box[3] < Y1  # from above it to its middle
     door = _items("add a door")["door"]
     assert door.belongs_to == "the drawing" and door.box == (X0, Y0, X1, Y1)  # inside it
     tail = _items("add a tail")["tail"]

@@ -18,6 +18,7 @@ spatial word names (else where there is most room).
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -36,10 +37,11 @@ from autosketch.guide.doodle_fit import (
     place_share,
 )
 from autosketch.guide.doodles import GRID, load_library, with_cache
-from autosketch.guide.freespace import Box
+from autosketch.guide.freespace import Box, dilate
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
-from autosketch.guide.plan import MARKS
+from autosketch.guide.mirror import NEAR_WIDTHS, OWN_STROKES, draw_siblings
+from autosketch.guide.plan import MARKS, OBJECT
 from autosketch.guide.prompt import (
     ABOVE,
     BELOW,
@@ -148,7 +150,35 @@ class DoodleGuide:
     # ------------------------------------------------------------------ the guide
 
     def generate(self, request: GuideRequest) -> GuideResult:
+        """The guide for ``request``: the plan's sibling parts mirrored from the user's own
+        ink (``mirror.draw_siblings``), the rest from a fitted doodle (``_fitted``); the
+        doodle is not fitted when the mirror draws every planned part."""
         started = time.perf_counter()
+        line_width = estimate_line_width(request.input_mask, request.input_render)
+        if request.plan is None or not request.input_mask.any():
+            return self._fitted(request, line_width, started)
+        plan, layer, siblings = draw_siblings(request.plan, request.input_render, request.input_mask, line_width)
+        if layer is None:
+            return self._fitted(request, line_width, started)
+        rest = tuple(i for i in plan.items if not i.source.startswith(OWN_STROKES))
+        own = {"siblings": siblings, "line_width_px": round(float(line_width), 3)}
+        if not any(i.box is not None and i.kind != OBJECT for i in rest):
+            image = np.minimum(request.input_render, layer).astype(np.float32)
+            details = {"backend": "doodle", "mode": "mirrors your own strokes", **own,
+                       "seconds": round(time.perf_counter() - started, 3)}  # fmt: skip
+            return GuideResult(image, details, plan)
+        taken = tuple(i.box for i in plan.items if i.box is not None and i.source.startswith(OWN_STROKES))
+        covered = dilate(layer.mean(axis=-1) < 1.0, max(1, int(np.ceil(NEAR_WIDTHS * line_width))))
+        fitted = self._fitted(
+            replace(request, plan=replace(plan, items=rest, covered=covered, taken=taken)), line_width, started
+        )
+        drawn = {i.what: i for i in (fitted.plan.items if fitted.plan is not None else rest)}
+        plan = replace(plan, items=tuple(drawn.get(i.what, i) for i in plan.items))
+        image = np.minimum(fitted.image, layer).astype(np.float32)
+        return GuideResult(image, {**fitted.details, "siblings": siblings}, plan)
+
+    def _fitted(self, request: GuideRequest, line_width: float, started: float) -> GuideResult:
+        """The guide of a fitted doodle (the module docstring), its strokes kept to the plan."""
         height, width = request.size
         categories = self.categories(request.prompt)
         if not categories:
@@ -174,7 +204,6 @@ class DoodleGuide:
                 strokes = self._whole(doodle.strokes, ink.points, request, (height, width))
                 mode = "drawn whole beside it"
         strokes, plan, planned = _planned(strokes, request.plan, mode == "completes the drawing", name)
-        line_width = estimate_line_width(request.input_mask, request.input_render)
         image = _draw(request.input_render, strokes, line_width)
         details = {
             "backend": "doodle",

@@ -12,10 +12,9 @@ the side the part goes (``prompt.PART_PLACES``: legs below, a hat on top, a door
 a tail beside):
 
 - ``below`` (legs, wheels, a body under a head): B's columns widened by s/2 on each
-  side, from B's top down to s below it (a part fixed below reaches up into its whole:
-  a fork to the handlebars, a neck into the head);
+  side, from B's middle down to s below it;
 - ``on`` (a hat, a roof, ears, a crown): the same widths, from s above B down to its
-  bottom;
+  middle;
 - ``in`` (a door, eyes, a mouth): B itself;
 - ``next_to`` (a tail, wings, arms, a handle): s to each side of B, over B's rows
   widened by s/4 (a part hangs a little above or below what it is fixed to).
@@ -50,6 +49,7 @@ from autosketch.guide.prompt import (
     Phrase,
     parse_prompt,
     part_place,
+    singular,
 )
 from autosketch.guide.words import word_set
 
@@ -62,6 +62,9 @@ PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
 # the drawing, "a tree" adds an object; a mark is no category to fit or place. Listed in
 # data/words.toml (``autosketch.guide.words``).
 MARKS = word_set("marks")
+# Parts that come in mirror pairs, and words that say a sibling is drawn (data/words.toml).
+PAIRED_PARTS = word_set("paired_parts")
+SIBLING_CUES = word_set("sibling_cues")
 # A stroke enters the guide when at least this share of its length lies in an item's
 # box: a majority (a stroke crossing a box's edge belongs to the side most of it is on).
 KEEP_SHARE = 0.5
@@ -88,6 +91,9 @@ class PlanItem:
         source: ``plan`` (from the drawing's geometry), ``region`` (the user's region)
             or the drawer that laid it out.
         copy: which copy of a counted new object this is (1 for the first).
+        sibling: the prompt says the drawing holds one like it (a paired part with "the
+            other", "the missing", "left"/"right"...: ``paired_parts`` and ``sibling_cues``
+            in data/words.toml), so it can be drawn from the user's own strokes.
     """
 
     what: str
@@ -99,6 +105,7 @@ class PlanItem:
     scale: float | None = None
     source: str = "plan"
     copy: int = 1
+    sibling: bool = False
 
 
 @dataclass(frozen=True)
@@ -114,7 +121,10 @@ class Plan:
     """The things to draw (``items``) and those left out (``dropped``).
 
     ``drawing`` is the input ink's box and ``ground`` its lowest row (canvas pixels; None
-    on a blank canvas); ``size`` the canvas (height, width).
+    on a blank canvas); ``size`` the canvas (height, width); ``covered`` ((H, W) bool or
+    None) the ink another drawer already drew for the plan (a mirrored sibling), which
+    no stroke may draw again, and ``taken`` the boxes of the items it drew, where only a
+    stroke that lies mostly in one of ``items``' boxes may go.
     """
 
     items: tuple[PlanItem, ...]
@@ -123,6 +133,8 @@ class Plan:
     ground: float | None = None
     size: tuple[int, int] = (0, 0)
     notes: tuple[str, ...] = field(default=())
+    covered: np.ndarray | None = field(default=None, compare=False, repr=False)
+    taken: tuple[tuple[float, float, float, float], ...] = ()
 
     @property
     def boxes(self) -> list[tuple[float, float, float, float]]:
@@ -132,19 +144,30 @@ class Plan:
     def keep(self, strokes: Sequence[np.ndarray]) -> list[bool]:
         """For each stroke ((P, 2) canvas pixels), whether it enters the guide: at least
         ``KEEP_SHARE`` of its points lie in one item's box, or it starts or ends in one (a
-        part is fixed to where it goes and may reach past it: a blade from its handle).
-        Every stroke is kept when no item has a box (nothing is planned where)."""
+        part is fixed to where it goes and may reach past it: a blade from its handle),
+        and not ``KEEP_SHARE`` of it lies on ``covered`` (drawn already) nor, unless it
+        lies mostly in an item's box, in a ``taken`` box. Every stroke is kept when no
+        item has a box (nothing is planned where)."""
         boxes = np.asarray(self.boxes, dtype=np.float64).reshape(-1, 4)
         if not len(boxes):
             return [True] * len(strokes)
         kept = []
         for points in strokes:
             p = np.asarray(points, dtype=np.float64).reshape(-1, 2)
-            inside = ((p[:, None, 0] >= boxes[:, 0]) & (p[:, None, 0] <= boxes[:, 2])
-                      & (p[:, None, 1] >= boxes[:, 1]) & (p[:, None, 1] <= boxes[:, 3]))  # fmt: skip
-            ends = inside[[0, -1]].any() if len(p) else False
-            kept.append(bool(len(p)) and (bool(ends) or float(inside.mean(axis=0).max()) >= KEEP_SHARE))
+            inside = _inside(p, boxes)
+            mostly = bool(len(p)) and float(inside.mean(axis=0).max()) >= KEEP_SHARE
+            ends = bool(len(p)) and bool(inside[[0, -1]].any()) and not _mostly_in(p, self.taken)
+            kept.append((mostly or ends) and not self._covers(p))
         return kept
+
+    def _covers(self, points: np.ndarray) -> bool:
+        """Whether ``KEEP_SHARE`` of the points ((P, 2) canvas pixels) lie on ``covered``."""
+        if self.covered is None or not len(points):
+            return False
+        height, width = self.covered.shape
+        xs = np.clip(points[:, 0].astype(int), 0, width - 1)
+        ys = np.clip(points[:, 1].astype(int), 0, height - 1)
+        return float(self.covered[ys, xs].mean()) >= KEEP_SHARE
 
     def placed(self, what: str | None, box: Box, source: str) -> Plan:
         """The plan with the first new object ``what`` (None: any) that has no box yet laid
@@ -184,7 +207,8 @@ class Plan:
 
         return {
             "items": [{"what": i.what, "kind": i.kind, "belongs_to": i.belongs_to, "place": i.place,
-                       "count": i.count, "copy": i.copy, "box": box(i.box), "scale": i.scale, "source": i.source}
+                       "count": i.count, "copy": i.copy, "box": box(i.box), "scale": i.scale, "source": i.source,
+                       "sibling": i.sibling}
                       for i in self.items],  # fmt: skip
             "dropped": [{"what": d.what, "why": d.why} for d in self.dropped],
             "drawing": box(self.drawing),
@@ -193,6 +217,19 @@ class Plan:
             "units": "user" if to_user is not None else "px",
             "notes": list(self.notes),
         }  # fmt: skip
+
+
+def _inside(points: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+    """(P, B) bool: point p lies in box b ((P, 2) points, (B, 4) boxes x0, y0, x1, y1)."""
+    return ((points[:, None, 0] >= boxes[:, 0]) & (points[:, None, 0] <= boxes[:, 2])
+            & (points[:, None, 1] >= boxes[:, 1]) & (points[:, None, 1] <= boxes[:, 3]))  # fmt: skip
+
+
+def _mostly_in(points: np.ndarray, boxes: Sequence[tuple[float, float, float, float]]) -> bool:
+    """Whether ``KEEP_SHARE`` of the points lie in one of ``boxes``."""
+    if not boxes:
+        return False
+    return float(_inside(points, np.asarray(boxes, dtype=np.float64)).mean(axis=0).max()) >= KEEP_SHARE
 
 
 def plan_lines(plan: dict[str, Any]) -> list[str]:
@@ -270,7 +307,16 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
     box = _part_box(whole, place, prompt, phrase.words, size)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
-    return PlanItem(what, PART, owner, place, phrase.count, box, _scale(Box(*box), Box(*whole)))
+    sibling = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words))
+    return PlanItem(what, PART, owner, place, phrase.count, box, _scale(Box(*box), Box(*whole)), sibling=sibling)
+
+
+def _cued(prompt: str, words: Sequence[str]) -> bool:
+    """Whether a ``SIBLING_CUES`` word stands up to two words before the part's head word
+    ("the other arm", "the missing front wheel")."""
+    cues = "|".join(map(re.escape, sorted(SIBLING_CUES)))
+    head = re.escape(words[-1]) if words else "$^"
+    return re.search(rf"\b({cues})\b(?:[ -]+[a-z]+){{0,2}}[ -]+{head}\b", prompt.lower()) is not None
 
 
 def _owner(phrase: Phrase, parsed: ParsedPrompt) -> str | None:
@@ -319,9 +365,9 @@ def _part_box(whole, place: str, text: str, words: Sequence[str], size) -> tuple
     w, h = x1 - x0, y1 - y0
     s = max(w, h, 1.0)
     if place == BELOW:
-        box = Box(x0 - s / 2, y0, x1 + s / 2, y1 + s)
+        box = Box(x0 - s / 2, y0 + h / 2, x1 + s / 2, y1 + s)
     elif place == ON:
-        box = Box(x0 - s / 2, y0 - s, x1 + s / 2, y1)
+        box = Box(x0 - s / 2, y0 - s, x1 + s / 2, y0 + h / 2)
     elif place == IN:
         box = Box(x0, y0, x1, y1)
     else:
