@@ -350,6 +350,9 @@ def test_categories_come_from_the_prompt_not_its_style_description_nor_parts_of_
     # A drawn part word when a whole is named is that whole's: the dog's head, no skull or hat.
     dog = [name for name, _ in guide.categories("give the dog a body and four legs below the head")]
     assert dog[0] == "dog" and not {"skull", "hat", "helmet", "face"} & set(dog)
+    # The drawing a new part goes on has the part; it is not one: no wheel doodle over a bicycle.
+    wheel = [name for name, _ in guide.categories("add the missing front wheel")]
+    assert "wheel" not in wheel and {"bicycle", "motorbike"} & set(wheel)
 
 
 def test_a_cached_category_is_read_only_when_asked_for(tmp_path, monkeypatch):

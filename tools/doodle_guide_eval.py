@@ -13,7 +13,10 @@ Leave-one-out cases take one drawing of the bundled Quick, Draw! set out of the 
 library; its first ``PARTIAL_SHARE`` of strokes (drawing order, as the bench's cases)
 are the partial, the rest the held-out strokes. ``parts`` reads [category, index,
 prompt] triples whose prompts name the held-out parts, written by looking at each
-split (``doodle_part_cases.json``: 25 cases, none of the bench's categories). Scores are
+split (``doodle_part_cases.json``: 25 cases, none of the bench's categories); a fourth
+item, the indices of the strokes held out, replaces the drawing-order split
+(``doodle_scenario_cases.json``: a bicycle's front wheel, a face's mouth or right eye taken
+out, prompted as a new user would). Scores are
 the bench's: F1 at 1 % and 3 % of the canvas diagonal and the symmetric chamfer (mean
 nearest distance both ways, a fraction of the diagonal); a guide that refuses the prompt
 is counted apart and left out of the means. With ``--full`` each case is completed by the
@@ -62,18 +65,21 @@ def bench_cases(folder: Path) -> Iterator[tuple]:
             yield case.name, read_svg(case / "partial.svg"), read_svg(case / "heldout.svg"), prompt, None
 
 
-def split(library, name: str, index: int, prompt: str) -> tuple | None:
+def split(library, name: str, index: int, prompt: str, held: list[int] | None = None) -> tuple | None:
+    """The drawing's first ``PARTIAL_SHARE`` of strokes as the partial, or all but ``held``."""
     strokes = library[name][index].strokes
     keep = max(1, round(PARTIAL_SHARE * len(strokes)))
-    partial, heldout = sketch_of(strokes[:keep]), sketch_of(strokes[keep:])
+    taken = set(range(keep, len(strokes))) if held is None else set(held)
+    partial = sketch_of([s for k, s in enumerate(strokes) if k not in taken])
+    heldout = sketch_of([s for k, s in enumerate(strokes) if k in taken])
     if not partial.strokes or not heldout.strokes:
         return None
     return f"{name}#{index}", partial, heldout, prompt, (name, index)
 
 
 def part_cases(library, path: Path) -> Iterator[tuple]:
-    for name, index, prompt in json.loads(path.read_text()):
-        case = split(library, name, index, prompt)
+    for name, index, prompt, *held in json.loads(path.read_text()):
+        case = split(library, name, index, prompt, *held)
         if case is not None:
             yield case
 

@@ -119,12 +119,17 @@ class DoodleGuide:
             # doodle), nor is a drawn part when a whole is named ("the cat's legs attached
             # to the head": the cat's head, no skull); a part of the unnamed drawing says
             # what it is (a wing: a butterfly?).
+            # The drawing a new part is added to has that part; it is not one ("the missing
+            # front wheel": a bicycle, no wheel doodle laid over it).
             phrases = [p for p in parse_prompt(prompt).phrases if p.part_of in (None, DRAWING)]
             if any(p.part_of is None and not is_part(p.head) for p in phrases):
                 phrases = [p for p in phrases if not (p.drawn and is_part(p.head))]
+            added = {
+                form for p in phrases if p.part_of == DRAWING and p.new for form in (p.head, *singular_forms(p.head))
+            }
             scores = self._similarities([p.text for p in phrases] + [content_text(prompt)]).max(axis=0)
             for k in np.argsort(-scores):
-                if self._names[k] not in exact and self._names[k] not in MARKS:
+                if self._names[k] not in exact and self._names[k] not in MARKS and self._names[k] not in added:
                     ranked.append((self._names[k], float(scores[k])))
                 if len(ranked) >= CANDIDATE_CATEGORIES:
                     break

@@ -7,7 +7,7 @@ one. When the plan asks for such a part (``PlanItem.sibling``), the drawing's in
 reflected about each vertical line through its box. A line is a symmetry of the drawing
 that adds the part when its reflection is explained: all of the drawing's ink but a
 part's worth (``MIN_NEW_SHARE``) lands either back on the user's own (within
-``NEAR_WIDTHS`` line widths of it) or, off it, inside the part's plan box; at least
+``near_radius`` of it) or, off it, inside the part's plan box; at least
 ``MIN_ON_OWN`` of it lands on the user's ink (the sibling is fixed to what is drawn), and
 what it adds off the user's ink is part-sized (at least ``MIN_NEW_SHARE`` of the ink). Of
 those lines, the one that lays the most ink back on the user's own is the drawing's
@@ -23,9 +23,11 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.ndimage import label
 
+from autosketch.guide.doodle_fit import HIT_FRAC
 from autosketch.guide.freespace import dilate
-from autosketch.guide.plan import Plan
+from autosketch.guide.plan import KEEP_SHARE, Plan
 
 # What a mirrored sibling must add, as a share of the drawing's ink: a part smaller than a
 # twentieth of what is drawn (an eye of a face is about that) is a detail, not a sibling.
@@ -34,8 +36,9 @@ MIN_NEW_SHARE = 0.05
 # no symmetry of the drawing: the mirrored ink would float free of it. A tenth: what the
 # two sides share may be one line (a butterfly's body) against a whole wing.
 MIN_ON_OWN = 0.1
-# A reflected line within this many line widths of the user's is the same line (hand
-# jitter between the two sides of a drawing is about a line width each way).
+# A reflected line within this many line widths of the user's, or within the hit radius
+# (``doodle_fit.HIT_FRAC`` of the canvas diagonal: two drawings of one shape differ by
+# about that), is the same line: the two sides of a hand drawing are never exact mirrors.
 NEAR_WIDTHS = 2.0
 
 
@@ -73,7 +76,7 @@ def mirror_sibling(
     total = int(ink.sum())
     if total == 0:
         return None
-    near = dilate(ink, max(1, int(np.ceil(NEAR_WIDTHS * line_width))))
+    near = dilate(ink, near_radius(ink.shape, line_width))
     inside = np.zeros_like(ink)
     x0, y0, x1, y1 = (int(round(v)) for v in box)
     inside[max(y0, 0) : max(y1, 0), max(x0, 0) : max(x1, 0)] = True
@@ -96,11 +99,34 @@ def mirror_sibling(
     if best is None:
         return None
     _, k, on_own = best
-    added = _reflect(ink, k, xs) & ~near & inside
+    added = _sibling_ink(ink, k, xs, near) & inside
+    if added.sum() < MIN_NEW_SHARE * total:
+        return None
     grey = np.ones_like(np.asarray(render, dtype=np.float32))
     mirrored = _reflect(np.asarray(render, dtype=np.float32), k, xs, fill=1.0)
     grey[added] = mirrored[added]
     return Mirrored(axis=k / 2.0, on_own=round(on_own, 4), added=added, image=grey)
+
+
+def _sibling_ink(ink: np.ndarray, k: int, xs: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the mirror about x = k / 2 of each piece of the user's ink (a connected
+    component) whose mirror lands mostly (``KEEP_SHARE``) off the user's ink: a drawn part
+    whose sibling is missing. A piece whose mirror lands mostly on the ink is shared by the
+    two sides (a face's outline, a body): its few slivers off the ink are the two sides'
+    hand-drawn differences, not a part."""
+    pieces, count = label(ink, structure=np.ones((3, 3), bool))
+    added = np.zeros_like(ink)
+    for piece in range(1, count + 1):
+        mirrored = _reflect(pieces == piece, k, xs)
+        landed = int(mirrored.sum())
+        if landed and (mirrored & near).sum() < KEEP_SHARE * landed:
+            added |= mirrored & ~near
+    return added
+
+
+def near_radius(size: tuple[int, ...], line_width: float) -> int:
+    """Pixels within which a mirrored line is the user's own (``NEAR_WIDTHS``, ``HIT_FRAC``)."""
+    return max(1, int(np.ceil(max(NEAR_WIDTHS * line_width, HIT_FRAC * float(np.hypot(*size[:2]))))))
 
 
 def _reflect(image: np.ndarray, k: int, xs: np.ndarray, fill: float | bool = False) -> np.ndarray:
