@@ -33,9 +33,9 @@ from autosketch.guide.plan import KEEP_SHARE, Plan
 # twentieth of what is drawn (an eye of a face is about that) is a detail, not a sibling.
 MIN_NEW_SHARE = 0.05
 # A mirror line that lays less than this share of the reflected ink on the user's own is
-# no symmetry of the drawing: the mirrored ink would float free of it. A tenth: what the
-# two sides share may be one line (a butterfly's body) against a whole wing.
-MIN_ON_OWN = 0.1
+# no symmetry of the drawing: the mirrored ink would float free of it. A fifth: what the
+# two sides share may be little more than one line (a butterfly's body) against a wing.
+MIN_ON_OWN = 0.2
 # A reflected line within this many line widths of the user's, or within the hit radius
 # (``doodle_fit.HIT_FRAC`` of the canvas diagonal: two drawings of one shape differ by
 # about that), is the same line: the two sides of a hand drawing are never exact mirrors.
@@ -82,42 +82,44 @@ def mirror_sibling(
     inside[max(y0, 0) : max(y1, 0), max(x0, 0) : max(x1, 0)] = True
     columns = np.nonzero(ink.any(axis=0))[0]
     xs = np.arange(width)
-    best: tuple[int, int, float] | None = None
+    pieces = _pieces(ink)
+    best: tuple[int, int, float, np.ndarray] | None = None
     # The mirror line x = k / 2 (pixel centres at +0.5): column x goes to k - 1 - x.
     for k in range(2 * int(columns[0]) + 1, 2 * int(columns[-1]) + 2):
         reflected = _reflect(ink, k, xs)
         landed = int(reflected.sum())
-        if landed == 0:
-            continue
         own = int((reflected & near).sum())
-        added = reflected & ~near
-        count, placed = int(added.sum()), int((added & inside).sum())
-        explained = (own + placed) / total
-        if (own >= MIN_ON_OWN * landed and count >= MIN_NEW_SHARE * total and explained >= 1.0 - MIN_NEW_SHARE
-                and (best is None or own > best[0])):  # fmt: skip
-            best = (own, k, own / landed)
+        placed = int((reflected & ~near & inside).sum())
+        if not landed or own < MIN_ON_OWN * landed or own + placed < (1.0 - MIN_NEW_SHARE) * total:
+            continue
+        if best is not None and own <= best[0]:
+            continue
+        added = _sibling_ink(pieces, k, xs, near) & inside
+        if added.sum() >= MIN_NEW_SHARE * total:
+            best = (own, k, own / landed, added)
     if best is None:
         return None
-    _, k, on_own = best
-    added = _sibling_ink(ink, k, xs, near) & inside
-    if added.sum() < MIN_NEW_SHARE * total:
-        return None
+    _, k, on_own, added = best
     grey = np.ones_like(np.asarray(render, dtype=np.float32))
     mirrored = _reflect(np.asarray(render, dtype=np.float32), k, xs, fill=1.0)
     grey[added] = mirrored[added]
     return Mirrored(axis=k / 2.0, on_own=round(on_own, 4), added=added, image=grey)
 
 
-def _sibling_ink(ink: np.ndarray, k: int, xs: np.ndarray, near: np.ndarray) -> np.ndarray:
-    """(H, W) bool: the mirror about x = k / 2 of each piece of the user's ink (a connected
-    component) whose mirror lands mostly (``KEEP_SHARE``) off the user's ink: a drawn part
-    whose sibling is missing. A piece whose mirror lands mostly on the ink is shared by the
-    two sides (a face's outline, a body): its few slivers off the ink are the two sides'
-    hand-drawn differences, not a part."""
-    pieces, count = label(ink, structure=np.ones((3, 3), bool))
-    added = np.zeros_like(ink)
-    for piece in range(1, count + 1):
-        mirrored = _reflect(pieces == piece, k, xs)
+def _pieces(ink: np.ndarray) -> list[np.ndarray]:
+    """The ink's pieces: (H, W) bool masks of its connected components (8-connected)."""
+    labels, count = label(ink, structure=np.ones((3, 3), bool))
+    return [labels == piece for piece in range(1, count + 1)]
+
+
+def _sibling_ink(pieces: list[np.ndarray], k: int, xs: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the mirror about x = k / 2 of each piece of the user's ink whose mirror
+    lands mostly (``KEEP_SHARE``) off the user's ink (``near``): a drawn part whose sibling
+    is missing. A piece whose mirror lands mostly on the ink is shared by the two sides (a
+    face's outline): its slivers off the ink are the sides' hand-drawn differences."""
+    added = np.zeros_like(near)
+    for piece in pieces:
+        mirrored = _reflect(piece, k, xs)
         landed = int(mirrored.sum())
         if landed and (mirrored & near).sum() < KEEP_SHARE * landed:
             added |= mirrored & ~near
@@ -126,7 +128,7 @@ def _sibling_ink(ink: np.ndarray, k: int, xs: np.ndarray, near: np.ndarray) -> n
 
 def near_radius(size: tuple[int, ...], line_width: float) -> int:
     """Pixels within which a mirrored line is the user's own (``NEAR_WIDTHS``, ``HIT_FRAC``)."""
-    return max(1, int(np.ceil(max(NEAR_WIDTHS * line_width, HIT_FRAC * float(np.hypot(*size[:2]))))))
+    return max(1, int(np.ceil(max(NEAR_WIDTHS * line_width, HIT_FRAC * float(np.hypot(size[0], size[1]))))))
 
 
 def _reflect(image: np.ndarray, k: int, xs: np.ndarray, fill: float | bool = False) -> np.ndarray:
