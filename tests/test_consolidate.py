@@ -275,12 +275,6 @@ def test_a_filled_blob_becomes_its_outline():
     assert len(outline) == 1 and is_closed(outline[0])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a filled dot under AREA_WIDTHS artist widths across is a line whose centre "
-    "line is shorter than its own thickness, so fit_line's speck test (SPECK_WIDTHS * its own width) "
-    "drops it",
-)
 def test_a_filled_dot_a_few_widths_across_stays():
     centre = np.array([50.0, 50.0])
     for radius in (1.0, 1.5, 2.0):  # two to six soup widths across, under three artist widths
@@ -473,3 +467,44 @@ def test_fit_line_drops_specks_and_keeps_a_square_s_corners():
     for corner in square[:4]:
         assert float(np.min(np.linalg.norm(drawn - corner, axis=1))) <= 0.25
     assert math.isclose(float(np.linalg.norm(drawn[0] - drawn[-1])), 0.0, abs_tol=1e-9)
+
+
+# --- each object at its own scale (issue 29) ----------------------------------------------
+
+
+def _stick_figure(cx: float, top: float, height: float, width: float, rng) -> dict[str, tuple]:
+    """A stick figure ``height`` tall: head ring, body, arms, legs: {part: (curve, closed)}."""
+    r = 0.12 * height
+    hip, shoulder = top + 0.65 * height, top + 0.35 * height
+    return {
+        "head": (circle(cx, top + r, r), True),
+        "body": (segment((cx, top + 2 * r), (cx, hip)), False),
+        "arms": (segment((cx - 0.3 * height, shoulder), (cx + 0.3 * height, shoulder)), False),
+        "left leg": (segment((cx, hip), (cx - 0.22 * height, top + height)), False),
+        "right leg": (segment((cx, hip), (cx + 0.22 * height, top + height)), False),
+    }
+
+
+def test_a_small_figure_and_a_faint_thin_line_beside_a_big_object_stay_issue_29():
+    # A big ring and a ground line drawn in the artist's width; beside them a stick figure
+    # eight artist widths tall drawn in thinner strokes, and a faint thin line. Judged by
+    # the big object's lines, the figure's head closed into a blob and the faint line was
+    # not ink; judged at its own scale each keeps every part.
+    rng = np.random.default_rng(0)
+    big = soup(circle(35, 50, 25), closed=True, rng=rng, pieces=60, width=ARTIST, opacity=0.8)
+    big += soup(segment((10, 85), (60, 85)), closed=False, rng=rng, pieces=20, width=ARTIST, opacity=0.8)
+    figure_width, thin_width = 0.6, 0.4
+    figure = _stick_figure(82.0, 20.0, 8 * ARTIST * 1.2, figure_width, rng)
+    strokes = list(big)
+    for curve, closed in figure.values():
+        strokes += soup(curve, closed=closed, rng=rng, pieces=10 if closed else 5, width=figure_width, opacity=0.8)
+    thin = segment((70, 70), (95, 90))
+    strokes += soup(thin, closed=False, rng=rng, pieces=10, width=thin_width, opacity=0.3, cover=1.5)
+    made = run(strokes)
+    drawn = np.concatenate([points_of(m) for m in made])
+    for part, (curve, _) in {**figure, "thin line": (thin, False)}.items():
+        assert farthest(truth(curve), drawn) <= figure_width, f"the {part} is lost"
+    head_curve = figure["head"][0]
+    head = [m for m in made if farthest(points_of(m), truth(head_curve)) <= figure_width]
+    assert len(head) == 1 and is_closed(head[0]), "the head is a ring, not a blob"
+    assert len(made) <= 8  # still consolidated: the ring, the ground, the figure's lines, the thin line

@@ -60,10 +60,12 @@ def test_a_program_that_moves_every_stroke_is_rolled_back_stroke_by_stroke():
 
 def test_a_small_move_within_the_tolerance_and_a_style_change_stay():
     sketch = _sketch()
-    done, record = _run(sketch, "for s in sketch.new_strokes():\n    s.translate(1.5, 0)\n    s.opacity = 0.5")
+    # 1.0 is within every object's tolerance: the canvas's 2.83 for the long line and the L,
+    # the short tick's own 1.25 (a sixteenth of its 20 units).
+    done, record = _run(sketch, "for s in sketch.new_strokes():\n    s.translate(1.0, 0)\n    s.opacity = 0.5")
     assert record["rolled_back"] == []
     assert [s.opacity for s in done.generated_strokes] == [0.5] * 3
-    assert done.generated_strokes[0].segments[0, 0, 0] == pytest.approx(21.5)
+    assert done.generated_strokes[0].segments[0, 0, 0] == pytest.approx(21.0)
 
 
 def test_an_end_carried_on_until_its_ink_touches_an_input_line_stays():
@@ -103,17 +105,24 @@ def test_smoothing_a_corner_away_is_a_move_not_a_deletion():
     assert np.array_equal(done.generated_strokes[1].segments, sketch.generated_strokes[1].segments)
 
 
-def test_trimming_an_end_or_removing_a_stroke_is_a_deletion_within_the_budget():
+def test_trimming_an_end_is_a_deletion_within_its_objects_budget():
     sketch = _sketch()
-    done, record = _run(
-        sketch,
-        "strokes = sketch.new_strokes()\nstrokes[2].remove()\nfirst, rest = strokes[0].split(0.1)\nfirst.remove()",
-    )
+    done, record = _run(sketch, "first, rest = sketch.new_strokes()[0].split(0.1)\nfirst.remove()")
     assert record["rolled_back"] == []
-    assert {d["stroke"] for d in record["deleted"]} == {0, 2}
+    assert {d["stroke"] for d in record["deleted"]} == {0}
     total = sum(s.length() for s in sketch.generated_strokes)
-    assert record["deleted_share"] == pytest.approx((16.0 + 20.0) / total, rel=0.15)
-    assert len(done.generated_strokes) == 2
+    # What is lost: the 16 units cut, less the stretch still within the tolerance of the rest.
+    assert record["deleted_share"] == pytest.approx((16.0 - record["tolerance"]) / total, rel=0.05)
+    assert len(done.generated_strokes) == 3
+
+
+def test_a_small_object_is_never_deleted_whole_issue_29():
+    # The tick is 12 % of the new ink: within the drawing's 25 %, but all of its own.
+    sketch = _sketch()
+    done, record = _run(sketch, "sketch.new_strokes()[2].remove()")
+    assert [(r["stroke"], r["reason"]) for r in record["rolled_back"]] == [(2, "deleted too much")]
+    assert record["deleted"] == []
+    assert np.array_equal(done.generated_strokes[2].segments, sketch.generated_strokes[2].segments)
 
 
 def test_a_program_that_deletes_everything_keeps_three_quarters_of_the_ink():
@@ -136,6 +145,20 @@ def test_a_stroke_merged_into_a_rolled_back_one_comes_back_too():
     reasons = sorted(r["reason"] for r in record["rolled_back"])
     assert reasons == ["merged into a rolled-back stroke", "moved"]
     assert len(done.generated_strokes) == 3
+
+
+def test_a_small_ring_is_judged_at_its_own_scale_issue_29():
+    # A ring 5 across, 1 wide, beside the long line: squashed flat it moves 2.5, within the
+    # canvas's 2.83, but far past its own tolerance (half its line width): a blob, rolled back.
+    ring = np.c_[100 + 2.5 * np.cos(np.linspace(0, 2 * np.pi, 33)), 130 + 2.5 * np.sin(np.linspace(0, 2 * np.pi, 33))]
+    sketch = Sketch(CANVAS, _sketch().input_strokes).with_generated(
+        [_line(np.c_[np.linspace(20, 180, 81), np.full(81, 60.0)]), _line(ring, width=1.0)]
+    )
+    done, record = _run(
+        sketch, "s = sketch.new_strokes()[1]\ns.points = [(97.5, 130), (99, 130), (101, 130), (102.5, 130)]"
+    )
+    assert [(r["stroke"], r["reason"]) for r in record["rolled_back"]] == [(1, "moved")]
+    assert np.array_equal(done.generated_strokes[1].segments, sketch.generated_strokes[1].segments)
 
 
 def test_the_guard_checks_its_settings():

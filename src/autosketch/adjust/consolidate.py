@@ -7,8 +7,10 @@ within a quarter of a line width. The centre lines lie inside the ink, so the re
 draws what stage 1 drew, in fewer, longer, cleaner strokes (the job StrokeAggregator,
 Liu et al. 2018, solves for raw overlapping strokes).
 
-Every length is derived from the new strokes' line width ``w`` (their length-weighted
-median width):
+Each new object (``adjust.objects``: a connected group of new strokes) is consolidated
+on its own, and every length is derived from its line width ``w`` (its strokes'
+length-weighted median width), never from the whole drawing's: a small figure drawn in
+thin lines is judged by its own lines, not by a big object's thick ones:
 
 - the ink is rendered with ``PIXELS_PER_WIDTH`` pixels across a line (so a one-pixel
   error is a fraction of a width), the picture's longer side within ``MIN_SIDE`` ..
@@ -22,7 +24,8 @@ median width):
 - ink thicker than ``AREA_WIDTHS`` of the artist's lines (the input's width when given)
   is an area, not a line (stage 1 fills a small ring, a window, with a blob): its
   outline is drawn, one line width inside its edge, instead of its medial axis;
-- lines of ink no longer than a line width are specks and go;
+- lines of ink no longer than a line width are specks and go, but an object spanning
+  more than ``OBJECT_SPAN_WIDTHS`` of its widths is never dropped whole (a dot stays);
 - each line is split at corners that turn more than ``CORNER_TURN`` across chords
   ``CORNER_WINDOW_WIDTHS`` widths long (found after a Gaussian of one pixel, the pixel
   grid's staircase), each piece is smoothed by a Gaussian of half the ink's thickness
@@ -38,13 +41,14 @@ locks down, for adjustment code that calls ``sketch.consolidate()``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from autosketch.adjust import ops, smoothing
+from autosketch.adjust.objects import object_groups
 from autosketch.adjust.payload import is_adjustable
 from autosketch.geometry.bezier import cubic_points, polyline_length
 from autosketch.geometry.centerline import centre_lines
@@ -67,6 +71,10 @@ AREA_WIDTHS = 3.0
 # Lines shorter than this many widths (their own, or the new strokes' line width when
 # wider: a dot's own thickness reads less than the stroke that made it) are specks.
 SPECK_WIDTHS = 1.0
+# An object (a connected group of new strokes) that spans more than this many of its own
+# line widths is a mark, never a speck, even when all its ink is one dot (an eye): a dab
+# of one stroke spans about one.
+OBJECT_SPAN_WIDTHS = 2.0
 # Corners: a turn sharper than this (radians) across chords this many widths long.
 CORNER_TURN = math.pi / 4
 CORNER_WINDOW_WIDTHS = 2.0
@@ -90,12 +98,30 @@ class Raster:
     width: int
 
     @classmethod
-    def fit(cls, canvas: tuple[float, float, float, float], line_width: float) -> Raster:
+    def fit(
+        cls,
+        canvas: tuple[float, float, float, float],
+        line_width: float,
+        around: tuple[np.ndarray, float] | None = None,
+    ) -> Raster:
+        """The canvas's picture at ``line_width``'s pixel.
+
+        ``around``: (points (P, 2), margin): only the part of that picture within
+        ``margin`` (user units, plus a pixel) of the points' box, on the canvas.
+        """
         x0, y0, w, h = canvas
         side = max(w, h)
         count = int(np.clip(math.ceil(side * PIXELS_PER_WIDTH / max(line_width, 1e-12)), MIN_SIDE, MAX_SIDE))
         pixel = side / count
-        return cls(x0, y0, pixel, max(1, math.ceil(h / pixel)), max(1, math.ceil(w / pixel)))
+        full = (max(1, math.ceil(w / pixel)), max(1, math.ceil(h / pixel)))
+        if around is None:
+            return cls(x0, y0, pixel, full[1], full[0])
+        points, margin = around
+        lo = np.floor((points.min(axis=0) - margin - np.array([x0, y0])) / pixel).astype(int) - 1
+        hi = np.ceil((points.max(axis=0) + margin - np.array([x0, y0])) / pixel).astype(int) + 1
+        lo, hi = np.clip(lo, 0, np.array(full) - 1), np.clip(hi, 1, np.array(full))
+        hi = np.maximum(hi, lo + 1)
+        return cls(x0 + lo[0] * pixel, y0 + lo[1] * pixel, pixel, int(hi[1] - lo[1]), int(hi[0] - lo[0]))
 
     def to_pixels(self, points: np.ndarray) -> np.ndarray:
         """User (x, y) -> continuous pixel (x, y) where pixel centres sit at integers."""
@@ -238,12 +264,16 @@ def consolidate_chains(
 ) -> list[ConsolidatedStroke]:
     """The strokes that draw the ink of ``chains`` as an artist would (module docstring).
 
+    Each new object (``adjust.objects``: a connected group of strokes) is consolidated on
+    its own, at its own scale: its line width and opacity, not the whole drawing's, decide
+    which gaps close, which branches are spurs, what is a speck and where its ink is.
+
     Args:
         chains: the strokes' cubic chains, each (S, 4, 2), user units.
         widths, opacities, colors: how each stroke is drawn.
         canvas: (x, y, width, height) of the canvas, user units.
         artist_width: the width of the artist's lines (the input's median width), which
-            tells a thick line from an area; None: the new strokes' own.
+            tells a thick line from an area; None: each object's own.
 
     Returns:
         The consolidated strokes, longest first. Each is as wide as its ink is thick,
@@ -251,17 +281,41 @@ def consolidate_chains(
         how much of it each is nearest to), and names the one nearest most of it as its
         ``source``.
     """
-    if not chains:
-        return []
-    line_width = line_width_of(chains, widths)
+    out: list[ConsolidatedStroke] = []
+    for members in object_groups(chains, widths):
+        made = _consolidate_object(
+            [chains[i] for i in members],
+            [widths[i] for i in members],
+            [opacities[i] for i in members],
+            [colors[i] for i in members],
+            canvas,
+            artist_width,
+        )
+        out.extend(replace(m, source=int(members[m.source])) for m in made)
+    out.sort(key=lambda s: -ops.chain_length(s.segments))
+    return out
+
+
+def _consolidate_object(
+    chains: list[np.ndarray],
+    widths: list[float],
+    opacities: list[float],
+    colors: list[tuple[float, float, float]],
+    canvas: tuple[float, float, float, float],
+    artist_width: float | None,
+) -> list[ConsolidatedStroke]:
+    """``consolidate_chains`` for the strokes of one object; ``source`` indexes them."""
+    own_width = line_width = line_width_of(chains, widths)
     finest = min(line_width, artist_width or line_width)
-    raster = Raster.fit(canvas, finest)
     # Where MAX_SIDE caps the picture, its pixel is coarser than PIXELS_PER_WIDTH across
     # a line (a thin line would break up or vanish): every width is drawn and read
     # ``scale`` times wider, and the consolidated widths come back divided by it.
-    scale = max(1.0, PIXELS_PER_WIDTH * raster.pixel / finest)
+    pixel = Raster.fit(canvas, finest).pixel
+    scale = max(1.0, PIXELS_PER_WIDTH * pixel / finest)
+    widths = [w * scale for w in widths]
     line_width, artist_width = line_width * scale, artist_width and artist_width * scale
-    darkness = render_darkness(chains, [w * scale for w in widths], opacities, raster)
+    raster = Raster.fit(canvas, finest, around=(np.concatenate(chains).reshape(-1, 2), max(widths) + line_width))
+    darkness = render_darkness(chains, widths, opacities, raster)
     mask = ink_mask(darkness, float(np.median(opacities)), line_width / raster.pixel)
     depth = ndimage.distance_transform_edt(mask)
     outlined = outline_areas(mask, depth, (artist_width or line_width) / raster.pixel)
@@ -270,30 +324,55 @@ def consolidate_chains(
     samples = [_dense(c, raster.pixel) for c in chains]
     owner = np.concatenate([np.full(len(s), i) for i, s in enumerate(samples)])
     nearest = cKDTree(np.concatenate(samples))
-    out = []
+
+    def stroke(segments: np.ndarray, width: float) -> ConsolidatedStroke:
+        votes = np.bincount(owner[nearest.query(cubic_points(segments, 8))[1]], minlength=len(chains))
+        return ConsolidatedStroke(
+            segments=segments,
+            width=width / scale,
+            opacity=_weighted_median(opacities, votes),
+            color=tuple(_weighted_median([c[k] for c in colors], votes) for k in range(3)),  # type: ignore[arg-type]
+            source=int(np.argmax(votes)),
+        )
+
+    out: list[ConsolidatedStroke] = []
+    specks: list[tuple[np.ndarray, float]] = []
     for pixels, closed in centre_lines(mask, line_width / raster.pixel, depth):
         rows, cols = np.round(pixels[:, 1]).astype(int), np.round(pixels[:, 0]).astype(int)
         # A centre pixel's depth is half the ink's thickness plus half a pixel.
         width = max(raster.pixel, (2.0 * float(np.median(depth[rows, cols])) - 1.0) * raster.pixel)
         points = raster.to_user(pixels)
-        if polyline_length(points) < SPECK_WIDTHS * max(width, line_width):
-            continue  # a speck: no longer than one of the new strokes' lines is wide
-        segments = fit_line(points, closed, width, raster.pixel)
+        segments = None
+        if polyline_length(points) >= SPECK_WIDTHS * max(width, line_width):
+            segments = fit_line(points, closed, width, raster.pixel)
         if segments is None:
-            continue
-        who = owner[nearest.query(cubic_points(segments, 8))[1]]
-        votes = np.bincount(who, minlength=len(chains))
-        out.append(
-            ConsolidatedStroke(
-                segments=segments,
-                width=width / scale,
-                opacity=_weighted_median(opacities, votes),
-                color=tuple(_weighted_median([c[k] for c in colors], votes) for k in range(3)),  # type: ignore[arg-type]
-                source=int(np.argmax(votes)),
-            )
-        )
-    out.sort(key=lambda s: -ops.chain_length(s.segments))
+            specks.append((points, width))  # a speck: no longer than one of the object's lines is wide
+        else:
+            out.append(stroke(segments, width))
+    if not out and mask.any() and _span(chains) > OBJECT_SPAN_WIDTHS * own_width:
+        # The whole object is a dot (an eye): drawn as one dab, never dropped as a speck.
+        out.append(stroke(*_dab(specks, mask, depth, raster)))
     return out
+
+
+def _dab(
+    specks: list[tuple[np.ndarray, float]], mask: np.ndarray, depth: np.ndarray, raster: Raster
+) -> tuple[np.ndarray, float]:
+    """(a one-segment chain (1, 4, 2), its width) across the largest speck, or at the ink's
+    deepest pixel where thinning left no line (user units)."""
+    if specks:
+        points, width = max(specks, key=lambda s: s[1] + polyline_length(s[0]))
+    else:
+        row, col = np.unravel_index(int(np.argmax(depth)), depth.shape)
+        points = raster.to_user(np.array([[col, row]], dtype=float))
+        width = max(raster.pixel, (2.0 * float(depth[row, col]) - 1.0) * raster.pixel)
+    return ops.polyline_chain(points[[0, -1]]), width
+
+
+def _span(chains: list[np.ndarray]) -> float:
+    """The diagonal of the box around the chains' control points (user units)."""
+    points = np.concatenate(chains).reshape(-1, 2)
+    return float(np.hypot(*(points.max(axis=0) - points.min(axis=0))))
 
 
 def _weighted_median(values, weights) -> float:

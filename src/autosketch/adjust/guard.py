@@ -1,9 +1,13 @@
 """The shape guard: stage 2 restyles the new strokes; it never redraws them.
 
-After every round of the style loop, whatever the critic's program did, each new stroke
-before the round is compared with what the round made of it, both ways, on samples
-``tolerance / SAMPLES_PER_TOLERANCE`` apart (a distance is off by at most an eighth of
-the tolerance):
+Each new object (``adjust.objects``: a connected group of the new strokes stage 2 began
+with) is judged at its own scale: its *tolerance* is the canvas's (``tolerance_frac`` of
+the diagonal), but no more than ``OBJECT_SHARE`` of the object's own size (its box's
+diagonal) and no less than half its line width (a line that moves less stays on its own
+ink). After every round of the style loop, whatever the critic's program did, each new
+stroke before the round is compared with what the round made of it, both ways, at its
+object's tolerance, on samples ``tolerance / SAMPLES_PER_TOLERANCE`` apart (the smallest
+tolerance's: a distance is off by at most an eighth of it):
 
 - **moved away**: every sample of what the round made must lie within ``tolerance`` of
   where the new strokes were when stage 2 began (the *anchor*: the consolidated strokes)
@@ -19,8 +23,9 @@ the tolerance):
 A stroke that moved is rolled back: its shape comes back as it was before the round,
 drawn with the width, opacity and colour the round gave it (the guard keeps the
 content, not the old style); the report gives the distance. Deleting is allowed
-(abstraction), up to ``max_deleted_share`` of the anchor's ink over the whole loop; past
-that, the largest deletions are rolled back until the rest fits.
+(abstraction), up to ``max_deleted_share`` of each object's ink over the whole loop (so
+a small figure or a thin line is never deleted whole while the big object is spared);
+past that, the object's largest deletions are rolled back until the rest fits.
 """
 
 from __future__ import annotations
@@ -31,12 +36,18 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
+from autosketch.adjust.consolidate import line_width_of
+from autosketch.adjust.objects import object_groups
 from autosketch.adjust.payload import is_adjustable
 from autosketch.errors import InputError
 from autosketch.sketch import Sketch, Stroke
 
 # Samples per tolerance along every stroke the guard measures.
 SAMPLES_PER_TOLERANCE = 4.0
+# An object's lines may move at most this share of its size: its parts (a head, a limb,
+# a window) are about a quarter of it and the gaps between them about a quarter of a
+# part, and a line that moves less than that gap does not run into its neighbour.
+OBJECT_SHARE = 1.0 / 16.0
 
 
 def _samples(strokes: list[Stroke], step: float) -> np.ndarray:
@@ -79,14 +90,39 @@ class ShapeGuard:
                 f"got {self.tolerance_frac} and {self.max_deleted_share}"
             )
         self.tolerance = self.tolerance_frac * self.anchor.viewbox.diagonal
-        self.step = self.tolerance / SAMPLES_PER_TOLERANCE
         new = [s for s in self.anchor.strokes if is_adjustable(s)]
+        groups = object_groups([s.segments for s in new], [s.width for s in new])
+        self.object_tolerance = np.array([self._object_tolerance([new[i] for i in g]) for g in groups])
+        self.step = float(self.object_tolerance.min(initial=self.tolerance)) / SAMPLES_PER_TOLERANCE
         given = list(self.anchor.input_strokes)
-        anchor, lines = _samples(new, self.step), _samples(given, self.step)
-        self._anchor = cKDTree(anchor) if len(anchor) else None
+        pieces = [s.resample(self.step) for s in new]
+        object_of = np.empty(len(new), dtype=int)
+        for k, members in enumerate(groups):
+            object_of[members] = k
+        self._anchor_object = np.repeat(object_of, [len(p) for p in pieces])
+        self._anchor = cKDTree(np.concatenate(pieces)) if pieces else None
+        lines = _samples(given, self.step)
         self._lines = cKDTree(lines) if len(lines) else None
         self._half_width = 0.5 * float(np.median([s.width for s in given])) if given else 0.0
-        self.anchor_length = float(sum(s.length() for s in new))
+        self.object_length = np.bincount(object_of, [s.length() for s in new], minlength=len(groups))
+        self.object_deleted = np.zeros(len(groups))  # ink length each object lost so far, user units
+        self.anchor_length = float(self.object_length.sum())
+
+    def _object_tolerance(self, strokes: list[Stroke]) -> float:
+        """How far the lines of the object drawn by ``strokes`` may move (module docstring)."""
+        points = np.concatenate([s.points() for s in strokes])
+        size = float(np.hypot(*(points.max(axis=0) - points.min(axis=0))))
+        half_line = 0.5 * line_width_of([s.segments for s in strokes], [s.width for s in strokes])
+        return min(self.tolerance, max(half_line, OBJECT_SHARE * size))
+
+    def _objects(self, strokes: list[Stroke]) -> np.ndarray:
+        """The anchor's object each stroke lies on (most of its samples nearest it): (N,) int."""
+        if self._anchor is None:
+            return np.zeros(len(strokes), dtype=int)
+        return np.array(
+            [np.bincount(self._anchor_object[self._anchor.query(s.resample(self.step))[1]]).argmax() for s in strokes],
+            dtype=int,
+        )
 
     def check(self, before: Sketch, derived: list[list[Stroke]]) -> tuple[list[list[Stroke]], dict[str, Any]]:
         """Roll back what breaks the guard in one round's result.
@@ -103,26 +139,31 @@ class ShapeGuard:
         """
         originals = [s for s in before.strokes if is_adjustable(s)]
         groups = [list(g) for g in derived]
+        objects = self._objects(originals)
+        tolerance = self.object_tolerance[objects] if len(originals) else np.zeros(0)
         rolled: list[dict[str, Any]] = []
-        for index, distance in self._moved(originals, groups).items():
+        for index, distance in self._moved(originals, groups, tolerance).items():
             groups[index] = [_restored(originals[index], groups[index])]
             rolled.append({"stroke": index, "reason": "moved", "distance": _rounded(distance)})
         if rolled:
             # A stroke merged into one that was rolled back lost its ink with it: it comes back too.
-            program = self._losses(originals, [list(g) for g in derived])
-            for index, lost in self._losses(originals, groups).items():
+            program = self._losses(originals, [list(g) for g in derived], tolerance)
+            for index, lost in self._losses(originals, groups, tolerance).items():
                 if lost > program.get(index, 0.0) + self.step:
                     groups[index] = [_restored(originals[index], groups[index])]
                     rolled.append({"stroke": index, "reason": "merged into a rolled-back stroke"})
-        losses = self._losses(originals, groups)
-        budget = self.max_deleted_share * self.anchor_length - self.deleted
-        # Past the budget, the largest deletions come back first, until the rest fits.
-        while losses and sum(losses.values()) > budget + 1e-9 * max(self.anchor_length, 1.0):
-            index = max(losses, key=lambda i: losses[i])
+        losses = self._losses(originals, groups, tolerance)
+        budget = self.max_deleted_share * self.object_length - self.object_deleted
+        slack = 1e-9 * max(self.anchor_length, 1.0)
+        # Past an object's budget, its largest deletions come back first, until the rest fits.
+        while over := [i for i in losses if _lost_by(losses, objects, objects[i]) > budget[objects[i]] + slack]:
+            index = max(over, key=lambda i: losses[i])
             rolled.append({"stroke": index, "reason": "deleted too much", "deleted": _rounded(losses[index])})
             groups[index] = [_restored(originals[index], groups[index])]
-            losses = self._losses(originals, groups)
-        self.deleted += sum(losses.values())
+            losses = self._losses(originals, groups, tolerance)
+        for index, lost in losses.items():
+            self.object_deleted[objects[index]] += lost
+        self.deleted = float(self.object_deleted.sum())
         record = {
             "tolerance": _rounded(self.tolerance),
             "rolled_back": rolled,
@@ -138,8 +179,8 @@ class ShapeGuard:
         ends = np.array([p for s in strokes for p in (s.segments[0, 0], s.segments[-1, 3])]).reshape(-1, 2)
         return (cKDTree(points) if len(points) else None), ends
 
-    def _moved(self, originals: list[Stroke], groups: list[list[Stroke]]) -> dict[int, float]:
-        """Strokes whose shape the round moved, with how far (user units)."""
+    def _moved(self, originals: list[Stroke], groups: list[list[Stroke]], tolerance: np.ndarray) -> dict[int, float]:
+        """Strokes whose shape the round moved past their tolerance (N,), with how far (user units)."""
         tree, ends = self._after(groups)
         end_tree = cKDTree(ends) if len(ends) else None
         moved = {}
@@ -154,27 +195,33 @@ class ShapeGuard:
             points = original.resample(self.step)
             gaps = _distances(points, tree)
             off = 0.0
-            for first, last in _runs(gaps > self.tolerance):
+            for first, last in _runs(gaps > tolerance[index]):
                 if first == 0 or last == len(points) - 1:
                     continue  # trimmed or removed
                 cut = _distances(points[[first - 1, last + 1]], end_tree)
-                if not np.all(cut <= self.tolerance):
+                if not np.all(cut <= tolerance[index]):
                     off = max(off, float(gaps[first : last + 1].max()))
-            if max(away, off) > self.tolerance:
+            if max(away, off) > tolerance[index]:
                 moved[index] = max(away, off)
         return moved
 
-    def _losses(self, originals: list[Stroke], groups: list[list[Stroke]]) -> dict[int, float]:
-        """Per stroke before the round: the length of its ink no stroke after covers."""
+    def _losses(self, originals: list[Stroke], groups: list[list[Stroke]], tolerance: np.ndarray) -> dict[int, float]:
+        """Per stroke before the round: the length of its ink no stroke after covers within
+        its tolerance (N,)."""
         tree, _ = self._after(groups)
         losses = {}
         for index, original in enumerate(originals):
             if any(np.array_equal(s.segments, original.segments) for s in groups[index]):
                 continue
-            lost = float(np.mean(_distances(original.resample(self.step), tree) > self.tolerance))
+            lost = float(np.mean(_distances(original.resample(self.step), tree) > tolerance[index]))
             if lost > 0.0:
                 losses[index] = lost * original.length()
         return losses
+
+
+def _lost_by(losses: dict[int, float], objects: np.ndarray, which: int) -> float:
+    """The ink the strokes of object ``which`` lose in ``losses``."""
+    return sum(lost for index, lost in losses.items() if objects[index] == which)
 
 
 def _restored(original: Stroke, group: list[Stroke]) -> Stroke:
