@@ -95,6 +95,10 @@ def points_of(stroke) -> np.ndarray:
     return cubic_points(stroke.segments, 256)  # dense: gaps between samples well under a pixel
 
 
+def length(stroke) -> float:
+    return float(np.linalg.norm(np.diff(points_of(stroke), axis=0), axis=1).sum())
+
+
 def is_closed(stroke, tol: float = 1e-6) -> bool:
     p = points_of(stroke)
     return float(np.linalg.norm(p[0] - p[-1])) <= tol
@@ -268,9 +272,9 @@ def test_a_filled_blob_becomes_its_outline():
     assert distance.min() >= radius - 3 * 0.4 and distance.max() <= radius
     assert made[0].width <= 2 * 0.4
     # A blob no thicker than AREA_WIDTHS of its own lines is not an area when no artist's
-    # width is given (it is a line of its own thickness, or a speck): no outline of it.
+    # width is given (it is a line of its own thickness, or a dot): no outline of it.
     small = blob(centre, 1.8, 1.5)
-    assert not any(is_closed(m) for m in run(small, artist_width=None))
+    assert not any(is_closed(m) and length(m) > m.width for m in run(small, artist_width=None))
     outline = run(small, artist_width=0.4)
     assert len(outline) == 1 and is_closed(outline[0])
 

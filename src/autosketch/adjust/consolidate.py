@@ -25,7 +25,7 @@ thin lines is judged by its own lines, not by a big object's thick ones:
   is an area, not a line (stage 1 fills a small ring, a window, with a blob): its
   outline is drawn, one line width inside its edge, instead of its medial axis;
 - lines of ink no longer than a line width are specks and go, but an object spanning
-  more than ``OBJECT_SPAN_WIDTHS`` of its widths is never dropped whole (a dot stays);
+  more than ``OBJECT_SPAN_WIDTHS`` of its widths (its ink) is never dropped whole;
 - each line is split at corners that turn more than ``CORNER_TURN`` across chords
   ``CORNER_WINDOW_WIDTHS`` widths long (found after a Gaussian of one pixel, the pixel
   grid's staircase), each piece is smoothed by a Gaussian of half the ink's thickness
@@ -71,10 +71,10 @@ AREA_WIDTHS = 3.0
 # Lines shorter than this many widths (their own, or the new strokes' line width when
 # wider: a dot's own thickness reads less than the stroke that made it) are specks.
 SPECK_WIDTHS = 1.0
-# An object (a connected group of new strokes) that spans more than this many of its own
-# line widths is a mark, never a speck, even when all its ink is one dot (an eye): a dab
-# of one stroke spans about one.
-OBJECT_SPAN_WIDTHS = 2.0
+# An object (a connected group of new strokes) whose ink spans more than this many of its
+# own line widths is a mark, never a speck, even when all its ink is one dot (an eye): a
+# dab of one stroke's ink is one width across, a mark runs on by half a width or more.
+OBJECT_SPAN_WIDTHS = 1.5
 # Corners: a turn sharper than this (radians) across chords this many widths long.
 CORNER_TURN = math.pi / 4
 CORNER_WINDOW_WIDTHS = 2.0
@@ -349,7 +349,7 @@ def _consolidate_object(
             specks.append((points, width))  # a speck: no longer than one of the object's lines is wide
         else:
             out.append(stroke(segments, width))
-    if not out and mask.any() and _span(chains) > OBJECT_SPAN_WIDTHS * own_width:
+    if not out and mask.any() and _span(chains) + own_width > OBJECT_SPAN_WIDTHS * own_width:
         # The whole object is a dot (an eye): drawn as one dab, never dropped as a speck.
         out.append(stroke(*_dab(specks, mask, depth, raster)))
     return out
@@ -358,15 +358,17 @@ def _consolidate_object(
 def _dab(
     specks: list[tuple[np.ndarray, float]], mask: np.ndarray, depth: np.ndarray, raster: Raster
 ) -> tuple[np.ndarray, float]:
-    """(a one-segment chain (1, 4, 2), its width) across the largest speck, or at the ink's
-    deepest pixel where thinning left no line (user units)."""
+    """(a straight one-segment chain (1, 4, 2), its width) across the largest speck (from its
+    first point to its farthest), or at the ink's deepest pixel where thinning left no line
+    (user units)."""
     if specks:
         points, width = max(specks, key=lambda s: s[1] + polyline_length(s[0]))
     else:
         row, col = np.unravel_index(int(np.argmax(depth)), depth.shape)
         points = raster.to_user(np.array([[col, row]], dtype=float))
         width = max(raster.pixel, (2.0 * float(depth[row, col]) - 1.0) * raster.pixel)
-    return ops.polyline_chain(points[[0, -1]]), width
+    far = points[int(np.argmax(np.linalg.norm(points - points[0], axis=1)))]
+    return ops.polyline_chain(np.array([points[0], far])), width
 
 
 def _span(chains: list[np.ndarray]) -> float:
