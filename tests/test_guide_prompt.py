@@ -438,3 +438,18 @@ def test_clipart_says_when_everything_named_is_drawn(guide):
 )
 def test_content_text_is_the_prompt_before_its_style_description(prompt, content):
     assert content_text(prompt) == content
+
+
+@pytest.mark.parametrize(
+    ("prompt", "drawn"),
+    [
+        ("a man standing to the left of the house", "house"),  # "the": the known thing, the drawing
+        ("a dog next to the house", "house"),
+        ("a house with a tree and the sun", "house"),  # no relation to a given thing: the first
+        ("a girl between her parents", "girl"),  # a possessive marks no drawn thing
+        ("the cat on a mat", "cat"),
+    ],
+)
+def test_a_verbless_prompt_takes_the_given_anchor_else_the_first_thing_to_be_drawn(prompt, drawn):
+    parsed = parse_prompt(prompt).with_subject_drawn()
+    assert [p.text for p in parsed.phrases if p.drawn] == [drawn]

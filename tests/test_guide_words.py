@@ -51,7 +51,16 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
         *("relational", "absolute", "verbs", "numbers", "quantities", "part_places", "irregular_plurals"),
         *("typical_heights", "whole_always", "whole_after_verb", "connect_verbs", "owner_words", "definite"),
         *("give_pronouns", "drawing_words", "style_start", "clause_breaks", "sentence_ends", "conjunctions"),
-        *("stop_words", "marks", "icon_sizes", "preferred_icons", "icon_plurals", "paired_parts", "sibling_cues"),
+        *(
+            "stop_words",
+            "marks",
+            "icon_sizes",
+            "preferred_icons",
+            "icon_plurals",
+            "paired_parts",
+            "sibling_cues",
+            "given_articles",
+        ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read
 

@@ -36,11 +36,15 @@ def new_objects(prompt: str, library: Mapping[str, Any]) -> list[str]:
     """The new whole objects the prompt adds whose head names a doodle category ("a leafy
     tree" beside a drawn house), marks (``MARKS``: "the ground line") left out."""
     parsed = parse_prompt(prompt)
-    objects = [p.text for p in parsed.phrases
+    objects = [(k, p.text) for k, p in enumerate(parsed.phrases)
                if p.new and p.part_of is None and p.head not in MARKS
                and any(form in library for form in (p.head, *singular_forms(p.head)))]  # fmt: skip
-    # As the clip-art guide assumes: a prompt without a verb names what is drawn first.
-    return objects[1:] if parsed.verb is None and not parsed.drawn and len(objects) > 1 else objects
+    # As the clip-art guide assumes: a prompt without a verb names what is drawn, its
+    # scene subject (a definite anchor, else the first object).
+    if parsed.verb is None and not parsed.drawn and len(objects) > 1:
+        subject = parsed.scene_subject if parsed.scene_subject in dict(objects) else objects[0][0]
+        objects = [(k, text) for k, text in objects if k != subject]
+    return [text for _, text in objects]
 
 
 def controlnet_unavailable(settings: Any) -> str | None:

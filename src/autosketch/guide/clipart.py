@@ -143,7 +143,8 @@ class ClipartGuide:
 
         What the prompt marks as drawn ("add a tree left of *the house*", "give *the cat*
         four legs") gets no icon, and relations to it become relations to the drawing; in
-        a prompt without a verb, ``assume_subject_drawn`` takes its first object to be the
+        a prompt without a verb, ``assume_subject_drawn`` takes its scene subject (a
+        definite anchor of an indefinite subject, else its first object) to be the
         drawing. Parts of what is drawn ("four legs", "a door") go where the part usually
         sits on the drawing (``prompt.PART_PLACES``: legs below it, a hat on it, a door in
         it, a tail beside it), parts of a new object beside that object; a new object's
@@ -172,15 +173,16 @@ class ClipartGuide:
                 notes.append(f"no icon for '{phrase.text}'")
             else:
                 found[index] = match
+        subject = parsed.scene_subject if parsed.scene_subject in found else min(found, default=0)
         if (
             self.settings.assume_subject_drawn
             and parsed.verb is None
             and not drawn
             and len(found) > 1
-            and phrases[min(found)].part_of is None
+            and phrases[subject].part_of is None
         ):
-            drawn.add(min(found))
-            del found[min(found)]
+            drawn.add(subject)
+            del found[subject]
         notes[:0] = [
             f"'{phrases[i].text}' is taken to be the existing drawing (not drawn again)" for i in sorted(drawn)
         ]

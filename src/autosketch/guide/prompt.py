@@ -40,7 +40,8 @@ New or drawn (``Phrase.drawn``), and parts (``Phrase.part_of``):
   whole is part of what "with"/"wearing" follows ("a cat with four legs"), else of the
   whole named earlier in the sentence, else of the existing drawing (``DRAWING``);
 - without any verb ("a house with a tree and the sun"), every phrase is new (a guide may
-  still take the first to be the drawing, see ``ParsedPrompt.with_subject_drawn``),
+  still take one to be the drawing: a definite anchor of an indefinite subject, else the
+  first, see ``ParsedPrompt.scene_subject``),
   except possessors and the wholes of "for"/"attached to".
 
 Scale: ``typical_height`` and ``relative_scale`` give the usual height of a known thing
@@ -78,6 +79,7 @@ _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _DEFINITE = word_set("definite")  # "the house", "its tail"
+_GIVEN = word_set("given_articles")  # "the house": a known thing
 _GIVE_PRONOUNS = word_set("give_pronouns")  # "give it a hat"
 _DRAWING_WORDS = word_set("drawing_words")  # "next to the drawing"
 _STYLE_START = word_set("style_start")  # parsing stops there
@@ -114,6 +116,8 @@ class Phrase:
         part_of: the index of the phrase it is a part of ("give the cat four legs": legs
             → the cat), ``DRAWING`` for a part of the existing drawing that the prompt
             does not name ("add the right wing"), or None.
+        given: it has an article that marks a known thing ("the house", not "a house" nor
+            "her parents").
     """
 
     text: str
@@ -122,6 +126,7 @@ class Phrase:
     action: str | None = None
     drawn: bool = False
     part_of: int | None = None
+    given: bool = False
 
     @property
     def head(self) -> str:
@@ -173,13 +178,30 @@ class ParsedPrompt:
         """Indices of the phrases already in the sketch."""
         return tuple(i for i, p in enumerate(self.phrases) if p.drawn)
 
+    @property
+    def scene_subject(self) -> int:
+        """Which phrase a verbless prompt takes the sketch to show: a given anchor (``the``)
+        that a subject not given is related to ("a man standing to the left of *the house*":
+        "the" marks what is already known, the drawing), else the first phrase ("*a house*
+        with a tree and the sun")."""
+        for relation in self.relations:
+            anchor, subject = relation.anchor, self.phrases[relation.subject]
+            if anchor >= 0 and self.phrases[anchor].given and not subject.given:
+                return anchor
+        return 0
+
     def with_subject_drawn(self) -> ParsedPrompt:
-        """The scene reading of a verbless prompt: its first phrase is what the sketch
-        shows ("a house with a tree and the sun" on a drawn house). Unchanged when the
-        prompt has a verb, marks something drawn, or its first phrase is a part."""
-        if self.verb is not None or self.drawn or not self.phrases or self.phrases[0].part_of is not None:
+        """The scene reading of a verbless prompt: its ``scene_subject`` is what the sketch
+        shows. Unchanged when the prompt has a verb, marks something drawn, or that phrase
+        is a part."""
+        if self.verb is not None or self.drawn or not self.phrases:
             return self
-        return replace(self, phrases=(replace(self.phrases[0], drawn=True), *self.phrases[1:]))
+        at = self.scene_subject
+        if self.phrases[at].part_of is not None:
+            return self
+        return replace(
+            self, phrases=tuple(replace(p, drawn=True) if k == at else p for k, p in enumerate(self.phrases))
+        )
 
 
 def tokenize(prompt: str) -> list[str]:
@@ -271,6 +293,7 @@ class _Parser:
         self.words: list[str] = []
         self.count: int | None = None
         self.definite = False  # the phrase being read has a definite determiner
+        self.given = False  # ... an article that marks a known thing (``_GIVEN``)
         self.clause_start = 0  # index into phrases where the current clause began
         self.pending: tuple[list[int], str] | None = None  # (subjects, kind) waiting for an anchor
         self.prefix: str | None = None  # "on the left, a tree": a kind waiting for its subject
@@ -296,11 +319,12 @@ class _Parser:
         """End the phrase being read: add it, or use it as the anchor or whole waited for."""
         if not self.words:
             return
-        phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action)
+        phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given)
         definite = self.definite
         self.words.clear()
         self.count = None
         self.definite = False
+        self.given = False
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
             index = DRAWING if on_drawing else self.add(phrase)
@@ -538,6 +562,7 @@ class _Parser:
             self.flush()
             if token in _DEFINITE:
                 self.definite = True
+            self.given = self.given or token in _GIVEN
         else:
             self.words.append(token)
         return 1
@@ -560,7 +585,7 @@ class _Parser:
         if token == "of" and self.words and self.words[-1] in _QUANTITIES:
             self.count = _QUANTITIES[self.words[-1]]
             self.words.clear()
-            self.definite = False
+            self.definite = self.given = False
             return 1
         length = 0
         override = True
