@@ -184,13 +184,10 @@ def _seed_mean_cornerness(folder, partial_svg):
 @pytest.mark.slow
 @pytest.mark.bench
 @needs_shared
-@pytest.mark.xfail(
-    strict=True,
-    reason="known limitation: the consolidated cat's new strokes already carry corners on the plain partial, and "
-    "what is left below the straightened input's are long, gently bent lines that simplify(), its pieces centred "
-    "within the shape guard's 1 %, turns too little to count as corners",
-)
 def test_new_strokes_follow_straight_inputs_over_seeds():
+    # Once a known limitation (the cat's gently bent new lines turned too little to count as
+    # corners); it holds since stage 2 consolidates and guards each new object at its own
+    # scale (adjust.objects).
     folder = shared_case("qd_cat")
     plain, straight = read_svg(folder / "partial.svg"), read_svg(folder / "variants" / "partial_straight.svg")
     input_move = _stats(straight.strokes, straight).cornerness - _stats(plain.strokes, plain).cornerness
