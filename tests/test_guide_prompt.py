@@ -453,3 +453,9 @@ def test_content_text_is_the_prompt_before_its_style_description(prompt, content
 def test_a_verbless_prompt_takes_the_given_anchor_else_the_first_thing_to_be_drawn(prompt, drawn):
     parsed = parse_prompt(prompt).with_subject_drawn()
     assert [p.text for p in parsed.phrases if p.drawn] == [drawn]
+
+
+def test_a_whole_can_put_a_part_elsewhere_than_the_part_words_usual_place():
+    assert part_place("handle") == part_place("handle", "cup") == NEXT_TO  # a cup's handle: beside it
+    assert part_place("handle", "umbrella") == part_place("handles", "umbrellas") == BELOW
+    assert part_place("teeth", "key") == BELOW and part_place("blade", "sword") == NEXT_TO

@@ -60,6 +60,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "paired_parts",
             "sibling_cues",
             "given_articles",
+            "whole_part_places",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

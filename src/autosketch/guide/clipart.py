@@ -232,7 +232,9 @@ class ClipartGuide:
             whole = _whole(index, phrases, drawn, first_object)
             if whole is None:
                 continue
-            place = part_place(phrases[index].head) or NEXT_TO
+            owner = phrases[index].part_of
+            place = part_place(phrases[index].head, phrases[owner].head if owner is not None and owner >= 0 else None)
+            place = place or NEXT_TO
             place = UNDERSIDE if place == BELOW else place
             for obj in first_object[index]:
                 objects[obj]["size"] = (min(object_size(objects[obj]["match"].icon)[0], PART_SIZE), FREE)

@@ -307,7 +307,8 @@ def new_part_places(prompt: str) -> list[str]:
     the parts with a known place: "draw the cat's body, four legs and tail" -> below,
     below, next_to."""
     phrases = parse_prompt(prompt).phrases
-    places = [part_place(p.head) for p in phrases if p.part_of is not None and not p.drawn]
+    places = [part_place(p.head, phrases[p.part_of].head if p.part_of >= 0 else None)
+              for p in phrases if p.part_of is not None and not p.drawn]  # fmt: skip
     return [place for place in places if place is not None]
 
 

@@ -300,10 +300,10 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
         return PlanItem(phrase.text, OBJECT, None, relation, phrase.count)
     if owner != "the drawing" and not _owner_drawn(phrase, parsed):
         # A part of a new object is drawn with it: the object's item covers it.
-        return PlanItem(phrase.text, PART, owner, part_place(phrase.head), phrase.count)
+        return PlanItem(phrase.text, PART, owner, part_place(phrase.head, _whole_word(phrase, parsed)), phrase.count)
     if whole is None:
         return Dropped(phrase.text, f"it is a part of {owner}, and nothing is drawn")
-    place = part_place(phrase.head) or NEXT_TO
+    place = part_place(phrase.head, _whole_word(phrase, parsed)) or NEXT_TO
     box = _part_box(whole, place, prompt, phrase.words, size)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
@@ -326,6 +326,11 @@ def _owner(phrase: Phrase, parsed: ParsedPrompt) -> str | None:
     if phrase.part_of == DRAWING:
         return "the drawing"
     return f"the {parsed.phrases[phrase.part_of].text}"
+
+
+def _whole_word(phrase: Phrase, parsed: ParsedPrompt) -> str | None:
+    """The head word of the phrase a part belongs to ("umbrella"), None for the drawing."""
+    return None if phrase.part_of is None or phrase.part_of < 0 else parsed.phrases[phrase.part_of].head
 
 
 def _owner_drawn(phrase: Phrase, parsed: ParsedPrompt) -> bool:

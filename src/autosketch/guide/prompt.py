@@ -96,6 +96,8 @@ _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]")
 # Parts of things, and where a part usually goes on its whole (a relation kind: legs go
 # below the body, a hat on the head, a door in the house; NEXT_TO: at its side).
 PART_PLACES: dict[str, str] = word_map("part_places", RELATION_KINDS)
+# ... and where one kind of whole puts a part when that differs ("umbrella handle": below).
+WHOLE_PART_PLACES: dict[str, str] = word_map("whole_part_places", RELATION_KINDS)
 # Irregular plurals of the words in the tables here.
 _IRREGULAR = word_map("irregular_plurals")
 # Usual heights of things in metres (standing, as drawn): ``relative_scale`` divides two.
@@ -236,10 +238,16 @@ def _lookup(word: str, table: dict[str, str] | dict[str, float]) -> str | None:
     return None
 
 
-def part_place(word: str) -> str | None:
+def part_place(word: str, whole: str | None = None) -> str | None:
     """Where the part ``word`` usually goes on its whole (``PART_PLACES``), None if it is not
-    a known part ("legs" → below, "hat" → on, "door" → in, "tail" → next_to)."""
+    a known part ("legs" → below, "hat" → on, "door" → in, "tail" → next_to); on the whole
+    ``whole`` (a phrase's last word), where that whole puts it when it differs
+    (``WHOLE_PART_PLACES``: an umbrella's handle below, a cup's beside)."""
     key = _lookup(word, PART_PLACES)
+    if key is not None and whole:
+        place = WHOLE_PART_PLACES.get(f"{singular(whole.split()[-1])} {key}")
+        if place is not None:
+            return place
     return None if key is None else PART_PLACES[key]
 
 
