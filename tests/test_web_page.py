@@ -68,11 +68,28 @@ def count(page, selector):
     return page.locator(selector).count()
 
 
+# Records what the pending layer shows: the most plan boxes at once, and whether they came
+# before any stroke (a MutationObserver runs after each SSE event's handler, before the next).
+WATCH_PLAN = """() => {
+  const pending = document.getElementById("pending");
+  window.planSeen = { boxes: 0, first: null };
+  new MutationObserver(() => {
+    const boxes = pending.querySelectorAll(".plan-box").length;
+    if (boxes && window.planSeen.first === null) window.planSeen.first = pending.querySelectorAll("path").length === 0;
+    window.planSeen.boxes = Math.max(window.planSeen.boxes, boxes);
+  }).observe(pending, { childList: true });
+}"""
+
+
 def complete_and_wait(page):
+    page.evaluate(WATCH_PLAN)
     page.click("#complete")
     page.wait_for_function("Number(document.getElementById('pending').dataset.frames) > 0", timeout=JOB_MS)
     page.wait_for_selector("#result:not([hidden])", timeout=JOB_MS)
     assert count(page, "#pending path") > 0
+    # The plan's boxes were the first preview: shown before any new stroke, then replaced.
+    seen = page.evaluate("window.planSeen")
+    assert seen["first"] is True and seen["boxes"] >= 1 and count(page, "#pending .plan-box") == 0
     return count(page, "#pending path")
 
 
