@@ -53,9 +53,6 @@ from autosketch.guide.prompt import (
 )
 from autosketch.guide.words import word_set
 
-# How a plan item is filled: from a fitted doodle of the drawn object's category, a
-# library doodle or icon laid out in the free space, or the user's whole drawing extended.
-FITTED, LIBRARY = "fitted doodle", "library"
 # The kinds of thing an item is.
 PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
