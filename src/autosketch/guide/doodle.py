@@ -40,7 +40,7 @@ from autosketch.guide.doodles import GRID, load_library, with_cache
 from autosketch.guide.freespace import Box, dilate
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
-from autosketch.guide.mirror import NEAR_WIDTHS, OWN_STROKES, draw_siblings
+from autosketch.guide.mirror import OWN_STROKES, draw_siblings, near_radius
 from autosketch.guide.plan import MARKS, OBJECT
 from autosketch.guide.prompt import (
     ABOVE,
@@ -173,7 +173,7 @@ class DoodleGuide:
                        "seconds": round(time.perf_counter() - started, 3)}  # fmt: skip
             return GuideResult(image, details, plan)
         taken = tuple(i.box for i in plan.items if i.box is not None and i.source.startswith(OWN_STROKES))
-        covered = dilate(layer.mean(axis=-1) < 1.0, max(1, int(np.ceil(NEAR_WIDTHS * line_width))))
+        covered = dilate(layer.mean(axis=-1) < 1.0, near_radius(layer.shape, line_width))
         fitted = self._fitted(
             replace(request, plan=replace(plan, items=rest, covered=covered, taken=taken)), line_width, started
         )
