@@ -188,7 +188,14 @@ def test_an_output_folder_holding_an_input_is_refused(tmp_path):
 def test_a_batch_killed_mid_run_resumes_without_redoing_or_losing_a_row(tmp_path):
     """SIGKILL the batch (and its workers) once some rows are done; the rerun finishes the rest."""
     cases = SHARED_CASES if SHARED_CASES.is_dir() else FIXTURE_CASES
-    rows = case_rows(cases, QUICK)[:6]
+    # Six rows, so that some are done and some are not when it is killed: the two fixture
+    # cases (no ../shared beside the checkout) each stand for three rows of their own id.
+    base = case_rows(cases, QUICK)
+    rows = (
+        [{**row, "id": f"{row['id']}-{k // len(base)}"} for k, row in enumerate(base * 6)][:6]
+        if len(base) < 6
+        else base[:6]
+    )
     manifest = write_manifest(tmp_path / "m.jsonl", rows)
     out = tmp_path / "out"
     command = [sys.executable, "-m", "autosketch", "batch", str(manifest), "--out", str(out), "-j", "2", "-q"]
