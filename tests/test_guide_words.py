@@ -12,6 +12,7 @@ import pytest
 from autosketch.guide import prompt
 from autosketch.guide.clipart import NAME_SIZES
 from autosketch.guide.layout import FREE, GROUND, SKY
+from autosketch.guide.part_shapes import PART_SHAPES, SHAPES
 from autosketch.guide.plan import MARKS
 from autosketch.guide.words import (
     BUNDLED,
@@ -44,6 +45,7 @@ def test_the_modules_use_the_bundled_tables() -> None:
     assert word_sizes("icon_sizes", (GROUND, SKY, FREE)) == NAME_SIZES and NAME_SIZES["sun"] == (0.35, SKY)
     assert prompt.singular("feet") == word_map("irregular_plurals")["feet"] == "foot"
     assert prompt.noun_phrases("add two birds above the house") == ["birds", "house"]
+    assert word_map("part_shapes", tuple(SHAPES)) == PART_SHAPES and PART_SHAPES["wheel"] == "wheel"
 
 
 def test_the_file_holds_the_tables_the_modules_read() -> None:
@@ -61,6 +63,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "sibling_cues",
             "given_articles",
             "whole_part_places",
+            "part_shapes",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

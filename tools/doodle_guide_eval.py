@@ -1,7 +1,7 @@
 """Score an offline guide's image alone (no stage 1 or 2) against held-out strokes.
 
 Usage:
-    python tools/doodle_guide_eval.py bench CASES_DIR       # the qd_*/tu_* cases of a bench folder
+    python tools/doodle_guide_eval.py bench CASES_DIR       # every case of a bench folder
     python tools/doodle_guide_eval.py parts [CASES_JSON]    # hand-prompted leave-one-out cases
     python tools/doodle_guide_eval.py loo [--count 60] [--seed 0]   # "finish drawing the X"
     options: --guide doodle|clipart, --sheet PNG (partial black, held-out green, new ink red),
@@ -60,7 +60,7 @@ def sketch_of(strokes) -> Sketch:
 
 def bench_cases(folder: Path) -> Iterator[tuple]:
     for case in sorted(folder.iterdir()):
-        if case.name[:3] in ("qd_", "tu_"):
+        if (case / "meta.json").is_file():
             prompt = json.loads((case / "meta.json").read_text())["prompt"]
             yield case.name, read_svg(case / "partial.svg"), read_svg(case / "heldout.svg"), prompt, None
 

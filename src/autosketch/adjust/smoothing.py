@@ -195,6 +195,17 @@ def gaussian_filter_line(points: np.ndarray, sigma: float, closed: bool) -> np.n
     return smooth
 
 
+def _unshrunk(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
+    """``gaussian_filter_line`` with its shrinkage taken back: a Gaussian shrinks a curve as
+    it smooths it (a ring's radius by exp(-sigma² / 2 R²): a fifth at full strength, a
+    drawn wheel made smaller), so the smoothing of the smoothed line is added back,
+    2 G(x) - G(G(x)). Each wave of the line is kept by g (2 - g) for the Gaussian's g: the
+    ring's size to within a few percent, while the fine wobble of tremor (g near 0) is
+    still removed."""
+    once = gaussian_filter_line(points, sigma, closed)
+    return 2.0 * once - gaussian_filter_line(once, sigma, closed)
+
+
 def _refit(smooth: np.ndarray, sigma: float, closed: bool, tolerance: float) -> np.ndarray:
     """Cubics through a smoothed line (P, 2): the fewest (1, 2, 4, ... at most one per
     two standard deviations, in samples) within ``tolerance`` (user units) of it."""
@@ -216,7 +227,8 @@ def smooth_chain(
 
     The centre line is resampled at even steps (8 per segment, 256 to 2048), filtered by a Gaussian
     of standard deviation ``strength * SMOOTH_SIGMA_AT_FULL_STRENGTH * length`` (odd
-    reflection at open ends keeps them fixed; a closed stroke is filtered around), and
+    reflection at open ends keeps them fixed; a closed stroke is filtered around), its
+    shrinkage taken back (``_unshrunk``), and
     refit as cubics through evenly spaced knots (``fit_chain``): the fewest (1, 2, 4, ...
     segments, at most one per two standard deviations) that stay within
     ``SMOOTH_FIT_TOLERANCE`` of the smoothed line. Strength 0 returns the chain unchanged.
@@ -237,7 +249,7 @@ def smooth_chain(
     if corner_turn is not None:
         corners = corner_samples(points, int(round(corner_window / (length / n))), corner_turn, closed)
     if len(corners) == 0:
-        return _refit(gaussian_filter_line(points, sigma, closed), sigma, closed, SMOOTH_FIT_TOLERANCE * length)
+        return _refit(_unshrunk(points, sigma, closed), sigma, closed, SMOOTH_FIT_TOLERANCE * length)
     if closed:  # open the ring at a corner: it is an end now, and stays put
         points = np.concatenate([np.roll(points[:-1], -corners[0], axis=0), points[corners[0] : corners[0] + 1]])
         corners = np.append(corners - corners[0], n)
@@ -247,7 +259,7 @@ def smooth_chain(
     for a, b in zip(corners[:-1], corners[1:]):
         piece = points[a : b + 1]
         piece_tolerance = SMOOTH_FIT_TOLERANCE * polyline_length(piece)
-        pieces.append(_refit(gaussian_filter_line(piece, sigma, False), sigma, False, piece_tolerance))
+        pieces.append(_refit(_unshrunk(piece, sigma, False), sigma, False, piece_tolerance))
     return np.concatenate(pieces)
 
 

@@ -12,7 +12,12 @@ a tail beside), and the one whose new strokes the others agree with most is chos
 when that one draws mostly the same (``BLENDED``) are the guide. When no fit
 explains the drawing, the user's strokes are not part of any candidate: the best
 category's first doodle is drawn whole beside the drawing, at its scale, on the side a
-spatial word names (else where there is most room).
+spatial word names (else where there is most room). A completing fit's part that floats
+just off the drawing is moved onto it (``doodle_fit.attach``).
+
+Before any fit, the plan's sibling parts are mirrored from the user's own ink
+(``mirror``) and its parts with a simple shape (wheels, legs, a handle, a crown...) are
+drawn on the drawing's outline (``part_shapes``); the doodle draws only what is left.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from autosketch.guide.doodle_fit import (
     DoodlePack,
     Ink,
     agreement,
+    attach,
     consensus,
     fit_doodles,
     new_points,
@@ -41,6 +47,7 @@ from autosketch.guide.freespace import Box, dilate
 from autosketch.guide.layout import reference_height
 from autosketch.guide.matching import singular_forms
 from autosketch.guide.mirror import OWN_STROKES, draw_siblings, near_radius
+from autosketch.guide.part_shapes import SHAPE_SOURCE, draw_shapes
 from autosketch.guide.plan import MARKS, OBJECT
 from autosketch.guide.prompt import (
     ABOVE,
@@ -56,7 +63,7 @@ from autosketch.guide.prompt import (
 )
 
 if TYPE_CHECKING:
-    from autosketch.guide.plan import Plan
+    from autosketch.guide.plan import Plan, PlanItem
 
 # Categories whose doodles are fitted: the best this many by text similarity.
 CANDIDATE_CATEGORIES = 6
@@ -156,31 +163,45 @@ class DoodleGuide:
 
     def generate(self, request: GuideRequest) -> GuideResult:
         """The guide for ``request``: the plan's sibling parts mirrored from the user's own
-        ink (``mirror.draw_siblings``), the rest from a fitted doodle (``_fitted``); the
-        doodle is not fitted when the mirror draws every planned part."""
+        ink (``mirror.draw_siblings``), the parts with a shape drawn on the outline of the
+        drawing and its siblings (``part_shapes.draw_shapes``), the rest from a fitted
+        doodle (``_fitted``); the doodle is not fitted when those draw every planned part."""
         started = time.perf_counter()
         line_width = estimate_line_width(request.input_mask, request.input_render)
         if request.plan is None or not request.input_mask.any():
             return self._fitted(request, line_width, started)
         plan, layer, siblings = draw_siblings(request.plan, request.input_render, request.input_mask, line_width)
+        whole = request.input_mask if layer is None else request.input_mask | (layer.mean(axis=-1) < 1.0)
+        plan, shaped = draw_shapes(plan, whole, line_width)
+        if shaped:
+            white = np.ones_like(request.input_render, dtype=np.float32)
+            drawn = _draw(white, [s for part in shaped for s in part.strokes], line_width)
+            layer = drawn if layer is None else np.minimum(layer, drawn)
         if layer is None:
             return self._fitted(request, line_width, started)
-        rest = tuple(i for i in plan.items if not i.source.startswith(OWN_STROKES))
-        own = {"siblings": siblings, "line_width_px": round(float(line_width), 3)}
+        own = {
+            "siblings": siblings,
+            "shapes": [{"what": p.item.what, "shape": p.shape, "strokes": len(p.strokes)} for p in shaped],
+            "line_width_px": round(float(line_width), 3),
+        }
+        rest = tuple(i for i in plan.items if not _drawn_here(i))
         if not any(i.box is not None and i.kind != OBJECT for i in rest):
             image = np.minimum(request.input_render, layer).astype(np.float32)
-            details = {"backend": "doodle", "mode": "mirrors your own strokes", **own,
+            mode = " and ".join(
+                m for m, done in (("mirrors your own strokes", siblings), ("draws the parts' shapes", shaped)) if done
+            )
+            details = {"backend": "doodle", "mode": mode, **own,
                        "seconds": round(time.perf_counter() - started, 3)}  # fmt: skip
             return GuideResult(image, details, plan)
-        taken = tuple(i.box for i in plan.items if i.box is not None and i.source.startswith(OWN_STROKES))
+        taken = tuple(i.box for i in plan.items if i.box is not None and _drawn_here(i))
         covered = dilate(layer.mean(axis=-1) < 1.0, near_radius(layer.shape, line_width))
         fitted = self._fitted(
             replace(request, plan=replace(plan, items=rest, covered=covered, taken=taken)), line_width, started
         )
-        drawn = {i.what: i for i in (fitted.plan.items if fitted.plan is not None else rest)}
-        plan = replace(plan, items=tuple(drawn.get(i.what, i) for i in plan.items))
+        drawn_by_fit = {i.what: i for i in (fitted.plan.items if fitted.plan is not None else rest)}
+        plan = replace(plan, items=tuple(drawn_by_fit.get(i.what, i) for i in plan.items))
         image = np.minimum(fitted.image, layer).astype(np.float32)
-        return GuideResult(image, {**fitted.details, "siblings": siblings}, plan)
+        return GuideResult(image, {**fitted.details, "siblings": siblings, "shapes": own["shapes"]}, plan)
 
     def _fitted(self, request: GuideRequest, line_width: float, started: float) -> GuideResult:
         """The guide of a fitted doodle (the module docstring), its strokes kept to the plan."""
@@ -209,6 +230,8 @@ class DoodleGuide:
                 strokes = self._whole(doodle.strokes, ink.points, request, (height, width))
                 mode = "drawn whole beside it"
         strokes, plan, planned = _planned(strokes, request.plan, mode == "completes the drawing", name)
+        if ink is not None and mode == "completes the drawing":
+            strokes = attach(strokes, request.input_mask, line_width, ink.hit)
         image = _draw(request.input_render, strokes, line_width)
         details = {
             "backend": "doodle",
@@ -300,6 +323,12 @@ class DoodleGuide:
         side = order[0] if named else max(order, key=room)
         at = np.clip(corner(side), start, np.maximum(stop - side_px, start))
         return [at + scale * s for s in strokes]
+
+
+def _drawn_here(item: PlanItem) -> bool:
+    """Whether the item was drawn before the doodle fit: mirrored from the user's own
+    strokes or drawn as its part's shape."""
+    return item.source.startswith((OWN_STROKES, SHAPE_SOURCE))
 
 
 def new_part_places(prompt: str) -> list[str]:

@@ -474,3 +474,52 @@ def consensus(fits: Sequence[Fit], weights: Sequence[float], hit: float) -> list
         sum(w * agreement(points[i], points[j], hit) for j, w in enumerate(weights) if j != i) for i in range(len(fits))
     ]
     return sorted(range(len(fits)), key=lambda i: (weights[i] * support[i], weights[i]), reverse=True)
+
+
+def attach(strokes: Sequence[np.ndarray], mask: np.ndarray, line_width: float, hit: float) -> list[np.ndarray]:
+    """The new strokes ((P, 2) canvas pixels) with each part that floats off the drawing
+    moved onto it. A part lies against its whole, and a doodle fitted to within ``hit``
+    (the hit radius) leaves gaps up to that wide: a group of new strokes (each within
+    ``hit`` of the next) lying wholly outside the ink's box (``mask``, (H, W) bool; inside
+    it, eyes and buttons float rightly), more than a line width and at most ``hit`` from
+    the ink, is moved straight toward its nearest ink until it touches (half a line width
+    off: the two lines' edges meet)."""
+    ys, xs = np.nonzero(mask)
+    if not len(xs) or not len(strokes):
+        return list(strokes)
+    ink = cKDTree(np.column_stack([xs, ys]) + 0.5)
+    low, high = np.array([xs.min(), ys.min()], float), np.array([xs.max() + 1, ys.max() + 1], float)
+    moved = [np.asarray(s, dtype=np.float64) for s in strokes]
+    for group in _groups(moved, hit):
+        points = np.concatenate([moved[k] for k in group])
+        if np.any(np.all((points >= low) & (points <= high), axis=1)):
+            continue
+        gaps, nearest = ink.query(points)
+        at = int(np.argmin(gaps))
+        if not line_width < gaps[at] <= hit:
+            continue
+        toward = (ink.data[nearest[at]] - points[at]) / gaps[at]
+        shift = toward * (gaps[at] - line_width / 2)
+        for k in group:
+            moved[k] = moved[k] + shift
+    return moved
+
+
+def _groups(strokes: Sequence[np.ndarray], reach: float) -> list[list[int]]:
+    """The strokes in groups, each stroke within ``reach`` of another of its group."""
+    trees = [cKDTree(s) for s in strokes]
+    group = list(range(len(strokes)))
+
+    def root(k: int) -> int:
+        while group[k] != k:
+            k = group[k]
+        return k
+
+    for a in range(len(strokes)):
+        for b in range(a + 1, len(strokes)):
+            if root(a) != root(b) and trees[a].sparse_distance_matrix(trees[b], reach).nnz:
+                group[root(b)] = root(a)
+    found: dict[int, list[int]] = {}
+    for k in range(len(strokes)):
+        found.setdefault(root(k), []).append(k)
+    return list(found.values())

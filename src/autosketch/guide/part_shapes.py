@@ -1,0 +1,457 @@
+"""The shape drawer: a part drawn as the simple shape people draw it with, fitted to the
+outline of the whole it belongs to.
+
+A wheel is a ring, a leg a line down to the ground, a cup's handle a loop on its side: a
+person adding one of these to a drawing draws that shape where the drawing's own outline
+says it goes. For each plan item whose part word has a shape (``part_shapes`` in
+data/words.toml) and whose place suits it, the shape is laid out on the box B (w × h) of
+the drawing's ink, with the item's count (else two of a pair, one of a thing), and kept
+to the item's box as a doodle's strokes are (``plan.KEEP_SHARE``): strokes outside the
+plan never enter the guide.
+
+- ``wheel``: rings centred on the underside (the lowest ink), in its openings (wheel
+  arches: runs of columns whose lowest ink is above the bottom quarter of B), else spread
+  along B, each a quarter of B's length for two;
+- ``legs``: lines from the underside down to the ground (the lowest ink row), spread
+  under the body where the drawing's ink stops short of the ground below B's top third
+  (beside its drawn legs; above, a head or a neck), else hanging from the drawing's bottom half B's height long (splayed from one
+  point under a narrow figure); four under a body longer than tall, else two, unless the
+  words say how many;
+- ``handle``: a loop on the side with more room (or the side named), from the side's
+  outline at a sixth of B's height down to below its middle; placed below (an
+  umbrella's), a hooked shaft from the middle of the underside, as long as B is tall;
+- ``crown``: a scalloped oval on top of the drawing, its lower edge at the drawing's
+  middle (a tree's top half is its crown's), as wide as B's larger side;
+- ``mouth``: a smile in B's lower third; ``eyes``: two dots in B's upper half;
+  ``ears``: two triangles on the top outline; ``roof``: a triangle over B's top;
+  ``hands``: a clock's two hands from B's centre; ``door``: an open rectangle standing
+  on the ground under B's middle; ``antennae``: two feelers from the top of the middle.
+
+Every length is a share of B or a number of line widths (``line_width``); the shapes are
+sampled every ``SAMPLE_WIDTHS`` line widths. Stage 1 then fits the user's strokes to
+them and stage 2 gives them the user's style.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from autosketch.guide.freespace import Box, dilate, ink_bbox
+from autosketch.guide.plan import KEEP_SHARE, PART, Plan, PlanItem
+from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
+from autosketch.guide.words import word_map
+
+# A shape's outline points lie this many line widths apart: the pen's own resolution.
+SAMPLE_WIDTHS = 1.0
+# An opening in the underside narrower than this many line widths is a gap between two
+# strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
+OPENING_WIDTHS = 4.0
+# A wheel clears its arch by this many line widths on each side (it turns in it).
+ARCH_CLEARANCE_WIDTHS = 2.0
+# A leafy crown spans half again the larger side of the trunk and branches that hold it:
+# drawn trees carry a crown wider than the trunk is tall.
+CROWN_SPAN = 1.5
+# A circle of the drawing is a drawn wheel when at least this share of its rim is ink:
+# a hand-drawn ring closes roughly and wobbles off a true circle over the rest, and a
+# wheel arch, half a ring, is no wheel.
+RIM_SHARE = 0.7
+# The circles of the Hough transform looked at for a drawn wheel, most ink first.
+CIRCLES_SEEN = 20
+# A drawn wheel's rim is looked for in this many directions round its Hough circle, out
+# to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
+RIM_BINS = 16
+RIM_REACH = 2.0
+# A column whose lowest ink is within this many line widths of the lowest row stands on
+# the ground (a drawn leg, or a body resting on it).
+GROUND_WIDTHS = 2.0
+# Words before a leg word that say it is one pair of a four-legged body's ("back legs").
+_PAIR_WORDS = frozenset({"back", "front", "hind", "rear", "fore"})
+
+
+@dataclass(frozen=True)
+class Shaped:
+    """A part drawn by this drawer: its plan item and its strokes ((P, 2) canvas pixels)."""
+
+    item: PlanItem
+    shape: str
+    strokes: tuple[np.ndarray, ...]
+
+
+@dataclass(frozen=True)
+class Outline:
+    """The drawing's ink seen from its box: B and its line width.
+
+    Attributes:
+        ink: (H, W) bool.
+        box: B, the ink's box (pixel edges).
+        line_width: pixels.
+    """
+
+    ink: np.ndarray
+    box: Box
+    line_width: float
+
+    @property
+    def step(self) -> float:
+        return max(SAMPLE_WIDTHS * self.line_width, 1.0)
+
+    def lowest(self) -> tuple[np.ndarray, np.ndarray]:
+        """(xs, ys): each of B's columns with ink and its lowest ink row, (N,) each."""
+        x0, x1 = int(self.box.x0), int(self.box.x1)
+        columns = self.ink[:, x0:x1]
+        has = columns.any(axis=0)
+        low = self.ink.shape[0] - 1 - np.argmax(columns[::-1], axis=0)
+        return np.arange(x0, x1)[has].astype(float), low[has].astype(float)
+
+    def highest_at(self, x: float) -> float:
+        """The highest ink row within a line width of column ``x``, B's top when none."""
+        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
+        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
+        return float(rows[0]) if rows.size else self.box.y0
+
+    def lowest_at(self, x: float) -> float:
+        """The lowest ink row within a line width of column ``x``, B's bottom when none."""
+        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
+        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
+        return float(rows[-1] + 1) if rows.size else self.box.y1
+
+    def side_at(self, y: float, sign: int, within: float | None = None) -> float:
+        """The outermost ink column on the side ``sign`` (+1 right, -1 left) within a line
+        width of row ``y``, at most ``within`` out; B's side when none."""
+        lo, hi = int(max(y - self.line_width, 0)), int(min(y + self.line_width + 1, self.ink.shape[0]))
+        cols = np.flatnonzero(self.ink[lo:hi].any(axis=0))
+        if within is not None:
+            cols = cols[cols * sign <= within * sign]
+        if not cols.size:
+            return self.box.x1 if sign > 0 else self.box.x0
+        return float(cols[-1] + 1) if sign > 0 else float(cols[0])
+
+
+def _arc(centre, radii, start: float, stop: float, step: float) -> np.ndarray:
+    """(P, 2) points of the ellipse arc from angle ``start`` to ``stop`` (radians, y down)."""
+    cx, cy = centre
+    rx, ry = radii
+    length = abs(stop - start) * max(rx, ry, 1e-6)
+    t = np.linspace(start, stop, max(int(np.ceil(length / step)), 8) + 1)
+    return np.stack([cx + rx * np.cos(t), cy + ry * np.sin(t)], axis=1)
+
+
+def _line(*points) -> np.ndarray:
+    return np.asarray(points, dtype=np.float64)
+
+
+def _spread(a: float, b: float, n: int) -> list[float]:
+    """``n`` positions evenly spread over [a, b], each in the middle of its share."""
+    return [a + (b - a) * (2 * k + 1) / (2 * n) for k in range(n)]
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """The [start, stop) index runs of True in a 1-D bool array."""
+    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(padded))
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True))
+
+
+# ---------------------------------------------------------------------------- shapes
+
+
+def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    drawn = _drawn_wheels(o)
+    if drawn:  # the missing ones: as big as the drawn one, at the drawing's other end
+        x, y, r = drawn[0]
+        new = max(n - len(drawn), 1) if n > 1 else 1
+        sign = -1.0 if x > (b.x0 + b.x1) / 2 else 1.0
+        other = b.x0 + b.x1 - x
+        band = o.ink[int(max(y - r, 0)) : int(y + r) + 1]
+        cols = np.flatnonzero(band.any(axis=0))
+        cols = cols[(cols - x) * sign > r + o.line_width]
+        # Its hub at the far end of the ink level with the drawn one (a bicycle's frame),
+        # or mirrored across B, whichever is nearer.
+        end = float(cols.max() if sign > 0 else cols.min()) if cols.size else other
+        far = min(other, end) if sign > 0 else max(other, end)
+        centres = [x + (far - x) * (k + 1) / new for k in range(new)]
+        return [_arc((c, y), (r, r), 0.0, 2 * np.pi, o.step) for c in centres]
+    xs, low = o.lowest()
+    under = low >= b.y1 - b.height / 4
+    openings = []
+    if under.any():
+        first, last = np.flatnonzero(under)[[0, -1]]
+        for start, stop in _runs(~under[first : last + 1]):
+            x0, x1 = xs[first + start], xs[first + stop - 1] + 1
+            if x1 - x0 >= OPENING_WIDTHS * o.line_width:
+                openings.append((x0, x1))
+    if len(openings) >= n:
+        chosen = sorted(sorted(openings, key=lambda r: r[0] - r[1])[:n])
+        clear = 2 * ARCH_CLEARANCE_WIDTHS * o.line_width
+        wheels = [((x0 + x1) / 2, min(max(x1 - x0 - clear, (x1 - x0) / 2), b.height)) for x0, x1 in chosen]
+    else:  # spread along B, each a quarter of its length as one of a pair
+        wheels = [(x, min(b.width / (2 * max(n, 2)), b.height)) for x in _spread(b.x0, b.x1, n)]
+    return [_arc((x, b.y1), (d / 2, d / 2), 0.0, 2 * np.pi, o.step) for x, d in wheels]
+
+
+def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
+    """The wheels drawn already: (x, y, radius) of each circle centred in B's lower half
+    whose rim is at least ``RIM_SHARE`` ink (a circular Hough transform of the ink's centre
+    lines, a pixel either side), the longest rim first (a small circle round a junction
+    of strokes is mostly ink too, but short)."""
+    from skimage.morphology import skeletonize
+    from skimage.transform import hough_circle, hough_circle_peaks
+
+    b = o.box
+    smallest = max(OPENING_WIDTHS * o.line_width / 2, 2.0)
+    radii = np.arange(smallest, max(b.height / 2, smallest + 1), max(o.line_width / 2, 1.0))
+    lines = dilate(skeletonize(o.ink), 1)
+    votes = hough_circle(lines, radii)
+    found = hough_circle_peaks(votes, radii, min_xdistance=int(smallest), min_ydistance=int(smallest),
+                               threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN)  # fmt: skip
+    circles = [(float(v) * float(r), float(x), float(y), float(r)) for v, x, y, r in zip(*found, strict=True)
+               if y > (b.y0 + b.y1) / 2]  # fmt: skip
+    return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)]
+
+
+def _rim_radius(ink: np.ndarray, x: float, y: float, r: float) -> float:
+    """The radius of the ring drawn round (x, y): over ``RIM_BINS`` directions, the median
+    of the farthest ink within ``RIM_REACH`` r (a hand-drawn wheel is an oval round the
+    Hough circle; a spoke or a frame line out of it is one direction in many)."""
+    ys, xs = np.nonzero(ink)
+    dx, dy = xs + 0.5 - x, ys + 0.5 - y
+    dist = np.hypot(dx, dy)
+    near = dist <= RIM_REACH * r
+    bins = ((np.arctan2(dy[near], dx[near]) + np.pi) / (2 * np.pi) * RIM_BINS).astype(int) % RIM_BINS
+    far = np.zeros(RIM_BINS)
+    np.maximum.at(far, bins, dist[near])
+    return float(max(np.median(far), r / 2))
+
+
+def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    xs, low = o.lowest()
+    standing = low >= b.y1 - GROUND_WIDTHS * o.line_width
+    # Under a body above the ground: its underside below B's top third (above it, a head or
+    # a neck), short of the ground by an eighth of B or more (beside its drawn legs).
+    body = ~standing & (low > b.y0 + b.height / 3)
+    runs = [(s, e) for s, e in _runs(body) if xs[e - 1] + 1 - xs[s] >= OPENING_WIDTHS * o.line_width]
+    if runs:
+        s, e = max(runs, key=lambda r: r[1] - r[0])
+        if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
+            return [_line((x, o.lowest_at(x)), (x, b.y1)) for x in _spread(xs[s], xs[e - 1] + 1, n)]
+    # No drawn legs: they hang from where the drawing meets its bottom, half its height long.
+    length = b.height / 2
+    s, e = max(_runs(standing), key=lambda r: r[1] - r[0])
+    a, z = xs[s], xs[e - 1] + 1
+    if z - a < b.width / 4:  # one point (a figure's torso): splayed from it
+        x = (a + z) / 2
+        return [_line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
+    return [_line((x, o.lowest_at(x)), (x, o.lowest_at(x) + length)) for x in _spread(a, z, n)]
+
+
+def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    if item.place == BELOW:  # a hooked shaft from the middle of the underside (an umbrella's)
+        x = (b.x0 + b.x1) / 2
+        top = o.lowest_at(x)
+        end, r = top + b.height, b.height / 6  # a shaft as long as the canopy is tall
+        hook = _arc((x - r, end), (r, r), 0.0, np.pi, o.step)
+        return [np.concatenate([_line((x, top)), hook])]
+    sign = _side_sign(o, item)
+    ya, yb = b.y0 + b.height / 6, b.y0 + b.height * 0.6
+    xa = o.side_at(ya, sign)
+    xb = o.side_at(yb, sign, within=xa + sign * o.line_width)
+    t = np.linspace(-np.pi / 2, np.pi / 2, max(int(np.ceil(np.pi * (yb - ya) / 2 / o.step)), 8) + 1)
+    reach = (yb - ya) * 0.4
+    loop_x = xa + (xb - xa) * (t + np.pi / 2) / np.pi + sign * reach * np.cos(t)
+    loop_y = (ya + yb) / 2 + (yb - ya) / 2 * np.sin(t)
+    return [np.stack([loop_x, loop_y], axis=1)]
+
+
+def _side_sign(o: Outline, item: PlanItem) -> int:
+    """+1 (right) or -1 (left): the side the prompt names ("the left handle"), else the
+    right (as most handles are drawn) when the canvas has room there for a part a third of
+    B's height wide, else the left."""
+    side = item.what.split()[0]
+    if side in ("left", "right"):
+        return 1 if side == "right" else -1
+    return 1 if o.ink.shape[1] - o.box.x1 >= o.box.height / 3 else -1
+
+
+def _crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    d = CROWN_SPAN * max(b.width, b.height)
+    top_x = _top_centre(o)
+    rx, ry = d / 2, d / 2
+    if item.box is not None:  # as big as its box allows
+        rx = min(rx, top_x - item.box[0], item.box[2] - top_x)
+        ry = min(ry, (b.y0 + b.height / 2 - item.box[1]) / 2)
+    centre = (top_x, b.y0 + b.height / 2 - ry)
+    ring = _arc(centre, (rx, ry), np.pi / 2, np.pi / 2 + 2 * np.pi, o.step)
+    # Scallops: seven bumps out to the oval (a leafy edge, not a circle), dips a tenth in.
+    angle = np.arctan2(ring[:, 1] - centre[1], ring[:, 0] - centre[0])
+    bump = 0.9 + 0.1 * np.abs(np.sin(3.5 * angle))
+    return [np.stack([centre[0] + (ring[:, 0] - centre[0]) * bump, centre[1] + (ring[:, 1] - centre[1]) * bump], 1)]
+
+
+def _top_centre(o: Outline) -> float:
+    """The middle column of the drawing's top quarter (a trunk's top, a head)."""
+    b = o.box
+    rows = o.ink[int(b.y0) : int(b.y0 + max(b.height / 4, 1.0))]
+    cols = np.flatnonzero(rows.any(axis=0))
+    return float(cols.mean()) if cols.size else (b.x0 + b.x1) / 2
+
+
+def _mouth(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.7
+    # A doodled smile spans about half the face and sags an eighth of its width.
+    u = np.linspace(-1.0, 1.0, max(int(np.ceil(0.5 * b.width / o.step)), 8) + 1)
+    return [np.stack([cx + b.width / 4 * u, y + b.width / 8 * (1 - u**2)], axis=1)]
+
+
+def _eyes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.4
+    r = max(b.width / 20, o.line_width)
+    spots = [cx - b.width / 5, cx + b.width / 5] if n != 1 else [_one_side(o, item, b.width / 5)]
+    return [_arc((x, y), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
+
+
+def _one_side(o: Outline, item: PlanItem, offset: float) -> float:
+    """The column ``offset`` from B's middle toward the item's side (``_side_sign``)."""
+    return (o.box.x0 + o.box.x1) / 2 + _side_sign(o, item) * offset
+
+
+def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    tall = b.width / 4
+    ears = []
+    for a, z in ((0.1, 0.35), (0.65, 0.9)):
+        xa, xz = b.x0 + a * b.width, b.x0 + z * b.width
+        ya, yz = o.highest_at(xa), o.highest_at(xz)
+        ears.append(_line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
+    return ears
+
+
+def _roof(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    eave = b.width / 10
+    return [_line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
+
+
+def _hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, cy = (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2
+    return [_line((cx, cy), (cx, cy - 0.3 * b.height)), _line((cx, cy), (cx + 0.2 * b.width, cy))]
+
+
+def _door(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, half, top = (b.x0 + b.x1) / 2, b.width / 10, b.y1 - 0.35 * b.height
+    return [_line((cx - half, b.y1), (cx - half, top), (cx + half, top), (cx + half, b.y1))]
+
+
+def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx = _top_centre(o)
+    top = o.highest_at(cx)
+    reach = b.width / 5
+    tip = min(top - b.height / 4, b.y0 - b.height / 10)  # above the drawing's top
+    bend = top + (tip - top) * 0.7
+    return [_line((cx, top), (cx + s * reach / 2, bend), (cx + s * reach, tip)) for s in (-1, 1)]
+
+
+# What each shape draws and the places it suits (the part's place on its whole).
+SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
+    "wheel": (_wheels, frozenset({BELOW})),
+    "legs": (_legs, frozenset({BELOW})),
+    "handle": (_handle, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF})),
+    "crown": (_crown, frozenset({ON})),
+    "mouth": (_mouth, frozenset({IN})),
+    "eyes": (_eyes, frozenset({IN})),
+    "ears": (_ears, frozenset({ON})),
+    "roof": (_roof, frozenset({ON})),
+    "hands": (_hands, frozenset({IN})),
+    "door": (_door, frozenset({IN})),
+    "antennae": (_antennae, frozenset({ON})),
+}
+# The part words and their shape (data/words.toml).
+PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
+# The source a plan item drawn by this drawer is given (``PlanItem.source``).
+SHAPE_SOURCE = "a drawn shape"
+
+
+def shape_of(item: PlanItem) -> str | None:
+    """The shape that draws ``item``, None when it is no part, its word has none or its
+    place does not suit it."""
+    if item.kind != PART or item.box is None or not item.what:
+        return None
+    head = item.what.split()[-1]
+    shape = PART_SHAPES.get(head) or PART_SHAPES.get(singular(head))
+    if shape is None or item.place not in SHAPES[shape][1]:
+        return None
+    return shape
+
+
+def count_of(item: PlanItem, box: Box) -> int:
+    """How many of the part: the item's count, else by its word (a pair for a plural, four
+    legs under a body longer than tall unless one pair is named, "back legs")."""
+    if item.count is not None:
+        return max(int(item.count), 1)
+    words = item.what.split()
+    plural = singular(words[-1]) != words[-1]
+    if not plural:
+        return 1
+    if PART_SHAPES.get(singular(words[-1])) == "legs" and box.width > box.height and not _PAIR_WORDS & set(words):
+        return 4
+    return 2
+
+
+def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
+    """The plan's parts that have a shape (``shape_of``), drawn on the outline of ``ink``
+    ((H, W) bool: the drawing with any sibling already drawn for it) and cut to each
+    item's box. A part waits for the fitted doodle when the plan adds a part without a
+    shape that goes the same way (legs under a body still to draw).
+
+    Returns:
+        the plan with those items' ``source`` saying so, and the parts drawn.
+    """
+    box = ink_bbox(np.asarray(ink, dtype=bool))
+    if box is None:
+        return plan, []
+    pending = [i for i in plan.items if i.source == "plan" or i.source == "region"]
+    # Parts inside the whole (a mouth, a door) attach to nothing a doodle would add.
+    shapeless = {i.place for i in pending if i.kind == PART and shape_of(i) is None and i.place != IN}
+    outline = Outline(np.asarray(ink, dtype=bool), box, float(line_width))
+    drawn: list[Shaped] = []
+    items = []
+    for item in plan.items:
+        shape = shape_of(item) if item in pending else None
+        if shape is None or item.place in shapeless:
+            items.append(item)
+            continue
+        strokes = _cut(SHAPES[shape][0](outline, count_of(item, box), item), item.box, ink.shape)
+        if not strokes:
+            items.append(item)
+            continue
+        item = replace(item, source=f"{SHAPE_SOURCE} ({shape})")
+        items.append(item)
+        drawn.append(Shaped(item, shape, tuple(strokes)))
+    return replace(plan, items=tuple(items)), drawn
+
+
+def _cut(strokes: list[np.ndarray], box, size: tuple[int, ...]) -> list[np.ndarray]:
+    """Each stroke whole when at least ``plan.KEEP_SHARE`` of it lies in ``box`` (x0, y0,
+    x1, y1), as ``Plan.keep`` keeps a doodle's, else its pieces in the box; all within the
+    canvas, two points or more each."""
+    height, width = size[:2]
+    x0, y0, x1, y1 = box if box is not None else (0.0, 0.0, float(width), float(height))
+    pieces = []
+    for stroke in strokes:
+        inside = (stroke[:, 0] >= x0) & (stroke[:, 0] <= x1) & (stroke[:, 1] >= y0) & (stroke[:, 1] <= y1)
+        if inside.mean() >= KEEP_SHARE:
+            inside[:] = True
+        inside &= (stroke[:, 0] >= 0) & (stroke[:, 0] <= width) & (stroke[:, 1] >= 0) & (stroke[:, 1] <= height)
+        pieces += [stroke[s:e] for s, e in _runs(inside) if e - s >= 2]
+    return pieces

@@ -1,0 +1,162 @@
+"""The shape drawer: a part drawn as its simple shape where the drawn whole's outline puts
+it (wheels in the arches, legs down to the ground, a handle on the side, a crown on top),
+the count honoured, nothing outside the plan's box, and the doodle guide leaving those
+parts to it."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from autosketch.guide import guide_config
+from autosketch.guide.base import GuideRequest
+from autosketch.guide.clipart import estimate_line_width
+from autosketch.guide.freespace import Box
+from autosketch.guide.part_shapes import PART_SHAPES, SHAPE_SOURCE, SHAPES, count_of, draw_shapes, shape_of
+from autosketch.guide.plan import make_plan
+from autosketch.raster.preview import render_sketch
+from autosketch.sketch import Sketch, Stroke, ViewBox
+
+SIZE = 256
+
+
+def _request(strokes, prompt: str) -> GuideRequest:
+    sketch = Sketch(ViewBox(0, 0, SIZE, SIZE), tuple(Stroke.from_polyline(np.asarray(s, float), width=3.0)
+                                                      for s in strokes))  # fmt: skip
+    render = render_sketch(sketch, SIZE)
+    mask = (1.0 - render.mean(axis=-1)) > 0.25
+    return GuideRequest(prompt, render, mask, plan=make_plan(prompt, mask))
+
+
+def _shapes(strokes, prompt: str):
+    request = _request(strokes, prompt)
+    width = estimate_line_width(request.input_mask, request.input_render)
+    return request, draw_shapes(request.plan, request.input_mask, width)
+
+
+def _ring_centre(stroke: np.ndarray) -> tuple[float, float, float]:
+    centre = stroke.mean(axis=0)
+    return float(centre[0]), float(centre[1]), float(np.hypot(*(stroke - centre).T).mean())
+
+
+# A car body seen from the side: roof, bonnet and boot, and an underside with two arches
+# (x 60-100 and 160-200) where its wheels go.
+CAR = [
+    [[40, 150], [40, 120], [80, 120], [100, 90], [170, 90], [190, 120], [220, 120], [220, 150], [200, 150]],
+    [[200, 150], [195, 135], [180, 128], [165, 135], [160, 150], [100, 150]],
+    [[100, 150], [95, 135], [80, 128], [65, 135], [60, 150], [40, 150]],
+]
+
+
+def test_wheels_sit_in_the_arches_of_the_underside():
+    request, (plan, drawn) = _shapes(CAR, "add the two wheels of the car")
+    (part,) = drawn
+    assert part.shape == "wheel" and plan.items[0].source == f"{SHAPE_SOURCE} (wheel)"
+    assert len(part.strokes) == 2  # "two wheels"
+    centres = sorted(_ring_centre(s) for s in part.strokes)
+    # Each in its arch (a line width or two off its middle), centred on the underside line.
+    for (x, y, r), arch in zip(centres, ((60, 100), (160, 200)), strict=True):
+        assert abs(x - sum(arch) / 2) <= 4 and abs(y - 150) <= 4
+        assert r < (arch[1] - arch[0]) / 2  # it clears its arch
+
+
+def test_a_missing_wheel_is_as_big_as_the_drawn_one_at_the_frames_other_end():
+    t = np.linspace(0, 2 * np.pi, 60)
+    wheel = np.column_stack([60 + 30 * np.cos(t), 160 + 30 * np.sin(t)])
+    frame = [[60, 160], [190, 160], [150, 110], [90, 110], [60, 160]]
+    _, (plan, drawn) = _shapes([wheel, frame], "add the missing front wheel")
+    (part,) = drawn
+    ((x, y, r),) = [_ring_centre(s) for s in part.strokes]
+    # At the other end (the frame's end, or mirrored across the drawing: the nearer), level
+    # with the drawn one and as big, clear of it.
+    assert 150 <= x <= 195 and abs(y - 160) <= 6 and abs(r - 30) <= 5 and x - 60 >= 2 * r
+
+
+def test_back_legs_stand_under_the_body_beside_the_drawn_legs_down_to_the_ground():
+    body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
+    front = [[50, 140], [50, 220]]  # a drawn pair's leg reaches the ground at y 220
+    _, (plan, drawn) = _shapes([body, front], "give the horse its back legs")
+    (part,) = drawn
+    assert part.shape == "legs" and len(part.strokes) == 2  # a pair: "back legs"
+    for leg in part.strokes:
+        (x0, y0), (x1, y1) = leg[0], leg[-1]
+        assert 60 < x0 < 200 and abs(x1 - x0) < 1  # under the body, beside the drawn leg
+        assert abs(y0 - 141) <= 4 and abs(y1 - 221) <= 4  # from the underside to the ground
+
+
+def test_four_legs_under_a_long_body_and_the_count_the_words_give():
+    body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
+    _, (plan, drawn) = _shapes([body], "give the cow legs")
+    assert len(drawn[0].strokes) == 4
+    _, (plan, drawn) = _shapes([body], "give the cow three legs")
+    assert len(drawn[0].strokes) == 3
+
+
+def test_a_cups_handle_is_a_loop_on_its_right_side():
+    cup = [[80, 100], [90, 180], [150, 180], [160, 100]]
+    _, (plan, drawn) = _shapes([cup], "add a handle to the cup")
+    ((loop,),) = [p.strokes for p in drawn]
+    assert loop[:, 0].min() >= 150 and loop[:, 0].max() > 170  # out from the right side
+    assert abs(loop[0, 1] - loop[-1, 1]) > 20  # fixed to the side at two heights
+
+
+def test_a_crown_sits_on_the_trunk_inside_its_box():
+    trunk = [[128, 230], [128, 170], [110, 150]], [[128, 170], [146, 150]]
+    request, (plan, drawn) = _shapes(trunk, "add the leafy crown of the tree")
+    (crown,) = drawn[0].strokes
+    x0, y0, x1, y1 = plan.items[0].box
+    assert crown[:, 0].min() >= x0 and crown[:, 0].max() <= x1 and crown[:, 1].min() >= y0 and crown[:, 1].max() <= y1
+    assert crown[:, 1].mean() < 170 and abs(crown[:, 0].mean() - 128) < 10  # above the trunk, over it
+
+
+def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
+    head = [[150, 20], [210, 20], [210, 70], [150, 70], [150, 20]]
+    _, (plan, drawn) = _shapes([head], "draw the cat's body and four legs")
+    assert not drawn and all(i.source == "plan" for i in plan.items)  # legs hang from the body still to draw
+    clock = np.column_stack([128 + 80 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                             128 + 80 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    _, (plan, drawn) = _shapes([clock], "add the clock hands and the numbers")
+    assert [p.shape for p in drawn] == ["hands"]  # inside the face: nothing to wait for
+
+
+@pytest.mark.parametrize("prompt, shape", [("give the face a smiling mouth", "mouth"), ("add a roof", "roof"),
+                                           ("add a door", "door"), ("add two eyes", "eyes"),
+                                           ("add the ears", "ears"), ("add the antennae", "antennae")])  # fmt: skip
+def test_every_shape_draws_inside_its_box(prompt, shape):
+    face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    _, (plan, drawn) = _shapes([face], prompt)
+    (part,) = drawn
+    assert part.shape == shape and part.strokes
+    x0, y0, x1, y1 = part.item.box
+    for s in part.strokes:
+        assert s[:, 0].min() >= x0 - 1e-6 and s[:, 0].max() <= x1 + 1e-6
+        assert s[:, 1].min() >= y0 - 1e-6 and s[:, 1].max() <= y1 + 1e-6
+
+
+def test_the_words_file_names_only_known_shapes_and_a_figures_hand_is_no_clocks():
+    assert set(PART_SHAPES.values()) <= set(SHAPES)
+    request = _request(CAR, "add a hand")
+    assert all(shape_of(i) is None for i in request.plan.items)
+
+
+def test_count_of_a_singular_part_is_one():
+    request = _request(CAR, "add a wheel")
+    (item,) = request.plan.items
+    assert count_of(item, Box(0, 0, 10, 5)) == 1
+
+
+def test_the_doodle_guide_draws_the_shapes_and_fits_no_doodle_for_them(tmp_path):
+    library = tmp_path / "car.ndjson"
+    far = [[230, 250, 250, 230], [200, 200, 250, 250]]
+    library.write_text(json.dumps({"word": "car", "key_id": "1", "drawing": [far]}) + "\n")
+    guide = guide_config("doodle", library=library, semantic=False).build()
+    request = _request(CAR, "add the two wheels of the car")
+    result = guide.generate(request)
+    assert result.details["mode"] == "draws the parts' shapes"
+    assert result.details["shapes"] == [{"what": "wheels", "shape": "wheel", "strokes": 2}]
+    new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
+    assert new_ink[130:200, 50:110].any() and new_ink[130:200, 150:210].any()
+    assert not new_ink[190:, 225:].any()  # the library's far-away doodle is not drawn
