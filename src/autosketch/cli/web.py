@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import errno
+import socket
+
 import typer
 
 from autosketch.cli.app import app, reports_errors
-from autosketch.errors import BackendUnavailableError
+from autosketch.errors import BackendUnavailableError, InputError
 
 # Hosts that only this machine can reach; any other is warned about (the app has no login).
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
@@ -22,6 +25,9 @@ def serve(
     workers: int = typer.Option(1, "--workers", help="Worker processes (jobs run at once)."),
     threads: int = typer.Option(1, "--threads", help="torch CPU threads of each worker (see docs/web.md)."),
     queue: int = typer.Option(8, "--queue", help="Jobs that may wait; one more is refused (HTTP 429)."),
+    allow_host: list[str] | None = typer.Option(
+        None, "--allow-host", help="Another name this server answers to (its network name); repeatable."
+    ),
 ) -> None:
     """Serve the drawing page and the job API (docs at /docs); Ctrl-C stops it."""
     from autosketch.limits import check_range
@@ -36,9 +42,27 @@ def serve(
             f"autosketch serve needs the web extra: pip install -e '.[web]' ({exc})"
         ) from None
     check_range("--port", port, 1, 65535)
-    application = create_app(ServerSettings(preset=preset_name, guide=guide, critic=critic, workers=workers,
-                                            threads=threads, queue=queue))  # fmt: skip
+    application = create_app(ServerSettings(host=host, allowed_hosts=tuple(allow_host or ()), preset=preset_name,
+                                            guide=guide, critic=critic, workers=workers, threads=threads,
+                                            queue=queue))  # fmt: skip
+    listening = listen(host, port)  # before any worker starts: a port in use is one line
     if host not in LOCAL_HOSTS:
         typer.echo(f"warning: serving on {host}: anyone who can reach it can use this server (no login)", err=True)
     typer.echo(f"autosketch serve: http://{host}:{port}/ (API docs at /docs)")
-    uvicorn.run(application, host=host, port=port, log_level="warning")
+    with listening:
+        uvicorn.Server(uvicorn.Config(application, log_level="warning")).run(sockets=[listening])
+
+
+def listen(host: str, port: int) -> socket.socket:
+    """A socket bound to ``host``:``port`` and listening (as uvicorn would bind it).
+
+    Raises:
+        InputError: the port is in use, the address is not this machine's, or the name does not resolve.
+    """
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    try:
+        return socket.create_server((host, port), family=family)
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        hint = "stop the other server or pick another --port" if exc.errno == errno.EADDRINUSE else "check --host"
+        raise InputError(f"cannot listen on {host}:{port}: {reason.lower()}; {hint}") from None

@@ -1,8 +1,10 @@
 """The FastAPI app: the drawing page, the job API (with SSE progress), import and render.
 
-Every user mistake is answered with ``{"detail": "<one line>"}``: 413 for a body over
+Every user mistake is answered with ``{"detail": "<one line>"}``: 400 for a request not
+addressed to this server by one of its names or a bad ``Last-Event-ID``, 413 for a body over
 ``MAX_BODY_BYTES``, 422 for a request or drawing the pipeline refuses (the same reason
-the CLI prints), 429 when the queue is full, 404 for an unknown or expired job.
+the CLI prints), 429 when the job queue or the drawing readers are full, 404 for an
+unknown or expired job.
 """
 
 from __future__ import annotations
@@ -10,8 +12,8 @@ from __future__ import annotations
 import asyncio
 import dataclasses
 import json
-from collections.abc import AsyncIterator
-from contextlib import asynccontextmanager
+from collections.abc import AsyncIterator, Iterator
+from contextlib import asynccontextmanager, contextmanager
 from importlib import resources
 from typing import Any
 
@@ -31,9 +33,11 @@ from autosketch.svg import svg_text
 from autosketch.svg.write import insertion_split
 from autosketch.web.board import Job, JobBoard
 from autosketch.web.body_limit import BodyLimit
+from autosketch.web.gate import ReadGate
+from autosketch.web.hosts import LOCAL_NAMES, HostCheck
 from autosketch.web.pool import QueueFull, WorkerPool
 from autosketch.web.settings import MAX_BODY_BYTES, ServerSettings
-from autosketch.web.spec import JobRequest, check_job, read_drawing
+from autosketch.web.spec import JobRequest, Text, check_job, read_drawing
 
 # How often an open event stream looks for new events: at most 25 ms added to each frame.
 STREAM_POLL_S = 0.025
@@ -45,7 +49,7 @@ STATIC = resources.files("autosketch.web") / "static"
 class Drawing(BaseModel):
     """An SVG document sent by the page."""
 
-    svg: str = Field(description="SVG text.")
+    svg: Text = Field(description="SVG text.")
     size: int = Field(MAX_PNG_SIZE, ge=16, le=MAX_PNG_SIZE, description="PNG longer side in px (render only).")
 
 
@@ -57,8 +61,11 @@ def create_app(settings: ServerSettings) -> FastAPI:
     """
     preset(settings.preset)
     backends = backend_configs(settings.guide, settings.critic, settings.loss)
-    board = JobBoard(settings.result_seconds)
+    board = JobBoard(settings.result_seconds, settings.kept_jobs)
     pool = WorkerPool(settings)
+    # Reading a drawing is CPU and memory like a job: as many at once as workers, as many
+    # waiting as the job queue.
+    gate = ReadGate(settings.workers, settings.queue)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -72,7 +79,9 @@ def create_app(settings: ServerSettings) -> FastAPI:
         description="Draw, complete, keep drawing: style-aware vector sketch completion.",
         lifespan=lifespan,
     )
+    app.state.read_gate = gate
     app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
+    app.add_middleware(HostCheck, names=(settings.host, *LOCAL_NAMES, *settings.allowed_hosts))
     app.mount("/static", StaticFiles(directory=str(STATIC)), name="static")
 
     @app.exception_handler(RequestValidationError)
@@ -95,10 +104,11 @@ def create_app(settings: ServerSettings) -> FastAPI:
     @app.post("/api/jobs", status_code=201)
     def submit(request: JobRequest) -> dict[str, Any]:
         """Queue a completion of the drawing; its progress is at ``events``."""
-        try:
-            check_job(request, settings.preset, backends)
-        except AutosketchError as exc:
-            raise HTTPException(422, one_line(exc)) from None
+        with reading():
+            try:
+                check_job(request, settings.preset, backends)
+            except AutosketchError as exc:
+                raise HTTPException(422, one_line(exc)) from None
         job = Job(request.model_dump())
         try:
             pool.submit(job)
@@ -107,10 +117,20 @@ def create_app(settings: ServerSettings) -> FastAPI:
         board.add(job)
         return {"id": job.id, "status": job.status, "events": f"/api/jobs/{job.id}/events"}
 
+    @contextmanager
+    def reading() -> Iterator[None]:
+        """Hold one of the gate's slots for the block, or answer 429."""
+        try:
+            with gate.enter():
+                yield
+        except QueueFull as exc:
+            raise HTTPException(429, str(exc)) from None
+
     def find(job_id: str) -> Job:
         job = board.get(job_id)
         if job is None:
-            raise HTTPException(404, f"no job {job_id!r} (finished jobs are kept {settings.result_seconds:g} s)")
+            kept = f"the latest {settings.kept_jobs} finished jobs are kept {settings.result_seconds:g} s"
+            raise HTTPException(404, f"no job {job_id!r} ({kept})")
         return job
 
     @app.get("/api/jobs/{job_id}")
@@ -137,8 +157,7 @@ def create_app(settings: ServerSettings) -> FastAPI:
     async def events(job_id: str, request: Request) -> StreamingResponse:
         """Server-Sent Events: queued, started, style, progress, preview, then done, error or cancelled."""
         job = find(job_id)
-        last = request.headers.get("last-event-id", "")
-        start = int(last) + 1 if last.isdigit() else 0
+        start = _resume_at(request.headers.get("last-event-id", ""), len(job.events))
         return StreamingResponse(
             _stream(job, start, request), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
         )
@@ -148,7 +167,8 @@ def create_app(settings: ServerSettings) -> FastAPI:
         """An SVG file read through the same gate as the CLI: plain paths for the page to show,
         and (for a UTF-8 document) its text split where added strokes go, so that the page
         sends and saves the file's own text with its additions, as the CLI's writer does."""
-        sketch = _read(drawing.svg)
+        with reading():
+            sketch = _read(drawing.svg)
         source = None
         if sketch.source is not None and sketch.source.encoding == "utf-8":  # what the page sends
             before, after = insertion_split(sketch.source.text)
@@ -159,8 +179,9 @@ def create_app(settings: ServerSettings) -> FastAPI:
     @app.post("/api/render", response_class=Response)
     def render(drawing: Drawing) -> Response:
         """A PNG of the drawing, ``size`` px on its longer side."""
-        image = render_sketch(_read(drawing.svg), drawing.size)
-        return Response(encode_png(image), media_type="image/png")
+        with reading():
+            png = encode_png(render_sketch(_read(drawing.svg), drawing.size))
+        return Response(png, media_type="image/png")
 
     return app
 
@@ -171,6 +192,22 @@ def _read(svg: str) -> Sketch:
         return read_drawing(svg)
     except AutosketchError as exc:
         raise HTTPException(422, one_line(exc)) from None
+
+
+def _resume_at(last_event_id: str, sent: int) -> int:
+    """The index of the first event to stream to a client that saw up to ``last_event_id``
+    (none: from the first), of a job that has ``sent`` events so far.
+
+    Raises:
+        HTTPException: 400, the id is not one of this stream's ids (a decimal index below ``sent``).
+    """
+    if not last_event_id:
+        return 0
+    digits = last_event_id.isascii() and last_event_id.isdigit()  # "²".isdigit() too, but int("²") fails
+    if not digits or len(last_event_id) > len(str(sent)) or int(last_event_id) >= sent:
+        message = f"Last-Event-ID must be the id of an event this stream sent, a number below {sent}"
+        raise HTTPException(400, f"{message}; reconnect without it to start over")
+    return int(last_event_id) + 1
 
 
 async def _stream(job: Job, start: int, request: Request) -> AsyncIterator[str]:

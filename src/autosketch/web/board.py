@@ -1,7 +1,10 @@
 """``Job`` and ``JobBoard``: each job's state and event log, and the expiry of finished ones.
 
 Worker supervisor threads append events; request handlers read them. A job's events are
-kept in order from "queued" to its one final event ("done", "error" or "cancelled").
+kept in order from "queued" to its one final event ("done", "error" or "cancelled"). A job
+that ends lets go of what only its run needed: its request (the whole drawing) and the
+strokes of its previews (its final event has the result's own); the board keeps a bounded
+number of finished jobs for a bounded time.
 """
 
 from __future__ import annotations
@@ -22,7 +25,8 @@ class Job:
     """One completion request and everything it has reported so far.
 
     Attributes:
-        spec: what the worker runs (SVG text, prompt, seed, knobs, region).
+        spec: what the worker runs (SVG text, prompt, seed, knobs, region); emptied when
+            the job ends.
         events: (kind, data) in order; ``data`` is JSON-ready.
         cancel_requested: set by DELETE; the supervisor stops the job.
     """
@@ -49,7 +53,15 @@ class Job:
             self.status = RUNNING
         elif kind in FINAL_EVENTS:
             self.status = FINAL_EVENTS[kind]
+            self._let_go()
             self.finished_at = time.monotonic()
+
+    def _let_go(self) -> None:
+        """Drop what only the run needed: the request's drawing, and the previews' strokes
+        (a stream replayed after the end still has every event, in order; "done" has the
+        result's strokes)."""
+        self.spec = {}
+        self.events = [(k, {**d, "strokes": []} if k == "preview" else d) for k, d in self.events]
 
     def last(self, kind: str) -> dict[str, Any] | None:
         """The data of the latest event of ``kind`` (None if there is none)."""
@@ -69,10 +81,12 @@ class Job:
 
 
 class JobBoard:
-    """Jobs by id; a finished job is forgotten ``result_seconds`` after it ends."""
+    """Jobs by id; a finished job is forgotten ``result_seconds`` after it ends, or sooner
+    when more than ``kept`` jobs have finished (the oldest first)."""
 
-    def __init__(self, result_seconds: float) -> None:
+    def __init__(self, result_seconds: float, kept: int) -> None:
         self.result_seconds = result_seconds
+        self.kept = kept
         self._jobs: dict[str, Job] = {}
         self._lock = threading.Lock()
 
@@ -97,8 +111,8 @@ class JobBoard:
 
     def _expire(self) -> None:
         now = time.monotonic()
-        gone = [
-            k for k, j in self._jobs.items() if j.finished_at is not None and now - j.finished_at > self.result_seconds
-        ]
-        for key in gone:
-            del self._jobs[key]
+        finished = sorted((j.finished_at, key) for key, j in self._jobs.items() if j.finished_at is not None)
+        excess = len(finished) - self.kept
+        for rank, (ended, key) in enumerate(finished):
+            if rank < excess or now - ended > self.result_seconds:
+                del self._jobs[key]

@@ -4,7 +4,10 @@ A supervisor sends its worker one job at a time and records the job's events. It
 a job that is cancelled or runs past the time limit by asking the worker (a shared
 event the job checks at every progress event), and kills the worker if it has not
 stopped within ``STOP_GRACE_S``. A worker that dies fails its job with a message and is
-started again; the server keeps serving.
+started again; the server keeps serving. Each supervisor alone starts and ends its worker:
+closing the pool asks every running job to stop, and each supervisor then closes its
+worker's pipe (the worker returns) and kills only one that has not ended within
+``STOP_GRACE_S``.
 """
 
 from __future__ import annotations
@@ -32,6 +35,9 @@ STOP_GRACE_S = 5.0
 # A new worker imports torch and warms up in ~5 s alone here; 120 s allows a machine
 # busy with other jobs before the start counts as failed.
 START_SECONDS = 120.0
+# Closing waits for a supervisor to stop its job (up to STOP_GRACE_S) and then to end its
+# worker (up to STOP_GRACE_S again); a daemon thread still running after that is left.
+CLOSE_WAIT_S = 2 * STOP_GRACE_S
 
 
 class QueueFull(Exception):
@@ -92,14 +98,13 @@ class WorkerPool:
         }
 
     def close(self) -> None:
-        """Stop taking jobs, end the workers and wait briefly for the supervisors."""
+        """Stop taking jobs, ask the running ones to stop, and wait for the supervisors to end
+        their workers (a stuck one is killed after ``STOP_GRACE_S``)."""
         with self._cond:
             self._closing = True
             self._cond.notify_all()
         for slot in self._slots:
-            slot.kill()
-        for slot in self._slots:
-            slot.thread.join(timeout=STOP_GRACE_S)
+            slot.thread.join(timeout=CLOSE_WAIT_S)
 
     def _take(self) -> Job | None:
         """The next waiting job, or None once the pool closes."""
@@ -127,23 +132,27 @@ class _Slot:
 
     @property
     def pid(self) -> int | None:
-        return self.process.pid if self.process is not None and self.process.is_alive() else None
+        process = self.process  # read once: the supervisor may replace it meanwhile
+        return process.pid if process is not None and process.is_alive() else None
 
     def _supervise(self) -> None:
-        while not self.pool._closing:
-            if not self.ready:
-                self._start()
-            job = self.pool._take()
-            if job is None:
-                return
-            if not self.ready:
-                job.add("error", {"message": f"no worker process could start ({self.start_error}); try again"})
-                continue
-            self.job = job
-            try:
-                self._run(job)
-            finally:
-                self.job = None
+        try:
+            while not self.pool._closing:
+                if not self.ready:
+                    self._start()
+                job = self.pool._take()
+                if job is None:
+                    return
+                if not self.ready:
+                    job.add("error", {"message": f"no worker process could start ({self.start_error}); try again"})
+                    continue
+                self.job = job
+                try:
+                    self._run(job)
+                finally:
+                    self.job = None
+        finally:
+            self.end()
 
     def _start(self) -> None:
         """Start a worker process and wait until it is warm (``ready``) or has failed."""
@@ -169,6 +178,8 @@ class _Slot:
                     return
             except (EOFError, OSError):
                 break
+        if self.pool._closing:
+            return  # ``end`` lets it finish warming up, then closes it
         self.start_error = f"the worker {_ended(self.process)} before it was ready"
         self.kill()
 
@@ -183,7 +194,7 @@ class _Slot:
         asked_at: float | None = None
         while True:
             now = time.monotonic()
-            if asked_at is None and (job.cancel_requested or now > deadline):
+            if asked_at is None and (job.cancel_requested or self.pool._closing or now > deadline):
                 self.stop.value = 1
                 asked_at = now
             if asked_at is not None and now - asked_at > STOP_GRACE_S:
@@ -210,9 +221,21 @@ class _Slot:
     def _stopped(self, job: Job) -> None:
         if job.cancel_requested:
             job.add("cancelled", {})
+        elif self.pool._closing:
+            job.add("error", {"message": "the server stopped during the job"})
         else:
             limit = self.pool.settings.job_seconds
             job.add("error", {"message": f"the job ran past this server's time limit of {limit:g} s"})
+
+    def end(self) -> None:
+        """End the worker process the way it ends by itself: close its pipe (it returns once
+        its job, if any, has stopped), then kill it if it has not ended within ``STOP_GRACE_S``."""
+        if self.conn is not None:
+            self.conn.close()
+            self.conn = None
+        if self.process is not None:
+            self.process.join(timeout=STOP_GRACE_S)
+        self.kill()
 
     def kill(self) -> None:
         """End the worker process (if any); the next job starts a new one."""

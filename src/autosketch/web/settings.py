@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 from autosketch.errors import InputError
@@ -22,6 +23,10 @@ JOB_SECONDS = 120.0
 # How long a finished job's result and events stay fetchable: long enough to accept,
 # download or reconnect after a pause, short enough that a busy server's memory stays flat.
 RESULT_SECONDS = 600.0
+# Most finished jobs kept at once, the oldest forgotten first: each holds its result (at most
+# about MAX_BODY_BYTES of SVG, its new strokes and report), so however fast jobs come and go
+# the kept results stay within ~0.2 GB.
+KEPT_JOBS = 64
 # Stage-1 steps between preview frames: ~15 ms a fast step here, so ~13 frames a second,
 # smooth in the browser and small next to the optimisation itself.
 PREVIEW_EVERY = 5
@@ -42,6 +47,9 @@ class ServerSettings:
     """The server's knobs (``autosketch serve``'s options).
 
     Attributes:
+        host: the address the server is bound to; requests must name it, a local name
+            (localhost, 127.0.0.1, ::1) or one of ``allowed_hosts`` in their Host header.
+        allowed_hosts: other names this server answers to (its name on a network).
         preset: the completion preset every job starts from ("fast" is interactive).
         guide, critic, loss: the backends by name, as for ``autosketch complete``.
         workers: worker processes, each running one job at a time.
@@ -49,10 +57,13 @@ class ServerSettings:
         queue: jobs that may wait for a worker; one more is refused with 429.
         job_seconds: a job's wall-clock limit.
         result_seconds: how long a finished job stays fetchable.
+        kept_jobs: most finished jobs kept at once (the oldest is forgotten first).
         warm_up: each worker completes a tiny sketch before taking jobs (the first
             user's preview then arrives as fast as the next one's).
     """
 
+    host: str = "127.0.0.1"
+    allowed_hosts: tuple[str, ...] = ()
     preset: str = "fast"
     guide: str = "auto"
     critic: str = "analytic"
@@ -62,12 +73,14 @@ class ServerSettings:
     queue: int = 8
     job_seconds: float = JOB_SECONDS
     result_seconds: float = RESULT_SECONDS
+    kept_jobs: int = KEPT_JOBS
     warm_up: bool = True
 
     def __post_init__(self) -> None:
         check_range("workers", self.workers, 1, MAX_WORKERS)
         check_range("threads", self.threads, 1, MAX_THREADS)
         check_range("queue", self.queue, 0, MAX_QUEUE)
+        check_range("kept_jobs", self.kept_jobs, 1, sys.maxsize)
         for name in ("job_seconds", "result_seconds"):
             if not getattr(self, name) > 0:
                 raise InputError(f"{name} must be a positive number of seconds, got {getattr(self, name)!r}")

@@ -2,12 +2,16 @@
 
 The same gate as the CLI: the SVG goes through ``read_svg`` (always as document bytes,
 never a path) and ``SketchPipeline.check_inputs``; a region is a box of four numbers
-(never a mask path, which would name a file on the server).
+(never a mask path, which would name a file on the server). A drawing that draws nothing
+is a blank canvas, as for the CLI. Text fields must be text UTF-8 can hold (no lone
+surrogate such as ``"\ud800"``, which JSON can spell but no document or report can carry).
 """
 
 from __future__ import annotations
 
-from pydantic import BaseModel, Field
+from typing import Annotated
+
+from pydantic import AfterValidator, BaseModel, Field
 
 from autosketch.backends import BackendConfigs
 from autosketch.errors import InputError
@@ -19,11 +23,28 @@ from autosketch.svg import read_svg
 from autosketch.web.settings import MAX_JOB_ITERATIONS, MAX_JOB_STROKES, PREVIEW_EVERY
 
 
+def utf8_text(text: str) -> str:
+    """``text`` if UTF-8 can encode it.
+
+    Raises:
+        ValueError: it holds a lone surrogate (named by its position).
+    """
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        code = ord(text[exc.start])
+        raise ValueError(f"character {exc.start} is a lone surrogate (U+{code:04X}); send UTF-8 text") from None
+    return text
+
+
+Text = Annotated[str, AfterValidator(utf8_text)]
+
+
 class JobRequest(BaseModel):
     """``POST /api/jobs``: the drawing, the prompt and the knobs of one completion."""
 
-    svg: str = Field(description="The drawing as SVG text (the page's own strokes and any accepted groups).")
-    prompt: str = Field(description="What the completed sketch should show.")
+    svg: Text = Field(description="The drawing as SVG text (the page's own strokes and any accepted groups).")
+    prompt: Text = Field(description="What the completed sketch should show.")
     seed: int = Field(0, ge=0, le=MAX_SEED, description="Fixes every random choice; 'Try another' takes the next.")
     iterations: int | None = Field(None, description=f"Stage-1 steps, 1..{MAX_JOB_ITERATIONS} (default: the preset's).")
     strokes: int | None = Field(None, description=f"Strokes to optimise, 1..{MAX_JOB_STROKES} (default: the preset's).")
@@ -47,8 +68,9 @@ def job_config(preset_name: str, request: JobRequest) -> CompletionConfig:
 
 
 def read_drawing(svg: str) -> Sketch:
-    """The drawing's SVG text as a ``Sketch`` (read as a document, never as a path)."""
-    return read_svg(svg.encode("utf-8"))
+    """The drawing's SVG text as a ``Sketch`` (read as a document, never as a path; one
+    that draws nothing is a blank canvas)."""
+    return read_svg(svg.encode("utf-8"), blank_ok=True)
 
 
 def check_job(request: JobRequest, preset_name: str, backends: BackendConfigs) -> None:

@@ -2,11 +2,14 @@
 
 It talks to its supervisor (``web.pool``) over a pipe: it sends ("ready", {}) once warm,
 then each job's events; it receives job specs. A shared flag asks the running job to
-stop. A job's own failure is its "error" event; the process keeps serving.
+stop. A job's own failure is its "error" event; the process keeps serving. The server
+alone stops it, by closing the pipe: Ctrl-C in the terminal reaches every process of the
+group, and the worker leaves it to the server (no traceback, nothing left half-done).
 """
 
 from __future__ import annotations
 
+import signal
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -25,6 +28,15 @@ def serve_jobs(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
         stop: a shared byte (``multiprocessing.RawValue``): 1 asks the running job to stop.
         settings: a ``ServerSettings``' fields.
     """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        _serve(conn, stop, settings)
+    except BrokenPipeError:
+        return  # the supervisor closed its end: the server is stopping
+
+
+def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
+    """Build the backends, warm up, then run one job at a time until the pipe closes."""
     import torch
 
     from autosketch.backends import backend_configs
@@ -53,6 +65,8 @@ def serve_jobs(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
             send("cancelled", {})
         except AutosketchError as exc:
             send("error", {"message": one_line(exc)})
+        except BrokenPipeError:
+            raise  # the supervisor is gone: no one to tell, the process ends
         except Exception as exc:  # a bug must fail its job, not the worker
             send("error", {"message": f"internal error ({type(exc).__name__}): {one_line(exc)}"})
 
