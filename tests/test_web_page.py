@@ -128,9 +128,13 @@ def test_draw_complete_accept_region_complete_again_and_download(page, tmp_path)
     page.keyboard.press("Control+z")
     assert count(page, "#drawing > g[data-autosketch='generated']") == 1
     page.keyboard.press("Control+Shift+z")
-    page.reload()  # the drawing survives a reload
+    page.reload()  # the drawing survives a reload, and so does its undo history
     assert count(page, "#drawing > path") == 3 and count(page, "#drawing > g[data-autosketch='generated']") == 2
     assert not page.is_visible("#result")
+    page.keyboard.press("Control+z")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 1
+    page.keyboard.press("Control+Shift+z")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 2
 
     with page.expect_download() as download:
         page.click("#download-svg")
@@ -180,3 +184,32 @@ def test_the_page_fits_a_phone_and_draws_with_touch(page):
         touch.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": points})
     assert count(tab, "#drawing > path") == 1
     phone.close()
+
+
+def test_a_blank_page_completes_from_a_prompt_and_reject_clears_the_region(page):
+    page.evaluate("localStorage.clear()")
+    page.reload()
+    prompt = page.locator("#prompt")
+    # The grey example is a hint, not a prompt: it says so, and is lighter than typed text.
+    assert prompt.get_attribute("placeholder").startswith("e.g. ")
+    hint, typed = (page.evaluate(f"getComputedStyle(document.getElementById('prompt'){part}).color")
+                   for part in (", '::placeholder'", ""))  # fmt: skip
+    assert hint != typed
+    page.click("#tool-region")
+    drag(page, [(0.1, 0.1), (0.6, 0.6)])
+    assert page.get_attribute("#region", "display") == "inline"
+    page.fill("#prompt", "the sun")
+    page.click("#complete")
+    page.wait_for_selector("#result:not([hidden])", timeout=JOB_MS)
+    page.click("#reject")
+    # The completion is over: its region box is gone and the pen is back.
+    assert page.get_attribute("#region", "display") == "none" and "none" in page.inner_text("#hint")
+    assert page.get_attribute("#tool-pen", "aria-checked") == "true"
+    drag(page, [(0.3, 0.3), (0.31, 0.31)])  # a pen stroke, not a new box
+    page.keyboard.press("Control+z")
+    assert count(page, "#drawing > *") == 0
+    page.click("#complete")  # nothing drawn: the prompt alone, on the blank page
+    page.wait_for_selector("#result:not([hidden])", timeout=JOB_MS)
+    assert count(page, "#pending path") > 0 and not page.is_visible("#error")
+    page.click("#accept")
+    assert count(page, "#drawing > g[data-autosketch='generated']") == 1 and count(page, "#drawing > path") == 0

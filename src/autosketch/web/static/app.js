@@ -1,10 +1,12 @@
-// AutoSketch's drawing page: capture strokes, keep the drawing (undo, redo, localStorage),
+// AutoSketch's drawing page: capture strokes, keep the drawing and its undo history (localStorage),
 // send it as SVG text to the job API and show the new strokes as they arrive (SSE).
 // All geometry and validation happen in Python; this file only records and displays.
 "use strict";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 const STORE_KEY = "autosketch.drawing.v1";
+const HISTORY_KEY = "autosketch.history.v1";
+const MAX_UNDO = 100; // undo steps kept (and saved for a reload); the oldest go first
 const MIN_STEP = 1.5; // user units between recorded pointer samples (fewer, cleaner points)
 const $ = (id) => document.getElementById(id);
 const surface = $("surface"), drawingLayer = $("drawing"), pendingLayer = $("pending"), regionBox = $("region");
@@ -39,6 +41,22 @@ function save() {
   localStorage.setItem(STORE_KEY, JSON.stringify({ doc, prompt: $("prompt").value, seed }));
 }
 
+// The undo and redo stacks, beside the drawing; past the browser's quota (a few MB: a loaded
+// file is in every step) the oldest steps are dropped until they fit.
+function saveHistory() {
+  for (;;) {
+    try {
+      localStorage.setItem(HISTORY_KEY, JSON.stringify({ undo: undoStack, redo: redoStack }));
+      return;
+    } catch (err) {
+      if (err.name !== "QuotaExceededError") throw err;
+      if (undoStack.length) undoStack.shift();
+      else if (redoStack.length) redoStack.shift();
+      else { localStorage.removeItem(HISTORY_KEY); return; }
+    }
+  }
+}
+
 function render() {
   const [x, y, w, h] = doc.viewBox;
   surface.setAttribute("viewBox", `${x} ${y} ${w} ${h}`);
@@ -50,13 +68,15 @@ function render() {
     copy.dataset.item = index;
     return copy;
   }));
+  save();
+  saveHistory();
   $("undo").disabled = !undoStack.length;
   $("redo").disabled = !redoStack.length;
-  save();
 }
 
 function change(update) {
   undoStack.push(JSON.stringify(doc));
+  if (undoStack.length > MAX_UNDO) undoStack.shift();
   redoStack = [];
   update();
   render();
@@ -272,15 +292,22 @@ function clearResult() {
   pendingLayer.dataset.frames = 0;
 }
 
+// After Accept or Reject the completion is over: its region box goes, and the pen is back.
+function settle() {
+  clearResult();
+  setRegion(null);
+  setTool("pen");
+}
+
 function accept() {
   if (!result) return;
   const group = result.group;
-  clearResult();
+  settle();
   if (group) change(() => doc.items.push({ type: "generated", markup: group }));
   say("Accepted: keep drawing, or complete again.");
 }
 
-function reject() { clearResult(); say("Rejected."); }
+function reject() { settle(); say("Rejected."); }
 function another() { seed += 1; clearResult(); complete(); }
 async function cancel() { if (job) await fetch(`/api/jobs/${job.id}`, { method: "DELETE" }); }
 
@@ -375,5 +402,10 @@ document.addEventListener("keydown", (e) => {
       seed = saved.seed || 0;
     }
   } catch (err) { localStorage.removeItem(STORE_KEY); }
+  try {
+    const history = JSON.parse(localStorage.getItem(HISTORY_KEY) || "null");
+    const steps = (stack) => Array.isArray(stack) && stack.every((step) => typeof step === "string");
+    if (history && steps(history.undo) && steps(history.redo)) { undoStack = history.undo; redoStack = history.redo; }
+  } catch (err) { localStorage.removeItem(HISTORY_KEY); }
   render();
 })();
