@@ -145,7 +145,10 @@ def test_a_lone_surrogate_is_422_naming_the_field(gate, path, field):
     body = "{" + ", ".join(f'"{name}": {value}' for name, value in fields.items()) + "}"
     answer = gate.post(path, content=body.encode(), headers={"content-type": "application/json"})
     assert answer.status_code == 422
-    assert answer.json()["detail"].startswith(f"{field}: ") and "lone surrogate (U+D800)" in answer.json()["detail"]
+    assert (
+        answer.json()["detail"].startswith(f"{field}: character ")
+        and "lone surrogate (U+D800)" in answer.json()["detail"]
+    )
 
 
 def queued_job(client):

@@ -86,9 +86,13 @@ def create_app(settings: ServerSettings) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def one_line_validation(request: Request, exc: RequestValidationError) -> JSONResponse:
-        first = exc.errors()[0] if exc.errors() else {"loc": (), "msg": "invalid request"}
+        if not exc.errors():
+            return JSONResponse({"detail": "invalid request"}, 422)
+        first = exc.errors()[0]
         where = ".".join(str(part) for part in first.get("loc", ()) if part != "body")
-        return JSONResponse({"detail": one_line(f"{where}: {first['msg']}" if where else first["msg"])}, 422)
+        # Our own validators' reasons as they are, without pydantic's "Value error, " before them.
+        reason = str(first["ctx"]["error"]) if first.get("type") == "value_error" else first["msg"]
+        return JSONResponse({"detail": one_line(f"{where}: {reason}" if where else reason)}, 422)
 
     @app.get("/", include_in_schema=False)
     def page() -> FileResponse:
