@@ -186,6 +186,20 @@ def test_the_page_fits_a_phone_and_draws_with_touch(page):
     phone.close()
 
 
+# Ten undo steps of a quarter of the saved history's budget each: the newest four are saved.
+LONG_HISTORY = """() => {
+  undoStack = Array(10).fill("x".repeat(HISTORY_CHARS / 4)); redoStack = [];
+  saveHistory();
+  return JSON.parse(localStorage.getItem(HISTORY_KEY)).undo.length;
+}"""
+
+
+def test_the_saved_undo_history_is_bounded(page):
+    assert page.evaluate(LONG_HISTORY) == 4
+    page.evaluate("localStorage.clear()")
+    page.reload()
+
+
 def test_a_blank_page_completes_from_a_prompt_and_reject_clears_the_region(page):
     page.evaluate("localStorage.clear()")
     page.reload()

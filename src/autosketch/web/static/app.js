@@ -6,7 +6,10 @@
 const SVG_NS = "http://www.w3.org/2000/svg";
 const STORE_KEY = "autosketch.drawing.v1";
 const HISTORY_KEY = "autosketch.history.v1";
-const MAX_UNDO = 100; // undo steps kept (and saved for a reload); the oldest go first
+const MAX_UNDO = 100; // undo steps kept; the oldest go first
+// Characters of undo history saved for a reload: with the drawing (at most the server's 2 MB
+// body), well inside the ~5 million characters a browser's localStorage holds for a site.
+const HISTORY_CHARS = 2_000_000;
 const MIN_STEP = 1.5; // user units between recorded pointer samples (fewer, cleaner points)
 const $ = (id) => document.getElementById(id);
 const surface = $("surface"), drawingLayer = $("drawing"), pendingLayer = $("pending"), regionBox = $("region");
@@ -41,20 +44,25 @@ function save() {
   localStorage.setItem(STORE_KEY, JSON.stringify({ doc, prompt: $("prompt").value, seed }));
 }
 
-// The undo and redo stacks, beside the drawing; past the browser's quota (a few MB: a loaded
-// file is in every step) the oldest steps are dropped until they fit.
+// The undo and redo stacks, beside the drawing: the steps nearest the present that fit in
+// HISTORY_CHARS (a loaded file is in every step), so a reload keeps the recent history and
+// the drawing itself always has room.
 function saveHistory() {
-  for (;;) {
-    try {
-      localStorage.setItem(HISTORY_KEY, JSON.stringify({ undo: undoStack, redo: redoStack }));
-      return;
-    } catch (err) {
-      if (err.name !== "QuotaExceededError") throw err;
-      if (undoStack.length) undoStack.shift();
-      else if (redoStack.length) redoStack.shift();
-      else { localStorage.removeItem(HISTORY_KEY); return; }
-    }
+  const undo = newest(undoStack, HISTORY_CHARS);
+  const redo = newest(redoStack, HISTORY_CHARS - undo.reduce((n, step) => n + step.length, 0));
+  try {
+    localStorage.setItem(HISTORY_KEY, JSON.stringify({ undo, redo }));
+  } catch (err) {
+    if (err.name !== "QuotaExceededError") throw err;
+    localStorage.removeItem(HISTORY_KEY); // the browser's store is full: the drawing comes first
   }
+}
+
+// The last steps of `stack` (the nearest to the present) whose characters fit in `budget`.
+function newest(stack, budget) {
+  let start = stack.length;
+  while (start > 0 && stack[start - 1].length <= budget) budget -= stack[--start].length;
+  return stack.slice(start);
 }
 
 function render() {
