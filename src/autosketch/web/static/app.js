@@ -1,10 +1,15 @@
-// AutoSketch's drawing page: capture strokes, keep the drawing (undo, redo, localStorage),
+// AutoSketch's drawing page: capture strokes, keep the drawing and its undo history (localStorage),
 // send it as SVG text to the job API and show the new strokes as they arrive (SSE).
 // All geometry and validation happen in Python; this file only records and displays.
 "use strict";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 const STORE_KEY = "autosketch.drawing.v1";
+const HISTORY_KEY = "autosketch.history.v1";
+const MAX_UNDO = 100; // undo steps kept; the oldest go first
+// Characters of undo history saved for a reload: with the drawing (at most the server's 2 MB
+// body), well inside the ~5 million characters a browser's localStorage holds for a site.
+const HISTORY_CHARS = 2_000_000;
 const MIN_STEP = 1.5; // user units between recorded pointer samples (fewer, cleaner points)
 const $ = (id) => document.getElementById(id);
 const surface = $("surface"), drawingLayer = $("drawing"), pendingLayer = $("pending"), regionBox = $("region");
@@ -39,6 +44,27 @@ function save() {
   localStorage.setItem(STORE_KEY, JSON.stringify({ doc, prompt: $("prompt").value, seed }));
 }
 
+// The undo and redo stacks, beside the drawing: the steps nearest the present that fit in
+// HISTORY_CHARS (a loaded file is in every step), so a reload keeps the recent history and
+// the drawing itself always has room.
+function saveHistory() {
+  const undo = newest(undoStack, HISTORY_CHARS);
+  const redo = newest(redoStack, HISTORY_CHARS - undo.reduce((n, step) => n + step.length, 0));
+  try {
+    localStorage.setItem(HISTORY_KEY, JSON.stringify({ undo, redo }));
+  } catch (err) {
+    if (err.name !== "QuotaExceededError") throw err;
+    localStorage.removeItem(HISTORY_KEY); // the browser's store is full: the drawing comes first
+  }
+}
+
+// The last steps of `stack` (the nearest to the present) whose characters fit in `budget`.
+function newest(stack, budget) {
+  let start = stack.length;
+  while (start > 0 && stack[start - 1].length <= budget) budget -= stack[--start].length;
+  return stack.slice(start);
+}
+
 function render() {
   const [x, y, w, h] = doc.viewBox;
   surface.setAttribute("viewBox", `${x} ${y} ${w} ${h}`);
@@ -50,13 +76,15 @@ function render() {
     copy.dataset.item = index;
     return copy;
   }));
+  save();
+  saveHistory();
   $("undo").disabled = !undoStack.length;
   $("redo").disabled = !redoStack.length;
-  save();
 }
 
 function change(update) {
   undoStack.push(JSON.stringify(doc));
+  if (undoStack.length > MAX_UNDO) undoStack.shift();
   redoStack = [];
   update();
   render();
@@ -272,15 +300,22 @@ function clearResult() {
   pendingLayer.dataset.frames = 0;
 }
 
+// After Accept or Reject the completion is over: its region box goes, and the pen is back.
+function settle() {
+  clearResult();
+  setRegion(null);
+  setTool("pen");
+}
+
 function accept() {
   if (!result) return;
   const group = result.group;
-  clearResult();
+  settle();
   if (group) change(() => doc.items.push({ type: "generated", markup: group }));
   say("Accepted: keep drawing, or complete again.");
 }
 
-function reject() { clearResult(); say("Rejected."); }
+function reject() { settle(); say("Rejected."); }
 function another() { seed += 1; clearResult(); complete(); }
 async function cancel() { if (job) await fetch(`/api/jobs/${job.id}`, { method: "DELETE" }); }
 
@@ -375,5 +410,10 @@ document.addEventListener("keydown", (e) => {
       seed = saved.seed || 0;
     }
   } catch (err) { localStorage.removeItem(STORE_KEY); }
+  try {
+    const history = JSON.parse(localStorage.getItem(HISTORY_KEY) || "null");
+    const steps = (stack) => Array.isArray(stack) && stack.every((step) => typeof step === "string");
+    if (history && steps(history.undo) && steps(history.redo)) { undoStack = history.undo; redoStack = history.redo; }
+  } catch (err) { localStorage.removeItem(HISTORY_KEY); }
   render();
 })();
