@@ -111,6 +111,14 @@ def test_a_crown_sits_on_the_trunk_inside_its_box():
     assert crown[:, 1].mean() < 170 and abs(crown[:, 0].mean() - 128) < 10  # above the trunk, over it
 
 
+def test_a_tail_curls_out_from_the_rear_the_end_away_from_the_head():
+    body = [[40, 130], [40, 60], [90, 60], [100, 100], [210, 100], [210, 160], [40, 160], [40, 130]]
+    _, (plan, drawn) = _shapes([body], "give the dog a tail")
+    ((tail,),) = [p.strokes for p in drawn]
+    assert tail[0, 0] >= 205 and tail[-1, 0] > 230  # fixed to the right end, out from it
+    assert tail[-1, 1] < tail[0, 1] and 100 <= tail[0, 1] <= 130  # from its back, up
+
+
 def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     head = [[150, 20], [210, 20], [210, 70], [150, 70], [150, 20]]
     _, (plan, drawn) = _shapes([head], "draw the cat's body and four legs")
@@ -123,7 +131,9 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
 
 @pytest.mark.parametrize("prompt, shape", [("give the face a smiling mouth", "mouth"), ("add a roof", "roof"),
                                            ("add a door", "door"), ("add two eyes", "eyes"),
-                                           ("add the ears", "ears"), ("add the antennae", "antennae")])  # fmt: skip
+                                           ("add the ears", "ears"), ("add the antennae", "antennae"),
+                                           ("add a tail", "tail"), ("add a nose", "nose"),
+                                           ("add the whiskers", "whiskers")])  # fmt: skip
 def test_every_shape_draws_inside_its_box(prompt, shape):
     face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                             140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip

@@ -25,7 +25,10 @@ plan never enter the guide.
 - ``mouth``: a smile in B's lower third; ``eyes``: two dots in B's upper half;
   ``ears``: two triangles on the top outline; ``roof``: a triangle over B's top;
   ``hands``: a clock's two hands from B's centre; ``door``: an open rectangle standing
-  on the ground under B's middle; ``antennae``: two feelers from the top of the middle.
+  on the ground under B's middle; ``antennae``: two feelers from the top of the middle;
+  ``tail``: a curl out from the rear (the end whose top is lower: a head is the higher
+  end), up from a sixth below its back; ``nose``: a hooked tick in B's middle;
+  ``whiskers``: three a side below it.
 
 Every length is a share of B or a number of line widths (``line_width``); the shapes are
 sampled every ``SAMPLE_WIDTHS`` line widths. Stage 1 then fits the user's strokes to
@@ -362,6 +365,47 @@ def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [_line((cx, top), (cx + s * reach / 2, bend), (cx + s * reach, tip)) for s in (-1, 1)]
 
 
+def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    sign = _tail_sign(o, item)
+    # Fixed to the rear a sixth of B below its top there (a back, not a belly).
+    rear = (b.x1 if sign > 0 else b.x0) - sign * b.width / 8
+    base_y = o.highest_at(rear) + b.height / 6
+    base_x = o.side_at(base_y, sign)
+    reach, rise = b.width / 3, b.height / 3
+    t = np.linspace(0.0, 1.0, max(int(np.ceil(np.hypot(reach, rise) / o.step)), 8) + 1)[:, None]
+    # A quadratic curve out from the rear, then up: (1 - t)² base + 2 t (1 - t) out + t² tip.
+    base, out, tip = (np.array(p) for p in ((base_x, base_y), (base_x + sign * reach, base_y),
+                                            (base_x + sign * reach, base_y - rise)))  # fmt: skip
+    return [(1 - t) ** 2 * base + 2 * t * (1 - t) * out + t**2 * tip]
+
+
+def _tail_sign(o: Outline, item: PlanItem) -> int:
+    """The rear's side: the one the prompt names, else the end whose top is lower (the head
+    is the higher end of a body seen from the side)."""
+    side = item.what.split()[0]
+    if side in ("left", "right"):
+        return 1 if side == "right" else -1
+    b = o.box
+    quarter = b.width / 4
+    left = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
+    right = np.mean([o.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
+    return 1 if right >= left else -1
+
+
+def _nose(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.5
+    return [_line((cx, y), (cx - b.width / 20, y + b.height / 10), (cx, y + b.height / 10))]
+
+
+def _whiskers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.62
+    return [_line((cx + s * b.width / 8, y + k * b.height / 30), (cx + s * b.width * 0.45, y + k * b.height / 12))
+            for s in (-1, 1) for k in (-1, 0, 1)]  # fmt: skip
+
+
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
@@ -375,6 +419,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "hands": (_hands, frozenset({IN})),
     "door": (_door, frozenset({IN})),
     "antennae": (_antennae, frozenset({ON})),
+    "tail": (_tail, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "nose": (_nose, frozenset({IN})),
+    "whiskers": (_whiskers, frozenset({IN})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
@@ -411,8 +458,8 @@ def count_of(item: PlanItem, box: Box) -> int:
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
     """The plan's parts that have a shape (``shape_of``), drawn on the outline of ``ink``
     ((H, W) bool: the drawing with any sibling already drawn for it) and cut to each
-    item's box. A part waits for the fitted doodle when the plan adds a part without a
-    shape that goes the same way (legs under a body still to draw).
+    item's box. A part on the outline waits for the fitted doodle when the plan adds a
+    part without a shape that would change the outline (legs under a body still to draw).
 
     Returns:
         the plan with those items' ``source`` saying so, and the parts drawn.
@@ -421,17 +468,19 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     if box is None:
         return plan, []
     pending = [i for i in plan.items if i.source == "plan" or i.source == "region"]
-    # Parts inside the whole (a mouth, a door) attach to nothing a doodle would add.
-    shapeless = {i.place for i in pending if i.kind == PART and shape_of(i) is None and i.place != IN}
+    # A shape on the outline waits while a part without one would change that outline (legs
+    # and a tail for a body still to draw); parts inside it (a mouth, a door) never wait.
+    reshaped = any(i.kind == PART and shape_of(i) is None and i.place != IN for i in pending)
     outline = Outline(np.asarray(ink, dtype=bool), box, float(line_width))
     drawn: list[Shaped] = []
     items = []
     for item in plan.items:
         shape = shape_of(item) if item in pending else None
-        if shape is None or item.place in shapeless:
+        if shape is None or (reshaped and item.place != IN):
             items.append(item)
             continue
-        strokes = _cut(SHAPES[shape][0](outline, count_of(item, box), item), item.box, ink.shape)
+        laid = SHAPES[shape][0](outline, count_of(item, box), item)
+        strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
             items.append(item)
             continue
@@ -439,6 +488,15 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         items.append(item)
         drawn.append(Shaped(item, shape, tuple(strokes)))
     return replace(plan, items=tuple(items)), drawn
+
+
+def _dense(stroke: np.ndarray, step: float) -> np.ndarray:
+    """The polyline (P, 2) with points added along each segment, at most ``step`` apart."""
+    pieces = [stroke[:1]]
+    for a, z in zip(stroke[:-1], stroke[1:], strict=True):
+        count = max(int(np.ceil(np.hypot(*(z - a)) / step)), 1)
+        pieces.append(a + (z - a) * np.arange(1, count + 1)[:, None] / count)
+    return np.concatenate(pieces)
 
 
 def _cut(strokes: list[np.ndarray], box, size: tuple[int, ...]) -> list[np.ndarray]:
