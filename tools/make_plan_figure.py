@@ -20,7 +20,7 @@ from autosketch.raster.preview import render_sketch
 from autosketch.svg.parse import read_svg
 
 PANEL = 256  # pixels a panel, the default preset's canvas
-CASES = "qd_cat,qd_house,qd_butterfly,om_umbrella,om_cup"
+CASES = "om_car,om_giraffe,om_cup,om_umbrella,qd_butterfly"
 BOX_COLOUR, NEW_COLOUR = (31, 111, 235), (230, 0, 0)
 CAPTION = 18  # pixels above each row for the prompt
 

@@ -57,10 +57,11 @@ ARCH_CLEARANCE_WIDTHS = 2.0
 # A leafy crown spans half again the larger side of the trunk and branches that hold it:
 # drawn trees carry a crown wider than the trunk is tall.
 CROWN_SPAN = 1.5
-# A circle of the drawing is a drawn wheel when at least this share of its rim is ink:
-# a hand-drawn ring closes roughly and wobbles off a true circle over the rest, and a
-# wheel arch, half a ring, is no wheel.
-RIM_SHARE = 0.7
+# A circle of the drawing is a drawn wheel when at least this share of its rim, and of
+# each quarter of it, is ink: a hand-drawn ring closes roughly and wobbles off a true
+# circle over the rest; a wheel arch (the upper half of a ring) or a corner that a circle
+# touches on two sides is no wheel.
+RIM_SHARE = 0.5
 # The circles of the Hough transform looked at for a drawn wheel, most ink first.
 CIRCLES_SEEN = 20
 # A drawn wheel's rim is looked for in this many directions round its Hough circle, out
@@ -198,7 +199,7 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
     """The wheels drawn already: (x, y, radius) of each circle centred in B's lower half
-    whose rim is at least ``RIM_SHARE`` ink (a circular Hough transform of the ink's centre
+    whose rim, and each quarter of it (``_all_round``), is at least ``RIM_SHARE`` ink (a circular Hough transform of the ink's centre
     lines, a pixel either side), the longest rim first (a small circle round a junction
     of strokes is mostly ink too, but short)."""
     from skimage.morphology import skeletonize
@@ -212,8 +213,18 @@ def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
     found = hough_circle_peaks(votes, radii, min_xdistance=int(smallest), min_ydistance=int(smallest),
                                threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN)  # fmt: skip
     circles = [(float(v) * float(r), float(x), float(y), float(r)) for v, x, y, r in zip(*found, strict=True)
-               if y > (b.y0 + b.y1) / 2]  # fmt: skip
+               if y > (b.y0 + b.y1) / 2 and _all_round(lines, x, y, r) >= RIM_SHARE]  # fmt: skip
     return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)]
+
+
+def _all_round(lines: np.ndarray, x: float, y: float, r: float) -> float:
+    """The least share of ink over the four quarters of the circle (x, y, r): a wheel's rim
+    goes all round its hub; a wheel arch (its upper half) or a corner a circle touches on
+    two sides does not."""
+    t = np.linspace(0.0, 2 * np.pi, 4 * RIM_BINS, endpoint=False)
+    xs = np.clip((x + r * np.cos(t)).astype(int), 0, lines.shape[1] - 1)
+    ys = np.clip((y + r * np.sin(t)).astype(int), 0, lines.shape[0] - 1)
+    return float(lines[ys, xs].reshape(4, RIM_BINS).mean(axis=1).min())
 
 
 def _rim_radius(ink: np.ndarray, x: float, y: float, r: float) -> float:
