@@ -14,7 +14,7 @@ import numpy as np
 import torch
 
 from autosketch import __version__
-from autosketch.adjust.api import is_adjustable
+from autosketch.adjust.api import is_adjustable, with_unclipped_input
 from autosketch.adjust.consolidate import consolidate_sketch
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.candidates import CandidateScore, ranked, score_candidate
@@ -218,20 +218,6 @@ def _input_style(sketch: Sketch, canvas: CanvasTransform) -> dict[str, Any]:
         "opacity": float(np.median([s.opacity for s in strokes])),
         "color": tuple(float(c) for c in np.median(np.array([s.color for s in strokes]), axis=0)),
     }
-
-
-def _with_unclipped_input(completed: Sketch, document: Sketch) -> Sketch:
-    """``completed`` with the document's own strokes in place of their clipped working copies.
-
-    The strokes adjustment may change (``is_adjustable``) are the completion's; every
-    other stroke is the document's, in its order, exactly as read.
-    """
-    if len(completed.strokes) >= len(document.strokes) and all(
-        a is b for a, b in zip(document.strokes, completed.strokes)
-    ):
-        return completed
-    kept = [s for s in document.strokes if not is_adjustable(s)]
-    return completed.with_strokes(kept + [s for s in completed.strokes if is_adjustable(s)])
 
 
 class SketchPipeline:
@@ -495,12 +481,10 @@ class SketchPipeline:
             ] if scores else None,
         )  # fmt: skip
         alternatives = tuple(
-            Candidate(
-                _with_unclipped_input(styled[k].sketch, document), candidate_seed(config.seed, k), rank, scores[k]
-            )
+            Candidate(with_unclipped_input(styled[k].sketch, document), candidate_seed(config.seed, k), rank, scores[k])
             for rank, k in enumerate(order[1:], 2)
         )
-        return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report, alternatives)
+        return CompletionResult(with_unclipped_input(completed, document), guide_result.image, report, alternatives)
 
     def _style_stage(self, completed: Sketch, prompt: str, emit: Callable[[ProgressEvent], None], number: int,
                      count: int, blank: StyleSpec | None = None) -> _Styled:  # fmt: skip

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from autosketch.adjust.api import MAX_WIDTH_FRACTION, with_unclipped_input
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.critic.registry import choose_critic
 from autosketch.errors import InputError
@@ -71,15 +72,16 @@ def restyle(
     # The generated strokes become new ones again (the loop adjusts only strokes not in the
     # document), and the document loses their old group: the restyled group replaces it.
     document = sketch.source and without_generated_groups(sketch.source)
+    _check_widths(sketch)
     loose = tuple(s.replace(element_index=None) for s in sketch.generated_strokes)
-    result = adjust_style(
-        Sketch(sketch.viewbox, sketch.input_strokes + loose, sketch.fills, document),
-        choice.critic,
-        prompt,
-        config,
-        fallback=choice.fallback,
-    )
-    out = result.sketch
+    whole = Sketch(sketch.viewbox, sketch.input_strokes + loose, sketch.fills, document)
+    # Stage 2 works on what is on the canvas, as complete's does: a stroke reaching far
+    # beyond it costs the loop what its visible part costs; the user's strokes come back whole.
+    working = whole.on_canvas()
+    if not working.input_strokes:
+        raise InputError("none of your strokes lies on the canvas (the viewBox) to take the style from")
+    result = adjust_style(working, choice.critic, prompt, config, fallback=choice.fallback)
+    out = with_unclipped_input(result.sketch, whole)
     restyled = out.generated_strokes
     report = {
         "critic": choice.note,
@@ -92,6 +94,22 @@ def restyle(
         "seconds": round(time.perf_counter() - started, 3),
     }
     return Restyled(out, report)
+
+
+def _check_widths(sketch: Sketch) -> None:
+    """Refuse a generated stroke wider than adjustment code may make one (``MAX_WIDTH_FRACTION``).
+
+    Restyling hands the generated strokes to stage 2 as its own; one wider than that bound
+    (a ``scale(1e6)`` on an edited group) is no stroke stage 2 could have drawn, and every
+    measure of how near strokes are grows with the square of such a width.
+    """
+    widest = max(s.width for s in sketch.generated_strokes)
+    limit = MAX_WIDTH_FRACTION * sketch.viewbox.diagonal
+    if widest > limit:
+        raise InputError(
+            f"a generated stroke is {widest:.6g} user units wide, more than {MAX_WIDTH_FRACTION:g} of the canvas "
+            f"diagonal ({limit:.6g}); undo that edit of the generated group, or complete the sketch again"
+        )
 
 
 def _median_width(strokes) -> float:

@@ -244,27 +244,14 @@ class Sketch:
         return self.with_strokes(self.strokes + new)
 
     def on_canvas(self) -> Sketch:
-        """A copy whose strokes are clipped to what can put ink on the canvas.
+        """A copy whose strokes are clipped to what can put ink on the canvas (``canvas_runs``).
 
-        Each stroke keeps the parts of its centre line within its own width of the
-        viewBox (its ink and round caps reach half that), found to within one pixel of
-        the largest render; a stroke cut by the boundary becomes several strokes with
-        its attributes, and one wholly off the canvas is gone. Geometry far beyond the
-        canvas (a line to 1e7 on a 100-unit canvas) then costs the samplers and
-        rasterizers nothing. The document (``source``) is unchanged.
+        A stroke cut by the boundary becomes several strokes with its attributes, and one
+        wholly off the canvas is gone. Geometry far beyond the canvas (a line to 1e7 on a
+        100-unit canvas) then costs the samplers and rasterizers nothing. The document
+        (``source``) is unchanged.
         """
-        v = self.viewbox
-        pixel = max(v.width, v.height) / MAX_RENDER_SIZE
-        clipped: list[Stroke] = []
-        for stroke in self.strokes:
-            box = (v.x - stroke.width, v.y - stroke.width, v.x + v.width + stroke.width, v.y + v.height + stroke.width)
-            hull = stroke.segments.reshape(-1, 2)  # a cubic lies within its control points' hull
-            if _within((*hull.min(axis=0), *hull.max(axis=0)), box):
-                clipped.append(stroke)
-                continue
-            tolerance = max(stroke.width, pixel)
-            clipped.extend(stroke.replace(segments=run) for run in clip_chain(stroke.segments, box, tolerance))
-        return self.with_strokes(clipped)
+        return self.with_strokes([run for stroke in self.strokes for run in canvas_runs(stroke, self.viewbox)])
 
     def bbox(self) -> tuple[float, float, float, float] | None:
         """Bounds of all stroke centre lines, or None without strokes."""
@@ -277,6 +264,23 @@ class Sketch:
             float(boxes[:, 2].max()),
             float(boxes[:, 3].max()),
         )
+
+
+def canvas_runs(stroke: Stroke, viewbox: ViewBox) -> list[Stroke]:
+    """The parts of ``stroke`` that can put ink on ``viewbox``, each a stroke with its attributes.
+
+    The parts of its centre line within its own width of the viewBox (its ink and round caps
+    reach half that), found to within one pixel of the largest render: ``[stroke]`` itself
+    when it lies wholly inside, ``[]`` when wholly off the canvas. Every sampler's work then
+    grows with the canvas, never with how far a stroke reaches (see ``Sketch.on_canvas``).
+    """
+    v = viewbox
+    box = (v.x - stroke.width, v.y - stroke.width, v.x + v.width + stroke.width, v.y + v.height + stroke.width)
+    hull = stroke.segments.reshape(-1, 2)  # a cubic lies within its control points' hull
+    if _within((*hull.min(axis=0), *hull.max(axis=0)), box):
+        return [stroke]
+    tolerance = max(stroke.width, max(v.width, v.height) / MAX_RENDER_SIZE)
+    return [stroke.replace(segments=run) for run in clip_chain(stroke.segments, box, tolerance)]
 
 
 def _within(inner: tuple[float, float, float, float], outer: tuple[float, float, float, float]) -> bool:

@@ -67,6 +67,7 @@ from autosketch.adjust.payload import (
     is_adjustable,
     plain_data,
     sketch_payload,
+    with_unclipped_input,
 )
 from autosketch.adjust.skeleton import API_REFERENCE, SKELETON
 from autosketch.adjust.strokes import INPUT_READ_ONLY, InputStroke, NewStroke
@@ -350,4 +351,5 @@ __all__ = [
     "is_adjustable",
     "plain_data",
     "sketch_payload",
+    "with_unclipped_input",
 ]

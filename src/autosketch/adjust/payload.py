@@ -57,6 +57,20 @@ def is_adjustable(stroke: Stroke) -> bool:
     return stroke.origin == "generated" and stroke.element_index is None
 
 
+def with_unclipped_input(completed: Sketch, document: Sketch) -> Sketch:
+    """``completed`` with the document's own strokes in place of their clipped working copies.
+
+    The strokes adjustment may change (``is_adjustable``) are the completion's; every
+    other stroke is the document's, in its order, exactly as read.
+    """
+    if len(completed.strokes) >= len(document.strokes) and all(
+        a is b for a, b in zip(document.strokes, completed.strokes)
+    ):
+        return completed
+    kept = [s for s in document.strokes if not is_adjustable(s)]
+    return completed.with_strokes(kept + [s for s in completed.strokes if is_adjustable(s)])
+
+
 def _stroke_dict(stroke: Stroke) -> dict[str, Any]:
     return {
         "segments": stroke.segments.tolist(),

@@ -55,13 +55,13 @@ def style(
 
     if which is not None and which not in STYLE_SETS:
         raise InputError(f"unknown --which {which!r}; choose {', '.join(STYLE_SETS)}")
-    sketch = read_svg(svg)
+    sketch = read_svg(svg).on_canvas()  # what complete measures: the strokes' parts on the canvas
     sets = {"input": sketch.input_strokes, "generated": sketch.generated_strokes, "all": sketch.strokes}
     names = [which] if which is not None else ["input", "generated"] if sketch.generated_strokes else ["input"]
     profiles = {}
     for name in names:
         if not sets[name]:
-            raise InputError(f"{svg} has no {name} strokes to measure")
+            raise InputError(f"{svg} has no {name} strokes on its canvas to measure")
         profiles[name] = StyleProfile.measure(sets[name], sketch.viewbox)
     summaries = {name: profile.summary() for name, profile in profiles.items()}
     differences = compare_profiles(profiles["input"], profiles["generated"]) if len(profiles) == 2 else []

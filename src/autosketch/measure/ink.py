@@ -24,7 +24,7 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from autosketch.geometry.bezier import bernstein, circular_arcs, cubic_lengths, rotated
-from autosketch.sketch import Sketch, Stroke
+from autosketch.sketch import Sketch, Stroke, canvas_runs
 
 # Ink is sampled every INK_STEP_FRAC * diagonal along each stroke (the reference's step).
 INK_STEP_FRAC = 0.004
@@ -119,6 +119,9 @@ def ink_strokes(sketch: Sketch) -> list[Stroke]:
       points in the viewport, where svgelements puts the viewBox's origin at (0, 0),
       so two sketches whose viewBoxes start at different places (a bench case's partial
       and its variants) are compared on their canvases.
+    - Only what can put ink on the canvas is sampled (``autosketch.sketch.canvas_runs``): an element
+      reaching far beyond it (a line to 1e7 on a 256-unit canvas) costs what its part
+      on the canvas costs, and one wholly off the canvas is no stroke.
 
     Strokes that are in no document yet (``element_index`` None) are each their own.
     The order is the document's; strokes and fills without an element come last.
@@ -126,19 +129,8 @@ def ink_strokes(sketch: Sketch) -> list[Stroke]:
     Returns:
         The strokes of positive length, in canvas coordinates.
     """
-    groups: list[list[Stroke]] = []
-    for stroke in sketch.strokes:
-        index = stroke.element_index
-        if groups and index is not None and groups[-1][0].element_index == index:
-            groups[-1].append(stroke)
-        else:
-            groups.append([stroke])
-    merged = [
-        group[0] if len(group) == 1 else group[0].replace(segments=np.concatenate([s.segments for s in group]))
-        for group in groups
-    ]
     stroked = {stroke.element_index for stroke in sketch.strokes if stroke.element_index is not None}
-    merged += [
+    outlines = [
         Stroke(
             np.concatenate(fill.subpaths),
             width=FILL_INK_WIDTH,
@@ -148,6 +140,20 @@ def ink_strokes(sketch: Sketch) -> list[Stroke]:
         )
         for fill in sketch.fills
         if fill.element_index not in stroked
+    ]
+    groups: list[list[Stroke]] = []
+    for stroke in [*sketch.strokes, *outlines]:
+        runs = canvas_runs(stroke, sketch.viewbox)
+        if not runs:
+            continue
+        index = stroke.element_index
+        if groups and index is not None and groups[-1][0].element_index == index:
+            groups[-1].extend(runs)
+        else:
+            groups.append(runs)
+    merged = [
+        group[0] if len(group) == 1 else group[0].replace(segments=np.concatenate([s.segments for s in group]))
+        for group in groups
     ]
     merged.sort(key=lambda stroke: (stroke.element_index is None, stroke.element_index or 0))  # stable
     origin = np.array([sketch.viewbox.x, sketch.viewbox.y])
