@@ -3,13 +3,20 @@ give a result or one clear line, bounded in time and memory, and leave nothing b
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from autosketch.adjust.jails import JAIL_PREFIX
 from autosketch.cli import EXIT_USER_ERROR, app
 from autosketch.errors import InputError
 from autosketch.measure import ink_strokes
@@ -91,3 +98,109 @@ def test_restyle_refuses_a_generated_stroke_wider_than_stage_2_may_draw(tmp_path
         restyle(source)
     line = _one_error(runner.invoke(app, ["restyle", str(source), "-o", str(tmp_path / "out.svg")]))
     assert "generated stroke" in line and not (tmp_path / "out.svg").exists()
+
+
+# --- 3 and 17: SIGTERM leaves no worker, sandbox child or jail behind -------------------------
+
+# How long a process may take to start, import the package and reach the state waited for
+# (a loaded 2-core machine).
+START_S = 60.0
+# The check of issue 31: nothing of the killed command's group is alive this long after.
+GONE_WITHIN_S = 5.0
+
+
+def _group(pgid: int) -> list[int]:
+    """The pids of the live (not zombie) processes in group ``pgid`` (from /proc)."""
+    members = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except (FileNotFoundError, ProcessLookupError):
+            continue
+        if int(fields[2]) == pgid and fields[0] != "Z":
+            members.append(int(stat.parent.name))
+    return members
+
+
+def _wait_for(condition, what: str, within: float = START_S) -> None:
+    deadline = time.monotonic() + within
+    while not condition():
+        assert time.monotonic() < deadline, what
+        time.sleep(0.05)
+
+
+linux_only = pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc")
+
+
+@linux_only
+@pytest.mark.slow
+def test_sigterm_to_a_batch_leaves_no_process_of_its_group(tmp_path):
+    rows = [
+        {"id": f"row-{k}", "svg": str(EXAMPLE), "prompt": "a tree", "options": {"preset": "fast"}} for k in range(4)
+    ]
+    manifest = tmp_path / "rows.jsonl"
+    manifest.write_text("".join(json.dumps(row) + "\n" for row in rows))
+    command = [sys.executable, "-m", "autosketch", "batch", str(manifest), "--out", str(tmp_path / "out"), "-j", "2"]
+    batch = subprocess.Popen(command, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        # The driver, the resource tracker and both workers.
+        _wait_for(lambda: len(_group(batch.pid)) >= 4, "the batch never started its workers")
+        batch.terminate()
+        batch.wait(START_S)
+        _wait_for(lambda: not _group(batch.pid), "a process of the batch outlived it", GONE_WITHIN_S)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(batch.pid, signal.SIGKILL)
+
+
+# A completion whose stage-2 program never ends (its sandbox runs for minutes): the host
+# is killed meanwhile. Stage 2 runs in a thread of the pipeline's, not the main thread.
+STALLED_STAGE_2 = """
+import sys
+from autosketch import complete
+from autosketch.critic.analytic import AnalyticCritic
+from autosketch.critic.base import Difference
+
+AnalyticCritic.find_differences = lambda self, request: [Difference("width", "new strokes are thicker")]
+AnalyticCritic.write_adjustment = lambda self, request, differences: (
+    "def adjust_sketch(sketch):\\n    while True:\\n        pass\\n"
+)
+complete(sys.argv[1], "a tree", preset="fast", iterations=2)
+"""
+
+
+@linux_only
+@pytest.mark.slow
+def test_sigterm_during_stage_2_removes_its_jail_and_stops_its_sandbox(tmp_path):
+    script = tmp_path / "host.py"
+    script.write_text(STALLED_STAGE_2)
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = {**os.environ, "TMPDIR": str(temp)}
+    host = subprocess.Popen(
+        [sys.executable, str(script), str(EXAMPLE)], env=env, start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGTERM, signal.SIG_DFL),
+    )  # fmt: skip
+    jails = lambda: [p for p in temp.iterdir() if p.name.startswith(JAIL_PREFIX)]  # noqa: E731
+    sandbox: list[int] = []
+    try:
+        _wait_for(lambda: bool(jails() and _children(host.pid)), "the host never started its sandbox")
+        sandbox = _children(host.pid)
+        host.terminate()
+        assert host.wait(START_S) == -signal.SIGTERM
+        assert jails() == []
+        _wait_for(lambda: not any(_group(pid) for pid in sandbox), "the sandbox child outlived its host", GONE_WITHIN_S)
+    finally:
+        for pid in [host.pid, *sandbox]:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(pid, signal.SIGKILL)
+
+
+def _children(pid: int) -> list[int]:
+    """The pids of ``pid``'s child processes (from /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        with contextlib.suppress(FileNotFoundError, ProcessLookupError):
+            if int(stat.read_text().rsplit(")", 1)[1].split()[1]) == pid:
+                found.append(int(stat.parent.name))
+    return found

@@ -14,6 +14,7 @@ import numpy as np
 import torch
 
 from autosketch import __version__
+from autosketch.adjust import jails
 from autosketch.adjust.api import is_adjustable, with_unclipped_input
 from autosketch.adjust.consolidate import consolidate_sketch
 from autosketch.adjust.loop import Stage2Config, adjust_style
@@ -417,8 +418,9 @@ class SketchPipeline:
             on_event=forward,
         )
         # Stage 2 of each candidate in a thread of its own: most of a round is spent waiting
-        # on its sandbox process (or a VLM's answer), so candidates overlap those waits.
-        with ThreadPoolExecutor(max_workers=len(runs)) as pool:
+        # on its sandbox process (or a VLM's answer), so candidates overlap those waits. Only
+        # this (the calling) thread can catch SIGTERM, so it stops their sandboxes then.
+        with jails.cleanup_on_signals(), ThreadPoolExecutor(max_workers=len(runs)) as pool:
             styled = list(
                 pool.map(
                     lambda k: self._style_stage(

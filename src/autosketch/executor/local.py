@@ -4,15 +4,21 @@ At most ``jobs`` tasks run at once, and as many more wait in the pool's queue, s
 long run keeps little in memory and a stop cancels little. A worker that dies breaks
 the pool and fails every task in it: each of those is started again alone in a fresh
 worker (``RETRIES`` times), so only a task that kills its worker itself becomes ``Lost``.
-Workers start with ``OMP_NUM_THREADS`` set to their threads, as Ray's tasks do.
+Workers start with ``OMP_NUM_THREADS`` set to their threads, as Ray's tasks do, and
+never outlive the driver: on Linux each asks the kernel for SIGTERM when the driver dies
+(``die_with_parent``), however it dies (SIGTERM, SIGKILL, a crash), so a worker is never
+left blocked on a pipe nobody reads; SIGTERM lets a worker stop its stage-2 sandbox too.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as futures
 import contextlib
+import ctypes
 import multiprocessing
 import os
+import signal
+import sys
 from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
@@ -24,6 +30,8 @@ from autosketch.executor.base import RETRIES, Lost, WorkerSetup
 QUEUED_PER_JOB = 2
 # The variable OpenMP, and OpenBLAS when its own is unset, take their thread count from.
 THREADS_VARIABLE = "OMP_NUM_THREADS"
+# prctl(2) option: the signal this process gets when its parent exits (linux/prctl.h).
+PR_SET_PDEATHSIG = 1
 
 
 def default_threads(jobs: int) -> int:
@@ -54,9 +62,10 @@ class LocalExecutor:
                     yield index, self._alone(fn, payloads[index], setup)
 
     def _pool(self, workers: int, setup: WorkerSetup | None) -> futures.ProcessPoolExecutor:
-        initializer, initargs = (setup.function, setup.args) if setup is not None else (None, ())
         context = multiprocessing.get_context("spawn")
-        return futures.ProcessPoolExecutor(workers, mp_context=context, initializer=initializer, initargs=initargs)
+        return futures.ProcessPoolExecutor(
+            workers, mp_context=context, initializer=_start_worker, initargs=(os.getpid(), setup)
+        )
 
     def _alone(self, fn: Callable[[Any], Any], payload: Any, setup: WorkerSetup | None) -> Any:
         """``fn(payload)`` in a fresh pool of one worker, up to ``RETRIES`` times while the worker dies."""
@@ -66,6 +75,28 @@ class LocalExecutor:
             if not isinstance(outcome, futures.process.BrokenProcessPool):
                 return outcome
         return Lost.of(outcome)
+
+
+def _start_worker(driver: int, setup: WorkerSetup | None) -> None:
+    """A worker's first act: end with the ``driver`` process, then run the caller's set-up."""
+    die_with_parent(driver)
+    if setup is not None:
+        setup.function(*setup.args)
+
+
+def die_with_parent(parent: int) -> None:
+    """Have this process get SIGTERM when its parent, ``parent``, exits (Linux; elsewhere nothing).
+
+    A parent already gone (this process was re-parented before the request) ends it now.
+    """
+    if not sys.platform.startswith("linux"):
+        return
+    libc = ctypes.CDLL(None, use_errno=True)
+    if libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0) != 0:
+        error = ctypes.get_errno()
+        raise OSError(error, f"prctl(PR_SET_PDEATHSIG): {os.strerror(error)}")
+    if os.getppid() != parent:
+        os.kill(os.getpid(), signal.SIGTERM)
 
 
 @contextlib.contextmanager
