@@ -76,7 +76,7 @@ def test_manifest_rows_say_in_one_line_why_they_cannot_run(tmp_path):
     assert problems[0] is None and rows[0].task is not None
     assert rows[0].task.options == {"seed": 3, "preset": "fast"}  # the row's options win over the defaults
     assert rows[0].task.svg == svg.read_bytes()  # the worker gets the text, not the path
-    assert problems[1].startswith("line 2: not a JSON object")
+    assert problems[1].startswith("line 2: the line is not readable JSON")
     assert "id 'ok' is also line 1's" in problems[2] and "id must be" in problems[3]
     assert "iterations" in problems[4] and "unknown guide 'nope'" in problems[5]
     assert "region must be a box" in problems[6] and "unknown key 'colour'" in problems[7]

@@ -99,7 +99,7 @@ def test_load_results_refuses_what_is_not_an_eval(tmp_path):
     for name, message in (
         ("missing.json", "no such file"),
         ("other.json", "not the results.json"),
-        ("broken.json", "not a readable"),
+        ("broken.json", "not readable JSON"),
     ):
         with pytest.raises(InputError, match=message):
             load_results(tmp_path / name)

@@ -16,9 +16,12 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from autosketch import complete
 from autosketch.adjust.jails import JAIL_PREFIX
+from autosketch.batch.manifest import read_manifest
 from autosketch.cli import EXIT_USER_ERROR, app
 from autosketch.errors import InputError
+from autosketch.eval.cases import load_case
 from autosketch.measure import ink_strokes
 from autosketch.restyle import restyle
 from autosketch.sketch import Stroke, canvas_runs
@@ -204,3 +207,42 @@ def _children(pid: int) -> list[int]:
             if int(stat.read_text().rsplit(")", 1)[1].split()[1]) == pid:
                 found.append(int(stat.parent.name))
     return found
+
+
+# --- 5: extreme but valid JSON is a recorded problem, never a crash ---------------------------
+
+EXTREME_ROWS = {
+    "a 5000-digit seed": '{"id": "big-seed", "svg": "house.svg", "prompt": "a tree", "options": {"seed": 1%s}}'
+    % ("0" * 4999),
+    "60000 brackets": "[" * 60000,
+    "a 400-digit region": '{"id": "far", "svg": "house.svg", "prompt": "a tree", "options": {"region": [0, 0, 1%s, 10]}}'
+    % ("0" * 399),
+}
+
+
+def test_extreme_manifest_rows_are_recorded_with_why_and_the_others_run(tmp_path):
+    (tmp_path / "house.svg").write_bytes(EXAMPLE.read_bytes())
+    good = json.dumps({"id": "good", "svg": "house.svg", "prompt": "a tree", "options": {"preset": "fast"}})
+    manifest = tmp_path / "rows.jsonl"
+    manifest.write_text("\n".join([*EXTREME_ROWS.values(), good]) + "\n")
+    rows = read_manifest(manifest)
+    problems = [row.problem for row in rows]
+    assert problems[-1] is None and all(problems[:-1]), problems
+    assert "integer" in problems[0] and "nested too deeply" in problems[1] and "region" in problems[2]
+    assert all(len(problem) < 300 for problem in problems[:-1])  # one readable line each
+
+
+def test_complete_with_an_int_region_past_float_is_a_user_error():
+    with pytest.raises(InputError, match="a region is x0,y0,x1,y1"):
+        complete(EXAMPLE, "a tree", region=(0, 0, 10**400, 10))
+    with pytest.raises(InputError, match="seed must be an integer"):
+        complete(EXAMPLE, "a tree", seed=10**5000)  # too long even to print
+
+
+def test_a_case_whose_meta_json_holds_a_huge_int_is_a_problem_not_an_abort(tmp_path):
+    case = tmp_path / "case"
+    case.mkdir()
+    (case / "partial.svg").write_bytes(EXAMPLE.read_bytes())
+    (case / "meta.json").write_text('{"prompt": "a tree", "n": 1%s}' % ("0" * 5000))
+    loaded = load_case(case)
+    assert loaded.problem is not None and "meta.json" in loaded.problem and "integer" in loaded.problem

@@ -53,6 +53,23 @@ class AdjustmentRejected(AdjustmentError):
     """Stage-2 adjustment code was refused before it ran (it failed validation)."""
 
 
+# Longest repr of a user's value quoted in an error message.
+MAX_SHOWN_VALUE_CHARS = 60
+
+
+def show(value: object) -> str:
+    """A short repr of a user's value for an error message (``MAX_SHOWN_VALUE_CHARS`` at most).
+
+    Never raises: an int past Python's digit limit (``10**5000``) refuses ``repr``, as may
+    any object; such a value is shown by its type.
+    """
+    try:
+        text = repr(value)
+    except Exception:  # noqa: BLE001 - huge ints refuse repr; any object may raise
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= MAX_SHOWN_VALUE_CHARS else text[: MAX_SHOWN_VALUE_CHARS - 3] + "..."
+
+
 def one_line(message: object) -> str:
     """``message`` as one line that is safe to print.
 

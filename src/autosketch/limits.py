@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import operator
 
-from autosketch.errors import InputError
+from autosketch.errors import InputError, show
 
 # Strokes optimised in stage 1: 8x the paper's 512. The rasterizer's work grows with the
 # ink, so 4096 strokes is already minutes per hundred steps on a CPU.
@@ -51,7 +51,7 @@ def check_range(name: str, value: object, low: int, high: int) -> int:
     try:
         number = operator.index(value)  # type: ignore[arg-type]
     except TypeError:
-        raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}") from None
+        raise InputError(f"{name} must be an integer in [{low}, {high}], got {show(value)}") from None
     if isinstance(value, bool) or not low <= number <= high:
-        raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
+        raise InputError(f"{name} must be an integer in [{low}, {high}], got {show(value)}")
     return number

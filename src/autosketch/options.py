@@ -17,7 +17,7 @@ from collections.abc import Collection, Mapping, Sequence
 from pathlib import Path
 from typing import Any, ClassVar, TypeVar
 
-from autosketch.errors import InputError
+from autosketch.errors import InputError, show
 
 C = TypeVar("C")
 
@@ -113,7 +113,7 @@ def integer(value: Any, what: str, *, minimum: int = 1) -> int:
     """``value`` as an int >= ``minimum`` (bools are refused)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
         words = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
-        raise InputError(f"{what} must be {words}, got {value!r}")
+        raise InputError(f"{what} must be {words}, got {show(value)}")
     return int(value)
 
 
@@ -137,7 +137,9 @@ def number(
     if ok and high is not None:
         ok = value < high if high_open else value <= high
     if not ok:
-        raise InputError(f"{what} must be a finite number{_range_words(low, high, low_open, high_open)}, got {value!r}")
+        raise InputError(
+            f"{what} must be a finite number{_range_words(low, high, low_open, high_open)}, got {show(value)}"
+        )
     return float(value)
 
 
@@ -157,7 +159,7 @@ def flag(value: Any, what: str, *, optional: bool = False) -> bool | None:
         return None
     if not isinstance(value, bool) and type(value).__name__ != "bool_":  # numpy's bool
         words = "True, False or None" if optional else "True or False"
-        raise InputError(f"{what} must be {words}, got {value!r}")
+        raise InputError(f"{what} must be {words}, got {show(value)}")
     return bool(value)
 
 
@@ -166,14 +168,14 @@ def text(value: Any, what: str, *, optional: bool = False) -> str | None:
     if value is None and optional:
         return None
     if not isinstance(value, str) or not value.strip():
-        raise InputError(f"{what} must be a non-empty string{' or None' if optional else ''}, got {value!r}")
+        raise InputError(f"{what} must be a non-empty string{' or None' if optional else ''}, got {show(value)}")
     return value
 
 
 def choice(value: Any, what: str, choices: Collection[str]) -> str:
     """``value`` if it is one of ``choices``."""
     if not isinstance(value, str) or value not in choices:
-        raise InputError(f"{what} must be one of {', '.join(choices)}; got {value!r}")
+        raise InputError(f"{what} must be one of {', '.join(choices)}; got {show(value)}")
     return value
 
 
@@ -190,4 +192,4 @@ def file_path(value: Any, what: str) -> Path:
     """``value`` (str or path) as a ``Path``; whether the file exists is for the reader to say."""
     if isinstance(value, str) and value.strip() or isinstance(value, os.PathLike):
         return Path(value)
-    raise InputError(f"{what} must be a file path, got {value!r}")
+    raise InputError(f"{what} must be a file path, got {show(value)}")

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from autosketch.errors import InputError
+from autosketch.errors import InputError, show
 from autosketch.raster.canvas import CanvasTransform
 
 # A mask pixel brighter than half of white is inside the region.
@@ -57,10 +57,10 @@ class Region:
         parts = value.split(",") if isinstance(value, str) else value
         try:
             numbers = tuple(float(p) for p in parts)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):  # OverflowError: an int past float's range (10**400)
             numbers = ()
         if len(numbers) != 4:
-            raise InputError(f"a region is x0,y0,x1,y1 in the SVG's user units or a mask image, got {value!r}")
+            raise InputError(f"a region is x0,y0,x1,y1 in the SVG's user units or a mask image, got {show(value)}")
         x0, y0, x1, y1 = numbers
         return cls(box=(x0, y0, x1, y1))
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from autosketch.adjust import ops
 from autosketch.adjust.smoothing import DETAIL_STEP_FRAC
-from autosketch.errors import AdjustmentError
+from autosketch.errors import AdjustmentError, show
 
 # Widest allowed stroke, as a fraction of the canvas diagonal.
 MAX_WIDTH_FRACTION = 0.25
@@ -31,15 +31,6 @@ MAX_SAMPLES = 10_000
 DEFAULT_MAX_STROKES = 4096
 
 Canvas = tuple[float, float, float, float]
-
-
-def show(value: object) -> str:
-    """A short repr of a value for an error message."""
-    try:
-        text = repr(value)
-    except Exception:  # noqa: BLE001 - huge ints refuse repr; any object may raise
-        text = f"<{type(value).__name__}>"
-    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def check_number(value: object, what: str) -> float:

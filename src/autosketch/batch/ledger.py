@@ -21,6 +21,7 @@ from typing import Any
 from autosketch.batch.manifest import Row
 from autosketch.errors import InputError
 from autosketch.fileio import TEMP_PREFIX, TEMP_SUFFIX, OutputWriter
+from autosketch.jsontext import read_json
 
 RESULTS_NAME = "results.jsonl"
 LOCK_NAME = ".autosketch-batch.lock"
@@ -87,8 +88,8 @@ class Ledger:
         records = []
         for line in lines:
             try:
-                record = json.loads(line)
-            except (UnicodeDecodeError, json.JSONDecodeError):
+                record = read_json(line, RESULTS_NAME)
+            except InputError:
                 continue  # a line cut short by a kill
             if isinstance(record, dict):
                 records.append(record)

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from autosketch.errors import AutosketchError, InputError, one_line
+from autosketch.jsontext import read_json
 
 # The keys of a row, and the options a row (or the command's defaults) may set: the
 # backends, the preset and region, and the completion knobs (``pipeline.CONFIG_KNOBS``).
@@ -95,10 +96,7 @@ def _row(number: int, raw: bytes, folder: Path, defaults: dict[str, Any], seen: 
     try:
         if len(raw) > MAX_LINE_BYTES:
             raise InputError(f"the line is longer than {MAX_LINE_BYTES} bytes; a row is two paths, a prompt, options")
-        try:
-            entry = json.loads(raw)
-        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise InputError(f"not a JSON object: {exc}") from exc
+        entry = read_json(raw, "the line")
         if not isinstance(entry, dict):
             raise InputError(f"not a JSON object but {type(entry).__name__}")
         unknown = sorted(set(entry) - set(ROW_KEYS))

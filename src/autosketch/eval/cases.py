@@ -16,12 +16,12 @@ the run of each case, so that one broken case is reported while the others go on
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from autosketch.errors import InputError
+from autosketch.jsontext import read_json
 
 # The style variants of a case, in report order.
 VARIANT_NAMES = ("thick", "thin", "faint", "jittery", "straight", "curvy")
@@ -89,9 +89,10 @@ def read_prompt(meta_path: Path) -> str:
     if size > MAX_META_BYTES:
         raise InputError(f"{meta_path} has {size} bytes; a case's meta.json must be under {MAX_META_BYTES}")
     try:
-        meta = json.loads(meta_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"{meta_path} is not readable JSON: {exc}") from exc
+        text = meta_path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"{meta_path} cannot be read: {exc.strerror or exc}") from exc
+    meta = read_json(text, str(meta_path))
     prompt = meta.get("prompt") if isinstance(meta, dict) else None
     if not isinstance(prompt, str) or not prompt.strip():
         raise InputError(f"{meta_path} has no non-empty 'prompt' string")

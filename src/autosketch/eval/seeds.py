@@ -11,7 +11,6 @@ included) are made on those means.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -20,6 +19,7 @@ import numpy as np
 
 from autosketch.errors import InputError
 from autosketch.eval.variants import variant_checks
+from autosketch.jsontext import read_json
 
 # The score entries that are averaged (the style statistics the checks read).
 AVERAGED_SCORES = ("style_new", "style_input")
@@ -33,11 +33,12 @@ def load_results(path: str | Path) -> dict[str, Any]:
     """
     path = Path(path)
     try:
-        results = json.loads(path.read_text(encoding="utf-8"))
+        text = path.read_bytes()
     except FileNotFoundError:
         raise InputError(f"{path}: no such file (give the results.json of an autosketch eval run)") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+    except OSError as exc:
         raise InputError(f"{path}: not a readable results.json ({type(exc).__name__})") from None
+    results = read_json(text, str(path))
     if not isinstance(results, dict) or not isinstance(results.get("runs"), list) or "settings" not in results:
         raise InputError(f"{path}: not the results.json of an autosketch eval run")
     return results
