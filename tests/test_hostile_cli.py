@@ -7,9 +7,12 @@ import contextlib
 import json
 import os
 import signal
+import struct
 import subprocess
 import sys
 import time
+import warnings
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +25,10 @@ from autosketch.batch.manifest import read_manifest
 from autosketch.cli import EXIT_USER_ERROR, app
 from autosketch.errors import InputError
 from autosketch.eval.cases import load_case
+from autosketch.limits import MAX_MASK_PIXELS
 from autosketch.measure import ink_strokes
+from autosketch.raster.canvas import CanvasTransform
+from autosketch.region import Region
 from autosketch.restyle import restyle
 from autosketch.sketch import Stroke, canvas_runs
 from autosketch.svg import read_svg, svg_text
@@ -246,3 +252,27 @@ def test_a_case_whose_meta_json_holds_a_huge_int_is_a_problem_not_an_abort(tmp_p
     (case / "meta.json").write_text('{"prompt": "a tree", "n": 1%s}' % ("0" * 5000))
     loaded = load_case(case)
     assert loaded.problem is not None and "meta.json" in loaded.problem and "integer" in loaded.problem
+
+
+# --- 7: a region mask's size is checked from its header, before it is decoded -----------------
+
+
+def _png_header(width: int, height: int, colour_type: int = 6) -> bytes:
+    """A PNG that declares ``width`` x ``height`` RGBA pixels and holds none (header only)."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IEND", b"")
+
+
+@pytest.mark.parametrize("side", [8000, 13000], ids=["over-our-bound", "over-pil-bomb-warning"])
+def test_a_huge_region_mask_is_refused_from_its_header_without_a_warning(tmp_path, side):
+    mask = tmp_path / "mask.png"
+    mask.write_bytes(_png_header(side, side))
+    canvas = CanvasTransform.fit(read_svg(EXAMPLE).viewbox, 192)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # PIL's DecompressionBombWarning would fail the test
+        with pytest.raises(InputError, match=f"over {MAX_MASK_PIXELS:,} pixels"):
+            Region.parse(mask).pixels(canvas)

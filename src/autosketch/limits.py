@@ -26,6 +26,11 @@ MAX_RENDER_SIZE = 4096
 # Pixels of a supersampled preview surface (RGBA, 4 bytes each): 64 MB, so supersampling
 # thin lines never costs more than a 4096 px render itself.
 MAX_SUPERSAMPLED_PIXELS = MAX_RENDER_SIZE**2
+# Pixels of a region mask image (--region-mask), checked from its header before it is
+# decoded: a 50 Mpx RGBA decode is 200 MB, and the mask is then shrunk to the optimisation
+# canvas (at most MAX_RENDER_SIZE**2 = 16.8 Mpx) anyway. The guide image's bound
+# (guide.config.DEFAULT_MAX_PIXELS) is the same.
+MAX_MASK_PIXELS = 50_000_000
 # Seeds: torch.manual_seed takes unsigned 64-bit values, numpy any non-negative int;
 # the narrower of the two.
 MAX_SEED = 2**64 - 1

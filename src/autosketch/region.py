@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from autosketch.errors import InputError, show
+from autosketch.limits import MAX_MASK_PIXELS
 from autosketch.raster.canvas import CanvasTransform
 
 # A mask pixel brighter than half of white is inside the region.
@@ -93,12 +95,30 @@ class Region:
         return inside
 
     def _mask_pixels(self, canvas: CanvasTransform) -> np.ndarray:
+        """The mask image shrunk to the canvas; its size is read from its header and checked
+        (``MAX_MASK_PIXELS``) before any pixel is decoded."""
         from PIL import Image, UnidentifiedImageError
 
         assert self.mask is not None
+        too_big = InputError(
+            f"the region mask {self.mask} has over {MAX_MASK_PIXELS:,} pixels (a decompression bomb?); "
+            "a mask needs no more than the canvas's, scale it down"
+        )
         try:
-            with Image.open(self.mask) as image:
-                grey = image.convert("L").resize((canvas.width, canvas.height), Image.Resampling.BILINEAR)
-        except (OSError, UnidentifiedImageError, ValueError, Image.DecompressionBombError) as exc:
+            with warnings.catch_warnings():
+                # PIL's own bomb check at open (89 Mpx and up) is ours too, as an error, not a warning.
+                warnings.simplefilter("error", Image.DecompressionBombWarning)
+                image = Image.open(self.mask)  # reads the header only
+        except (Image.DecompressionBombWarning, Image.DecompressionBombError):
+            raise too_big from None
+        except (OSError, UnidentifiedImageError, ValueError) as exc:
             raise InputError(f"cannot read the region mask {self.mask}: {exc}") from exc
+        with image:
+            width, height = image.size
+            if width * height > MAX_MASK_PIXELS:
+                raise too_big
+            try:
+                grey = image.convert("L").resize((canvas.width, canvas.height), Image.Resampling.BILINEAR)
+            except (OSError, ValueError) as exc:
+                raise InputError(f"cannot read the region mask {self.mask}: {exc}") from exc
         return np.asarray(grey, dtype=np.float32) / 255.0 > MASK_THRESHOLD
