@@ -32,6 +32,7 @@ from autosketch.region import Region
 from autosketch.restyle import restyle
 from autosketch.sketch import Stroke, canvas_runs
 from autosketch.svg import read_svg, svg_text
+from autosketch.svg.write import GROUP_OPEN
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "house.svg"
 runner = CliRunner()
@@ -276,3 +277,18 @@ def test_a_huge_region_mask_is_refused_from_its_header_without_a_warning(tmp_pat
         warnings.simplefilter("error")  # PIL's DecompressionBombWarning would fail the test
         with pytest.raises(InputError, match=f"over {MAX_MASK_PIXELS:,} pixels"):
             Region.parse(mask).pixels(canvas)
+
+
+# --- 10: a user's element is never rewritten or copied, whatever its attributes ---------------
+
+MARKED = '<path data-autosketch="generated" d="M200 30 L240 60"/>'
+
+
+def test_a_user_stroke_carrying_the_generated_mark_is_the_users():
+    text = _with_input_path(MARKED)
+    assert read_svg(text.encode()).generated_strokes == ()
+    edited = _completed(text)
+    for _ in range(3):  # each run's output restyled again: the user's path stays one, as written
+        edited = restyle(edited).svg_bytes().decode()
+        assert edited.count(MARKED) == 1 and edited.count(GROUP_OPEN) == 1
+    assert len(read_svg(edited.encode()).generated_strokes) == 1

@@ -12,6 +12,7 @@ import pytest
 from autosketch.errors import SVGParseError
 from autosketch.sketch import FilledShape, Stroke, ViewBox
 from autosketch.svg import GENERATED_ATTRIBUTE, read_svg
+from autosketch.svg.names import GENERATED_GROUP_ATTRIBUTES
 from bench_cases import case_params
 
 TOL = 1e-6
@@ -399,14 +400,18 @@ def test_undrawn_elements_are_ignored_and_do_not_shift_element_index():
     assert_segments(stroke, [line((3, 3), (4, 4))])
 
 
-def test_generated_origin_from_the_element_or_an_ancestor():
+def test_generated_origin_only_inside_the_group_autosketch_writes():
+    ours = " ".join(f'{k}="{v}"' for k, v in GENERATED_GROUP_ATTRIBUTES.items())
     body = (
         '<path d="M0 0 L1 1" stroke="#000"/>'
-        f'<g {GENERATED_ATTRIBUTE}="generated"><g><path d="M0 0 L2 2" stroke="#000"/></g></g>'
+        f'<g {ours}><g><path d="M0 0 L2 2" stroke="#000"/></g></g>'
+        # A user's elements, whatever they carry (issue 31): the mark alone, on a path or a
+        # group, and the writer's group nested in one of the user's.
         f'<path {GENERATED_ATTRIBUTE}="generated" d="M0 0 L3 3" stroke="#000"/>'
-        f'<g {GENERATED_ATTRIBUTE}="something-else"><path d="M0 0 L4 4" stroke="#000"/></g>'
+        f'<g {GENERATED_ATTRIBUTE}="generated"><path d="M0 0 L4 4" stroke="#000"/></g>'
+        f'<g><g {ours}><path d="M0 0 L5 5" stroke="#000"/></g></g>'
     )
-    assert [s.origin for s in strokes_of(body)] == ["input", "generated", "generated", "input"]
+    assert [s.origin for s in strokes_of(body)] == ["input", "generated", "input", "input", "input"]
 
 
 def test_sources(tmp_path):

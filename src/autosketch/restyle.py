@@ -60,6 +60,9 @@ def restyle(
     """
     started = time.perf_counter()
     sketch = source if isinstance(source, Sketch) else read_svg(source)
+    # The document loses the generated group (the restyled one replaces it); first, as a group
+    # another program rewrote is no longer read as generated, and that is what to say then.
+    document = sketch.source and without_generated_groups(sketch.source)
     if not sketch.generated_strokes:
         raise InputError("the SVG has no generated strokes to restyle; complete it first (autosketch complete)")
     if not sketch.input_strokes:
@@ -69,9 +72,7 @@ def restyle(
     choice = choose_critic(critic, **critic_options)
     assert choice.critic is not None  # only "none" has no critic
     config = Stage2Config(consolidate=False, **({"max_rounds": style_rounds} if style_rounds is not None else {}))
-    # The generated strokes become new ones again (the loop adjusts only strokes not in the
-    # document), and the document loses their old group: the restyled group replaces it.
-    document = sketch.source and without_generated_groups(sketch.source)
+    # The generated strokes become new ones again (the loop adjusts only strokes not in the document).
     _check_widths(sketch)
     loose = tuple(s.replace(element_index=None) for s in sketch.generated_strokes)
     whole = Sketch(sketch.viewbox, sketch.input_strokes + loose, sketch.fills, document)

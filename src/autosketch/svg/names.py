@@ -1,10 +1,19 @@
 """XML names shared by reading and writing."""
 
 SVG_NS = "http://www.w3.org/2000/svg"
-# An element carrying this attribute with GENERATED_VALUE (or inside one that does) holds
-# strokes AutoSketch generated: they are read back with origin "generated".
+# The mark of the group AutoSketch writes its new strokes in.
 GENERATED_ATTRIBUTE = "data-autosketch"
 GENERATED_VALUE = "generated"
+# That group's attributes, exactly and in the writer's order (``svg.write.GROUP_OPEN``). The
+# strokes of a ``<g>`` child of the root with exactly these are read back with origin
+# "generated"; every other element is the user's, whatever it carries (a user's path with
+# the mark is never taken for ours, so restyle never rewrites or copies it).
+GENERATED_GROUP_ATTRIBUTES = {
+    GENERATED_ATTRIBUTE: GENERATED_VALUE,
+    "fill": "none",
+    "stroke-linecap": "round",
+    "stroke-linejoin": "round",
+}
 
 # Characters of an input value (an id, a viewBox, a tag) a message echoes: the message
 # must stay one readable line, and the value is only there to be recognised.

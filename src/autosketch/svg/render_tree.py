@@ -34,12 +34,14 @@ from autosketch.sketch import ViewBox
 from autosketch.svg import units
 from autosketch.svg.css import StyleSheet, declarations, presentation
 from autosketch.svg.limits import ReadLimits
-from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE, shown
+from autosketch.svg.names import GENERATED_GROUP_ATTRIBUTES, SVG_NS, shown
 
 SHAPE_TAGS = frozenset({"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"})
 CONTAINER_TAGS = frozenset({"svg", "g", "a", "switch"})  # a switch draws all its children here
 _KEPT_TAGS = SHAPE_TAGS | CONTAINER_TAGS
 UID_ATTRIBUTE = "data-autosketch-uid"
+# The writer's group is a <g> in the SVG namespace (it declares it itself).
+GENERATED_GROUP_TAG = f"{{{SVG_NS}}}g"
 _ROOT_VIEWPORT_ATTRIBUTES = ("viewBox", "preserveAspectRatio", "transform", "x", "y", "width", "height")
 
 
@@ -50,7 +52,7 @@ class ShapeFacts:
     Attributes:
         element_index: its document-order index among shape elements.
         label: how messages name it, e.g. ``<path id="roof"> (shape #3)``.
-        generated: it or an ancestor has ``data-autosketch="generated"``.
+        generated: it lies in a group AutoSketch wrote (``names.GENERATED_GROUP_ATTRIBUTES``).
         opacity: product of ``opacity`` over the element and all its ancestors.
     """
 
@@ -80,6 +82,8 @@ def prepare(root: ET.Element, viewbox: ViewBox, limits: ReadLimits, name: str) -
     sheet = StyleSheet(sheets)
     budget = _Budget(limits, name)
     facts: dict[int, ShapeFacts] = {}
+    # Read before style sheets and sanitising change any attribute.
+    ours = {child for child in root if child.tag == GENERATED_GROUP_TAG and child.attrib == GENERATED_GROUP_ATTRIBUTES}
 
     def visit(elem: ET.Element, generated: bool, opacity: float, transforms_above: int) -> None:
         local = _local(elem.tag, ns)
@@ -92,7 +96,7 @@ def prepare(root: ET.Element, viewbox: ViewBox, limits: ReadLimits, name: str) -
         transforms = transforms_above + _transform_functions(elem)
         budget.transform(transforms)  # before _sanitize checks them: that costs per function too
         _sanitize(elem, local)
-        generated = generated or elem.get(GENERATED_ATTRIBUTE) == GENERATED_VALUE
+        generated = generated or elem in ours
         opacity *= _own_opacity(elem)
         if local in SHAPE_TAGS:
             index = element_index[elem]

@@ -18,13 +18,10 @@ import numpy as np
 from autosketch.errors import InputError, SVGParseError
 from autosketch.fileio import OutputWriter
 from autosketch.sketch import FilledShape, Sketch, Stroke, SVGSource
-from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_VALUE, SVG_NS
+from autosketch.svg.names import GENERATED_ATTRIBUTE, GENERATED_GROUP_ATTRIBUTES, GENERATED_VALUE, SVG_NS
 from autosketch.svg.safe_xml import SOURCE_NAME, locate_root_end
 
-GROUP_OPEN = (
-    f'<g xmlns="{SVG_NS}" {GENERATED_ATTRIBUTE}="{GENERATED_VALUE}" fill="none" '
-    'stroke-linecap="round" stroke-linejoin="round">'
-)
+GROUP_OPEN = f'<g xmlns="{SVG_NS}" ' + " ".join(f'{k}="{v}"' for k, v in GENERATED_GROUP_ATTRIBUTES.items()) + ">"
 # What check_writable inserts to prove a document writable: a stroke whose path has every
 # character the writer emits (digits, "-", ".", the commands, hex colour digits, opacity).
 _SAMPLE_STROKE = Stroke(
