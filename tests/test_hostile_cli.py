@@ -10,6 +10,7 @@ import signal
 import struct
 import subprocess
 import sys
+import threading
 import time
 import warnings
 import zlib
@@ -23,6 +24,7 @@ from autosketch import complete
 from autosketch.adjust.jails import JAIL_PREFIX
 from autosketch.batch.manifest import read_manifest
 from autosketch.cli import EXIT_USER_ERROR, app
+from autosketch.data.quickdraw import cached_categories, open_regular, quickdraw_folder
 from autosketch.errors import InputError
 from autosketch.eval.cases import load_case
 from autosketch.limits import MAX_MASK_PIXELS
@@ -292,3 +294,32 @@ def test_a_user_stroke_carrying_the_generated_mark_is_the_users():
         edited = restyle(edited).svg_bytes().decode()
         assert edited.count(MARKED) == 1 and edited.count(GROUP_OPEN) == 1
     assert len(read_svg(edited.encode()).generated_strokes) == 1
+
+
+# --- 11: only regular files are read from the cache -------------------------------------------
+
+# Longest a look at the cache may take here; a read of a FIFO would block forever.
+CACHE_LOOK_S = 30.0
+
+
+def _bounded(call):
+    """``call()``'s result, run in a daemon thread given ``CACHE_LOOK_S`` (a hang fails, not blocks)."""
+    outcome: list = []
+    worker = threading.Thread(target=lambda: outcome.append(call()), daemon=True)
+    worker.start()
+    worker.join(CACHE_LOOK_S)
+    assert outcome, "reading the cache blocked"
+    return outcome[0]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+@pytest.mark.parametrize("name", ["cat.ndjson", "cat.meta.json"])
+def test_a_fifo_in_the_cache_is_not_read(tmp_path, name):
+    folder = quickdraw_folder(tmp_path)
+    folder.mkdir(parents=True)
+    if name != "cat.ndjson":
+        (folder / "cat.ndjson").write_text(json.dumps({"word": "cat", "key_id": "1", "drawing": [[[0, 9], [0, 9]]]}))
+    os.mkfifo(folder / name)
+    found = _bounded(lambda: cached_categories(tmp_path))
+    assert ("cat" in found) == (name != "cat.ndjson")
+    assert open_regular(folder / name) is None

@@ -43,6 +43,7 @@ import json
 import math
 import os
 import shutil
+import stat
 import time
 import urllib.error
 import urllib.parse
@@ -52,12 +53,13 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any, BinaryIO, NoReturn
 
 from autosketch import __version__
 from autosketch.data.categories import CATEGORIES
 from autosketch.errors import BackendUnavailableError, InputError, one_line
 from autosketch.fileio import OutputWriter
+from autosketch.jsontext import read_json
 
 BASE_URL = "https://storage.googleapis.com/quickdraw_dataset/full/simplified"
 CACHE_ENV = "AUTOSKETCH_CACHE"
@@ -67,6 +69,9 @@ RETRIES = 3  # resumes within one call after an interruption
 RETRY_WAIT_S = 1.0  # before the first resume; doubled for each next one
 CHUNK = 1 << 16
 MAX_LINE = 1 << 20  # a drawing is a few kB; a longer "line" is not one
+# A category's meta file is a few hundred bytes (what a fetch writes); a longer one is not
+# ours and is not read whole.
+MAX_META_BYTES = 1 << 16
 _RETRIED_STATUS = {429, 500, 502, 503, 504}
 _NUMBER = (int, float)
 # Drawings held out for evaluation, one key_id a line (a copy of the bench's list).
@@ -243,12 +248,33 @@ def load_category(
     return _read(path, name, limit)
 
 
+def open_regular(path: Path) -> BinaryIO | None:
+    """``path`` opened for reading if it is a regular file (links followed), else None.
+
+    Only regular files are read from the cache: a FIFO under a category's name (``mkfifo
+    cat.ndjson``) would block every reader forever, a device never ends. The file is opened
+    without blocking and checked as opened, so nothing swapped in after a check is read.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    except OSError:
+        return None
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        return None
+    os.set_blocking(fd, True)
+    return os.fdopen(fd, "rb")
+
+
 def _read(path: Path, name: str, limit: int | None) -> Iterator[Drawing]:
     if limit == 0:
         return
     count = 0
     excluded = excluded_key_ids()
-    with path.open("rb") as handle:
+    opened = open_regular(path)
+    if opened is None:
+        raise InputError(f"{path} is not a regular file; delete it and fetch the category again")
+    with opened as handle:
         for number, line in enumerate(handle, 1):
             try:
                 drawing = parse_drawing(line, name)
@@ -281,25 +307,37 @@ def _cached(final: Path, meta: Path) -> tuple[int, int, bool] | None:
     Trusts the meta file only when it names the file's size; else counts the lines and
     takes the file for a prefix (a later fetch of more then resumes from its end).
     """
-    try:
-        size = final.stat().st_size
-    except OSError:
+    drawings = open_regular(final)
+    if drawings is None:
         return None
+    with drawings:
+        size = os.fstat(drawings.fileno()).st_size
+        info = _meta(meta) or {}
+        drawn, whole = info.get("drawings"), info.get("whole")
+        if info.get("bytes") == size and isinstance(drawn, int) and isinstance(whole, bool):
+            return drawn, size, whole
+        return _count_lines(drawings), size, False
+
+
+def _meta(path: Path) -> dict | None:
+    """A category's meta file as a dict, or None when it is missing, not a regular file or not JSON of one."""
+    opened = open_regular(path)
+    if opened is None:
+        return None
+    with opened as handle:
+        text = handle.read(MAX_META_BYTES + 1)
     try:
-        info = json.loads(meta.read_text(encoding="utf-8"))
-        if info["bytes"] == size and isinstance(info["drawings"], int) and isinstance(info["whole"], bool):
-            return info["drawings"], size, info["whole"]
-    except (OSError, ValueError, KeyError, TypeError):
-        pass
-    return _count_lines(final), size, False
+        info = read_json(text, str(path)) if len(text) <= MAX_META_BYTES else None
+    except InputError:
+        return None
+    return info if isinstance(info, dict) else None
 
 
-def _count_lines(path: Path) -> int:
+def _count_lines(handle: BinaryIO) -> int:
     count, last = 0, b"\n"
-    with path.open("rb") as handle:
-        while chunk := handle.read(1 << 20):
-            count += chunk.count(b"\n")
-            last = chunk[-1:]
+    while chunk := handle.read(1 << 20):
+        count += chunk.count(b"\n")
+        last = chunk[-1:]
     return count + (last != b"\n")
 
 
@@ -443,7 +481,8 @@ class _Job:
                 cut = size - len(tail) + tail.rfind(b"\n") + 1 if b"\n" in tail else 0
                 if cut != size:
                     handle.truncate(cut)
-        self.lines = _count_lines(self.part)
+            handle.seek(0)
+            self.lines = _count_lines(handle)
 
     def _file_op(self, operation: Any) -> Any:
         try:
