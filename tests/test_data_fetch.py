@@ -6,7 +6,8 @@
 ``Content-Length``, ``Range: bytes=N-`` (206 with ``Content-Range``, or 416 past the end)
 and an XML 404 for a missing object, like the real bucket. Knobs break it on purpose:
 drop the connection mid-file once, announce a wrong size, serve a scripted reply (an HTML
-page, a 503). It records each request's path and Range, and stops by itself after
+page, a 503), send the file over and over without a Content-Length (``endless``, up to
+``ENDLESS_BYTES``) or a byte at a time (``trickle_s`` between bytes). It records each request's path and Range, and stops by itself after
 ``lifetime_s`` seconds. The category files are generated here (a few dozen drawings each).
 """
 
@@ -17,6 +18,7 @@ import json
 import random
 import socket
 import threading
+import time
 import urllib.parse
 from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -42,6 +44,8 @@ from autosketch.data.quickdraw import (
 from autosketch.errors import BackendUnavailableError, InputError
 
 PREFIX = "/quickdraw_dataset/full/simplified/"
+# What an endless body sends at most (the client under test stops far earlier).
+ENDLESS_BYTES = 64 << 20
 SUBSET = Path(__file__).resolve().parents[2] / "shared" / "data" / "quickdraw" / "quickdraw-simplified-344x25.ndjson.gz"
 runner = CliRunner()
 
@@ -86,6 +90,8 @@ class Bucket:
     announce_extra: dict[str, int] = field(default_factory=dict)  # Content-Length this much too large
     replies: dict[str, Reply] = field(default_factory=dict)  # every GET of the category gets this
     ignore_range: bool = False
+    endless: set[str] = field(default_factory=set)  # the file again and again, no Content-Length
+    trickle_s: dict[str, float] = field(default_factory=dict)  # one byte, then this many seconds' wait
     requests: list[tuple[str, str | None]] = field(default_factory=list)  # (path, Range header)
 
     def __enter__(self) -> Self:
@@ -133,6 +139,9 @@ class Bucket:
                     missing = b"<?xml version='1.0' encoding='UTF-8'?><Error><Code>NoSuchKey</Code>"
                     self._send(404, missing + b"<Message>The specified key does not exist.</Message></Error>", {})
                     return
+                if name in bucket.endless or name in bucket.trickle_s:
+                    self._stream(bucket.files[name], name in bucket.endless, bucket.trickle_s.get(name, 0.0))
+                    return
                 if name in bucket.replies:
                     reply = bucket.replies[name]
                     self._send(reply.status, reply.body, {"Content-Type": reply.content_type})
@@ -150,6 +159,31 @@ class Bucket:
                 with bucket._lock:
                     cut = bucket.drop_after.pop(name, None)
                 self._send(status, body if cut is None else body[:cut], headers, length)
+
+            def _stream(self, body: bytes, endless: bool, pause_s: float) -> None:
+                """Send ``body`` (again and again when ``endless``) until the client stops reading,
+                ``ENDLESS_BYTES`` are out or the bucket's lifetime ends; ``pause_s`` after each byte."""
+                self.close_connection = True
+                self.send_response(200)
+                self.send_header("Content-Type", "application/x-ndjson")
+                self.end_headers()  # no Content-Length: the body ends when the connection closes
+                sent, ends = 0, time.monotonic() + bucket.lifetime_s
+                step = 1 if pause_s else len(body)
+                try:
+                    while sent < ENDLESS_BYTES and time.monotonic() < ends:
+                        piece = (
+                            (body * 2)[sent % len(body) : sent % len(body) + step]
+                            if endless
+                            else body[sent : sent + step]
+                        )
+                        if not piece:
+                            return
+                        self.wfile.write(piece)
+                        self.wfile.flush()
+                        sent += len(piece)
+                        time.sleep(pause_s)
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # the client gave up: what is tested
 
             def _send(self, status: int, body: bytes, headers: dict[str, str], length: int | None = None) -> None:
                 try:
@@ -516,3 +550,30 @@ def test_the_progress_bar_draws_on_a_terminal_and_goes_when_done(bucket, monkeyp
     assert got[0].drawings == 10
     drawn = capsys.readouterr().err
     assert "cat" in drawn and "10/10 drawings" in drawn
+
+
+# ---------------------------------------------------------------------- bounds (issue 31)
+
+
+def test_an_endless_body_is_refused_at_the_size_cap_and_not_kept(tmp_path):
+    refused = pytest.raises(BackendUnavailableError, match="more than a category file's 65,536 bytes")
+    with Bucket(dict(FILES), endless={"cat"}) as double, refused:
+        fetch_categories(["cat"], base_url=double.base_url, max_bytes=1 << 16, retries=0)
+    assert leftovers(tmp_path, "cat") == []
+
+
+def test_an_announced_size_over_the_cap_is_refused_before_the_body(tmp_path, bucket):
+    with pytest.raises(BackendUnavailableError, match="announces"):
+        fetch_categories(["cat"], base_url=bucket.base_url, max_bytes=len(FILES["cat"]) - 1)
+    assert leftovers(tmp_path, "cat") == []
+
+
+def test_a_server_that_trickles_is_a_stalled_transfer_and_the_fetch_ends(tmp_path, monkeypatch):
+    monkeypatch.setattr(quickdraw, "RATE_WINDOW_S", 0.5)  # a byte every 0.1 s: 10 B/s, under the floor
+    with Bucket(dict(FILES), trickle_s={"cat": 0.1}) as double, pytest.raises(BackendUnavailableError) as raised:
+        fetch_categories(["cat"], base_url=double.base_url, retries=1)
+    assert (
+        "stalled" in str(raised.value)
+        and "2 tries" in str(raised.value)
+        and "run the same command again to resume" in str(raised.value)
+    )

@@ -65,6 +65,15 @@ BASE_URL = "https://storage.googleapis.com/quickdraw_dataset/full/simplified"
 CACHE_ENV = "AUTOSKETCH_CACHE"
 CREDIT = "the Quick, Draw! dataset by Google, CC BY 4.0"
 TIMEOUT_S = 30.0  # per connect and per read
+# Most bytes of one category file: the bucket's 345 files hold 50 million drawings of about
+# 1 kB each, well under 1 GB for the largest; a body past this is no category file (an
+# endless one wrote 1.77 GB in a minute) and is refused, its part deleted.
+MAX_CATEGORY_BYTES = 1 << 30
+# Slowest transfer taken for one in progress, bytes a second over each RATE_WINDOW_S: a
+# 56 kbit/s modem's. A server slower than that (one byte every 2 s) is stalled: the attempt
+# is interrupted and resumed like a dropped one, so a fetch ends within its retries.
+MIN_BYTES_PER_S = 7_000
+RATE_WINDOW_S = TIMEOUT_S
 RETRIES = 3  # resumes within one call after an interruption
 RETRY_WAIT_S = 1.0  # before the first resume; doubled for each next one
 CHUNK = 1 << 16
@@ -353,6 +362,7 @@ def fetch_categories(
     progress: bool = False,
     timeout_s: float = TIMEOUT_S,
     retries: int = RETRIES,
+    max_bytes: int = MAX_CATEGORY_BYTES,
 ) -> list[Fetched]:
     """Download ``categories`` (names; see ``CATEGORIES``) into the cache, in order.
 
@@ -363,14 +373,17 @@ def fetch_categories(
         cache: the cache folder (default ``cache_root()``).
         progress: show a progress bar (rich, on stderr, when it is a terminal).
         timeout_s: seconds to wait for a connection and for each read.
-        retries: resumes after an interruption within this call.
+        retries: resumes after an interruption (a dropped or stalled transfer: under
+            ``MIN_BYTES_PER_S`` over ``RATE_WINDOW_S``) within this call.
+        max_bytes: the most bytes a category file may have (announced or sent).
 
     Raises:
         InputError: an unknown category (all are checked before any download), a
             ``per_category`` below 1, a base URL that is not http(s), an unwritable cache,
             or an address that answers 404.
-        BackendUnavailableError: the server cannot be reached, keeps failing, or sends
-            what is not that category's drawings. Categories fetched before it stay cached.
+        BackendUnavailableError: the server cannot be reached, keeps failing or stalling,
+            sends what is not that category's drawings or more than ``max_bytes``.
+            Categories fetched before it stay cached.
     """
     names = list(dict.fromkeys(category_name(c) for c in categories))
     if not names:
@@ -402,7 +415,7 @@ def fetch_categories(
     results = []
     with bar:
         for name in names:
-            job = _Job(name, category_url(name, base_url), folder, per_category, timeout_s, bar)
+            job = _Job(name, category_url(name, base_url), folder, per_category, timeout_s, max_bytes, bar)
             results.append(job.run(retries))
     return results
 
@@ -411,11 +424,33 @@ class _Interrupted(Exception):
     """The transfer stopped before its end; the part can be resumed."""
 
 
+class _RateFloor:
+    """Interrupts a transfer that stays under ``MIN_BYTES_PER_S`` for a ``RATE_WINDOW_S``."""
+
+    def __init__(self) -> None:
+        self.start, self.received = time.monotonic(), 0
+
+    def check(self, count: int) -> None:
+        """Count ``count`` bytes more; raise ``_Interrupted`` at the end of a window too slow."""
+        self.received += count
+        elapsed = time.monotonic() - self.start
+        if elapsed < RATE_WINDOW_S:
+            return
+        if self.received < MIN_BYTES_PER_S * elapsed:
+            raise _Interrupted(
+                f"the transfer stalled ({self.received:,} bytes in {elapsed:.0f} s, under {MIN_BYTES_PER_S:,} a second)"
+            )
+        self.start, self.received = time.monotonic(), 0
+
+
 class _Job:
     """Fetching one category: the part file, the attempts, the checks."""
 
-    def __init__(self, name: str, url: str, folder: Path, limit: int | None, timeout_s: float, bar: Any) -> None:
+    def __init__(
+        self, name: str, url: str, folder: Path, limit: int | None, timeout_s: float, max_bytes: int, bar: Any
+    ) -> None:
         self.name, self.url, self.folder, self.limit, self.timeout_s = name, url, folder, limit, timeout_s
+        self.max_bytes = max_bytes
         self.final, self.part, self.meta = _files(folder, name)
         self.total: int | None = None  # the whole file's size, once a server has said it
         self.lines = 0  # whole lines in the part
@@ -531,17 +566,23 @@ class _Job:
             total = length
         self._expect_total(total)
         expected = self.total
+        if expected is not None and expected > self.max_bytes:
+            self._refuse(f"the server announces {expected:,} bytes, more than a category file's {self.max_bytes:,}")
         self._show(offset)
         received, rest = 0, b""
+        rate = _RateFloor()
         with self.part.open("ab") as out:
             while True:
                 try:
-                    chunk = response.read(CHUNK)
+                    chunk = response.read1(CHUNK)  # what has come, not a whole CHUNK: a trickle is seen
                 except (http.client.HTTPException, OSError) as exc:
                     raise _Interrupted(_why(exc)) from None
                 if not chunk:
                     break
                 received += len(chunk)
+                rate.check(len(chunk))
+                if offset + received > self.max_bytes:
+                    self._refuse(f"the server sent more than a category file's {self.max_bytes:,} bytes")
                 lines = (rest + chunk).split(b"\n")
                 rest = lines.pop()
                 if len(rest) > MAX_LINE:
