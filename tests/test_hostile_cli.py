@@ -323,3 +323,33 @@ def test_a_fifo_in_the_cache_is_not_read(tmp_path, name):
     found = _bounded(lambda: cached_categories(tmp_path))
     assert ("cat" in found) == (name != "cat.ndjson")
     assert open_regular(folder / name) is None
+
+
+# --- 14: the Python API takes SVG bytes and names a wrong type in its own error ---------------
+
+
+def test_complete_takes_svg_bytes_as_read_svg_does():
+    done = complete(EXAMPLE.read_bytes(), "a tree", preset="fast", iterations=2, style_stage=False)
+    assert done.source is None and done.new_strokes
+    assert done.svg_text().startswith(EXAMPLE.read_text()[:100])
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        ({"prompt": b"a tree"}, "the prompt must be a str"),
+        ({"prompt": 5}, "the prompt must be a str"),
+        ({"progress": 5}, "progress must be a function"),
+        ({"style": 123, "blank": True}, "a style is words"),
+        ({"source": 12}, "read_svg needs a path, SVG text or bytes"),
+    ],
+    ids=["bytes-prompt", "int-prompt", "int-progress", "int-style", "int-source"],
+)
+def test_a_wrong_type_for_the_api_is_one_clear_user_error(arguments, message):
+    from autosketch import blank_svg
+
+    given = {"source": EXAMPLE, "prompt": "a tree", **arguments}
+    if given.pop("blank", False):
+        given["source"] = blank_svg(256, 256)
+    with pytest.raises(InputError, match=message):
+        complete(given.pop("source"), given.pop("prompt"), preset="fast", iterations=2, **given)

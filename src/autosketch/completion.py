@@ -65,18 +65,18 @@ class Completion:
         return encode_png(render_sketch(self.sketch, size, generated_color=HIGHLIGHT))
 
 
-def _read_source(source: str | os.PathLike | Sketch) -> tuple[Sketch, Path | None]:
+def _read_source(source: str | os.PathLike | bytes | Sketch) -> tuple[Sketch, Path | None]:
+    """The sketch of ``source`` and the file it came from (None for SVG text, bytes or a ``Sketch``)."""
     from autosketch.svg import read_svg
+    from autosketch.svg.safe_xml import source_path
 
     if isinstance(source, Sketch):
         return source, None
-    if isinstance(source, str) and source.lstrip().startswith("<"):
-        return read_svg(source, blank_ok=True), None
-    return read_svg(source, blank_ok=True), Path(os.fspath(source))
+    return read_svg(source, blank_ok=True), source_path(source)
 
 
 def complete(
-    source: str | os.PathLike | Sketch,
+    source: str | os.PathLike | bytes | Sketch,
     prompt: str,
     *,
     preset: str = "default",
@@ -93,7 +93,7 @@ def complete(
     """Complete a partial sketch: add strokes that draw what ``prompt`` asks, in its style.
 
     Args:
-        source: an SVG file's path, SVG text, or a ``Sketch``; one that draws nothing
+        source: an SVG file's path, SVG text or bytes, or a ``Sketch``; one that draws nothing
             (``autosketch.blank_svg(512, 512)``, an empty SVG) is drawn from the prompt alone.
         prompt: what the completed sketch should show.
         preset: "paper", "default" or "fast".

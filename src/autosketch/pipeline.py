@@ -205,7 +205,9 @@ def guard_summary(rounds: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def check_prompt(prompt: str) -> None:
-    """Raise ``InputError`` for an empty or overlong prompt."""
+    """Raise ``InputError`` for a prompt that is not a ``str``, is empty or is overlong."""
+    if not isinstance(prompt, str):
+        raise InputError(f"the prompt must be a str of words, e.g. 'a cat', got a {type(prompt).__name__}")
     if not prompt or not prompt.strip():
         raise InputError("the prompt is empty; say what the completed sketch should show, e.g. 'a cat'")
     if len(prompt) > MAX_PROMPT_CHARS:
@@ -359,6 +361,10 @@ class SketchPipeline:
         """
         blank = self.check_inputs(sketch, prompt, style)
         check_range("candidates", candidates, 1, MAX_CANDIDATES)
+        if on_event is not None and not callable(on_event):
+            raise InputError(
+                f"progress must be a function taking each ProgressEvent, or None, got a {type(on_event).__name__}"
+            )
         area = Region.parse(region)
         document, sketch = sketch, sketch.on_canvas()
         emit = on_event or (lambda event: None)

@@ -80,6 +80,8 @@ class StyleSpec:
             InputError: the text is too long, names a width or opacity out of range, or
                 names nothing this module reads (and is not empty).
         """
+        if text is not None and not isinstance(text, str):
+            raise InputError(f"a style is words such as 'thin grey pencil, 1.5 px', got a {type(text).__name__}")
         given = (text or "").strip()
         if len(given) > MAX_STYLE_CHARS:
             raise InputError(f"the style has {len(given)} characters; keep it under {MAX_STYLE_CHARS}")

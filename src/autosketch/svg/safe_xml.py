@@ -16,6 +16,7 @@ import stat
 import xml.etree.ElementTree as ET
 import xml.parsers.expat
 from dataclasses import dataclass
+from pathlib import Path
 
 from defusedxml import DefusedXmlException, EntitiesForbidden
 from defusedxml.ElementTree import DefusedXMLParser
@@ -82,6 +83,19 @@ class Document:
     root: ET.Element
 
 
+def _is_document_text(source: str) -> bool:
+    """Whether a ``str`` source is document text (its first non-blank character is "<"), not a path."""
+    return source.lstrip("\ufeff \t\r\n").startswith("<")
+
+
+def source_path(source: object) -> Path | None:
+    """The file ``read_document`` reads for ``source``: an ``os.PathLike``, or a ``str`` that is
+    not document text; None for content (bytes, SVG text) and for anything else."""
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and not _is_document_text(source)):
+        return Path(os.fsdecode(os.fspath(source)))
+    return None
+
+
 def read_document(source: str | os.PathLike | bytes, limits: ReadLimits) -> Document:
     """Read, decode and parse ``source`` within ``limits``.
 
@@ -99,7 +113,7 @@ def read_document(source: str | os.PathLike | bytes, limits: ReadLimits) -> Docu
         name = "the SVG data"
         _check_size(len(data), limits, name)
         text, encoding = _decode(data, name)
-    elif isinstance(source, str) and source.lstrip("\ufeff \t\r\n").startswith("<"):
+    elif isinstance(source, str) and _is_document_text(source):
         name = "the SVG text"
         _check_size(len(source.encode("utf-8", "surrogatepass")), limits, name)
         text, encoding = source, _codec(_declared_encoding(source) or "utf-8", name)
