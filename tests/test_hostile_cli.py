@@ -22,6 +22,8 @@ from typer.testing import CliRunner
 
 from autosketch import complete
 from autosketch.adjust.jails import JAIL_PREFIX
+from autosketch.batch import run_batch
+from autosketch.batch.ledger import RESULTS_NAME
 from autosketch.batch.manifest import read_manifest
 from autosketch.cli import EXIT_USER_ERROR, app
 from autosketch.data.quickdraw import cached_categories, open_regular, quickdraw_folder
@@ -353,3 +355,27 @@ def test_a_wrong_type_for_the_api_is_one_clear_user_error(arguments, message):
         given["source"] = blank_svg(256, 256)
     with pytest.raises(InputError, match=message):
         complete(given.pop("source"), given.pop("prompt"), preset="fast", iterations=2, **given)
+
+
+# --- 15: the rows that cannot run are recorded with one sync, however many -------------------
+
+
+def test_invalid_rows_cost_one_sync_together(tmp_path, monkeypatch):
+    syncs: list[int] = []
+    real_fsync = os.fsync
+    monkeypatch.setattr(os, "fsync", lambda fd: (syncs.append(fd), real_fsync(fd))[1])
+
+    def syncs_for(rows: int) -> int:
+        manifest = tmp_path / f"{rows}.jsonl"
+        manifest.write_text(
+            "".join(json.dumps({"id": f"r{k}", "svg": "no.svg", "prompt": "a cat"}) + "\n" for k in range(rows))
+        )
+        syncs.clear()
+        summary = run_batch(manifest, tmp_path / f"out-{rows}")
+        assert (
+            len(summary.failed) == rows
+            and len((tmp_path / f"out-{rows}" / RESULTS_NAME).read_bytes().splitlines()) == rows
+        )
+        return len(syncs)
+
+    assert syncs_for(500) == syncs_for(1)

@@ -4,8 +4,9 @@ A batch holds the folder's lock while it runs (a second batch on the same folder
 refused). It starts by rewriting ``results.jsonl`` (atomically) with only the lines of
 rows done before with the same key, whose SVG is there and unchanged: those rows are
 skipped, every other row runs again, so the file ends with each row once. Lines are
-then appended as rows finish, each written and synced whole; a line cut short by a
-kill is dropped by the next run. Temporary files a killed run left are removed.
+then appended as rows finish, each written and synced whole (the rows that cannot run,
+known before any work, all in one write and one sync); a line cut short by a kill is
+dropped by the next run. Temporary files a killed run left are removed.
 """
 
 from __future__ import annotations
@@ -103,12 +104,13 @@ class Ledger:
                 os.unlink(entry.path)
         self._append = os.open(self.path, os.O_WRONLY | os.O_APPEND)
 
-    def append(self, record: dict[str, Any]) -> None:
-        """Add one line, written whole in one call and synced."""
+    def append(self, records: list[dict[str, Any]]) -> None:
+        """Add a line for each record, written in one call and synced once (nothing for none)."""
         if self._append is None:
             raise RuntimeError("Ledger.append before Ledger.start")
-        os.write(self._append, _line(record))
-        os.fsync(self._append)
+        if records:
+            os.write(self._append, b"".join(_line(record) for record in records))
+            os.fsync(self._append)
 
 
 def _line(record: dict[str, Any]) -> bytes:

@@ -79,22 +79,21 @@ def run_batch(
         todo = [row for row in rows if row.problem is not None or row.id not in done]
         summary = BatchSummary(len(rows), len(rows) - len(todo))
 
-        def record(row: Row, result: dict[str, Any]) -> None:
-            line = _finish(row, result, writer, out)
-            ledger.append(line)
-            if line["status"] == "ok":
-                summary.ok += 1
-            else:
-                summary.failed.append((row.id, line["error"]))
-            if on_progress is not None:
-                on_progress(summary.ok + len(summary.failed), len(todo), row.id, line["status"] == "ok")
+        def record(finished: list[tuple[Row, dict[str, Any]]]) -> None:
+            lines = [_finish(row, result, writer, out) for row, result in finished]
+            ledger.append(lines)  # one write and one sync for them all
+            for (row, _), line in zip(finished, lines):
+                if line["status"] == "ok":
+                    summary.ok += 1
+                else:
+                    summary.failed.append((row.id, line["error"]))
+                if on_progress is not None:
+                    on_progress(summary.ok + len(summary.failed), len(todo), row.id, line["status"] == "ok")
 
-        for row in todo:
-            if row.problem is not None:
-                record(row, {"ok": False, "error": row.problem})
+        record([(row, {"ok": False, "error": row.problem}) for row in todo if row.problem is not None])
         runnable = [row for row in todo if row.task is not None]
         for index, result in _results(pool, runnable):
-            record(runnable[index], result)
+            record([(runnable[index], result)])
     summary.wall_s = round(time.perf_counter() - started, 2)
     return summary
 
