@@ -20,6 +20,7 @@ from critic_doubles import (
     DIFFERENCES_ANSWER,
     SKELETON,
     Reply,
+    ScriptedServer,
     critique_request,
     fast_critic,
     gemini_answer,
@@ -271,3 +272,13 @@ def test_the_transcript_keeps_text_but_only_a_digest_of_the_image(server):
     assert entry["response"] == DIFFERENCES_ANSWER
     dumped = json.dumps(critic.transcript)
     assert base64.urlsafe_b64encode(sample_png()).decode()[:40] not in dumped
+
+
+def test_a_refused_connection_is_named_at_once_not_retried():
+    """Nothing listens there: one attempt, then the fallback's turn (issue 31)."""
+    with ScriptedServer() as gone:
+        url = gone.url
+    critic = GeminiCritic(base_url=url, api_key="test-key", timeout_s=1.0, max_retries=3, backoff_s=5.0)
+    with pytest.raises(CriticUnavailableError, match="after 1 attempt .*connection refused"):
+        critic.describe_style(style_request())
+    assert len(critic.transcript) == 1

@@ -254,13 +254,14 @@ def test_http_401_is_not_retried_and_says_which_key(server):
     assert len(server.requests_to(PATH)) == 1 and critic.sleeps == []
 
 
-def test_an_unreachable_server_is_retried_then_named():
+def test_a_refused_connection_is_named_at_once_not_retried():
+    """Nothing listens there (issue 31: 4 attempts took 16.7 s before the fallback)."""
     with ScriptedServer() as gone:
         url = gone.url
-    critic = OpenAICritic(base_url=f"{url}/v1", timeout_s=1.0, max_retries=1, backoff_s=0.01)
-    with pytest.raises(CriticUnavailableError, match="2 attempts.*connection failed") as caught:
+    critic = OpenAICritic(base_url=f"{url}/v1", timeout_s=1.0, max_retries=3, backoff_s=5.0)
+    with pytest.raises(CriticUnavailableError, match="after 1 attempt .*connection refused") as caught:
         critic.describe_style(style_request())
-    assert url in str(caught.value)
+    assert url in str(caught.value) and len(critic.transcript) == 1
 
 
 # ---------------------------------------------------------------------- keys and setup

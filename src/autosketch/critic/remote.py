@@ -5,7 +5,8 @@ A backend (``OpenAICritic``, ``GeminiCritic``) takes the shared options through
 a :class:`~autosketch.critic.prompts.VLMPrompt` into one SDK call and returns the
 answer's text, and ``_classify`` says whether an exception from that call is a server
 failure worth retrying (HTTP 408/409/429/5xx, a timeout, a dropped connection) or not
-(any other HTTP status). The SDKs' own retries are switched off so that this loop is the
+(any other HTTP status; a refused connection: nothing listens there, and waiting will not
+change that within a run, so the fallback takes over at once). The SDKs' own retries are switched off so that this loop is the
 only one: ``1 + max_retries`` attempts with exponential backoff
 (``backoff_s * 2**k``, capped at ``max_backoff_s``, at least the server's
 ``Retry-After`` up to the same cap), then :class:`CriticUnavailableError` naming the
@@ -88,9 +89,22 @@ def transport_failure(exc: BaseException, timeout_s: float) -> Failure | None:
     names = {cls.__name__ for cls in type(exc).__mro__}
     if names & {"TimeoutException", "APITimeoutError", "TimeoutError", "ReadTimeout", "ConnectTimeout"}:
         return Failure(f"no answer within the {timeout_s:g} s timeout", True)
+    if any(isinstance(cause, ConnectionRefusedError) for cause in _causes(exc)):
+        return Failure("connection refused: no server listens at that address (is it running?)", False)
     if names & {"TransportError", "NetworkError", "APIConnectionError", "ConnectionError", "RemoteProtocolError"}:
         return Failure(f"connection failed ({type(exc).__name__}: {snippet(str(exc) or '-', 120)})", True)
     return None
+
+
+def _causes(exc: BaseException) -> list[BaseException]:
+    """``exc`` and the exceptions it was raised from or during, outermost first (each once):
+    the SDKs wrap httpx's errors, which wrap the socket's."""
+    chain: list[BaseException] = []
+    current: BaseException | None = exc
+    while current is not None and all(current is not seen for seen in chain):
+        chain.append(current)
+        current = current.__cause__ or current.__context__
+    return chain
 
 
 def image_digest(png: bytes) -> dict[str, Any]:
