@@ -1,10 +1,11 @@
 """The README's promises: its test command is what CI runs; its examples exist and run."""
 
 import re
-import shutil
 from pathlib import Path
 
 import pytest
+
+from autosketch.examples import example_path
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -35,17 +36,16 @@ def _python_blocks(text):
 
 @pytest.mark.slow
 def test_readme_python_quick_start_runs(tmp_path, monkeypatch):
-    """The README's quick start, run as written from a folder holding a copy of examples/."""
+    """The README's quick start, run as written from an empty folder (not the checkout's root)."""
     readme = (ROOT / "README.md").read_text()
     quick_start = [block for block in _python_blocks(readme) if "autosketch.complete(" in block]
     assert quick_start, "the README has no Python block calling autosketch.complete"
-    shutil.copytree(ROOT / "examples", tmp_path / "examples")
     monkeypatch.chdir(tmp_path)
     namespace = {"__name__": "__readme__"}
     exec(compile(quick_start[0], "README.md (Python quick start)", "exec"), namespace)
 
     written = (tmp_path / "house-done.svg").read_text()
-    source = (tmp_path / "examples" / "house.svg").read_text()
+    source = example_path("house").read_text()
     # The input verbatim plus one group of new strokes: without the group, the input's text.
     group = re.compile(r'<g\b[^>]*\bdata-autosketch="generated"[^>]*>.*?</g>\n?', flags=re.S)
     assert len(group.findall(written)) == 1
@@ -53,3 +53,4 @@ def test_readme_python_quick_start_runs(tmp_path, monkeypatch):
     done = namespace["done"]
     assert len(done.new_strokes) > 0
     assert namespace["png"][:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / "house-done.png").read_bytes() == namespace["png"]  # saved, not only made
