@@ -379,3 +379,15 @@ def test_invalid_rows_cost_one_sync_together(tmp_path, monkeypatch):
         return len(syncs)
 
     assert syncs_for(500) == syncs_for(1)
+
+
+# --- a mistake found mid-run is its one error line, with nothing before it on stdout ----------
+
+
+def test_a_region_off_the_canvas_prints_only_its_error_line(tmp_path):
+    result = runner.invoke(
+        app,
+        ["complete", str(EXAMPLE), "-p", "a tree", "--region", "500,500,600,600", "-o", str(tmp_path / "o.svg")],
+    )
+    assert "lies outside the canvas" in _one_error(result)
+    assert result.stdout == "" and not (tmp_path / "o.svg").exists()

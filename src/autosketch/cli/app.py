@@ -10,7 +10,7 @@ import functools
 import json
 import sys
 from collections.abc import Callable
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import typer
 from rich.console import Console
@@ -58,6 +58,13 @@ BACKEND_FLAGS = {
     "path": "--guide-image", "variant": "--controlnet-variant", "controlnet": "--controlnet-model",
     "model": "--base-model", "device": "--device",
 }  # fmt: skip
+
+
+def stop_bar(bar: Any) -> None:
+    """Stop a rich ``Progress`` if it was shown: stopping one never started prints an empty
+    line, which would precede a command's one ``error:`` line."""
+    if bar.live.is_started:
+        bar.stop()
 
 
 def with_flags(message: str, flags: dict[str, str] = FLAGS) -> str:

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from autosketch.cli import executors
-from autosketch.cli.app import app, reports_errors, stdout
+from autosketch.cli.app import app, reports_errors, stdout, stop_bar
 from autosketch.errors import one_line
 
 # Exit code when the batch ran but some rows failed (each has its line in results.jsonl).
@@ -81,11 +81,11 @@ def batch_command(
             on_progress=on_progress,
         )
     except KeyboardInterrupt:
-        _stop(bar)
+        stop_bar(bar)
         typer.echo(f"interrupted: finished rows are in {out / 'results.jsonl'}; run it again to resume", err=True)
         raise typer.Exit(EXIT_INTERRUPTED) from None
     finally:
-        _stop(bar)
+        stop_bar(bar)
     for row_id, error in summary.failed:
         typer.echo(f"failed: {row_id}: {one_line(error)}", err=True)
     stdout.print(
@@ -94,9 +94,3 @@ def batch_command(
     )
     if summary.failed:
         raise typer.Exit(EXIT_ROWS_FAILED)
-
-
-def _stop(bar) -> None:
-    """Stop the bar if it was shown (stopping one never shown prints an empty line)."""
-    if bar.live.is_started:
-        bar.stop()

@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 from rich.table import Table
 
-from autosketch.cli.app import BACKEND_FLAGS, app, reports_errors, stdout, with_flags
+from autosketch.cli.app import BACKEND_FLAGS, app, reports_errors, stdout, stop_bar, with_flags
 from autosketch.errors import AutosketchError, InputError
 
 
@@ -237,7 +237,7 @@ def complete(
     pipeline.check_inputs(sketch, prompt, style_words)
     recorder = ProgressRecorder(save_progress, writer) if save_progress is not None else None
 
-    with Progress(
+    bar = Progress(
         TextColumn("{task.description}"),
         BarColumn(),
         TextColumn("{task.completed}/{task.total}"),
@@ -245,21 +245,26 @@ def complete(
         TimeElapsedColumn(),
         disable=quiet,
         transient=False,
-    ) as bar:
-        tasks: dict[str, TaskID] = {}
+    )
+    tasks: dict[str, TaskID] = {}
 
-        def on_event(event) -> None:
-            if event.stage not in tasks:
-                label = {"guide": "guidance image", "stage1": "stage 1: strokes", "stage2": "stage 2: style"}.get(
-                    event.stage, event.stage
-                )
-                tasks[event.stage] = bar.add_task(label, total=event.total, loss="")
-            loss = f"loss {event.loss:.4f}" if event.loss is not None else ""
-            bar.update(tasks[event.stage], completed=event.step, loss=loss)
-            if recorder is not None and event.preview is not None:
-                recorder.add(event.step, event.preview, event.stage)
+    def on_event(event) -> None:
+        if not bar.live.is_started:  # shown from the first event: an error before it prints its line alone
+            bar.start()
+        if event.stage not in tasks:
+            label = {"guide": "guidance image", "stage1": "stage 1: strokes", "stage2": "stage 2: style"}.get(
+                event.stage, event.stage
+            )
+            tasks[event.stage] = bar.add_task(label, total=event.total, loss="")
+        loss = f"loss {event.loss:.4f}" if event.loss is not None else ""
+        bar.update(tasks[event.stage], completed=event.step, loss=loss)
+        if recorder is not None and event.preview is not None:
+            recorder.add(event.step, event.preview, event.stage)
 
+    try:
         result = pipeline(sketch, prompt, on_event=on_event, region=region, candidates=candidates, style=style_words)
+    finally:
+        stop_bar(bar)
 
     writer.write(output, svg_bytes(result.sketch))
     written = [str(output)]
