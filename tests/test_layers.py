@@ -16,7 +16,7 @@ ROOT = "autosketch"
 
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors",),
-    ("limits", "fileio", "hub", "options", "examples", "data"),  # data: fetched data sets (errors, fileio)
+    ("limits", "fileio", "jsontext", "hub", "options", "examples", "data"),  # data: fetched data sets (errors, fileio)
     ("geometry",),
     ("sketch",),
     ("measure",),  # ink samples, shape numbers, style statistics: numpy only
