@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import operator
 
-from autosketch.errors import InputError
+from autosketch.errors import InputError, show
 
 # Strokes optimised in stage 1: 8x the paper's 512. The rasterizer's work grows with the
 # ink, so 4096 strokes is already minutes per hundred steps on a CPU.
@@ -26,6 +26,11 @@ MAX_RENDER_SIZE = 4096
 # Pixels of a supersampled preview surface (RGBA, 4 bytes each): 64 MB, so supersampling
 # thin lines never costs more than a 4096 px render itself.
 MAX_SUPERSAMPLED_PIXELS = MAX_RENDER_SIZE**2
+# Pixels of a region mask image (--region-mask), checked from its header before it is
+# decoded: a 50 Mpx RGBA decode is 200 MB, and the mask is then shrunk to the optimisation
+# canvas (at most MAX_RENDER_SIZE**2 = 16.8 Mpx) anyway. The guide image's bound
+# (guide.config.DEFAULT_MAX_PIXELS) is the same.
+MAX_MASK_PIXELS = 50_000_000
 # Seeds: torch.manual_seed takes unsigned 64-bit values, numpy any non-negative int;
 # the narrower of the two.
 MAX_SEED = 2**64 - 1
@@ -51,7 +56,7 @@ def check_range(name: str, value: object, low: int, high: int) -> int:
     try:
         number = operator.index(value)  # type: ignore[arg-type]
     except TypeError:
-        raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}") from None
+        raise InputError(f"{name} must be an integer in [{low}, {high}], got {show(value)}") from None
     if isinstance(value, bool) or not low <= number <= high:
-        raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
+        raise InputError(f"{name} must be an integer in [{low}, {high}], got {show(value)}")
     return number

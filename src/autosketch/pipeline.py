@@ -14,7 +14,8 @@ import numpy as np
 import torch
 
 from autosketch import __version__
-from autosketch.adjust.api import is_adjustable
+from autosketch.adjust import jails
+from autosketch.adjust.api import is_adjustable, with_unclipped_input
 from autosketch.adjust.consolidate import consolidate_sketch
 from autosketch.adjust.loop import Stage2Config, adjust_style
 from autosketch.candidates import CandidateScore, ranked, score_candidate
@@ -204,7 +205,9 @@ def guard_summary(rounds: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def check_prompt(prompt: str) -> None:
-    """Raise ``InputError`` for an empty or overlong prompt."""
+    """Raise ``InputError`` for a prompt that is not a ``str``, is empty or is overlong."""
+    if not isinstance(prompt, str):
+        raise InputError(f"the prompt must be a str of words, e.g. 'a cat', got a {type(prompt).__name__}")
     if not prompt or not prompt.strip():
         raise InputError("the prompt is empty; say what the completed sketch should show, e.g. 'a cat'")
     if len(prompt) > MAX_PROMPT_CHARS:
@@ -218,20 +221,6 @@ def _input_style(sketch: Sketch, canvas: CanvasTransform) -> dict[str, Any]:
         "opacity": float(np.median([s.opacity for s in strokes])),
         "color": tuple(float(c) for c in np.median(np.array([s.color for s in strokes]), axis=0)),
     }
-
-
-def _with_unclipped_input(completed: Sketch, document: Sketch) -> Sketch:
-    """``completed`` with the document's own strokes in place of their clipped working copies.
-
-    The strokes adjustment may change (``is_adjustable``) are the completion's; every
-    other stroke is the document's, in its order, exactly as read.
-    """
-    if len(completed.strokes) >= len(document.strokes) and all(
-        a is b for a, b in zip(document.strokes, completed.strokes)
-    ):
-        return completed
-    kept = [s for s in document.strokes if not is_adjustable(s)]
-    return completed.with_strokes(kept + [s for s in completed.strokes if is_adjustable(s)])
 
 
 class SketchPipeline:
@@ -372,6 +361,10 @@ class SketchPipeline:
         """
         blank = self.check_inputs(sketch, prompt, style)
         check_range("candidates", candidates, 1, MAX_CANDIDATES)
+        if on_event is not None and not callable(on_event):
+            raise InputError(
+                f"progress must be a function taking each ProgressEvent, or None, got a {type(on_event).__name__}"
+            )
         area = Region.parse(region)
         document, sketch = sketch, sketch.on_canvas()
         emit = on_event or (lambda event: None)
@@ -431,8 +424,9 @@ class SketchPipeline:
             on_event=forward,
         )
         # Stage 2 of each candidate in a thread of its own: most of a round is spent waiting
-        # on its sandbox process (or a VLM's answer), so candidates overlap those waits.
-        with ThreadPoolExecutor(max_workers=len(runs)) as pool:
+        # on its sandbox process (or a VLM's answer), so candidates overlap those waits. Only
+        # this (the calling) thread can catch SIGTERM, so it stops their sandboxes then.
+        with jails.cleanup_on_signals(), ThreadPoolExecutor(max_workers=len(runs)) as pool:
             styled = list(
                 pool.map(
                     lambda k: self._style_stage(
@@ -495,12 +489,10 @@ class SketchPipeline:
             ] if scores else None,
         )  # fmt: skip
         alternatives = tuple(
-            Candidate(
-                _with_unclipped_input(styled[k].sketch, document), candidate_seed(config.seed, k), rank, scores[k]
-            )
+            Candidate(with_unclipped_input(styled[k].sketch, document), candidate_seed(config.seed, k), rank, scores[k])
             for rank, k in enumerate(order[1:], 2)
         )
-        return CompletionResult(_with_unclipped_input(completed, document), guide_result.image, report, alternatives)
+        return CompletionResult(with_unclipped_input(completed, document), guide_result.image, report, alternatives)
 
     def _style_stage(self, completed: Sketch, prompt: str, emit: Callable[[ProgressEvent], None], number: int,
                      count: int, blank: StyleSpec | None = None) -> _Styled:  # fmt: skip

@@ -43,6 +43,7 @@ import json
 import math
 import os
 import shutil
+import stat
 import time
 import urllib.error
 import urllib.parse
@@ -52,21 +53,34 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any, BinaryIO, NoReturn
 
 from autosketch import __version__
 from autosketch.data.categories import CATEGORIES
 from autosketch.errors import BackendUnavailableError, InputError, one_line
 from autosketch.fileio import OutputWriter
+from autosketch.jsontext import read_json
 
 BASE_URL = "https://storage.googleapis.com/quickdraw_dataset/full/simplified"
 CACHE_ENV = "AUTOSKETCH_CACHE"
 CREDIT = "the Quick, Draw! dataset by Google, CC BY 4.0"
 TIMEOUT_S = 30.0  # per connect and per read
+# Most bytes of one category file: the bucket's 345 files hold 50 million drawings of about
+# 1 kB each, well under 1 GB for the largest; a body past this is no category file (an
+# endless one wrote 1.77 GB in a minute) and is refused, its part deleted.
+MAX_CATEGORY_BYTES = 1 << 30
+# Slowest transfer taken for one in progress, bytes a second over each RATE_WINDOW_S: a
+# 56 kbit/s modem's. A server slower than that (one byte every 2 s) is stalled: the attempt
+# is interrupted and resumed like a dropped one, so a fetch ends within its retries.
+MIN_BYTES_PER_S = 7_000
+RATE_WINDOW_S = TIMEOUT_S
 RETRIES = 3  # resumes within one call after an interruption
 RETRY_WAIT_S = 1.0  # before the first resume; doubled for each next one
 CHUNK = 1 << 16
 MAX_LINE = 1 << 20  # a drawing is a few kB; a longer "line" is not one
+# A category's meta file is a few hundred bytes (what a fetch writes); a longer one is not
+# ours and is not read whole.
+MAX_META_BYTES = 1 << 16
 _RETRIED_STATUS = {429, 500, 502, 503, 504}
 _NUMBER = (int, float)
 # Drawings held out for evaluation, one key_id a line (a copy of the bench's list).
@@ -243,12 +257,33 @@ def load_category(
     return _read(path, name, limit)
 
 
+def open_regular(path: Path) -> BinaryIO | None:
+    """``path`` opened for reading if it is a regular file (links followed), else None.
+
+    Only regular files are read from the cache: a FIFO under a category's name (``mkfifo
+    cat.ndjson``) would block every reader forever, a device never ends. The file is opened
+    without blocking and checked as opened, so nothing swapped in after a check is read.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    except OSError:
+        return None
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        return None
+    os.set_blocking(fd, True)
+    return os.fdopen(fd, "rb")
+
+
 def _read(path: Path, name: str, limit: int | None) -> Iterator[Drawing]:
     if limit == 0:
         return
     count = 0
     excluded = excluded_key_ids()
-    with path.open("rb") as handle:
+    opened = open_regular(path)
+    if opened is None:
+        raise InputError(f"{path} is not a regular file; delete it and fetch the category again")
+    with opened as handle:
         for number, line in enumerate(handle, 1):
             try:
                 drawing = parse_drawing(line, name)
@@ -281,25 +316,37 @@ def _cached(final: Path, meta: Path) -> tuple[int, int, bool] | None:
     Trusts the meta file only when it names the file's size; else counts the lines and
     takes the file for a prefix (a later fetch of more then resumes from its end).
     """
-    try:
-        size = final.stat().st_size
-    except OSError:
+    drawings = open_regular(final)
+    if drawings is None:
         return None
+    with drawings:
+        size = os.fstat(drawings.fileno()).st_size
+        info = _meta(meta) or {}
+        drawn, whole = info.get("drawings"), info.get("whole")
+        if info.get("bytes") == size and isinstance(drawn, int) and isinstance(whole, bool):
+            return drawn, size, whole
+        return _count_lines(drawings), size, False
+
+
+def _meta(path: Path) -> dict | None:
+    """A category's meta file as a dict, or None when it is missing, not a regular file or not JSON of one."""
+    opened = open_regular(path)
+    if opened is None:
+        return None
+    with opened as handle:
+        text = handle.read(MAX_META_BYTES + 1)
     try:
-        info = json.loads(meta.read_text(encoding="utf-8"))
-        if info["bytes"] == size and isinstance(info["drawings"], int) and isinstance(info["whole"], bool):
-            return info["drawings"], size, info["whole"]
-    except (OSError, ValueError, KeyError, TypeError):
-        pass
-    return _count_lines(final), size, False
+        info = read_json(text, str(path)) if len(text) <= MAX_META_BYTES else None
+    except InputError:
+        return None
+    return info if isinstance(info, dict) else None
 
 
-def _count_lines(path: Path) -> int:
+def _count_lines(handle: BinaryIO) -> int:
     count, last = 0, b"\n"
-    with path.open("rb") as handle:
-        while chunk := handle.read(1 << 20):
-            count += chunk.count(b"\n")
-            last = chunk[-1:]
+    while chunk := handle.read(1 << 20):
+        count += chunk.count(b"\n")
+        last = chunk[-1:]
     return count + (last != b"\n")
 
 
@@ -315,6 +362,7 @@ def fetch_categories(
     progress: bool = False,
     timeout_s: float = TIMEOUT_S,
     retries: int = RETRIES,
+    max_bytes: int = MAX_CATEGORY_BYTES,
 ) -> list[Fetched]:
     """Download ``categories`` (names; see ``CATEGORIES``) into the cache, in order.
 
@@ -325,14 +373,17 @@ def fetch_categories(
         cache: the cache folder (default ``cache_root()``).
         progress: show a progress bar (rich, on stderr, when it is a terminal).
         timeout_s: seconds to wait for a connection and for each read.
-        retries: resumes after an interruption within this call.
+        retries: resumes after an interruption (a dropped or stalled transfer: under
+            ``MIN_BYTES_PER_S`` over ``RATE_WINDOW_S``) within this call.
+        max_bytes: the most bytes a category file may have (announced or sent).
 
     Raises:
         InputError: an unknown category (all are checked before any download), a
             ``per_category`` below 1, a base URL that is not http(s), an unwritable cache,
             or an address that answers 404.
-        BackendUnavailableError: the server cannot be reached, keeps failing, or sends
-            what is not that category's drawings. Categories fetched before it stay cached.
+        BackendUnavailableError: the server cannot be reached, keeps failing or stalling,
+            sends what is not that category's drawings or more than ``max_bytes``.
+            Categories fetched before it stay cached.
     """
     names = list(dict.fromkeys(category_name(c) for c in categories))
     if not names:
@@ -364,7 +415,7 @@ def fetch_categories(
     results = []
     with bar:
         for name in names:
-            job = _Job(name, category_url(name, base_url), folder, per_category, timeout_s, bar)
+            job = _Job(name, category_url(name, base_url), folder, per_category, timeout_s, max_bytes, bar)
             results.append(job.run(retries))
     return results
 
@@ -373,11 +424,33 @@ class _Interrupted(Exception):
     """The transfer stopped before its end; the part can be resumed."""
 
 
+class _RateFloor:
+    """Interrupts a transfer that stays under ``MIN_BYTES_PER_S`` for a ``RATE_WINDOW_S``."""
+
+    def __init__(self) -> None:
+        self.start, self.received = time.monotonic(), 0
+
+    def check(self, count: int) -> None:
+        """Count ``count`` bytes more; raise ``_Interrupted`` at the end of a window too slow."""
+        self.received += count
+        elapsed = time.monotonic() - self.start
+        if elapsed < RATE_WINDOW_S:
+            return
+        if self.received < MIN_BYTES_PER_S * elapsed:
+            raise _Interrupted(
+                f"the transfer stalled ({self.received:,} bytes in {elapsed:.0f} s, under {MIN_BYTES_PER_S:,} a second)"
+            )
+        self.start, self.received = time.monotonic(), 0
+
+
 class _Job:
     """Fetching one category: the part file, the attempts, the checks."""
 
-    def __init__(self, name: str, url: str, folder: Path, limit: int | None, timeout_s: float, bar: Any) -> None:
+    def __init__(
+        self, name: str, url: str, folder: Path, limit: int | None, timeout_s: float, max_bytes: int, bar: Any
+    ) -> None:
         self.name, self.url, self.folder, self.limit, self.timeout_s = name, url, folder, limit, timeout_s
+        self.max_bytes = max_bytes
         self.final, self.part, self.meta = _files(folder, name)
         self.total: int | None = None  # the whole file's size, once a server has said it
         self.lines = 0  # whole lines in the part
@@ -443,7 +516,8 @@ class _Job:
                 cut = size - len(tail) + tail.rfind(b"\n") + 1 if b"\n" in tail else 0
                 if cut != size:
                     handle.truncate(cut)
-        self.lines = _count_lines(self.part)
+            handle.seek(0)
+            self.lines = _count_lines(handle)
 
     def _file_op(self, operation: Any) -> Any:
         try:
@@ -492,17 +566,23 @@ class _Job:
             total = length
         self._expect_total(total)
         expected = self.total
+        if expected is not None and expected > self.max_bytes:
+            self._refuse(f"the server announces {expected:,} bytes, more than a category file's {self.max_bytes:,}")
         self._show(offset)
         received, rest = 0, b""
+        rate = _RateFloor()
         with self.part.open("ab") as out:
             while True:
                 try:
-                    chunk = response.read(CHUNK)
+                    chunk = response.read1(CHUNK)  # what has come, not a whole CHUNK: a trickle is seen
                 except (http.client.HTTPException, OSError) as exc:
                     raise _Interrupted(_why(exc)) from None
                 if not chunk:
                     break
                 received += len(chunk)
+                rate.check(len(chunk))
+                if offset + received > self.max_bytes:
+                    self._refuse(f"the server sent more than a category file's {self.max_bytes:,} bytes")
                 lines = (rest + chunk).split(b"\n")
                 rest = lines.pop()
                 if len(rest) > MAX_LINE:
