@@ -196,13 +196,15 @@ def gaussian_filter_line(points: np.ndarray, sigma: float, closed: bool) -> np.n
 
 
 def _unshrunk(points: np.ndarray, sigma: float, closed: bool) -> np.ndarray:
-    """``gaussian_filter_line`` with its shrinkage taken back: a Gaussian shrinks a curve as
-    it smooths it (a ring's radius by exp(-sigma² / 2 R²): a fifth at full strength, a
-    drawn wheel made smaller), so the smoothing of the smoothed line is added back,
+    """``gaussian_filter_line`` with a closed line's shrinkage taken back: a Gaussian shrinks
+    a ring as it smooths it (its radius by exp(-sigma² / 2 R²): a fifth at full strength, a
+    drawn wheel made smaller), so the smoothing of the smoothed ring is added back,
     2 G(x) - G(G(x)). Each wave of the line is kept by g (2 - g) for the Gaussian's g: the
     ring's size to within a few percent, while the fine wobble of tremor (g near 0) is
     still removed."""
     once = gaussian_filter_line(points, sigma, closed)
+    if not closed:  # its ends are kept: an open line's bends flatten, it does not shrink
+        return once
     return 2.0 * once - gaussian_filter_line(once, sigma, closed)
 
 
