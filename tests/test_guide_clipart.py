@@ -245,6 +245,18 @@ def test_layout_relation_to_the_drawing():
     assert abs(box.y1 - 220 * 320 / 256) < 0.1 * 320
 
 
+def test_a_ground_object_stands_on_the_ground_line_not_its_clearance_above_it():
+    # A bare ground line: the tree beside nothing but it is set down onto the line's top row.
+    mask = np.zeros((256, 256), bool)
+    mask[200:203, 10:246] = True
+    margin = 8
+    (box,) = layout_objects([LayoutItem("tree", 0.9, 0.6, GROUND)], [], mask, margin=margin, gap=8, min_side=16).boxes
+    assert abs(box.y1 - 200) <= 1  # on the line, not ``margin`` above it
+    # A sky object is left where it was put.
+    (sun,) = layout_objects([LayoutItem("sun", 1.0, 0.3, SKY)], [], mask, margin=margin, gap=8, min_side=16).boxes
+    assert sun.y1 < 200 - 2 * margin
+
+
 def test_layout_without_room_is_a_clear_error():
     mask = np.zeros((128, 128), dtype=bool)
     mask[::12, :] = True

@@ -28,7 +28,8 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   that is only *under* others drops down to the ground line if the way is free.
 - *Where*, among the allowed places: ground objects (trees, houses, people, animals)
   stand with their bottom on the drawing's lowest ink row (the ground line) and near
-  the drawing; sky objects (sun, moon, clouds, birds, aircraft) go high and away from the
+  the drawing, and are set down onto the line at the end (``_stand``: the clearance
+  from the ink would leave them floating ``margin`` above it); sky objects (sun, moon, clouds, birds, aircraft) go high and away from the
   drawing's centre line; others stay near the drawing. Places crowding other objects
   cost more; a small seeded jitter breaks ties, so a seed fixes the layout.
 """
@@ -179,7 +180,32 @@ def layout_objects(
         for i, box in zip(members, placed):
             boxes[i] = box
         _settle(members, boxes, items, item_relations, blocked, ground_y, gap)
+    if drawing is not None:
+        _stand(boxes, items, ink, ground_y, margin)
     return Layout([b for b in boxes if b is not None], notes)
+
+
+def _stand(boxes: list[Box | None], items: list[LayoutItem], ink: np.ndarray, ground_y: float, margin: float) -> None:
+    """Set each ground object that stands within the clearance of the ground line on it.
+
+    The free space keeps every box ``margin`` off the input's ink, so a tree placed on the
+    ground line stops that much above it: floating. A ground object whose bottom lies
+    within twice the margin above the ground line (placed standing, not up in the air),
+    with no ink of the drawing under it before the line (the margin band around the line
+    itself aside), is moved down onto the line's top row.
+    """
+    for i, box in enumerate(boxes):
+        if box is None or items[i].zone != GROUND:
+            continue
+        drop = ground_y - box.y1
+        if not 0.0 < drop <= 2.0 * margin:
+            continue
+        x0, x1 = int(max(box.x0, 0)), int(min(np.ceil(box.x1), ink.shape[1]))
+        below = ink[int(box.y1) : int(np.ceil(ground_y)), x0:x1].any(axis=1)
+        top = int(box.y1) + int(np.argmax(below)) if below.any() else int(np.ceil(ground_y))
+        if top < ground_y - margin:  # something else is drawn under it
+            continue
+        boxes[i] = box.shifted(0.0, float(top) - box.y1)
 
 
 def _settle(
