@@ -119,6 +119,32 @@ def test_a_tail_curls_out_from_the_rear_the_end_away_from_the_head():
     assert tail[-1, 1] < tail[0, 1] and 100 <= tail[0, 1] <= 130  # from its back, up
 
 
+def _ring(x: float, y: float, r: float) -> np.ndarray:
+    t = np.linspace(0, 2 * np.pi, 80)
+    return np.column_stack([x + r * np.cos(t), y + r * np.sin(t)])
+
+
+SNOWMAN = [_ring(128, 90, 30), _ring(128, 170, 50)]
+
+
+def test_a_face_goes_on_the_head_the_top_ball_not_the_whole_snowman():
+    _, (plan, drawn) = _shapes(SNOWMAN, "give the snowman a face with a nose")
+    assert [p.shape for p in drawn] == ["face", "nose"]
+    for part in drawn:
+        for s in part.strokes:  # inside the top ball (centre 128, 90; radius 30)
+            assert np.hypot(s[:, 0] - 128, s[:, 1] - 90).max() < 30
+
+
+def test_a_hat_sits_on_the_head_and_arms_reach_out_from_the_sides():
+    _, (plan, drawn) = _shapes(SNOWMAN, "give the snowman a hat and two arms")
+    shapes = {p.shape: p.strokes for p in drawn}
+    brim, crown = shapes["hat"]
+    assert abs(brim[:, 1].mean() - 60) <= 6 and crown[:, 1].min() < 50  # on the top of the head, rising
+    assert brim[:, 0].max() - brim[:, 0].min() > 60  # a little wider than the head
+    left, right = sorted(shapes["arms"], key=lambda a: a[:, 0].mean())
+    assert left[-1, 0] < 78 and right[-1, 0] > 178  # out past the sides, one each way
+
+
 def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     head = [[150, 20], [210, 20], [210, 70], [150, 70], [150, 20]]
     _, (plan, drawn) = _shapes([head], "draw the cat's body and four legs")
@@ -133,7 +159,8 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
                                            ("add a door", "door"), ("add two eyes", "eyes"),
                                            ("add the ears", "ears"), ("add the antennae", "antennae"),
                                            ("add a tail", "tail"), ("add a nose", "nose"),
-                                           ("add the whiskers", "whiskers")])  # fmt: skip
+                                           ("add the whiskers", "whiskers"), ("add a hat", "hat"),
+                                           ("add three buttons", "buttons"), ("give it a face", "face")])  # fmt: skip
 def test_every_shape_draws_inside_its_box(prompt, shape):
     face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                             140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip

@@ -28,7 +28,12 @@ plan never enter the guide.
   on the ground under B's middle; ``antennae``: two feelers from the top of the middle;
   ``tail``: a curl out from the rear (the end whose top is lower: a head is the higher
   end), up from a sixth below its back; ``nose``: a hooked tick in B's middle;
-  ``whiskers``: three a side below it.
+  ``whiskers``: three a side below it; ``hat``: a brim and a crown on the top of the
+  head (the drawing's top sixth), a little wider than it; ``arms``: sticks out and up
+  from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
+  three dots down the middle; ``face``: two eyes and a smile. A face's parts (a mouth,
+  eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its ink
+  encloses in B's top third (``Outline.head``), else B.
 
 Every length is a share of B or a number of line widths (``line_width``); the shapes are
 sampled every ``SAMPLE_WIDTHS`` line widths. Stage 1 then fits the user's strokes to
@@ -41,6 +46,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.ndimage import binary_fill_holes, label
 
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import KEEP_SHARE, PART, Plan, PlanItem
@@ -68,6 +74,11 @@ CIRCLES_SEEN = 20
 # to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
 RIM_BINS = 16
 RIM_REACH = 2.0
+# The space a head encloses is at least this share of the drawing's box: an eye's ring or
+# the gap in a letter is not a head.
+HEAD_SHARE = 0.02
+# Shapes drawn on the drawing's head (``Outline.head``), not on its whole box.
+FACE_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
@@ -121,6 +132,27 @@ class Outline:
         lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
         rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
         return float(rows[-1] + 1) if rows.size else self.box.y1
+
+    def head(self) -> Outline:
+        """The drawing's head, where a face's parts go: the largest space its ink encloses
+        whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
+        outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
+        the whole drawing when it encloses none."""
+        b = self.box
+        holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
+        best: Box | None = None
+        for k in range(1, count + 1):
+            found = ink_bbox(holes == k)
+            if found is None or found.y0 > b.y0 + b.height / 3:
+                continue
+            if found.width * found.height >= HEAD_SHARE * b.width * b.height and (
+                best is None or found.width * found.height > best.width * best.height
+            ):
+                best = found
+        if best is None:
+            return self
+        grow = self.line_width
+        return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
 
     def side_at(self, y: float, sign: int, within: float | None = None) -> float:
         """The outermost ink column on the side ``sign`` (+1 right, -1 left) within a line
@@ -376,6 +408,11 @@ def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [_line((cx, top), (cx + s * reach / 2, bend), (cx + s * reach, tip)) for s in (-1, 1)]
 
 
+def _face(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """What people draw for "a face": two eyes and a smile."""
+    return _eyes(o, 2, item) + _mouth(o, 1, item)
+
+
 def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     sign = _tail_sign(o, item)
@@ -417,6 +454,45 @@ def _whiskers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
             for s in (-1, 1) for k in (-1, 0, 1)]  # fmt: skip
 
 
+def _head_width(o: Outline) -> tuple[float, float]:
+    """(middle, width) of the drawing's top: its ink in the top sixth of B (a head, the top
+    ball of a snowman, a face's crown)."""
+    b = o.box
+    rows = o.ink[int(b.y0) : int(b.y0 + max(b.height / 6, 1.0))]
+    cols = np.flatnonzero(rows.any(axis=0))
+    if not cols.size:
+        return (b.x0 + b.x1) / 2, b.width
+    return float(cols[0] + cols[-1] + 1) / 2, float(cols[-1] + 1 - cols[0])
+
+
+def _hat(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, head = _head_width(o)
+    brim_y = b.y0 + b.height / 24  # sitting just into the top of the head
+    brim, crown, tall = 0.65 * head, 0.4 * head, 0.6 * head
+    return [_line((cx - brim, brim_y), (cx + brim, brim_y)),
+            _line((cx - crown, brim_y), (cx - crown, brim_y - tall), (cx + crown, brim_y - tall),
+                  (cx + crown, brim_y))]  # fmt: skip
+
+
+def _arms(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    y = b.y0 + 0.4 * b.height  # below the head, at the shoulders
+    reach = b.height / 3
+    sides = (-1, 1) if n != 1 else (_side_sign(o, item),)
+    return [_line((o.side_at(y, s), y), (o.side_at(y, s) + s * reach, y - reach / 3)) for s in sides]
+
+
+def _buttons(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, r = (b.x0 + b.x1) / 2, o.line_width
+    count = n if item.count is not None else 3  # a row of three, unless the words say
+    return [
+        _arc((cx, y), (r, r), 0.0, 2 * np.pi, o.step)
+        for y in _spread(b.y0 + 0.45 * b.height, b.y0 + 0.8 * b.height, count)
+    ]
+
+
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
@@ -433,6 +509,10 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "tail": (_tail, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "nose": (_nose, frozenset({IN})),
     "whiskers": (_whiskers, frozenset({IN})),
+    "face": (_face, frozenset({IN})),
+    "hat": (_hat, frozenset({ON})),
+    "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "buttons": (_buttons, frozenset({IN})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
@@ -490,7 +570,8 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         if shape is None or (reshaped and item.place != IN):
             items.append(item)
             continue
-        laid = SHAPES[shape][0](outline, count_of(item, box), item)
+        on = outline.head() if shape in FACE_SHAPES else outline
+        laid = SHAPES[shape][0](on, count_of(item, on.box), item)
         strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
             items.append(item)
