@@ -3,20 +3,13 @@ puts it, and the doodle guide leaving that part to it."""
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
-from autosketch.guide import guide_config
-from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.freespace import dilate
 from autosketch.guide.mirror import NEAR_WIDTHS, OWN_STROKES, mirror_sibling
-from autosketch.guide.plan import make_plan
-from autosketch.raster.preview import render_sketch
-from autosketch.sketch import Sketch, Stroke, ViewBox
+from guide_scenes import far_doodle_guide, scene_request
 
-SIZE = 256
 BODY_X = 128.0
 
 
@@ -26,18 +19,11 @@ def _wing(side: float) -> np.ndarray:
     return np.column_stack([BODY_X + side * (48 + 46 * np.cos(t)), 110 + 60 * np.sin(t) + 10 * np.cos(t)])
 
 
-def _request(strokes, prompt: str) -> GuideRequest:
-    sketch = Sketch(ViewBox(0, 0, SIZE, SIZE), tuple(Stroke.from_polyline(s, width=3.0) for s in strokes))
-    render = render_sketch(sketch, SIZE)
-    mask = (1.0 - render.mean(axis=-1)) > 0.25
-    return GuideRequest(prompt, render, mask, plan=make_plan(prompt, mask))
-
-
 BUTTERFLY = [_wing(-1.0), np.array([[BODY_X, 40.0], [BODY_X, 190.0]])]
 
 
 def test_the_mirror_line_is_the_drawings_symmetry_and_adds_the_other_wing():
-    request = _request(BUTTERFLY, "add the right wing")
+    request = scene_request(BUTTERFLY, "add the right wing")
     (item,) = request.plan.items
     assert item.sibling and item.what == "right wing"
     width = estimate_line_width(request.input_mask, request.input_render)
@@ -45,9 +31,9 @@ def test_the_mirror_line_is_the_drawings_symmetry_and_adds_the_other_wing():
     # About the body (within the two line widths a line is redrawn within), not a wing's own middle.
     assert done is not None and abs(done.axis - BODY_X) <= NEAR_WIDTHS * width
     # The artist's right wing, as near as a mirror line within two widths of the body puts it.
-    truth = dilate(_request([_wing(1.0)], "x").input_mask, int(np.ceil(2 * NEAR_WIDTHS * width)))
+    truth = dilate(scene_request([_wing(1.0)], "x").input_mask, int(np.ceil(2 * NEAR_WIDTHS * width)))
     added = done.added
-    assert (added & truth).sum() >= 0.9 * added.sum() and added.sum() >= 0.6 * _request(
+    assert (added & truth).sum() >= 0.9 * added.sum() and added.sum() >= 0.6 * scene_request(
         [_wing(1.0)], "x"
     ).input_mask.sum()
     assert not added[:, : int(BODY_X) - 4].any()  # nothing drawn again on the left
@@ -56,18 +42,15 @@ def test_the_mirror_line_is_the_drawings_symmetry_and_adds_the_other_wing():
 
 def test_no_mirror_when_no_vertical_line_is_a_symmetry_that_adds_the_part():
     # A diagonal: every mirror of it crosses it at one point, fixed to almost nothing.
-    request = _request([np.array([[40.0, 40.0], [200.0, 200.0]])], "add the other wing")
+    request = scene_request([np.array([[40.0, 40.0], [200.0, 200.0]])], "add the other wing")
     width = estimate_line_width(request.input_mask, request.input_render)
     assert mirror_sibling(request.input_render, request.input_mask, request.plan.items[0].box, width) is None
 
 
 def test_the_doodle_guide_mirrors_a_sibling_and_fits_no_doodle_for_it(tmp_path):
     # The library's only butterfly has its right wing elsewhere: the guide draws the mirror.
-    library = tmp_path / "butterfly.ndjson"
-    far = [[230, 250, 250, 230], [200, 200, 250, 250]]
-    library.write_text(json.dumps({"word": "butterfly", "key_id": "1", "drawing": [far]}) + "\n")
-    guide = guide_config("doodle", library=library, semantic=False).build()
-    request = _request(BUTTERFLY, "add the right wing of the butterfly")
+    guide = far_doodle_guide(tmp_path, "butterfly")
+    request = scene_request(BUTTERFLY, "add the right wing of the butterfly")
     result = guide.generate(request)
     assert result.details["mode"] == "mirrors your own strokes"
     (sibling,) = result.details["siblings"]

@@ -5,33 +5,17 @@ parts to it."""
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 
-from autosketch.guide import guide_config
-from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.freespace import Box
 from autosketch.guide.part_shapes import PART_SHAPES, SHAPE_SOURCE, SHAPES, count_of, draw_shapes, shape_of
-from autosketch.guide.plan import make_plan
-from autosketch.raster.preview import render_sketch
-from autosketch.sketch import Sketch, Stroke, ViewBox
-
-SIZE = 256
-
-
-def _request(strokes, prompt: str) -> GuideRequest:
-    sketch = Sketch(ViewBox(0, 0, SIZE, SIZE), tuple(Stroke.from_polyline(np.asarray(s, float), width=3.0)
-                                                      for s in strokes))  # fmt: skip
-    render = render_sketch(sketch, SIZE)
-    mask = (1.0 - render.mean(axis=-1)) > 0.25
-    return GuideRequest(prompt, render, mask, plan=make_plan(prompt, mask))
+from guide_scenes import far_doodle_guide, scene_request
 
 
 def _shapes(strokes, prompt: str):
-    request = _request(strokes, prompt)
+    request = scene_request(strokes, prompt)
     width = estimate_line_width(request.input_mask, request.input_render)
     return request, draw_shapes(request.plan, request.input_mask, width)
 
@@ -175,22 +159,19 @@ def test_every_shape_draws_inside_its_box(prompt, shape):
 
 def test_the_words_file_names_only_known_shapes_and_a_figures_hand_is_no_clocks():
     assert set(PART_SHAPES.values()) <= set(SHAPES)
-    request = _request(CAR, "add a hand")
+    request = scene_request(CAR, "add a hand")
     assert all(shape_of(i) is None for i in request.plan.items)
 
 
 def test_count_of_a_singular_part_is_one():
-    request = _request(CAR, "add a wheel")
+    request = scene_request(CAR, "add a wheel")
     (item,) = request.plan.items
     assert count_of(item, Box(0, 0, 10, 5)) == 1
 
 
 def test_the_doodle_guide_draws_the_shapes_and_fits_no_doodle_for_them(tmp_path):
-    library = tmp_path / "car.ndjson"
-    far = [[230, 250, 250, 230], [200, 200, 250, 250]]
-    library.write_text(json.dumps({"word": "car", "key_id": "1", "drawing": [far]}) + "\n")
-    guide = guide_config("doodle", library=library, semantic=False).build()
-    request = _request(CAR, "add the two wheels of the car")
+    guide = far_doodle_guide(tmp_path, "car")
+    request = scene_request(CAR, "add the two wheels of the car")
     result = guide.generate(request)
     assert result.details["mode"] == "draws the parts' shapes"
     assert result.details["shapes"] == [{"what": "wheels", "shape": "wheel", "strokes": 2}]
