@@ -277,17 +277,20 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     xs, low = o.lowest()
     standing = low >= b.y1 - GROUND_WIDTHS * o.line_width
-    # Under a body above the ground: its underside below B's top third (above it, a head or
-    # a neck), short of the ground by an eighth of B or more (beside its drawn legs).
+    contacts = _runs(standing)
+    # Drawn legs meet the ground in narrow contacts (a body resting on it, in a wide one);
+    # the missing legs go under the body above the ground: its underside below B's top
+    # third (above it, a head or a neck), short of the ground by an eighth of B or more.
+    legged = any(xs[e - 1] + 1 - xs[s] < b.width / 4 for s, e in contacts)
     body = ~standing & (low > b.y0 + b.height / 3)
     runs = [(s, e) for s, e in _runs(body) if xs[e - 1] + 1 - xs[s] >= OPENING_WIDTHS * o.line_width]
-    if runs:
+    if legged and runs:
         s, e = max(runs, key=lambda r: r[1] - r[0])
         if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
             return [_line((x, o.lowest_at(x)), (x, b.y1)) for x in _spread(xs[s], xs[e - 1] + 1, n)]
     # No drawn legs: they hang from where the drawing meets its bottom, half its height long.
     length = b.height / 2
-    s, e = max(_runs(standing), key=lambda r: r[1] - r[0])
+    s, e = max(contacts, key=lambda r: r[1] - r[0])
     a, z = xs[s], xs[e - 1] + 1
     if z - a < b.width / 4:  # one point (a figure's torso): splayed from it
         x = (a + z) / 2
