@@ -24,6 +24,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("region",),  # where new strokes may go (raster's canvas transform)
     ("progress", "style"),
     ("adjust",),  # the sandbox: stroke API, validator, child, runner
+    ("vlm",),  # the VLM client layer the critics and the vlm guide share (transport, retries, transcript)
     ("critic",),
     ("guide", "optimize"),
     ("adjust.loop", "adjust.guard"),  # the stage-2 loop

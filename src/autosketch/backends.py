@@ -4,7 +4,7 @@
 routes each option to every chosen backend that takes it (``device`` may serve the
 guide and the loss alike); an option none of them takes is an error that lists what
 each one takes. Every backend's options are validated by its own frozen config
-(``guide.guide_config``, ``optimize.fit_losses.loss_config``, ``critic.remote.RemoteCriticConfig``).
+(``guide.guide_config``, ``optimize.fit_losses.loss_config``, ``vlm.client.VLMClientConfig``).
 """
 
 from __future__ import annotations

@@ -41,7 +41,15 @@ class BackendUnavailableError(AutosketchError, ImportError):
     """A backend was chosen whose package, weights or key is not available here."""
 
 
-class CriticResponseError(AutosketchError):
+class VLMResponseError(AutosketchError):
+    """A VLM answered, but not in the form asked for (no JSON, no code, no strokes...)."""
+
+
+class VLMUnavailableError(AutosketchError):
+    """A VLM server failed (HTTP error, timeout, unreachable) and retrying did not help."""
+
+
+class CriticResponseError(VLMResponseError):
     """A critic (a VLM) answered, but not in the form asked for (no JSON, no code...)."""
 
 

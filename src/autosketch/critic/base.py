@@ -10,10 +10,13 @@ in ``transcript`` for the run report.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
 from autosketch.sketch import Sketch
+from autosketch.vlm.prompt import Exchange
+
+__all__ = ["Critic", "CritiqueRequest", "Difference", "Exchange", "StyleRequest"]
 
 
 @dataclass(frozen=True)
@@ -121,14 +124,3 @@ class Critic(Protocol):
     def write_adjustment(self, request: CritiqueRequest, differences: list[Difference]) -> str:
         """Python source of a completed ``adjust_sketch(sketch)`` (the skeleton filled in)."""
         ...
-
-
-@dataclass
-class Exchange:
-    """One recorded request/response with a model (kept in ``Critic.transcript``)."""
-
-    step: str
-    request: dict[str, Any] = field(default_factory=dict)
-    response: Any = None
-    seconds: float | None = None
-    error: str | None = None

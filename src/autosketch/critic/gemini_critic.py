@@ -1,65 +1,33 @@
-"""``gemini:MODEL``: Google's Gemini through the google-genai SDK.
+"""``gemini:MODEL``: Google's Gemini as the critic.
 
-One request is ``POST {base_url}/{api_version}/models/{MODEL}:generateContent`` with
-the header ``x-goog-api-key: KEY`` and the JSON body::
-
-    {"contents": [{"role": "user", "parts": [
-         {"inlineData": {"data": "<URL-safe base64 PNG>", "mime_type": "image/png"}},
-         {"text": "## Prompt ... ## Intermediate sketch ... "}]}],
-     "systemInstruction": {"role": "user", "parts": [{"text": PREAMBLE}]},
-     "generationConfig": {"temperature": 0, "maxOutputTokens": 4096,
-                          "responseMimeType": "application/json"}}   # differences, JSON mode only
-
-(as google-genai 3.9 writes it, checked against the test double: note the URL-safe
-base64 and the snake_case ``mime_type`` inside ``inlineData``: the SDK's own encoding).
-
-``api_version`` is ``v1`` unless told otherwise (pass ``"v1beta"`` for preview models and
-features); it is pinned because the SDK's own default moved (google-genai 1.0 used
-``v1beta``, 3.x uses ``v1``). None leaves the choice to the SDK and
-``GOOGLE_GENAI_API_VERSION``.
-
-The key is ``api_key``, else ``GOOGLE_API_KEY``, else ``GEMINI_API_KEY`` (the SDK's own
-order: it prefers ``GOOGLE_API_KEY`` when both are set). For the official endpoint a
-missing key is a ``BackendUnavailableError``; a ``base_url`` server (a proxy, a test
-double) gets the placeholder key ``"not-needed"`` when none is set, since the SDK
-insists on a key. ``GOOGLE_GENAI_USE_VERTEXAI`` is ignored: this is the Gemini API.
+The wire protocol, key lookup and API version are :mod:`autosketch.vlm.gemini_client`'s;
+the three steps and their prompts are :class:`~autosketch.critic.remote.RemoteCritic`'s.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from autosketch.critic.parsing import snippet
-from autosketch.critic.prompts import VLMPrompt
-from autosketch.critic.remote import INSTALL_HINT, Failure, RemoteCritic, remote_options
-from autosketch.errors import BackendUnavailableError, CriticResponseError, InputError
+from autosketch.critic.remote import DEFAULT_SVG_CHARS, RemoteCritic, check_svg_chars, remote_options
+from autosketch.vlm.gemini_client import DEFAULT_MODEL, GeminiClient
 
-KEY_VARIABLES = ("GOOGLE_API_KEY", "GEMINI_API_KEY")
-DEFAULT_MODEL = "gemini-2.0-flash"
+__all__ = ["DEFAULT_MODEL", "GeminiCritic"]
 
 
-class GeminiCritic(RemoteCritic):
+class GeminiCritic(RemoteCritic, GeminiClient):
     """The VLM critic over the Gemini API (``models.generate_content``).
 
     Args:
-        model: the model name (``gemini-2.0-flash``, ``gemini-2.5-pro``...).
-        base_url: another server speaking the Gemini API (a proxy); None for
-            generativelanguage.googleapis.com.
-        api_key: the key; None reads ``GOOGLE_API_KEY``, then ``GEMINI_API_KEY``.
-        api_version: the URL's version segment ("v1", "v1beta"); None for the SDK's default.
-        timeout_s, max_retries, backoff_s, max_backoff_s, max_svg_chars, temperature,
-        max_output_tokens, json_mode: as for :class:`~autosketch.critic.openai_critic.OpenAICritic`
-            (``json_mode`` sets ``response_mime_type="application/json"``).
+        model, base_url, api_key, api_version, timeout_s, max_retries, backoff_s,
+            max_backoff_s, temperature, max_output_tokens, json_mode: as for
+            :class:`~autosketch.vlm.gemini_client.GeminiClient`.
+        max_svg_chars: as for :class:`~autosketch.critic.openai_critic.OpenAICritic`.
 
     Raises:
         BackendUnavailableError: google-genai is missing, or the official endpoint is
             chosen and no key is set.
         InputError: an argument is out of range (named in the message).
     """
-
-    backend = "gemini"
-    default_endpoint = "https://generativelanguage.googleapis.com"
-    official_hosts = ("generativelanguage.googleapis.com",)
 
     @remote_options
     def __init__(
@@ -69,88 +37,8 @@ class GeminiCritic(RemoteCritic):
         api_key: str | None = None,
         *,
         api_version: str | None = "v1",
+        max_svg_chars: int = DEFAULT_SVG_CHARS,
         **options: Any,
     ) -> None:
-        super().__init__(model, base_url, **options)
-        if api_version is not None and (not isinstance(api_version, str) or not api_version.strip("/ ")):
-            raise InputError(f"api_version must be a version like 'v1' or 'v1beta', got {api_version!r}")
-        self.api_version = api_version.strip("/ ") if api_version else None
-        genai, types, errors = _import_genai()
-        self._types = types
-        self._errors = errors
-        key = self._api_key(
-            api_key, KEY_VARIABLES, "a Gemini API key: set GEMINI_API_KEY or GOOGLE_API_KEY (or pass api_key)"
-        )
-        http: dict[str, Any] = {"timeout": max(1, round(self.timeout_s * 1000))}  # milliseconds
-        if self.base_url is not None:
-            http["base_url"] = self.base_url
-        if self.api_version is not None:
-            http["api_version"] = self.api_version
-        if hasattr(types, "HttpRetryOptions"):  # attempts=1: RemoteCritic's loop is the only one
-            http["retry_options"] = types.HttpRetryOptions(attempts=1)
-        self._client = genai.Client(api_key=key, vertexai=False, http_options=types.HttpOptions(**http))
-
-    @property
-    def config(self) -> dict[str, Any]:
-        return {**super().config, "api_version": self.api_version, "key_source": self.key_source}
-
-    def _send(self, prompt: VLMPrompt) -> str | None:
-        types = self._types
-        contents = [
-            types.Content(
-                role="user",
-                parts=[
-                    types.Part(inline_data=types.Blob(mime_type="image/png", data=prompt.image_png)),
-                    types.Part(text=prompt.text),
-                ],
-            )
-        ]
-        config: dict[str, Any] = {"system_instruction": prompt.system, "temperature": self.temperature}
-        if self.max_output_tokens is not None:
-            config["max_output_tokens"] = self.max_output_tokens
-        if self.json_mode and prompt.expects_json:
-            config["response_mime_type"] = "application/json"
-        response = self._client.models.generate_content(
-            model=self.model, contents=contents, config=types.GenerateContentConfig(**config)
-        )
-        text = response.text
-        if text is None:
-            raise CriticResponseError(f"{self.name} ({prompt.step}): the answer has no text ({_why_empty(response)})")
-        return text
-
-    def _classify(self, exc: BaseException) -> Failure | None:
-        if isinstance(exc, self._errors.APIError):
-            status = int(getattr(exc, "code", 0) or 0)
-            message = " ".join(str(p) for p in (getattr(exc, "status", None), getattr(exc, "message", None)) if p)
-            key_problem = status in (401, 403) or (status == 400 and "api key" in message.lower())
-            headers = getattr(getattr(exc, "response", None), "headers", None)
-            return self._http_failure(
-                status,
-                message or snippet(str(exc), 160),
-                headers,
-                key_problem=key_problem,
-                key_hint="check GEMINI_API_KEY / GOOGLE_API_KEY",
-            )
-        return super()._classify(exc)
-
-
-def _why_empty(response: Any) -> str:
-    """Why a Gemini answer has no text: a blocked prompt or the candidate's finish reason."""
-    feedback = getattr(response, "prompt_feedback", None)
-    block = getattr(feedback, "block_reason", None)
-    if block:
-        return f"prompt blocked: {getattr(block, 'value', block)}"
-    candidates = getattr(response, "candidates", None) or []
-    if not candidates:
-        return "no candidates"
-    reason = getattr(candidates[0], "finish_reason", None)
-    return f"finish reason {getattr(reason, 'value', reason)}" if reason else "empty candidate"
-
-
-def _import_genai() -> tuple[Any, Any, Any]:
-    try:
-        from google import genai
-        from google.genai import errors, types
-    except ImportError as exc:
-        raise BackendUnavailableError(f"the gemini critic needs the google-genai package: {INSTALL_HINT}") from exc
-    return genai, types, errors
+        self.max_svg_chars = check_svg_chars(max_svg_chars)
+        GeminiClient.__init__(self, model, base_url, api_key, api_version=api_version, **options)

@@ -16,6 +16,9 @@ from typing import Any
 
 from autosketch.critic.base import Difference
 from autosketch.errors import CriticResponseError
+from autosketch.vlm.answers import FENCE, first_json, snippet
+
+__all__ = ["extract_code", "parse_differences", "parse_style_description", "snippet"]
 
 # At most this many differences are kept from one answer (a runaway list is noise).
 MAX_DIFFERENCES = 50
@@ -23,10 +26,6 @@ MAX_DIFFERENCES = 50
 MAX_TEXT = 400
 # The style description appended to the prompt is cut to this many characters.
 MAX_STYLE_CHARS = 300
-# Only the first this-many '{' / '[' positions are tried as JSON starts (bounded work).
-_MAX_JSON_STARTS = 200
-
-_FENCE = re.compile(r"```[ \t]*([A-Za-z0-9_+-]*)[^\n]*\n(.*?)(?:```|\Z)", re.DOTALL)
 _DEF = re.compile(r"^def[ \t]+adjust_sketch[ \t]*\(", re.MULTILINE)
 # A top-level line that reads as python rather than prose (for answers without fences).
 _CODE_LINE = re.compile(
@@ -52,12 +51,6 @@ _SEVERITY_WORDS = {
 }
 
 
-def snippet(text: str, limit: int = 80) -> str:
-    """``text`` on one line, cut to ``limit`` characters (for error messages)."""
-    flat = " ".join(str(text).split())
-    return flat if len(flat) <= limit else flat[: limit - 3] + "..."
-
-
 # ---------------------------------------------------------------------- style description
 
 
@@ -73,7 +66,7 @@ def parse_style_description(text: str | None) -> str:
     if text is None or not text.strip():
         raise CriticResponseError("the model's style description is empty")
     body = text.strip()
-    fenced = _FENCE.search(body)
+    fenced = FENCE.search(body)
     if fenced and fenced.group(2).strip():
         body = fenced.group(2)
     parts = [part.strip(" -*•\t").rstrip(",; ") for part in body.splitlines()]
@@ -117,19 +110,12 @@ def parse_differences(text: str | None) -> list[Difference]:
 
 
 def _first_json(text: str) -> Any:
-    """The first JSON object or array in ``text``, fenced blocks first."""
-    decoder = json.JSONDecoder()
-    candidates = [m.group(2) for m in _FENCE.finditer(text)] + [text]
-    for candidate in candidates:
-        starts = [m.start() for m in re.finditer(r"[{\[]", candidate)][:_MAX_JSON_STARTS]
-        for start in starts:
-            try:
-                value, _ = decoder.raw_decode(candidate, start)
-            except ValueError:
-                continue
-            if isinstance(value, dict) or (isinstance(value, list) and all(isinstance(v, dict) for v in value)):
-                return value
-    raise CriticResponseError(f"the model's answer has no JSON object ({snippet(text)})")
+    """The first JSON object, or array of objects, in ``text``, fenced blocks first."""
+
+    def differences_shaped(value: Any) -> bool:
+        return isinstance(value, dict) or (isinstance(value, list) and all(isinstance(v, dict) for v in value))
+
+    return first_json(text, differences_shaped, CriticResponseError)
 
 
 def _difference_items(value: Any, text: str) -> list[dict[str, Any]]:
@@ -218,7 +204,7 @@ def extract_code(text: str | None) -> str:
     """
     if text is None or not text.strip():
         raise CriticResponseError("the model's answer is empty (expected a python code block)")
-    blocks = [(m.group(1).lower(), m.group(2)) for m in _FENCE.finditer(text)]
+    blocks = [(m.group(1).lower(), m.group(2)) for m in FENCE.finditer(text)]
     for language, body in blocks:
         if language in ("python", "py", "python3", "") and _DEF.search(body):
             return body.strip("\n") + "\n"

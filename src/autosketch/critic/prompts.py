@@ -20,10 +20,10 @@ Three steps, three preambles:
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 
 from autosketch.critic.base import CritiqueRequest, Difference, StyleRequest
 from autosketch.critic.svgcompact import compact_svg, is_summary
+from autosketch.vlm.prompt import VLMPrompt
 
 STYLE_STEP = "describe_style"
 DIFFERENCES_STEP = "find_differences"
@@ -92,25 +92,6 @@ put any helper function inside it. You may leave out the skeleton's docstring.
 
 Answer with exactly one ```python code block holding the complete code, and nothing \
 else."""
-
-
-@dataclass(frozen=True, eq=False)
-class VLMPrompt:
-    """One request to a VLM, independent of its wire protocol.
-
-    Attributes:
-        step: ``"describe_style"``, ``"find_differences"`` or ``"write_adjustment"``.
-        system: the preamble (sent as the system message / system instruction).
-        text: the user message's text.
-        image_png: the PNG sent with it.
-        expects_json: the answer must be JSON (a backend may switch on its JSON mode).
-    """
-
-    step: str
-    system: str
-    text: str
-    image_png: bytes
-    expects_json: bool = False
 
 
 def fit_svg(request: CritiqueRequest, max_chars: int) -> str:
