@@ -1,4 +1,5 @@
-"""Test doubles for the VLM critics: a scripted HTTP server on 127.0.0.1, and wire answers.
+"""Test doubles for the VLM clients (the critics, the vlm guide): a scripted HTTP server on
+127.0.0.1, and wire answers.
 
 ``ScriptedServer`` is a ``ThreadingHTTPServer`` on an ephemeral port of 127.0.0.1 that
 answers each POST with the next scripted reply queued for its path, a
@@ -153,19 +154,23 @@ class ScriptedServer:
 
 def fast_critic(cls: type, model: str, base_url: str, **options: Any) -> Any:
     """``cls(model, base_url=base_url, ...)`` with a 2 s timeout and two quick retries
-    (``options`` override them); the backoff waits it asks for are recorded in
-    ``critic.sleeps``, and each is slept for at most 0.05 s."""
+    (``options`` override them); its backoff waits are recorded (``record_sleeps``)."""
     options = {"timeout_s": 2.0, "max_retries": 2, "backoff_s": 0.01, **options}
-    critic = cls(model, base_url=base_url, **options)
-    critic.sleeps = []
-    real_sleep = critic._sleep
+    return record_sleeps(cls(model, base_url=base_url, **options))
+
+
+def record_sleeps(client: Any) -> Any:
+    """``client`` (any ``autosketch.vlm`` client: a critic, the vlm guide's) with the backoff
+    waits it asks for recorded in ``client.sleeps``, each slept for at most 0.05 s."""
+    client.sleeps = []
+    real_sleep = client._sleep
 
     def record(seconds: float) -> None:
-        critic.sleeps.append(seconds)
+        client.sleeps.append(seconds)
         real_sleep(min(seconds, 0.05))
 
-    critic._sleep = record
-    return critic
+    client._sleep = record
+    return client
 
 
 def openai_answer(text: str | None, model: str = "gpt-4o") -> dict[str, Any]:

@@ -19,6 +19,7 @@ from autosketch.guide import (
     ControlNetGuideConfig,
     DoodleGuideConfig,
     ImageGuideConfig,
+    VLMGuideConfig,
     guide_config,
     make_guide,
 )
@@ -40,6 +41,7 @@ def test_registry_names_every_guide():
         "image": ImageGuideConfig,
         "controlnet": ControlNetGuideConfig,
         "doodle": DoodleGuideConfig,
+        "vlm": VLMGuideConfig,
     } == GUIDE_CONFIGS
     assert all(cls.name == name for name, cls in GUIDE_CONFIGS.items())
 

@@ -18,9 +18,10 @@ from typing import Any
 
 from autosketch.critic.registry import CriticChoice, choose_critic, critic_options
 from autosketch.errors import InputError
-from autosketch.guide import GUIDE_CONFIGS, guide_config
+from autosketch.guide import GUIDE_CONFIGS, AutoGuideConfig, guide_config
 from autosketch.guide.base import Guide
 from autosketch.optimize.fit_losses import LOSS_CONFIGS, loss_config
+from autosketch.vlm.client import VLMClient
 
 # The defaults: the guide chosen per machine and prompt (offline: doodle or clip-art), the
 # pixel fit, the analytic critic.
@@ -62,7 +63,17 @@ class BackendConfigs:
         Raises:
             BackendUnavailableError: a chosen backend's package cannot be imported.
         """
-        return Backends(self.guide.build(), self.loss.build(), choose_critic(self.critic, **self.critic_options))
+        critic = choose_critic(self.critic, **self.critic_options)
+        return Backends(_with_critic_vlm(self.guide, critic).build(), self.loss.build(), critic)
+
+
+def _with_critic_vlm(guide: Any, critic: CriticChoice) -> Any:
+    """The auto guide's config with the chosen critic's VLM as its ``vlm`` when it names none
+    (the user asked for that VLM already: its tokens are spent either way); else ``guide``."""
+    model = critic.critic
+    if not isinstance(guide, AutoGuideConfig) or guide.vlm is not None or not isinstance(model, VLMClient):
+        return guide
+    return dataclasses.replace(guide, vlm=model.name, vlm_base_url=model.base_url)
 
 
 def _fields(config_class: type) -> tuple[str, ...]:

@@ -383,7 +383,8 @@ class SketchPipeline:
         emit(ProgressEvent("guide", 0, 1))
         t0 = time.perf_counter()
         plan = make_plan(prompt, mask, inside)
-        request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside, plan=plan)
+        request = GuideRequest(augmented_prompt, input_render, mask, seed=config.seed, region=inside, plan=plan,
+                               sketch=sketch, line_width_px=line["width_px"])  # fmt: skip
         guide_result = self.guide.generate(request)
         plan_report = (guide_result.plan or plan).as_dict(canvas.to_user)
         guide_s = time.perf_counter() - t0

@@ -57,6 +57,7 @@ FLAGS = {
 BACKEND_FLAGS = {
     "path": "--guide-image", "variant": "--controlnet-variant", "controlnet": "--controlnet-model",
     "model": "--base-model", "device": "--device",
+    "vlm": "--guide-vlm", "vlm_base_url": "--guide-base-url", "vlm_rounds": "--guide-rounds",
 }  # fmt: skip
 
 

@@ -109,9 +109,20 @@ def complete(
     prompt: str = typer.Option(..., "--prompt", "-p", help="What the completed sketch should show."),
     output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
     guide: str = typer.Option(
-        "auto", "--guide", help="Guidance image: auto (default), doodle or clipart (offline), image, controlnet."
+        "auto", "--guide", help="Guidance image: auto (default), doodle or clipart (offline), image, controlnet, vlm."
     ),
     guide_image: Path | None = typer.Option(None, "--guide-image", help="PNG/JPEG for --guide image."),
+    guide_vlm: str | None = typer.Option(
+        None, "--guide-vlm", help="The VLM that draws the guide: openai:MODEL or gemini:MODEL (--guide vlm or auto)."
+    ),
+    guide_base_url: str | None = typer.Option(
+        None, "--guide-base-url", help="OpenAI-compatible server for --guide-vlm (vLLM, Ollama, LM Studio)."
+    ),
+    guide_rounds: int | None = typer.Option(
+        None,
+        "--guide-rounds",
+        help="Self-check rounds of --guide-vlm: it sees its strokes and corrects them (1; 0: off).",
+    ),
     controlnet_variant: str | None = typer.Option(
         None, "--controlnet-variant", help="sdxl (the paper's, default) or sd15."
     ),
@@ -199,6 +210,9 @@ def complete(
     region = Region.parse(region_box if region_box is not None else region_mask)
     options = {
         "path": guide_image,
+        "vlm": guide_vlm,
+        "vlm_base_url": guide_base_url,
+        "vlm_rounds": guide_rounds,
         "variant": controlnet_variant,
         "controlnet": controlnet_model,
         "model": base_model,
@@ -296,6 +310,8 @@ def complete(
 
         for line in plan_lines(result.report.plan):
             stdout.print(f"plan: {line}", markup=False, highlight=False)
+    if guide_facts.get("fallback"):
+        stdout.print(f"note: {guide_facts['fallback']}", markup=False, highlight=False)
     stdout.print(f"added {kept} strokes in {seconds:.1f} s with {used}; wrote {', '.join(written)}")
 
 

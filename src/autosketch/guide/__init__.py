@@ -21,10 +21,13 @@ from autosketch.guide.config import (
     ControlNetGuideConfig,
     DoodleGuideConfig,
     ImageGuideConfig,
+    VLMGuideConfig,
 )
 from autosketch.options import choose_config
 
-GuideConfig = AutoGuideConfig | ClipartGuideConfig | ImageGuideConfig | ControlNetGuideConfig | DoodleGuideConfig
+GuideConfig = (
+    AutoGuideConfig | ClipartGuideConfig | ImageGuideConfig | ControlNetGuideConfig | DoodleGuideConfig | VLMGuideConfig
+)
 
 
 def guide_config(name: str, **options: Any) -> GuideConfig:
@@ -53,6 +56,7 @@ __all__ = [
     "GuideRequest",
     "GuideResult",
     "ImageGuideConfig",
+    "VLMGuideConfig",
     "guide_config",
     "make_guide",
 ]

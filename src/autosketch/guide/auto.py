@@ -2,10 +2,13 @@
 
 1. ControlNet, when a CUDA device and the ControlNet weights are on this machine (a local
    folder or the Hugging Face cache; nothing is downloaded).
-2. Else the doodle guide, when the prompt names one of its categories (word for word or
+2. Else the vlm guide, when a VLM is named (``vlm=``, ``--guide-vlm``, or a VLM critic:
+   ``backends.BackendConfigs.build``); no tokens are spent unless one is. When it gives
+   no usable strokes, 3 and 4 choose the offline guide that draws instead.
+3. Else the doodle guide, when the prompt names one of its categories (word for word or
    by MiniLM similarity) and adds no new whole object: it completes what is drawn ("give
    the cat four legs", "add the right wing"), which only a fit to the strokes can do.
-3. Else the clip-art guide, whose layout places new whole objects by the prompt's spatial
+4. Else the clip-art guide, whose layout places new whole objects by the prompt's spatial
    words and sizes ("a tree left of the house"); when it finds no icon, the doodle guide
    draws the named category whole beside the drawing.
 
@@ -72,7 +75,7 @@ def _weights_here(source: str, index_file: str) -> bool:
 
 
 class AutoGuide:
-    """Chooses ControlNet, doodle or clip-art for each request (module docstring)."""
+    """Chooses ControlNet, a VLM, doodle or clip-art for each request (module docstring)."""
 
     name = "auto"
 
@@ -91,20 +94,37 @@ class AutoGuide:
         why_not = controlnet_unavailable(controlnet.resolved())
         if why_not is None:
             return "controlnet", "a CUDA device and the ControlNet weights are on this machine"
+        if self.settings.vlm is not None:
+            return "vlm", f"a VLM is named ({self.settings.vlm}); ControlNet: {why_not}"
+        return self.choose_offline(prompt, f"; ControlNet: {why_not}")
+
+    def choose_offline(self, prompt: str, tail: str = "") -> tuple[str, str]:
+        """(doodle or clipart, why) for ``prompt``; ``tail`` ends each why."""
         doodle: Any = self._guide("doodle")
         objects = new_objects(prompt, doodle.library)
         if objects:  # decided without the text model
             where = "the clip-art layout places them"
-            return "clipart", f"the prompt adds {', '.join(objects)}: {where}; ControlNet: {why_not}"
+            return "clipart", f"the prompt adds {', '.join(objects)}: {where}{tail}"
         adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
         named = doodle.named_categories(prompt) or ([] if adds_parts else self._named(prompt))
         if named or adds_parts:
             what = f"a drawn {' or '.join(named[:3])}" if named else "the drawing"
-            return "doodle", f"the prompt completes {what}; ControlNet: {why_not}"
-        return "clipart", f"the prompt names no doodle category; ControlNet: {why_not}"
+            return "doodle", f"the prompt completes {what}{tail}"
+        return "clipart", f"the prompt names no doodle category{tail}"
 
     def generate(self, request: GuideRequest) -> GuideResult:
         name, why = self.choose(request.prompt)
+        if name == "vlm":
+            result = self._guide("vlm").generate(request)
+            return GuideResult(result.image, {"why": why, **result.details}, result.plan)
+        return self._offline(request, name, why)
+
+    def generate_offline(self, request: GuideRequest) -> GuideResult:
+        """The offline guide's result for ``request`` (doodle or clip-art, never ControlNet or a VLM)."""
+        return self._offline(request, *self.choose_offline(request.prompt))
+
+    def _offline(self, request: GuideRequest, name: str, why: str) -> GuideResult:
+        """``name``'s result, the doodle guide's when clip-art finds no icon for a doodle category."""
         try:
             result = self._guide(name).generate(request)
         except NothingToDrawError as exc:
@@ -125,6 +145,11 @@ class AutoGuide:
 
     def _guide(self, name: str) -> Guide:
         if name not in self._guides:
-            parts = dict(zip(("controlnet", "doodle", "clipart"), self.settings.parts(), strict=True))
-            self._guides[name] = parts[name].build()
+            if name == "vlm":
+                from autosketch.guide.vlm import VLMGuide
+
+                self._guides[name] = VLMGuide(self.settings.vlm_part(), self.generate_offline)
+            else:
+                parts = dict(zip(("controlnet", "doodle", "clipart"), self.settings.parts(), strict=True))
+                self._guides[name] = parts[name].build()
         return self._guides[name]

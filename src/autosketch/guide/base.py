@@ -2,7 +2,9 @@
 
 A guide sees the rendered partial sketch and the (augmented) prompt, and returns a
 picture of the *whole* completed sketch, input content included: stage 1 fits
-``render(input ∪ new strokes)`` to it.
+``render(input ∪ new strokes)`` to it. Stage 1 asks only for the guide's ink away from
+the input's lines, so a guide may also return the new strokes alone (the vlm guide
+does: a copy of the input drawn slightly off its lines would be traced again).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from autosketch.errors import ShapeError
 
 if TYPE_CHECKING:
     from autosketch.guide.plan import Plan
+    from autosketch.sketch import Sketch
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,6 +34,10 @@ class GuideRequest:
             the guide's content outside it; guides that lay objects out place them in it.
         plan: what to draw and where (``plan.make_plan``), None for no plan: a guide
             draws each item in its box and nothing else.
+        sketch: the partial sketch in the SVG's user units (its strokes on the canvas),
+            for guides that work in those units (the vlm guide); None when not known.
+        line_width_px: the width new strokes will have (the input's median), None when
+            not known (a guide then estimates it from ``input_mask``).
     """
 
     prompt: str
@@ -39,6 +46,8 @@ class GuideRequest:
     seed: int = 0
     region: np.ndarray | None = None
     plan: Plan | None = None
+    sketch: Sketch | None = None
+    line_width_px: float | None = None
 
     def __post_init__(self) -> None:
         h, w = self.input_mask.shape[:2]

@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING, Any, ClassVar, Literal
 from autosketch.errors import InputError
 from autosketch.guide.matching import DEFAULT_THRESHOLD
 from autosketch.options import BackendConfig, choice, file_path, flag, integer, local_folders, number, source, text
+from autosketch.vlm.client import VLMClientConfig
+from autosketch.vlm.spec import parse_spec
 
 if TYPE_CHECKING:
     from autosketch.guide.auto import AutoGuide
@@ -25,6 +27,7 @@ if TYPE_CHECKING:
     from autosketch.guide.controlnet import ControlNetGuide
     from autosketch.guide.doodle import DoodleGuide
     from autosketch.guide.image import ImageGuide
+    from autosketch.guide.vlm import VLMGuide
 
 
 # ---------------------------------------------------------------------- clipart
@@ -376,13 +379,107 @@ class DoodleGuideConfig(BackendConfig):
         return DoodleGuide(self)
 
 
+# ---------------------------------------------------------------------- vlm
+
+# The self-check rounds a run may ask for (each is one more request).
+MAX_VLM_ROUNDS = 5
+# The picture a VLM sees: its longer side in px (grid labels stay legible; about four
+# 512 px tiles of a vendor's high-detail image).
+DEFAULT_VLM_IMAGE_SIZE = 768
+# Smallest and largest picture sent (px, longer side).
+VLM_IMAGE_SIZES = (256, 2048)
+# A drawing answer is longer than a critic's: seconds one request may take.
+DEFAULT_VLM_TIMEOUT_S = 120.0
+
+
+@dataclass(frozen=True, kw_only=True)
+class VLMOptions(BackendConfig):
+    """The vlm guide's own options (``VLMGuideConfig``, and ``AutoGuideConfig``, which
+    takes the vlm guide when ``vlm`` is given and ControlNet cannot run).
+
+    Attributes:
+        vlm: the model, ``openai:MODEL`` or ``gemini:MODEL`` (None: no VLM).
+        vlm_base_url: an OpenAI-compatible server (vLLM, Ollama, LM Studio) or a Gemini
+            proxy; None for the vendor's API.
+        vlm_rounds: self-check rounds after the first answer (0 turns them off).
+        vlm_timeout_s: seconds one request may take; vlm_max_retries: more tries after a
+            timeout or a retryable HTTP error (the critics' client loop).
+        vlm_image_size: the longer side (px) of the picture the model sees.
+    """
+
+    vlm: str | None = None
+    vlm_base_url: str | None = None
+    vlm_rounds: int = 1
+    vlm_timeout_s: float = DEFAULT_VLM_TIMEOUT_S
+    vlm_max_retries: int = 3
+    vlm_image_size: int = DEFAULT_VLM_IMAGE_SIZE
+
+    def _check_vlm(self) -> None:
+        """Check the vlm options (``__post_init__`` of the configs that have them)."""
+        if self.vlm is not None:
+            kind, model = parse_spec(self.vlm, "vlm")
+            VLMClientConfig(model, self.vlm_base_url, timeout_s=self.vlm_timeout_s, max_retries=self.vlm_max_retries)
+            self._set(vlm=f"{kind}:{model}")
+        elif self.vlm_base_url is not None:
+            raise InputError("vlm_base_url is for a VLM; name one with vlm='openai:MODEL' (--guide-vlm)")
+        rounds = self.vlm_rounds
+        if isinstance(rounds, bool) or not isinstance(rounds, int) or not 0 <= rounds <= MAX_VLM_ROUNDS:
+            raise InputError(f"vlm_rounds must be an integer in 0..{MAX_VLM_ROUNDS}, got {rounds!r}")
+        low, high = VLM_IMAGE_SIZES
+        size = integer(self.vlm_image_size, "vlm_image_size", minimum=low)
+        if size > high:
+            raise InputError(f"vlm_image_size must be at most {high} px, got {size}")
+
+    def vlm_fields(self) -> dict[str, Any]:
+        """The vlm options by name."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(VLMOptions)}
+
+
+@dataclass(frozen=True, kw_only=True)
+class VLMGuideConfig(VLMOptions):
+    """Options of ``VLMGuide``: a VLM draws the new parts' strokes (``guide.vlm``).
+
+    Attributes:
+        vlm, vlm_base_url, vlm_rounds, vlm_timeout_s, vlm_max_retries, vlm_image_size:
+            ``VLMOptions``; ``vlm`` is required.
+        library, semantic, device: the offline guides' (``AutoGuideConfig``), which draw
+            when the VLM gives no usable strokes.
+    """
+
+    name: ClassVar[str] = "vlm"
+
+    library: Path | None = None
+    semantic: bool = True
+    device: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.vlm is None:
+            raise InputError("the vlm guide needs vlm='openai:MODEL' or 'gemini:MODEL' (--guide-vlm)")
+        self._check_vlm()
+        self.offline().parts()
+
+    def offline(self) -> AutoGuideConfig:
+        """The config of the offline fallback (the auto guide without a VLM)."""
+        return AutoGuideConfig(library=self.library, semantic=self.semantic, device=self.device)
+
+    def input_paths(self) -> tuple[Path, ...]:
+        return self.offline().input_paths()
+
+    def build(self) -> VLMGuide:
+        """The guide and its client (``BackendUnavailableError`` without the SDK or a needed key)."""
+        from autosketch.guide.vlm import VLMGuide
+
+        return VLMGuide(self, self.offline().build().generate_offline)
+
+
 # ---------------------------------------------------------------------- auto
 
 
 @dataclass(frozen=True, kw_only=True)
-class AutoGuideConfig(BackendConfig):
+class AutoGuideConfig(VLMOptions):
     """Options of ``AutoGuide``: ControlNet when a CUDA device and its weights are on this
-    machine, else the doodle guide when the prompt names one of its categories, else clip-art.
+    machine, else the vlm guide when ``vlm`` names a VLM, else the doodle guide when the
+    prompt names one of its categories, else clip-art.
 
     Attributes:
         variant, model, controlnet: the ControlNet weights looked for and used
@@ -391,6 +488,8 @@ class AutoGuideConfig(BackendConfig):
             CPU for MiniLM.
         library: the doodle guide's library (``DoodleGuideConfig``).
         semantic: MiniLM similarity in the doodle and clip-art guides.
+        vlm, vlm_base_url, vlm_rounds, vlm_timeout_s, vlm_max_retries, vlm_image_size:
+            the vlm guide's (``VLMOptions``); never used unless ``vlm`` is given.
     """
 
     name: ClassVar[str] = "auto"
@@ -404,6 +503,13 @@ class AutoGuideConfig(BackendConfig):
 
     def __post_init__(self) -> None:
         self.parts()  # every value is checked by the config that uses it
+        self._check_vlm()
+
+    def vlm_part(self) -> VLMGuideConfig | None:
+        """The vlm guide's config when ``vlm`` is given, else None."""
+        if self.vlm is None:
+            return None
+        return VLMGuideConfig(library=self.library, semantic=self.semantic, device=self.device, **self.vlm_fields())
 
     def parts(self) -> tuple[ControlNetGuideConfig, DoodleGuideConfig, ClipartGuideConfig]:
         """The configs of the guides it chooses from."""
@@ -427,5 +533,12 @@ class AutoGuideConfig(BackendConfig):
 # name -> config class: what ``guide_config`` and the CLI's ``--guide`` choose from.
 GUIDE_CONFIGS: dict[str, type[BackendConfig]] = {
     cls.name: cls
-    for cls in (AutoGuideConfig, ClipartGuideConfig, ImageGuideConfig, ControlNetGuideConfig, DoodleGuideConfig)
+    for cls in (
+        AutoGuideConfig,
+        ClipartGuideConfig,
+        ImageGuideConfig,
+        ControlNetGuideConfig,
+        DoodleGuideConfig,
+        VLMGuideConfig,
+    )
 }
