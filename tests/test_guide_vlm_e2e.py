@@ -90,3 +90,48 @@ def test_cli_vlm_options_for_a_guide_that_takes_none_are_one_error_line(tmp_path
     lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ") and "--guide-vlm" in lines[0]
     assert not out.exists()
+
+
+def test_a_batch_row_takes_the_vlm_options(server, tmp_path):
+    from autosketch.batch.cases import manifest_text
+
+    server.script(PATH, Reply(200, openai_answer(GOOD)))
+    (tmp_path / "car.svg").write_bytes((CASE / "partial.svg").read_bytes())
+    options = {"preset": "fast", "iterations": 20, "guide": "vlm", "vlm": "openai:any",
+               "vlm_base_url": f"{server.url}/v1", "vlm_rounds": 0}  # fmt: skip
+    manifest = tmp_path / "rows.jsonl"
+    manifest.write_text(manifest_text([{"id": "car", "svg": "car.svg", "prompt": PROMPT, "options": options}]))
+    out = tmp_path / "out"
+    result = CliRunner().invoke(app, ["batch", str(manifest), "--out", str(out), "-q"])
+
+    assert result.exit_code == 0, result.output
+    facts = json.loads((out / "car.json").read_text())["guide"]
+    assert facts["backend"] == "vlm" and facts["strokes"] == WHEELS
+
+
+@pytest.mark.slow
+def test_a_served_job_uses_the_servers_vlm_guide(server):
+    pytest.importorskip("fastapi")
+    import httpx
+
+    from autosketch.web.settings import ServerSettings
+    from web_server import read_events, running_server
+
+    server.script(PATH, Reply(200, openai_answer(GOOD)))
+    settings = ServerSettings(workers=1, queue=1, warm_up=False, guide="vlm", guide_vlm="openai:any",
+                              guide_base_url=f"{server.url}/v1", guide_rounds=0)  # fmt: skip
+    with running_server(settings) as url:
+        body = {"svg": (CASE / "partial.svg").read_text(), "prompt": PROMPT, "iterations": 20}
+        answer = httpx.post(f"{url}/api/jobs", json=body, timeout=30)
+        assert answer.status_code == 201, answer.text
+        events = read_events(url, answer.json()["id"])
+    kind, done = events[-1]
+    assert kind == "done", events[-1]
+    assert done["report"]["guide"]["backend"] == "vlm" and done["report"]["guide"]["strokes"] == WHEELS
+    assert done["strokes"]
+
+
+def test_serve_names_the_flag_of_a_bad_vlm_option():
+    result = CliRunner().invoke(app, ["serve", "--guide", "vlm", "--guide-vlm", "claude:x"])
+    assert result.exit_code == 2
+    assert "--guide-vlm" in result.output and "Traceback" not in result.output

@@ -60,7 +60,7 @@ def create_app(settings: ServerSettings) -> FastAPI:
         AutosketchError: an unknown preset or backend name (before anything starts).
     """
     preset(settings.preset)
-    backends = backend_configs(settings.guide, settings.critic, settings.loss)
+    backends = backend_configs(settings.guide, settings.critic, settings.loss, **settings.backend_options())
     board = JobBoard(settings.result_seconds, settings.kept_jobs)
     pool = WorkerPool(settings)
     # Reading a drawing is CPU and memory like a job: as many at once as workers, as many

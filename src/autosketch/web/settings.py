@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
+from typing import Any
 
 from autosketch.errors import InputError
 from autosketch.limits import check_range
@@ -52,6 +53,9 @@ class ServerSettings:
         allowed_hosts: other names this server answers to (its name on a network).
         preset: the completion preset every job starts from ("fast" is interactive).
         guide, critic, loss: the backends by name, as for ``autosketch complete``.
+        guide_vlm, guide_base_url, guide_rounds: the vlm guide's VLM, server and self-check
+            rounds (``complete``'s ``--guide-vlm``, ``--guide-base-url``, ``--guide-rounds``;
+            None: not given).
         workers: worker processes, each running one job at a time.
         threads: torch CPU threads of each worker.
         queue: jobs that may wait for a worker; one more is refused with 429.
@@ -68,6 +72,9 @@ class ServerSettings:
     guide: str = "auto"
     critic: str = "analytic"
     loss: str = "pixel"
+    guide_vlm: str | None = None
+    guide_base_url: str | None = None
+    guide_rounds: int | None = None
     workers: int = 1
     threads: int = DEFAULT_THREADS
     queue: int = 8
@@ -84,3 +91,8 @@ class ServerSettings:
         for name in ("job_seconds", "result_seconds"):
             if not getattr(self, name) > 0:
                 raise InputError(f"{name} must be a positive number of seconds, got {getattr(self, name)!r}")
+
+    def backend_options(self) -> dict[str, Any]:
+        """The backends' options that were given (``backends.backend_configs``'s keywords)."""
+        given = {"vlm": self.guide_vlm, "vlm_base_url": self.guide_base_url, "vlm_rounds": self.guide_rounds}
+        return {name: value for name, value in given.items() if value is not None}

@@ -45,7 +45,7 @@ def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
 
     config = ServerSettings(**settings)
     torch.set_num_threads(config.threads)
-    backends = backend_configs(config.guide, config.critic, config.loss)
+    backends = backend_configs(config.guide, config.critic, config.loss, **config.backend_options())
     if config.warm_up:
         _warm_up(config.preset, backends)
     conn.send(("ready", {}))

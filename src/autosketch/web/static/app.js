@@ -271,7 +271,9 @@ async function complete() {
     lastJobId = job.id;
     $("download-gif").disabled = false;
     showStrokes(d.strokes);
-    finishJob(`${d.strokes.length} new strokes in ${d.seconds.toFixed(1)} s: Accept, Reject or Try another.`);
+    const guide = (d.report && d.report.guide) || {};
+    const note = guide.fallback ? ` Note: ${guide.fallback}.` : "";
+    finishJob(`${d.strokes.length} new strokes in ${d.seconds.toFixed(1)} s: Accept, Reject or Try another.${note}`);
     $("result").hidden = false;
     $("accept").focus();
   });
