@@ -135,3 +135,15 @@ def test_serve_names_the_flag_of_a_bad_vlm_option():
     result = CliRunner().invoke(app, ["serve", "--guide", "vlm", "--guide-vlm", "claude:x"])
     assert result.exit_code == 2
     assert "--guide-vlm" in result.output and "Traceback" not in result.output
+
+
+def test_on_a_blank_canvas_the_vlm_draws_the_prompt_alone(server):
+    strokes = {"strokes": [[[100, 300], [200, 200], [300, 300], [100, 300]]]}
+    server.script(PATH, Reply(200, openai_answer(json.dumps(strokes))))
+    done = autosketch.complete(
+        autosketch.blank_svg(400, 400), "a triangle", preset="fast", iterations=20, guide="vlm",
+        vlm="openai:any", vlm_base_url=f"{server.url}/v1", vlm_rounds=0,
+    )  # fmt: skip
+    assert done.report.as_dict()["guide"]["backend"] == "vlm" and done.new_strokes
+    xs = [p[0] for s in done.new_strokes for p in s.points()]
+    assert min(xs) >= 80 and max(xs) <= 320

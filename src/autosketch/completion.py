@@ -109,7 +109,8 @@ def complete(
         style: on a blank canvas, the new strokes' style in words ("thin grey pencil,
             1.5 px"; see ``style.spec``); None: a thin black pen.
         options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
-            options (``path=`` of an image guide, ``device=``, ``base_url=``...).
+            options (``path=`` of an image guide, ``device=``, ``base_url=``, ``vlm=`` of the
+            vlm guide: ``guide="vlm", vlm="openai:gpt-4o"``...).
 
     Example:
         >>> import autosketch

@@ -266,9 +266,11 @@ class SketchPipeline:
         """A pipeline of the named backends and preset.
 
         Args:
-            guide: "auto" (ControlNet when it can run here, else doodle or clipart),
-                "doodle" or "clipart" (offline), "image" (``path=``) or "controlnet"
-                (``variant=``, ``controlnet=``, ``model=``, ``device=``...).
+            guide: "auto" (ControlNet when it can run here, else the vlm guide when
+                ``vlm=`` names a VLM, else doodle or clipart), "doodle" or "clipart"
+                (offline), "image" (``path=``), "controlnet" (``variant=``,
+                ``controlnet=``, ``model=``, ``device=``...) or "vlm" (``vlm="openai:MODEL"``,
+                ``vlm_base_url=``, ``vlm_rounds=``).
             critic: "analytic" (offline), "openai:MODEL", "gemini:MODEL", "auto" or "none".
             loss: stage 1's fit: "pixel" (offline), "clip" or "clip-lpips" (``lpips_weights=``).
             preset: "paper", "default" or "fast".

@@ -82,6 +82,8 @@ class AutoGuide:
     def __init__(self, settings: Any) -> None:
         self.settings = settings
         self._guides: dict[str, Guide] = {}
+        if settings.vlm is not None:  # a missing SDK or key is an error now, before any work
+            self._guide("vlm")
 
     @property
     def config(self) -> dict[str, Any]:
