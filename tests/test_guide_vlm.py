@@ -17,7 +17,7 @@ from autosketch.guide import GuideResult, guide_config
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.config import VLMGuideConfig
 from autosketch.guide.plan import make_plan
-from autosketch.guide.vlm_answer import MAX_STROKES
+from autosketch.guide.vlm_answer import MAX_ANSWER_CHARS, MAX_POINTS, MAX_POINTS_PER_STROKE, MAX_STROKES, parse_strokes
 from autosketch.guide.vlm_prompt import CHECK_PREAMBLE, DRAW_PREAMBLE
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import render_sketch
@@ -198,6 +198,33 @@ def test_a_bad_answer_then_a_good_one_is_used(server):
     server.script(PATHS["openai"], answer("openai", "Sure! Two wheels."), answer("openai", GOOD))
     result = make_guide(server, vlm_rounds=0).generate(request_for())
     assert result.details["strokes"] == WHEELS and result.details["rounds"][0]["asks"] == 2
+
+
+@pytest.mark.parametrize(
+    "strokes, reason",
+    [
+        ([[[1, 2]]], "has 1 point;"),
+        ([[[0, 0]] * (MAX_POINTS_PER_STROKE + 1)], f"a stroke takes 2 to {MAX_POINTS_PER_STROKE}"),
+        ([[[0, 0], [1, 1]] * 200] * 20, f"over the limit of {MAX_POINTS}"),
+        ([[[True, 2], [3, 4]]], "finite numbers"),
+        ([[[1, 2, 3], [3, 4]]], "finite numbers"),
+        ([[[-5, -5], [-1, -9]]], "outside the canvas"),
+    ],
+)
+def test_the_answer_rules_name_what_is_wrong(strokes, reason):
+    from autosketch.errors import VLMResponseError
+    from autosketch.sketch import ViewBox
+
+    with pytest.raises(VLMResponseError, match=reason):
+        parse_strokes(json.dumps({"strokes": strokes}), ViewBox(0, 0, 72, 72))
+
+
+def test_an_answer_over_the_size_limit_is_refused_unread():
+    from autosketch.errors import VLMResponseError
+    from autosketch.sketch import ViewBox
+
+    with pytest.raises(VLMResponseError, match="characters, over the limit"):
+        parse_strokes(" " * (MAX_ANSWER_CHARS + 1) + GOOD, ViewBox(0, 0, 72, 72))
 
 
 # ---------------------------------------------------------------------- servers that fail

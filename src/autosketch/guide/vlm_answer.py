@@ -2,7 +2,7 @@
 
 Parsed strictly: the first JSON object with a ``"strokes"`` list (inside a code fence or
 after a sentence is fine); every stroke a list of at least ``MIN_POINTS`` points, every
-point two finite numbers. Points are clamped to the canvas box, and a stroke that
+point two finite numbers; at most ``MAX_ANSWER_CHARS`` characters. Points are clamped to the canvas box, and a stroke that
 clamping shrinks to nothing is left out. An answer with no strokes or over a limit is a
 ``VLMResponseError`` with a one-line reason (the guide then asks again, or falls back).
 """
@@ -29,6 +29,9 @@ MAX_POINTS_PER_STROKE = 500
 MAX_POINTS = 5000
 # A polyline needs two points.
 MIN_POINTS = 2
+# Longest answer read (characters): MAX_POINTS points at about 20 characters each, twice
+# over; past it an answer is refused before any JSON is looked for.
+MAX_ANSWER_CHARS = 40 * MAX_POINTS
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,8 @@ def parse_strokes(text: str | None, box: ViewBox) -> Answer:
     """
     if text is None or not text.strip():
         raise VLMResponseError('the answer is empty (expected {"strokes": [...]})')
+    if len(text) > MAX_ANSWER_CHARS:
+        raise VLMResponseError(f"the answer has {len(text)} characters, over the limit of {MAX_ANSWER_CHARS}")
     value = first_json(text, lambda v: isinstance(v, dict) and "strokes" in v)
     strokes = value["strokes"]
     if not isinstance(strokes, list):
@@ -86,7 +91,8 @@ def _stroke(stroke: Any, index: int) -> np.ndarray:
         raise VLMResponseError(f"stroke {index} is not a list of points")
     if not MIN_POINTS <= len(stroke) <= MAX_POINTS_PER_STROKE:
         raise VLMResponseError(
-            f"stroke {index} has {len(stroke)} points; a stroke takes {MIN_POINTS} to {MAX_POINTS_PER_STROKE}"
+            f"stroke {index} has {len(stroke)} point{'' if len(stroke) == 1 else 's'}; "
+            f"a stroke takes {MIN_POINTS} to {MAX_POINTS_PER_STROKE}"
         )
     for point in stroke:
         if not (isinstance(point, list) and len(point) == 2 and all(_finite(v) for v in point)):
