@@ -194,6 +194,19 @@ def test_an_answer_that_cannot_be_used_is_asked_again_then_the_offline_guide_dra
     assert len(result.details["exchanges"]) == 2
 
 
+def test_when_the_offline_guide_cannot_draw_either_the_error_gives_both_reasons(server):
+    from autosketch.errors import NothingToDrawError
+
+    def nothing(request):
+        raise NothingToDrawError("no offline guide can draw it")
+
+    server.script(PATHS["openai"], *[answer("openai", "No.")] * 2)
+    guide = make_guide(server)
+    guide.offline = nothing
+    with pytest.raises(NothingToDrawError, match="gave no usable strokes .*no JSON object.*no offline guide can draw"):
+        guide.generate(request_for())
+
+
 def test_a_bad_answer_then_a_good_one_is_used(server):
     server.script(PATHS["openai"], answer("openai", "Sure! Two wheels."), answer("openai", GOOD))
     result = make_guide(server, vlm_rounds=0).generate(request_for())

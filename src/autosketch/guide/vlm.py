@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from autosketch.errors import InputError, VLMResponseError, VLMUnavailableError
+from autosketch.errors import InputError, NothingToDrawError, VLMResponseError, VLMUnavailableError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.plan import plan_lines
 from autosketch.guide.vlm_answer import Answer, parse_strokes
@@ -162,8 +162,17 @@ class VLMGuide:
                     raise
 
     def _fallback(self, request: GuideRequest, reason: str, first: int) -> GuideResult:
-        """The offline guide's result, its report saying why the VLM's was not used."""
-        result = self.offline(request)
+        """The offline guide's result, its report saying why the VLM's was not used.
+
+        Raises:
+            NothingToDrawError: the offline guide cannot draw the prompt either (both reasons given).
+        """
+        try:
+            result = self.offline(request)
+        except NothingToDrawError as exc:
+            raise NothingToDrawError(
+                f"the vlm guide ({self.client.name}) gave no usable strokes ({reason}); {exc}"
+            ) from exc
         note = f"the vlm guide ({self.client.name}) gave no usable strokes, so the offline guide drew: {reason}"
         short = f"{self.client.name} gave no usable strokes"
         why = f"{short}; {result.details['why']}" if result.details.get("why") else short
