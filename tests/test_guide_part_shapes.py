@@ -86,6 +86,15 @@ def test_a_cups_handle_is_a_loop_on_its_right_side():
     assert abs(loop[0, 1] - loop[-1, 1]) > 20  # fixed to the side at two heights
 
 
+@pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])
+def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
+    body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
+    request, (plan, drawn) = _shapes([body], f"give the cow {count} legs")
+    assert plan.items[0].count == int(count)  # the plan says what was asked
+    width = estimate_line_width(request.input_mask, request.input_render)
+    assert 1 <= len(drawn[0].strokes) <= 162 / (4 * width) + 1  # one a legible ring apart
+
+
 def test_a_crown_sits_on_the_trunk_inside_its_box():
     trunk = [[128, 230], [128, 170], [110, 150]], [[128, 170], [146, 150]]
     request, (plan, drawn) = _shapes(trunk, "add the leafy crown of the tree")

@@ -549,6 +549,13 @@ def count_of(item: PlanItem, box: Box) -> int:
     return 2
 
 
+def room_for(o: Outline) -> int:
+    """The most parts the outline holds side by side: one per ``OPENING_WIDTHS`` line widths
+    of its box's longer side (closer, they overlap into a blot); "a million legs" draws
+    that many."""
+    return max(1, int(max(o.box.width, o.box.height) // (OPENING_WIDTHS * o.line_width)))
+
+
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
     """The plan's parts that have a shape (``shape_of``), drawn on the outline of ``ink``
     ((H, W) bool: the drawing with any sibling already drawn for it) and cut to each
@@ -574,7 +581,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
             items.append(item)
             continue
         on = outline.head() if shape in FACE_SHAPES else outline
-        laid = SHAPES[shape][0](on, count_of(item, on.box), item)
+        laid = SHAPES[shape][0](on, min(count_of(item, on.box), room_for(on)), item)
         strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
             items.append(item)
