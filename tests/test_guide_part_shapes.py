@@ -138,6 +138,23 @@ def test_a_hat_sits_on_the_head_and_arms_reach_out_from_the_sides():
     assert left[-1, 0] < 78 and right[-1, 0] > 178  # out past the sides, one each way
 
 
+HOUSE = [[[60, 120], [60, 220], [196, 220], [196, 120], [60, 120]], [[112, 220], [112, 170], [144, 170], [144, 220]],
+         [[46, 122], [128, 56], [210, 122]]]  # fmt: skip
+
+
+def test_windows_go_in_the_walls_clear_of_the_door_and_a_chimney_on_the_roof():
+    request, (plan, drawn) = _shapes(HOUSE, "add two windows and a chimney")
+    shapes = {p.shape: p.strokes for p in drawn}
+    assert len(shapes["windows"]) == 2
+    for square in shapes["windows"]:
+        x0, y0 = square.min(axis=0)
+        x1, y1 = square.max(axis=0)
+        assert 60 < x0 < x1 < 196 and 120 < y0 < y1 < 220  # in the walls
+        assert not (x1 > 112 and x0 < 144 and y1 > 170)  # not over the door
+    (chimney,) = shapes["chimney"]
+    assert chimney[:, 0].mean() > 128 and chimney[:, 1].min() < 80  # on the right slope, rising
+
+
 def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     head = [[150, 20], [210, 20], [210, 70], [150, 70], [150, 20]]
     _, (plan, drawn) = _shapes([head], "draw the cat's body and four legs")
@@ -153,7 +170,8 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
                                            ("add the ears", "ears"), ("add the antennae", "antennae"),
                                            ("add a tail", "tail"), ("add a nose", "nose"),
                                            ("add the whiskers", "whiskers"), ("add a hat", "hat"),
-                                           ("add three buttons", "buttons"), ("give it a face", "face")])  # fmt: skip
+                                           ("add three buttons", "buttons"), ("give it a face", "face"),
+                                           ("add two windows", "windows"), ("add a chimney", "chimney")])  # fmt: skip
 def test_every_shape_draws_inside_its_box(prompt, shape):
     face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                             140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip

@@ -31,7 +31,10 @@ plan never enter the guide.
   ``whiskers``: three a side below it; ``hat``: a brim and a crown on the top of the
   head (the drawing's top sixth), a little wider than it; ``arms``: sticks out and up
   from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
-  three dots down the middle; ``face``: two eyes and a smile. A face's parts (a mouth,
+  three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
+  B's middle band inside what the drawing encloses, clear of its ink (a door);
+  ``chimney``: an open box on the top
+  outline three quarters across. A face's parts (a mouth,
   eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its ink
   encloses in B's top third (``Outline.head``), else B.
 
@@ -401,6 +404,66 @@ def _door(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [_line((cx - half, b.y1), (cx - half, top), (cx + half, top), (cx + half, b.y1))]
 
 
+def _windows(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Squares in B's middle band, inside what the drawing encloses when it encloses
+    anything (a house's walls, a fuselage), each clear of the ink (a door, a wall) and
+    nearest its even share of a row across B's middle four fifths: a sixth of B's smaller
+    side, halved while none fits, down to the smallest legible ring."""
+    b = o.box
+    room = ~dilate(o.ink, max(int(np.ceil(o.line_width)), 1))
+    enclosed = binary_fill_holes(o.ink) & ~o.ink
+    if enclosed.any():
+        room &= enclosed
+    side = min(b.width, b.height) / 6
+    while side >= OPENING_WIDTHS * o.line_width:
+        squares = _row_of_squares(o, room, side, n)
+        if squares:
+            return squares
+        side /= 2
+    return []
+
+
+def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[np.ndarray]:
+    """Up to ``n`` squares of ``side`` wholly in ``room`` ((H, W) bool), a side and a half
+    apart, each nearest its share of the row across B's middle (``_windows``)."""
+    b = o.box
+    taken: list[tuple[float, float]] = []
+    squares = []
+    for want in _spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
+        spots = [(abs(x - want) + abs(y - (b.y0 + 0.55 * b.height)), x, y)
+                 for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, o.step)
+                 for x in np.arange(b.x0 + side / 2, b.x1 - side / 2, o.step)
+                 if _fits(room, x, y, side) and all(abs(x - tx) > side * 1.5 or abs(y - ty) > side * 1.5
+                                                    for tx, ty in taken)]  # fmt: skip
+        if not spots:
+            continue
+        _, x, y = min(spots)
+        taken.append((x, y))
+        h = side / 2
+        squares.append(_line((x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h), (x - h, y - h)))
+    return squares
+
+
+def _fits(room: np.ndarray, x: float, y: float, side: float) -> bool:
+    """Whether the square of ``side`` centred at (x, y) lies wholly in ``room``."""
+    h = side / 2
+    y0, y1, x0, x1 = int(y - h), int(np.ceil(y + h)) + 1, int(x - h), int(np.ceil(x + h)) + 1
+    if y0 < 0 or x0 < 0 or y1 > room.shape[0] or x1 > room.shape[1]:
+        return False
+    return bool(room[y0:y1, x0:x1].all())
+
+
+def _chimney(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """An open-bottomed box standing on the top outline three quarters across B, a tenth
+    of B wide and a sixth tall."""
+    b = o.box
+    x = b.x0 + 0.72 * b.width
+    half, tall = b.width / 20, b.height / 6
+    left, right = o.highest_at(x - half), o.highest_at(x + half)
+    top = min(left, right) - tall
+    return [_line((x - half, left), (x - half, top), (x + half, top), (x + half, right))]
+
+
 def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx = _top_centre(o)
@@ -513,6 +576,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "nose": (_nose, frozenset({IN})),
     "whiskers": (_whiskers, frozenset({IN})),
     "face": (_face, frozenset({IN})),
+    "windows": (_windows, frozenset({IN})),
+    "chimney": (_chimney, frozenset({ON})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),
