@@ -9,8 +9,17 @@ import numpy as np
 import pytest
 
 from autosketch.guide.clipart import estimate_line_width
-from autosketch.guide.freespace import Box
-from autosketch.guide.part_shapes import PART_SHAPES, SHAPE_SOURCE, SHAPES, count_of, draw_shapes, shape_of
+from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.part_shapes import (
+    PART_SHAPES,
+    SHAPE_SOURCE,
+    SHAPES,
+    Outline,
+    _drawn_wheels,
+    count_of,
+    draw_shapes,
+    shape_of,
+)
 from guide_scenes import far_doodle_guide, scene_request
 
 
@@ -56,6 +65,19 @@ def test_a_missing_wheel_is_as_big_as_the_drawn_one_at_the_frames_other_end():
     # At the other end (the frame's end, or mirrored across the drawing: the nearer), level
     # with the drawn one and as big, clear of it.
     assert 150 <= x <= 195 and abs(y - 160) <= 6 and abs(r - 30) <= 5 and x - 60 >= 2 * r
+
+
+def test_a_drawn_wheel_is_found_on_a_large_canvas_at_its_size():
+    # 2048 pixels across: the Hough transform looks at the ink 256 across and scales back.
+    size = 2048
+    ys, xs = np.mgrid[:size, :size]
+    ink = np.abs(np.hypot(xs - 500, ys - 1400) - 240) < 8  # a wheel, under a frame
+    ink[1100:1116, 500:1600] = True
+    ink[1100:1400, 500:516] = True
+    box = ink_bbox(ink)
+    assert box is not None
+    ((x, y, r), *_) = _drawn_wheels(Outline(ink, box, 16.0))
+    assert abs(x - 500) <= 16 and abs(y - 1400) <= 16 and abs(r - 240) <= 24
 
 
 def test_back_legs_stand_under_the_body_beside_the_drawn_legs_down_to_the_ground():

@@ -61,6 +61,8 @@ SAMPLE_WIDTHS = 1.0
 # An opening in the underside narrower than this many line widths is a gap between two
 # strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
 OPENING_WIDTHS = 4.0
+# Windows are tried every line width, at most this many places across the drawing's box.
+PLACES_PER_SIDE = 128
 # A wheel clears its arch by this many line widths on each side (it turns in it).
 ARCH_CLEARANCE_WIDTHS = 2.0
 # A leafy crown spans half again the larger side of the trunk and branches that hold it:
@@ -71,8 +73,12 @@ CROWN_SPAN = 1.5
 # circle over the rest; a wheel arch (the upper half of a ring) or a corner that a circle
 # touches on two sides is no wheel.
 RIM_SHARE = 0.5
-# The circles of the Hough transform looked at for a drawn wheel, most ink first.
+# The circles of the Hough transform looked at for a drawn wheel, most ink first; the
+# transform sees the ink at most HOUGH_SIDE pixels across (the default canvas) and tries
+# at most MAX_RADII radii.
 CIRCLES_SEEN = 20
+HOUGH_SIDE = 256
+MAX_RADII = 64
 # A drawn wheel's rim is looked for in this many directions round its Hough circle, out
 # to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
 RIM_BINS = 16
@@ -241,15 +247,32 @@ def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
     from skimage.transform import hough_circle, hough_circle_peaks
 
     b = o.box
-    smallest = max(OPENING_WIDTHS * o.line_width / 2, 2.0)
-    radii = np.arange(smallest, max(b.height / 2, smallest + 1), max(o.line_width / 2, 1.0))
-    lines = dilate(skeletonize(o.ink), 1)
+    # On a large canvas the ink is looked at HOUGH_SIDE pixels across (block maxima): the
+    # transform's work and memory grow with pixels times radii.
+    scale = max(1, int(np.ceil(max(o.ink.shape) / HOUGH_SIDE)))
+    small = _block_any(o.ink, scale)
+    smallest = max(OPENING_WIDTHS * o.line_width / 2 / scale, 2.0)
+    largest = max(b.height / 2 / scale, smallest + 1)
+    radii = np.arange(smallest, largest, max(o.line_width / 2 / scale, 1.0, (largest - smallest) / MAX_RADII))
+    lines = dilate(skeletonize(small), 1)
     votes = hough_circle(lines, radii)
     found = hough_circle_peaks(votes, radii, min_xdistance=int(smallest), min_ydistance=int(smallest),
                                threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN)  # fmt: skip
-    circles = [(float(v) * float(r), float(x), float(y), float(r)) for v, x, y, r in zip(*found, strict=True)
-               if y > (b.y0 + b.y1) / 2 and _all_round(lines, x, y, r) >= RIM_SHARE]  # fmt: skip
+    circles = [(float(v) * float(r), float(x) * scale, float(y) * scale, float(r) * scale)
+               for v, x, y, r in zip(*found, strict=True)
+               if y * scale > (b.y0 + b.y1) / 2 and _all_round(lines, x, y, r) >= RIM_SHARE]  # fmt: skip
     return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)]
+
+
+def _block_any(mask: np.ndarray, scale: int) -> np.ndarray:
+    """(H, W) bool -> (ceil(H / scale), ceil(W / scale)): whether each block holds any True."""
+    if scale == 1:
+        return mask
+    height, width = mask.shape
+    padded = np.zeros((-(-height // scale) * scale, -(-width // scale) * scale), dtype=bool)
+    padded[:height, :width] = mask
+    blocks = padded.reshape(padded.shape[0] // scale, scale, padded.shape[1] // scale, scale)
+    return np.asarray(blocks.any(axis=(1, 3)), dtype=bool)
 
 
 def _all_round(lines: np.ndarray, x: float, y: float, r: float) -> float:
@@ -427,12 +450,13 @@ def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[n
     """Up to ``n`` squares of ``side`` wholly in ``room`` ((H, W) bool), a side and a half
     apart, each nearest its share of the row across B's middle (``_windows``)."""
     b = o.box
+    step = max(o.step, max(b.width, b.height) / PLACES_PER_SIDE)
     taken: list[tuple[float, float]] = []
     squares = []
     for want in _spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
         spots = [(abs(x - want) + abs(y - (b.y0 + 0.55 * b.height)), x, y)
-                 for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, o.step)
-                 for x in np.arange(b.x0 + side / 2, b.x1 - side / 2, o.step)
+                 for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, step)
+                 for x in np.arange(b.x0 + side / 2, b.x1 - side / 2, step)
                  if _fits(room, x, y, side) and all(abs(x - tx) > side * 1.5 or abs(y - ty) > side * 1.5
                                                     for tx, ty in taken)]  # fmt: skip
         if not spots:
