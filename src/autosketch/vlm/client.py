@@ -175,9 +175,9 @@ class VLMClientConfig:
         normal = {
             "model": model.strip(),
             "base_url": base_url.rstrip("/") if base_url else None,
-            "timeout_s": _positive(self.timeout_s, "timeout_s"),
-            "backoff_s": _non_negative(self.backoff_s, "backoff_s"),
-            "max_backoff_s": _non_negative(self.max_backoff_s, "max_backoff_s"),
+            "timeout_s": _seconds(self.timeout_s, "timeout_s", zero=False),
+            "backoff_s": _seconds(self.backoff_s, "backoff_s", zero=True),
+            "max_backoff_s": _seconds(self.max_backoff_s, "max_backoff_s", zero=True),
             "temperature": temperature,
             "json_mode": None if self.json_mode is None else bool(self.json_mode),
         }
@@ -368,21 +368,13 @@ class VLMClient:
         return entry
 
 
-def _positive(value: float, what: str) -> float:
+def _seconds(value: float, what: str, *, zero: bool) -> float:
+    """``value`` as a finite number of seconds, above 0 (or at least 0 when ``zero``)."""
     try:
         number = float(value)
     except (TypeError, ValueError):
         number = math.nan
-    if not (math.isfinite(number) and number > 0):
-        raise InputError(f"{what} must be a positive number of seconds, got {value!r}")
-    return number
-
-
-def _non_negative(value: float, what: str) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        number = math.nan
-    if not (math.isfinite(number) and number >= 0):
-        raise InputError(f"{what} must be a number >= 0, got {value!r}")
+    if not (math.isfinite(number) and (number >= 0 if zero else number > 0)):
+        wanted = "a number of seconds >= 0" if zero else "a positive number of seconds"
+        raise InputError(f"{what} must be {wanted}, got {value!r}")
     return number
