@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.ndimage import distance_transform_edt
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from autosketch.guide.prompt import ABOVE, BELOW, IN, NEXT_TO, ON
@@ -506,20 +508,11 @@ def attach(strokes: Sequence[np.ndarray], mask: np.ndarray, line_width: float, h
 
 
 def _groups(strokes: Sequence[np.ndarray], reach: float) -> list[list[int]]:
-    """The strokes in groups, each stroke within ``reach`` of another of its group."""
-    trees = [cKDTree(s) for s in strokes]
-    group = list(range(len(strokes)))
-
-    def root(k: int) -> int:
-        while group[k] != k:
-            k = group[k]
-        return k
-
-    for a in range(len(strokes)):
-        for b in range(a + 1, len(strokes)):
-            if root(a) != root(b) and trees[a].sparse_distance_matrix(trees[b], reach).nnz:
-                group[root(b)] = root(a)
-    found: dict[int, list[int]] = {}
-    for k in range(len(strokes)):
-        found.setdefault(root(k), []).append(k)
-    return list(found.values())
+    """The strokes in groups, each stroke within ``reach`` of another of its group (the
+    connected components of the strokes' points within ``reach``, as ``adjust.objects``
+    groups new strokes)."""
+    owner = np.concatenate([np.full(len(s), k) for k, s in enumerate(strokes)])
+    pairs = cKDTree(np.concatenate(strokes)).query_pairs(reach, output_type="ndarray")
+    links = coo_matrix((np.ones(len(pairs)), (owner[pairs[:, 0]], owner[pairs[:, 1]])), (len(strokes),) * 2)
+    _, labels = connected_components(links, directed=False)
+    return [np.flatnonzero(labels == k).tolist() for k in np.unique(labels)]

@@ -14,9 +14,9 @@ plan never enter the guide.
   along B, each a quarter of B's length for two;
 - ``legs``: lines from the underside down to the ground (the lowest ink row), spread
   under the body where the drawing's ink stops short of the ground below B's top third
-  (beside its drawn legs; above, a head or a neck), else hanging from the drawing's bottom half B's height long (splayed from one
-  point under a narrow figure); four under a body longer than tall, else two, unless the
-  words say how many;
+  (beside its drawn legs; above, a head or a neck), else hanging from the drawing's
+  bottom half B's height long (splayed from one point under a narrow figure); four under
+  a body longer than tall, else two, unless the words say how many;
 - ``handle``: a loop on the side with more room (or the side named), from the side's
   outline at a sixth of B's height down to below its middle; placed below (an
   umbrella's), a hooked shaft from the middle of the underside, as long as B is tall;
@@ -33,10 +33,9 @@ plan never enter the guide.
   from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
   three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
   B's middle band inside what the drawing encloses, clear of its ink (a door);
-  ``chimney``: an open box on the top
-  outline three quarters across. A face's parts (a mouth,
-  eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its ink
-  encloses in B's top third (``Outline.head``), else B.
+  ``chimney``: an open box on the top outline three quarters across. A face's parts (a
+  mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
+  ink encloses in B's top third (``Outline.head``), else B.
 
 Every length is a share of B or a number of line widths (``line_width``); the shapes are
 sampled every ``SAMPLE_WIDTHS`` line widths. Stage 1 then fits the user's strokes to
@@ -343,13 +342,19 @@ def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [np.stack([loop_x, loop_y], axis=1)]
 
 
+def _named_side(item: PlanItem) -> int | None:
+    """+1 (right) or -1 (left) when the plan names the item's side ("left handle"), else None."""
+    side = item.what.split()[0]
+    return {"left": -1, "right": 1}.get(side)
+
+
 def _side_sign(o: Outline, item: PlanItem) -> int:
     """+1 (right) or -1 (left): the side the prompt names ("the left handle"), else the
     right (as most handles are drawn) when the canvas has room there for a part a third of
     B's height wide, else the left."""
-    side = item.what.split()[0]
-    if side in ("left", "right"):
-        return 1 if side == "right" else -1
+    named = _named_side(item)
+    if named is not None:
+        return named
     return 1 if o.ink.shape[1] - o.box.x1 >= o.box.height / 3 else -1
 
 
@@ -369,12 +374,16 @@ def _crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [np.stack([centre[0] + (ring[:, 0] - centre[0]) * bump, centre[1] + (ring[:, 1] - centre[1]) * bump], 1)]
 
 
+def _top_columns(o: Outline, share: float) -> np.ndarray:
+    """The columns with ink in the top ``share`` of B's rows."""
+    b = o.box
+    return np.flatnonzero(o.ink[int(b.y0) : int(b.y0 + max(b.height * share, 1.0))].any(axis=0))
+
+
 def _top_centre(o: Outline) -> float:
     """The middle column of the drawing's top quarter (a trunk's top, a head)."""
-    b = o.box
-    rows = o.ink[int(b.y0) : int(b.y0 + max(b.height / 4, 1.0))]
-    cols = np.flatnonzero(rows.any(axis=0))
-    return float(cols.mean()) if cols.size else (b.x0 + b.x1) / 2
+    cols = _top_columns(o, 1 / 4)
+    return float(cols.mean()) if cols.size else (o.box.x0 + o.box.x1) / 2
 
 
 def _mouth(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -521,9 +530,9 @@ def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 def _tail_sign(o: Outline, item: PlanItem) -> int:
     """The rear's side: the one the prompt names, else the end whose top is lower (the head
     is the higher end of a body seen from the side)."""
-    side = item.what.split()[0]
-    if side in ("left", "right"):
-        return 1 if side == "right" else -1
+    named = _named_side(item)
+    if named is not None:
+        return named
     b = o.box
     quarter = b.width / 4
     left = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
@@ -548,8 +557,7 @@ def _head_width(o: Outline) -> tuple[float, float]:
     """(middle, width) of the drawing's top: its ink in the top sixth of B (a head, the top
     ball of a snowman, a face's crown)."""
     b = o.box
-    rows = o.ink[int(b.y0) : int(b.y0 + max(b.height / 6, 1.0))]
-    cols = np.flatnonzero(rows.any(axis=0))
+    cols = _top_columns(o, 1 / 6)
     if not cols.size:
         return (b.x0 + b.x1) / 2, b.width
     return float(cols[0] + cols[-1] + 1) / 2, float(cols[-1] + 1 - cols[0])
