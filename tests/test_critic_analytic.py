@@ -282,17 +282,24 @@ def test_its_program_gives_steady_new_strokes_a_trembling_inputs_tremor():
     assert new.summary()["tremor"] == pytest.approx(reference, rel=0.35)
 
 
-def test_its_program_gives_a_round_new_stroke_the_corners_of_an_angular_input():
+def test_its_program_keeps_a_round_new_stroke_round_beside_an_angular_input():
+    # An artist who draws squares sharp still draws a wheel round: simplifying a circle to
+    # the squares' cornerness drew a polygon (a small wheel came out a diamond).
     squares = [_polyline([(x, 20), (x + 30, 20), (x + 30, 50), (x, 50), (x, 20)]) for x in (10.0, 60.0, 110.0)]
     angular = Sketch(viewbox=ViewBox(0.0, 0.0, 200.0, 200.0), strokes=tuple(squares))
     assert StyleProfile.measure(angular.input_strokes, angular.viewbox).summary()["cornerness"] > 0.6
     t = np.linspace(0, 2 * np.pi, 200)
     circle = _polyline(np.c_[100 + 30 * np.cos(t), 130 + 30 * np.sin(t)])
-    assert StyleProfile.measure([circle], angular.viewbox).summary()["cornerness"] < 0.1
-    _, new = _run_program(angular.with_generated([circle]))
-    # A polygon now (straight pieces meeting at turns); the tolerance cap (1 % of the diagonal)
-    # keeps it a many-sided one, so it stays below the squares' value.
-    assert new.summary()["cornerness"] > 0.4
+    arc = _polyline(np.c_[100 + 20 * np.cos(t[:80]), 60 + 20 * np.sin(t[:80])])  # a smile: 144 degrees
+    bent = _polyline([(20.0, 150.0), (40.0, 190.0), (60.0, 150.0)])  # a sharp V still takes corners
+    _, new = _run_program(angular.with_generated([circle, arc]))
+    assert new.summary()["cornerness"] < 0.1
+    # A ring that is not one circle (a rounded square) is sharpened as before.
+    rounded = _polyline(np.c_[160 + 20 * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** 0.3,
+                              150 + 20 * np.sign(np.sin(t)) * np.abs(np.sin(t)) ** 0.3])  # fmt: skip
+    before = StyleProfile.measure([rounded, bent], angular.viewbox).summary()["cornerness"]
+    _, sharpened = _run_program(angular.with_generated([rounded, bent]))
+    assert sharpened.summary()["cornerness"] > before + 0.1
 
 
 def test_its_program_rounds_the_corners_of_new_strokes_where_the_input_draws_none():

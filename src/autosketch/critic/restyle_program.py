@@ -17,7 +17,8 @@ under the shape guard (``adjust.guard``: no line moves more than 1 % of the diag
   (``round_corners``);
 - ``corners``: an angular input's corners (the finest ``simplify()`` tolerance, its
   pieces centred on the line, that gives a stroke the cornerness it takes from the input
-  strokes of its kind: closed or open);
+  strokes of its kind: closed or open); a stroke drawn round, along one circle, has no
+  bend to sharpen and keeps its shape;
 - ``meet``: after those (a straight bridge, not simplified again), an end that stops
   just short of an input line, heading at it, is carried on straight to touch it (stage
   1 keeps new ink clear of the input's lines);
@@ -56,6 +57,10 @@ STEADY_TREMOR = 0.01  # % of the diagonal: a trembling input's new strokes are f
 SHAPE_MIN_LENGTH = 0.045  # input strokes this fraction of the diagonal long are measured for corners: 9 samples
 # 0.5 % of the diagonal apart, the fewest the bench's shape statistics take
 CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is (the bench's noise floor)
+ARC_SAMPLES = 48  # points along a stroke where its fit to one circle is read (a wheel's rim every 7.5 degrees)
+ARC_SWEEP = 1.5707963  # radians: a stroke that runs along one circle within half a line width for a quarter
+# turn or more is drawn round (a wheel, a handle, a smile; a bent straight line sweeps less): it has no bend
+# for the corners step to sharpen, and simplifying it would draw a polygon
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
 LAST_TOLERANCE = 0.02  # ... to twice DRIFT (the pieces are then centred on the line, moving it half that) ...
 TOLERANCE_STEP = 1.35  # ... each this factor coarser; the coarsest whose centred pieces stay within DRIFT
@@ -115,6 +120,28 @@ def adjust_sketch(sketch):
             for rank, stroke in enumerate(mine):
                 targets[stroke] = min(1.0, quantile(theirs, (rank + 0.5) / len(mine))) if theirs else None
         return targets
+
+    def round_arc(stroke):
+        # Whether the stroke runs along one circle (an algebraic least-squares fit: x^2 + y^2
+        # + d x + e y + f = 0) within half a line width, sweeping at least ARC_SWEEP.
+        points = stroke.samples(ARC_SAMPLES)
+        n = float(len(points))
+        mx, my = sum(p[0] for p in points) / n, sum(p[1] for p in points) / n
+        xs, ys = [p[0] - mx for p in points], [p[1] - my for p in points]
+        zs = [x * x + y * y for x, y in zip(xs, ys)]
+        sxx, syy, sxy = sum(x * x for x in xs), sum(y * y for y in ys), sum(x * y for x, y in zip(xs, ys))
+        sxz, syz = sum(x * z for x, z in zip(xs, zs)), sum(y * z for y, z in zip(ys, zs))
+        det = sxx * syy - sxy * sxy
+        if abs(det) <= 1e-12 * max(1.0, sxx * syy):
+            return False  # the samples lie on a line
+        cx = 0.5 * (sxz * syy - syz * sxy) / det  # centre, relative to the samples' mean
+        cy = 0.5 * (syz * sxx - sxz * sxy) / det
+        radii = [((x - cx) ** 2 + (y - cy) ** 2) ** 0.5 for x, y in zip(xs, ys)]
+        radius = sum(radii) / n
+        if max(abs(r - radius) for r in radii) > 0.5 * target_width:
+            return False
+        # Along the circle, the sweep is the length over the radius.
+        return stroke.length >= ARC_SWEEP * radius
 
     def input_quantile(name, u):
         low, mid, high = profile[name + "_q25"], profile[name], profile[name + "_q75"]
@@ -191,6 +218,8 @@ def adjust_sketch(sketch):
         # that much (a stroke's cornerness comes in steps), else the most it gets.
         for stroke, target in corner_targets().items():
             if target is None or target <= CORNER_SLACK or stroke.cornerness >= target - CORNER_SLACK:
+                continue
+            if round_arc(stroke):
                 continue
             original = stroke.points
             drawn = drawn_samples(stroke)
