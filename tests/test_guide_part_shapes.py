@@ -14,12 +14,12 @@ from autosketch.guide.part_shapes import (
     PART_SHAPES,
     SHAPE_SOURCE,
     SHAPES,
-    Outline,
     _drawn_wheels,
     count_of,
     draw_shapes,
     shape_of,
 )
+from autosketch.guide.shape_outline import Outline
 from guide_scenes import far_doodle_guide, scene_request
 
 

@@ -48,15 +48,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.ndimage import binary_fill_holes, label
+from scipy.ndimage import binary_fill_holes
 
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import KEEP_SHARE, PART, Plan, PlanItem
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
+from autosketch.guide.shape_outline import Outline, arc, line, runs, spread
 from autosketch.guide.words import word_map
 
-# A shape's outline points lie this many line widths apart: the pen's own resolution.
-SAMPLE_WIDTHS = 1.0
 # An opening in the underside narrower than this many line widths is a gap between two
 # strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
 OPENING_WIDTHS = 4.0
@@ -82,9 +81,6 @@ MAX_RADII = 64
 # to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
 RIM_BINS = 16
 RIM_REACH = 2.0
-# The space a head encloses is at least this share of the drawing's box: an eye's ring or
-# the gap in a letter is not a head.
-HEAD_SHARE = 0.02
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box.
 FACE_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
@@ -101,102 +97,6 @@ class Shaped:
     item: PlanItem
     shape: str
     strokes: tuple[np.ndarray, ...]
-
-
-@dataclass(frozen=True)
-class Outline:
-    """The drawing's ink seen from its box: B and its line width.
-
-    Attributes:
-        ink: (H, W) bool.
-        box: B, the ink's box (pixel edges).
-        line_width: pixels.
-    """
-
-    ink: np.ndarray
-    box: Box
-    line_width: float
-
-    @property
-    def step(self) -> float:
-        return max(SAMPLE_WIDTHS * self.line_width, 1.0)
-
-    def lowest(self) -> tuple[np.ndarray, np.ndarray]:
-        """(xs, ys): each of B's columns with ink and its lowest ink row, (N,) each."""
-        x0, x1 = int(self.box.x0), int(self.box.x1)
-        columns = self.ink[:, x0:x1]
-        has = columns.any(axis=0)
-        low = self.ink.shape[0] - 1 - np.argmax(columns[::-1], axis=0)
-        return np.arange(x0, x1)[has].astype(float), low[has].astype(float)
-
-    def highest_at(self, x: float) -> float:
-        """The highest ink row within a line width of column ``x``, B's top when none."""
-        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
-        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
-        return float(rows[0]) if rows.size else self.box.y0
-
-    def lowest_at(self, x: float) -> float:
-        """The lowest ink row within a line width of column ``x``, B's bottom when none."""
-        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
-        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
-        return float(rows[-1] + 1) if rows.size else self.box.y1
-
-    def head(self) -> Outline:
-        """The drawing's head, where a face's parts go: the largest space its ink encloses
-        whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
-        outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
-        the whole drawing when it encloses none."""
-        b = self.box
-        holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
-        best: Box | None = None
-        for k in range(1, count + 1):
-            found = ink_bbox(holes == k)
-            if found is None or found.y0 > b.y0 + b.height / 3:
-                continue
-            if found.width * found.height >= HEAD_SHARE * b.width * b.height and (
-                best is None or found.width * found.height > best.width * best.height
-            ):
-                best = found
-        if best is None:
-            return self
-        grow = self.line_width
-        return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
-
-    def side_at(self, y: float, sign: int, within: float | None = None) -> float:
-        """The outermost ink column on the side ``sign`` (+1 right, -1 left) within a line
-        width of row ``y``, at most ``within`` out; B's side when none."""
-        lo, hi = int(max(y - self.line_width, 0)), int(min(y + self.line_width + 1, self.ink.shape[0]))
-        cols = np.flatnonzero(self.ink[lo:hi].any(axis=0))
-        if within is not None:
-            cols = cols[cols * sign <= within * sign]
-        if not cols.size:
-            return self.box.x1 if sign > 0 else self.box.x0
-        return float(cols[-1] + 1) if sign > 0 else float(cols[0])
-
-
-def _arc(centre, radii, start: float, stop: float, step: float) -> np.ndarray:
-    """(P, 2) points of the ellipse arc from angle ``start`` to ``stop`` (radians, y down)."""
-    cx, cy = centre
-    rx, ry = radii
-    length = abs(stop - start) * max(rx, ry, 1e-6)
-    t = np.linspace(start, stop, max(int(np.ceil(length / step)), 8) + 1)
-    return np.stack([cx + rx * np.cos(t), cy + ry * np.sin(t)], axis=1)
-
-
-def _line(*points) -> np.ndarray:
-    return np.asarray(points, dtype=np.float64)
-
-
-def _spread(a: float, b: float, n: int) -> list[float]:
-    """``n`` positions evenly spread over [a, b], each in the middle of its share."""
-    return [a + (b - a) * (2 * k + 1) / (2 * n) for k in range(n)]
-
-
-def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
-    """The [start, stop) index runs of True in a 1-D bool array."""
-    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    edges = np.flatnonzero(np.diff(padded))
-    return list(zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True))
 
 
 # ---------------------------------------------------------------------------- shapes
@@ -218,13 +118,13 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         end = float(cols.max() if sign > 0 else cols.min()) if cols.size else other
         far = min(other, end) if sign > 0 else max(other, end)
         centres = [x + (far - x) * (k + 1) / new for k in range(new)]
-        return [_arc((c, y), (r, r), 0.0, 2 * np.pi, o.step) for c in centres]
+        return [arc((c, y), (r, r), 0.0, 2 * np.pi, o.step) for c in centres]
     xs, low = o.lowest()
     under = low >= b.y1 - b.height / 4
     openings = []
     if under.any():
         first, last = np.flatnonzero(under)[[0, -1]]
-        for start, stop in _runs(~under[first : last + 1]):
+        for start, stop in runs(~under[first : last + 1]):
             x0, x1 = xs[first + start], xs[first + stop - 1] + 1
             if x1 - x0 >= OPENING_WIDTHS * o.line_width:
                 openings.append((x0, x1))
@@ -233,8 +133,8 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         clear = 2 * ARCH_CLEARANCE_WIDTHS * o.line_width
         wheels = [((x0 + x1) / 2, min(max(x1 - x0 - clear, (x1 - x0) / 2), b.height)) for x0, x1 in chosen]
     else:  # spread along B, each a quarter of its length as one of a pair
-        wheels = [(x, min(b.width / (2 * max(n, 2)), b.height)) for x in _spread(b.x0, b.x1, n)]
-    return [_arc((x, b.y1), (d / 2, d / 2), 0.0, 2 * np.pi, o.step) for x, d in wheels]
+        wheels = [(x, min(b.width / (2 * max(n, 2)), b.height)) for x in spread(b.x0, b.x1, n)]
+    return [arc((x, b.y1), (d / 2, d / 2), 0.0, 2 * np.pi, o.step) for x, d in wheels]
 
 
 def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
@@ -302,25 +202,25 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     xs, low = o.lowest()
     standing = low >= b.y1 - GROUND_WIDTHS * o.line_width
-    contacts = _runs(standing)
+    contacts = runs(standing)
     # Drawn legs meet the ground in narrow contacts (a body resting on it, in a wide one);
     # the missing legs go under the body above the ground: its underside below B's top
     # third (above it, a head or a neck), short of the ground by an eighth of B or more.
     legged = any(xs[e - 1] + 1 - xs[s] < b.width / 4 for s, e in contacts)
     body = ~standing & (low > b.y0 + b.height / 3)
-    runs = [(s, e) for s, e in _runs(body) if xs[e - 1] + 1 - xs[s] >= OPENING_WIDTHS * o.line_width]
-    if legged and runs:
-        s, e = max(runs, key=lambda r: r[1] - r[0])
+    bodies = [(s, e) for s, e in runs(body) if xs[e - 1] + 1 - xs[s] >= OPENING_WIDTHS * o.line_width]
+    if legged and bodies:
+        s, e = max(bodies, key=lambda r: r[1] - r[0])
         if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
-            return [_line((x, o.lowest_at(x)), (x, b.y1)) for x in _spread(xs[s], xs[e - 1] + 1, n)]
+            return [line((x, o.lowest_at(x)), (x, b.y1)) for x in spread(xs[s], xs[e - 1] + 1, n)]
     # No drawn legs: they hang from where the drawing meets its bottom, half its height long.
     length = b.height / 2
     s, e = max(contacts, key=lambda r: r[1] - r[0])
     a, z = xs[s], xs[e - 1] + 1
     if z - a < b.width / 4:  # one point (a figure's torso): splayed from it
         x = (a + z) / 2
-        return [_line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
-    return [_line((x, o.lowest_at(x)), (x, o.lowest_at(x) + length)) for x in _spread(a, z, n)]
+        return [line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
+    return [line((x, o.lowest_at(x)), (x, o.lowest_at(x) + length)) for x in spread(a, z, n)]
 
 
 def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -329,8 +229,8 @@ def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         x = (b.x0 + b.x1) / 2
         top = o.lowest_at(x)
         end, r = top + b.height, b.height / 6  # a shaft as long as the canopy is tall
-        hook = _arc((x - r, end), (r, r), 0.0, np.pi, o.step)
-        return [np.concatenate([_line((x, top)), hook])]
+        hook = arc((x - r, end), (r, r), 0.0, np.pi, o.step)
+        return [np.concatenate([line((x, top)), hook])]
     sign = _side_sign(o, item)
     ya, yb = b.y0 + b.height / 6, b.y0 + b.height * 0.6
     xa = o.side_at(ya, sign)
@@ -367,7 +267,7 @@ def _crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         rx = min(rx, top_x - item.box[0], item.box[2] - top_x)
         ry = min(ry, (b.y0 + b.height / 2 - item.box[1]) / 2)
     centre = (top_x, b.y0 + b.height / 2 - ry)
-    ring = _arc(centre, (rx, ry), np.pi / 2, np.pi / 2 + 2 * np.pi, o.step)
+    ring = arc(centre, (rx, ry), np.pi / 2, np.pi / 2 + 2 * np.pi, o.step)
     # Scallops: seven bumps out to the oval (a leafy edge, not a circle), dips a tenth in.
     angle = np.arctan2(ring[:, 1] - centre[1], ring[:, 0] - centre[0])
     bump = 0.9 + 0.1 * np.abs(np.sin(3.5 * angle))
@@ -399,7 +299,7 @@ def _eyes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.4
     r = max(b.width / 20, o.line_width)
     spots = [cx - b.width / 5, cx + b.width / 5] if n != 1 else [_one_side(o, item, b.width / 5)]
-    return [_arc((x, y), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
+    return [arc((x, y), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
 
 
 def _one_side(o: Outline, item: PlanItem, offset: float) -> float:
@@ -414,26 +314,26 @@ def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     for a, z in ((0.1, 0.35), (0.65, 0.9)):
         xa, xz = b.x0 + a * b.width, b.x0 + z * b.width
         ya, yz = o.highest_at(xa), o.highest_at(xz)
-        ears.append(_line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
+        ears.append(line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
     return ears
 
 
 def _roof(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     eave = b.width / 10
-    return [_line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
+    return [line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
 
 
 def _hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, cy = (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2
-    return [_line((cx, cy), (cx, cy - 0.3 * b.height)), _line((cx, cy), (cx + 0.2 * b.width, cy))]
+    return [line((cx, cy), (cx, cy - 0.3 * b.height)), line((cx, cy), (cx + 0.2 * b.width, cy))]
 
 
 def _door(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, half, top = (b.x0 + b.x1) / 2, b.width / 10, b.y1 - 0.35 * b.height
-    return [_line((cx - half, b.y1), (cx - half, top), (cx + half, top), (cx + half, b.y1))]
+    return [line((cx - half, b.y1), (cx - half, top), (cx + half, top), (cx + half, b.y1))]
 
 
 def _windows(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -462,7 +362,7 @@ def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[n
     step = max(o.step, max(b.width, b.height) / PLACES_PER_SIDE)
     taken: list[tuple[float, float]] = []
     squares = []
-    for want in _spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
+    for want in spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
         spots = [(abs(x - want) + abs(y - (b.y0 + 0.55 * b.height)), x, y)
                  for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, step)
                  for x in np.arange(b.x0 + side / 2, b.x1 - side / 2, step)
@@ -473,7 +373,7 @@ def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[n
         _, x, y = min(spots)
         taken.append((x, y))
         h = side / 2
-        squares.append(_line((x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h), (x - h, y - h)))
+        squares.append(line((x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h), (x - h, y - h)))
     return squares
 
 
@@ -494,7 +394,7 @@ def _chimney(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     half, tall = b.width / 20, b.height / 6
     left, right = o.highest_at(x - half), o.highest_at(x + half)
     top = min(left, right) - tall
-    return [_line((x - half, left), (x - half, top), (x + half, top), (x + half, right))]
+    return [line((x - half, left), (x - half, top), (x + half, top), (x + half, right))]
 
 
 def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -504,7 +404,7 @@ def _antennae(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     reach = b.width / 5
     tip = min(top - b.height / 4, b.y0 - b.height / 10)  # above the drawing's top
     bend = top + (tip - top) * 0.7
-    return [_line((cx, top), (cx + s * reach / 2, bend), (cx + s * reach, tip)) for s in (-1, 1)]
+    return [line((cx, top), (cx + s * reach / 2, bend), (cx + s * reach, tip)) for s in (-1, 1)]
 
 
 def _face(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -543,13 +443,13 @@ def _tail_sign(o: Outline, item: PlanItem) -> int:
 def _nose(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.5
-    return [_line((cx, y), (cx - b.width / 20, y + b.height / 10), (cx, y + b.height / 10))]
+    return [line((cx, y), (cx - b.width / 20, y + b.height / 10), (cx, y + b.height / 10))]
 
 
 def _whiskers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.62
-    return [_line((cx + s * b.width / 8, y + k * b.height / 30), (cx + s * b.width * 0.45, y + k * b.height / 12))
+    return [line((cx + s * b.width / 8, y + k * b.height / 30), (cx + s * b.width * 0.45, y + k * b.height / 12))
             for s in (-1, 1) for k in (-1, 0, 1)]  # fmt: skip
 
 
@@ -568,8 +468,8 @@ def _hat(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, head = _head_width(o)
     brim_y = b.y0 + b.height / 24  # sitting just into the top of the head
     brim, crown, tall = 0.65 * head, 0.4 * head, 0.6 * head
-    return [_line((cx - brim, brim_y), (cx + brim, brim_y)),
-            _line((cx - crown, brim_y), (cx - crown, brim_y - tall), (cx + crown, brim_y - tall),
+    return [line((cx - brim, brim_y), (cx + brim, brim_y)),
+            line((cx - crown, brim_y), (cx - crown, brim_y - tall), (cx + crown, brim_y - tall),
                   (cx + crown, brim_y))]  # fmt: skip
 
 
@@ -578,7 +478,7 @@ def _arms(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     y = b.y0 + 0.4 * b.height  # below the head, at the shoulders
     reach = b.height / 3
     sides = (-1, 1) if n != 1 else (_side_sign(o, item),)
-    return [_line((o.side_at(y, s), y), (o.side_at(y, s) + s * reach, y - reach / 3)) for s in sides]
+    return [line((o.side_at(y, s), y), (o.side_at(y, s) + s * reach, y - reach / 3)) for s in sides]
 
 
 def _buttons(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -586,8 +486,8 @@ def _buttons(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, r = (b.x0 + b.x1) / 2, o.line_width
     count = n if item.count is not None else 3  # a row of three, unless the words say
     return [
-        _arc((cx, y), (r, r), 0.0, 2 * np.pi, o.step)
-        for y in _spread(b.y0 + 0.45 * b.height, b.y0 + 0.8 * b.height, count)
+        arc((cx, y), (r, r), 0.0, 2 * np.pi, o.step)
+        for y in spread(b.y0 + 0.45 * b.height, b.y0 + 0.8 * b.height, count)
     ]
 
 
@@ -710,5 +610,5 @@ def _cut(strokes: list[np.ndarray], box, size: tuple[int, ...]) -> list[np.ndarr
         if inside.mean() >= KEEP_SHARE:
             inside[:] = True
         inside &= (stroke[:, 0] >= 0) & (stroke[:, 0] <= width) & (stroke[:, 1] >= 0) & (stroke[:, 1] <= height)
-        pieces += [stroke[s:e] for s, e in _runs(inside) if e - s >= 2]
+        pieces += [stroke[s:e] for s, e in runs(inside) if e - s >= 2]
     return pieces

@@ -1,0 +1,114 @@
+"""The outline a part is drawn on (the drawing's ink seen from its box B, w x h) and the
+primitives the shape drawers lay their strokes out with: arcs, polylines, even spreads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.ndimage import binary_fill_holes, label
+
+from autosketch.guide.freespace import Box, ink_bbox
+
+# A shape's outline points lie this many line widths apart: the pen's own resolution.
+SAMPLE_WIDTHS = 1.0
+# The space a head encloses is at least this share of the drawing's box: an eye's ring or
+# the gap in a letter is not a head.
+HEAD_SHARE = 0.02
+
+
+@dataclass(frozen=True)
+class Outline:
+    """The drawing's ink seen from its box: B and its line width.
+
+    Attributes:
+        ink: (H, W) bool.
+        box: B, the ink's box (pixel edges).
+        line_width: pixels.
+    """
+
+    ink: np.ndarray
+    box: Box
+    line_width: float
+
+    @property
+    def step(self) -> float:
+        return max(SAMPLE_WIDTHS * self.line_width, 1.0)
+
+    def lowest(self) -> tuple[np.ndarray, np.ndarray]:
+        """(xs, ys): each of B's columns with ink and its lowest ink row, (N,) each."""
+        x0, x1 = int(self.box.x0), int(self.box.x1)
+        columns = self.ink[:, x0:x1]
+        has = columns.any(axis=0)
+        low = self.ink.shape[0] - 1 - np.argmax(columns[::-1], axis=0)
+        return np.arange(x0, x1)[has].astype(float), low[has].astype(float)
+
+    def highest_at(self, x: float) -> float:
+        """The highest ink row within a line width of column ``x``, B's top when none."""
+        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
+        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
+        return float(rows[0]) if rows.size else self.box.y0
+
+    def lowest_at(self, x: float) -> float:
+        """The lowest ink row within a line width of column ``x``, B's bottom when none."""
+        lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
+        rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
+        return float(rows[-1] + 1) if rows.size else self.box.y1
+
+    def head(self) -> Outline:
+        """The drawing's head, where a face's parts go: the largest space its ink encloses
+        whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
+        outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
+        the whole drawing when it encloses none."""
+        b = self.box
+        holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
+        best: Box | None = None
+        for k in range(1, count + 1):
+            found = ink_bbox(holes == k)
+            if found is None or found.y0 > b.y0 + b.height / 3:
+                continue
+            if found.width * found.height >= HEAD_SHARE * b.width * b.height and (
+                best is None or found.width * found.height > best.width * best.height
+            ):
+                best = found
+        if best is None:
+            return self
+        grow = self.line_width
+        return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
+
+    def side_at(self, y: float, sign: int, within: float | None = None) -> float:
+        """The outermost ink column on the side ``sign`` (+1 right, -1 left) within a line
+        width of row ``y``, at most ``within`` out; B's side when none."""
+        lo, hi = int(max(y - self.line_width, 0)), int(min(y + self.line_width + 1, self.ink.shape[0]))
+        cols = np.flatnonzero(self.ink[lo:hi].any(axis=0))
+        if within is not None:
+            cols = cols[cols * sign <= within * sign]
+        if not cols.size:
+            return self.box.x1 if sign > 0 else self.box.x0
+        return float(cols[-1] + 1) if sign > 0 else float(cols[0])
+
+
+def arc(centre, radii, start: float, stop: float, step: float) -> np.ndarray:
+    """(P, 2) points of the ellipse arc from angle ``start`` to ``stop`` (radians, y down)."""
+    cx, cy = centre
+    rx, ry = radii
+    length = abs(stop - start) * max(rx, ry, 1e-6)
+    t = np.linspace(start, stop, max(int(np.ceil(length / step)), 8) + 1)
+    return np.stack([cx + rx * np.cos(t), cy + ry * np.sin(t)], axis=1)
+
+
+def line(*points) -> np.ndarray:
+    return np.asarray(points, dtype=np.float64)
+
+
+def spread(a: float, b: float, n: int) -> list[float]:
+    """``n`` positions evenly spread over [a, b], each in the middle of its share."""
+    return [a + (b - a) * (2 * k + 1) / (2 * n) for k in range(n)]
+
+
+def runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """The [start, stop) index runs of True in a 1-D bool array."""
+    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(padded))
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True))
