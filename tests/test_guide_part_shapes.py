@@ -183,7 +183,7 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     assert not drawn and all(i.source == "plan" for i in plan.items)  # legs hang from the body still to draw
     clock = np.column_stack([128 + 80 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                              128 + 80 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
-    _, (plan, drawn) = _shapes([clock], "add the clock hands and the numbers")
+    _, (plan, drawn) = _shapes([clock], "add the clock hands and the stripes")
     assert [p.shape for p in drawn] == ["hands"]  # inside the face: nothing to wait for
 
 
@@ -227,3 +227,51 @@ def test_the_doodle_guide_draws_the_shapes_and_fits_no_doodle_for_them(tmp_path)
     new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
     assert new_ink[130:200, 50:110].any() and new_ink[130:200, 150:210].any()
     assert not new_ink[190:, 225:].any()  # the library's far-away doodle is not drawn
+
+
+# A rocket flying up and to the right: a tilted oval body, its nose at the top right.
+_T = np.linspace(0, 2 * np.pi, 80)
+_ROCKET = np.column_stack(
+    [128 + 60 * np.cos(_T) * np.cos(-np.pi / 4) - 22 * np.sin(_T) * np.sin(-np.pi / 4),
+     128 + 60 * np.cos(_T) * np.sin(-np.pi / 4) + 22 * np.sin(_T) * np.cos(-np.pi / 4)]
+)  # fmt: skip
+
+
+def test_a_rockets_fins_and_flame_go_at_its_lower_end():
+    _, (plan, drawn) = _shapes([_ROCKET], "add the fins and the exhaust flame of the rocket")
+    shapes = {part.shape: part for part in drawn}
+    assert set(shapes) == {"fins", "flame"}, plan
+    tail = np.array([128 - 60 * np.cos(np.pi / 4), 128 + 60 * np.sin(np.pi / 4)])  # lower left end
+    fins = shapes["fins"].strokes
+    assert len(fins) == 2  # one each side of the body
+    for fin in fins:
+        assert np.hypot(*(fin.mean(axis=0) - tail)) < 50  # at the tail, not the nose
+    # On opposite sides of the axis (the diagonal x + y = 256).
+    assert np.sign(fins[0].mean(axis=0).sum() - 256) != np.sign(fins[1].mean(axis=0).sum() - 256)
+    (flame,) = shapes["flame"].strokes
+    assert flame[:, 0].mean() < tail[0] and flame[:, 1].mean() > tail[1]  # out past the tail
+
+
+def test_a_level_body_takes_its_tail_fin_at_its_thinner_end():
+    # A fish-like body, thick at the left (the head), tapering to the right.
+    x = np.linspace(40, 220, 60)
+    half = 40 * (1 - (x - 40) / 200) + 4
+    body = np.concatenate([np.column_stack([x, 128 - half]), np.column_stack([x, 128 + half])[::-1]])
+    _, (plan, drawn) = _shapes([body], "add a tail fin to the fish")
+    (part,) = drawn
+    (fin,) = part.strokes  # one fin
+    assert fin[:, 0].mean() > 150 and fin[:, 1].min() < 128 - 10  # at the right, reaching up
+
+
+def test_a_clock_gets_the_numbers_its_dial_lacks_at_their_hours():
+    dial = np.column_stack([128 + 90 * np.cos(_T), 128 + 90 * np.sin(_T)])
+    twelve = [[[120, 52], [124, 48], [124, 66]], [[130, 50], [136, 48], [138, 56], [130, 66], [140, 66]]]
+    _, (plan, drawn) = _shapes([dial, *twelve], "add the numbers to the clock")
+    (part,) = drawn
+    assert part.shape == "numbers"
+    centres = [s.mean(axis=0) for s in part.strokes]
+    # 3, 6 and 9 at the right, bottom and left, three quarters out; the drawn 12 is left be.
+    spots = {"3": (195, 128), "6": (128, 195), "9": (61, 128)}
+    for name, spot in spots.items():
+        assert any(np.hypot(*(c - spot)) < 15 for c in centres), name
+    assert not any(c[1] < 80 for c in centres)

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from autosketch.guide import prompt
+from autosketch.guide.axis_shapes import NOSE_UP
 from autosketch.guide.clipart import NAME_SIZES
 from autosketch.guide.layout import FREE, GROUND, SKY
 from autosketch.guide.part_shapes import PART_SHAPES, SHAPES
@@ -46,6 +47,7 @@ def test_the_modules_use_the_bundled_tables() -> None:
     assert prompt.singular("feet") == word_map("irregular_plurals")["feet"] == "foot"
     assert prompt.noun_phrases("add two birds above the house") == ["birds", "house"]
     assert word_map("part_shapes", tuple(SHAPES)) == PART_SHAPES and PART_SHAPES["wheel"] == "wheel"
+    assert word_set("nose_up") == NOSE_UP and "rocket" in NOSE_UP
 
 
 def test_the_file_holds_the_tables_the_modules_read() -> None:
@@ -64,6 +66,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "given_articles",
             "whole_part_places",
             "part_shapes",
+            "nose_up",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

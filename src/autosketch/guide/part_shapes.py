@@ -50,6 +50,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.ndimage import binary_fill_holes
 
+from autosketch.guide.axis_shapes import fins, flame
+from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import KEEP_SHARE, PART, Plan, PlanItem
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
@@ -491,6 +493,14 @@ def _buttons(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     ]
 
 
+def _fins(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    return fins(o, n, item, _named_side(item))
+
+
+def _flame(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    return flame(o, n, item, _named_side(item))
+
+
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
@@ -513,6 +523,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),
+    "fins": (_fins, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF, ON})),
+    "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "numbers": (numbers, frozenset({IN})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))

@@ -61,12 +61,21 @@ class Outline:
         whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
         outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
         the whole drawing when it encloses none."""
+        return self._largest_space(self.box.y0 + self.box.height / 3)
+
+    def dial(self) -> Outline:
+        """The drawing's dial, where a clock's numbers go: the largest space its ink
+        encloses anywhere (at least ``HEAD_SHARE`` of B, grown by a line width), else the
+        whole drawing."""
+        return self._largest_space(self.box.y1)
+
+    def _largest_space(self, top_above: float) -> Outline:
         b = self.box
         holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
         best: Box | None = None
         for k in range(1, count + 1):
             found = ink_bbox(holes == k)
-            if found is None or found.y0 > b.y0 + b.height / 3:
+            if found is None or found.y0 > top_above:
                 continue
             if found.width * found.height >= HEAD_SHARE * b.width * b.height and (
                 best is None or found.width * found.height > best.width * best.height
