@@ -344,7 +344,8 @@ def new_part_places(prompt: str) -> list[str]:
 def _planned(strokes: list[np.ndarray], plan: Plan | None, completing: bool, category: str):
     """The strokes (canvas pixels) that enter the guide, the plan as drawn and the report's
     account: a completion's strokes outside every plan box are left out (``Plan.keep``),
-    unless that leaves none (then all are drawn and the report says so); a doodle drawn
+    unless that leaves none and no other drawer drew a part of the plan (then all are
+    drawn and the report says so); a doodle drawn
     whole is the plan's first new object, laid out where it went."""
     if plan is None or not strokes:
         return strokes, plan, {}
@@ -353,6 +354,8 @@ def _planned(strokes: list[np.ndarray], plan: Plan | None, completing: bool, cat
         low, high = points.min(axis=0), points.max(axis=0)
         return strokes, plan.placed(None, Box(low[0], low[1], high[0], high[1]), f"doodle ({category})"), {}
     keep = plan.keep(strokes)
+    if not any(keep) and plan.taken:  # the plan's other parts are drawn: nothing strays in
+        return [], plan, {"outside_plan": len(keep), "plan_note": "no stroke in a plan box: none drawn"}
     if not any(keep):
         return (
             strokes,

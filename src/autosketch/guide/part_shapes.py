@@ -53,7 +53,7 @@ from scipy.ndimage import binary_fill_holes
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.freespace import Box, dilate, ink_bbox
-from autosketch.guide.plan import KEEP_SHARE, PART, Plan, PlanItem
+from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.shape_outline import Outline, arc, line, runs, spread
 from autosketch.guide.words import word_map
@@ -88,6 +88,9 @@ FACE_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
+# A ground line runs this share of the drawing's width past it on each side: the ground
+# things stand on is wider than they are.
+GROUND_REACH = 0.25
 # Words before a leg word that say it is one pair of a four-legged body's ("back legs").
 _PAIR_WORDS = frozenset({"back", "front", "hind", "rear", "fore"})
 
@@ -501,6 +504,12 @@ def _flame(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return flame(o, n, item, _named_side(item))
 
 
+def _ground(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    reach = GROUND_REACH * b.width
+    return [line((max(b.x0 - reach, 0.0), b.y1), (min(b.x1 + reach, float(o.ink.shape[1])), b.y1))]
+
+
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
@@ -526,6 +535,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "fins": (_fins, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF, ON})),
     "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
     "numbers": (numbers, frozenset({IN})),
+    "ground": (_ground, frozenset({GROUND})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
@@ -535,7 +545,9 @@ SHAPE_SOURCE = "a drawn shape"
 
 def shape_of(item: PlanItem) -> str | None:
     """The shape that draws ``item``, None when it is no part, its word has none or its
-    place does not suit it."""
+    place does not suit it; a mark on the ground (a ground line) is a ``ground`` line."""
+    if item.kind == MARK and item.place == GROUND and item.box is not None:
+        return "ground"
     if item.kind != PART or item.box is None or not item.what:
         return None
     head = item.what.split()[-1]

@@ -55,6 +55,8 @@ from autosketch.guide.words import word_set
 
 # The kinds of thing an item is.
 PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
+# The place of a mark on the ground (a ground line): a band along the drawing's lowest row.
+GROUND = "ground"
 # Quick, Draw! categories that name a mark, not a thing: "the ground line" adds strokes to
 # the drawing, "a tree" adds an object; a mark is no category to fit or place. Listed in
 # data/words.toml (``autosketch.guide.words``).
@@ -287,7 +289,7 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
         if whole is None:
             return Dropped(phrase.text, "a mark needs a drawing to go on")
         if _GROUND_WORDS & set(phrase.words):
-            return PlanItem(phrase.text, MARK, "the drawing", "ground", phrase.count, _ground_band(whole, size))
+            return PlanItem(phrase.text, MARK, "the drawing", GROUND, phrase.count, _ground_band(whole, size))
         return PlanItem(
             phrase.text, MARK, "the drawing", NEXT_TO, phrase.count, _part_box(whole, NEXT_TO, "", (), size)
         )
