@@ -292,7 +292,8 @@ def test_its_program_keeps_a_round_new_stroke_round_beside_an_angular_input():
     circle = _polyline(np.c_[100 + 30 * np.cos(t), 130 + 30 * np.sin(t)])
     arc = _polyline(np.c_[100 + 20 * np.cos(t[:80]), 60 + 20 * np.sin(t[:80])])  # a smile: 144 degrees
     bent = _polyline([(20.0, 150.0), (40.0, 190.0), (60.0, 150.0)])  # a sharp V still takes corners
-    _, new = _run_program(angular.with_generated([circle, arc]))
+    oval = _polyline(np.c_[40 + 25 * np.cos(t), 150 + 20 * np.sin(t)])  # a hand's ring: 5:4
+    _, new = _run_program(angular.with_generated([circle, arc, oval]))
     assert new.summary()["cornerness"] < 0.1
     # A ring that is not one circle (a rounded square) is sharpened as before.
     rounded = _polyline(np.c_[160 + 20 * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** 0.3,

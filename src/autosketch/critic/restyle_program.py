@@ -58,9 +58,11 @@ SHAPE_MIN_LENGTH = 0.045  # input strokes this fraction of the diagonal long are
 # 0.5 % of the diagonal apart, the fewest the bench's shape statistics take
 CORNER_SLACK = 0.05  # cornerness this close to the input's is left as it is (the bench's noise floor)
 ARC_SAMPLES = 48  # points along a stroke where its fit to one circle is read (a wheel's rim every 7.5 degrees)
-ARC_SWEEP = 1.5707963  # radians: a stroke that runs along one circle within half a line width for a quarter
-# turn or more is drawn round (a wheel, a handle, a smile; a bent straight line sweeps less): it has no bend
-# for the corners step to sharpen, and simplifying it would draw a polygon
+ARC_SWEEP = 1.5707963  # radians: a stroke that runs along one circle for a quarter turn or more is drawn
+# round (a wheel, a handle, a smile; a bent straight line sweeps less): it has no bend for the corners step
+# to sharpen, and simplifying it would draw a polygon ...
+ARC_WOBBLE = 0.12  # ... along one circle: within half a line width of it, or this share of its radius (an
+# oval up to 5:4, a sun or a face, strays 0.11 of its radius off its circle; a square's corners 0.17)
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
 LAST_TOLERANCE = 0.02  # ... to twice DRIFT (the pieces are then centred on the line, moving it half that) ...
 TOLERANCE_STEP = 1.35  # ... each this factor coarser; the coarsest whose centred pieces stay within DRIFT
@@ -123,7 +125,7 @@ def adjust_sketch(sketch):
 
     def round_arc(stroke):
         # Whether the stroke runs along one circle (an algebraic least-squares fit: x^2 + y^2
-        # + d x + e y + f = 0) within half a line width, sweeping at least ARC_SWEEP.
+        # + d x + e y + f = 0) within ARC_WOBBLE, sweeping at least ARC_SWEEP.
         points = stroke.samples(ARC_SAMPLES)
         n = float(len(points))
         mx, my = sum(p[0] for p in points) / n, sum(p[1] for p in points) / n
@@ -138,7 +140,7 @@ def adjust_sketch(sketch):
         cy = 0.5 * (syz * sxx - sxz * sxy) / det
         radii = [((x - cx) ** 2 + (y - cy) ** 2) ** 0.5 for x, y in zip(xs, ys)]
         radius = sum(radii) / n
-        if max(abs(r - radius) for r in radii) > 0.5 * target_width:
+        if max(abs(r - radius) for r in radii) > max(0.5 * target_width, ARC_WOBBLE * radius):
             return False
         # Along the circle, the sweep is the length over the radius.
         return stroke.length >= ARC_SWEEP * radius
