@@ -23,7 +23,7 @@ from autosketch.guide.freespace import Box, enclosed, free_space
 from autosketch.guide.layout import GROUND, SKY, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
-from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, Phrase, noun_phrases, parse_prompt
+from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
 
 # ---------------------------------------------------------------------------- helpers
 
@@ -255,6 +255,23 @@ def test_a_ground_object_stands_on_the_ground_line_not_its_clearance_above_it():
     # A sky object is left where it was put.
     (sun,) = layout_objects([LayoutItem("sun", 1.0, 0.3, SKY)], [], mask, margin=margin, gap=8, min_side=16).boxes
     assert sun.y1 < 200 - 2 * margin
+
+
+def test_a_ground_object_shrinks_to_stand_rather_than_hang_in_the_air():
+    # A wide house (its walls x 50-206 down to the ground at y 222, its roof's eaves out to
+    # x 36-220 at y 120): a tree as tall as the house fits whole only up in the sky; beside
+    # the walls it must be small, and it stands there on the ground.
+    mask = np.zeros((256, 256), bool)
+    mask[120:123, 36:221] = True  # eaves
+    mask[120:222, 50:53] = mask[120:222, 204:207] = True  # walls
+    mask[219:222, 50:207] = True  # floor
+    for k in range(60):  # the roof's two slopes up to its ridge at y 60
+        mask[120 - k, 36 + k * 92 // 60 : 39 + k * 92 // 60] = mask[
+            120 - k, 218 - k * 92 // 60 : 221 - k * 92 // 60
+        ] = True
+    items = [LayoutItem("tree", 1.0, 1.1, GROUND)]
+    (box,) = layout_objects(items, [(0, NEXT_TO, DRAWING)], mask, margin=4, gap=8, min_side=16, seed=0).boxes
+    assert abs(box.y1 - 222) <= 8, box  # on the ground, not up by the roof
 
 
 def test_layout_without_room_is_a_clear_error():

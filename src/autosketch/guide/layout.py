@@ -163,7 +163,19 @@ def layout_objects(
         local, dropped = _arrange(members, sizes, item_relations, items, gap)
         notes.extend(dropped)
         placed = _place_group(
-            members, local, items, blocked, boxes, drawing, drawing_relations, ground_y, gap, min_side, rng, notes
+            members,
+            local,
+            items,
+            blocked,
+            boxes,
+            drawing,
+            drawing_relations,
+            ground_y,
+            gap,
+            margin,
+            min_side,
+            rng,
+            notes,
         )
         if placed is None:
             if len(members) > 1:
@@ -385,11 +397,14 @@ def _place_group(
     drawing_relations: dict[int, str],
     ground_y: float,
     gap: float,
+    margin: float,
     min_side: float,
     rng: np.random.Generator,
     notes: list[str],
 ) -> list[Box] | None:
-    """Member boxes placed on the canvas, or None if the group fits nowhere."""
+    """Member boxes placed on the canvas, or None if the group fits nowhere. A ground
+    group may shrink below the comfort scale to stand within twice ``margin`` (the free
+    space's clearance) of the ground line rather than float."""
     occupied = blocked.copy()
     for box in boxes:
         if box is not None:
@@ -406,10 +421,12 @@ def _place_group(
     kind = next((drawing_relations[i] for i in members if i in drawing_relations), None)
     others = [b for b in boxes if b is not None]
     best: tuple[float, float, float, float] | None = None  # (cost, scale, x, y)
-    best_honoured = True
+    best_honoured = best_standing = True
     scale = 1.0
     while smallest * scale >= min_side or scale == 1.0:
-        if best is not None and best_honoured and scale < _COMFORT_SCALE:
+        # Below the comfort scale only to honour the relation, or to stand a ground group on
+        # the ground rather than hang it in the air.
+        if best is not None and best_honoured and best_standing and scale < _COMFORT_SCALE:
             break
         scaled = {i: b.scaled(scale) for i, b in local.items()}
         gw = max(b.x1 for b in scaled.values())
@@ -421,6 +438,7 @@ def _place_group(
             if best is None or cost < best[0]:
                 best = (cost, scale, x, y)
                 best_honoured = honoured
+                best_standing = zone != GROUND or ground_y - (y + gh) <= 2.0 * margin  # as _stand
         scale *= _SHRINK
     if best is None:
         return None
