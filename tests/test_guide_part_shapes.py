@@ -183,7 +183,7 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     assert not drawn and all(i.source == "plan" for i in plan.items)  # legs hang from the body still to draw
     clock = np.column_stack([128 + 80 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                              128 + 80 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
-    _, (plan, drawn) = _shapes([clock], "add the clock hands and the stripes")
+    _, (plan, drawn) = _shapes([clock], "add the clock hands and the frame")
     assert [p.shape for p in drawn] == ["hands"]  # inside the face: nothing to wait for
 
 
@@ -275,3 +275,45 @@ def test_a_clock_gets_the_numbers_its_dial_lacks_at_their_hours():
     for name, spot in spots.items():
         assert any(np.hypot(*(c - spot)) < 15 for c in centres), name
     assert not any(c[1] < 80 for c in centres)
+
+
+def _ring(cx: float, cy: float, r: float) -> np.ndarray:
+    return np.column_stack([cx + r * np.cos(_T), cy + r * np.sin(_T)])
+
+
+@pytest.mark.parametrize("prompt, count", [("add the rays of the sun", 8), ("add twelve rays to the sun", 12)])
+def test_a_suns_rays_point_out_all_round_clear_of_its_disc(prompt, count):
+    _, (plan, drawn) = _shapes([_ring(128, 128, 50)], prompt)
+    (part,) = drawn
+    assert part.shape == "rays" and len(part.strokes) == count
+    for ray in part.strokes:
+        near, far = np.hypot(*(ray[[0, -1]] - 128).T)
+        assert 50 < near < far < 100  # off the rim, pointing out
+    angles = sorted(np.arctan2(*(ray[0] - 128)[::-1]) for ray in part.strokes)
+    assert np.allclose(np.diff(angles), 2 * np.pi / count, atol=0.05)  # evenly round
+
+
+def test_a_flowers_petals_ring_its_heart_on_its_stem():
+    stem = np.array([[128.0, 112.0], [128.0, 240.0]])
+    _, (plan, drawn) = _shapes([_ring(128, 90, 22), stem], "give the flower its petals")
+    (part,) = drawn
+    assert part.shape == "petals" and len(part.strokes) == 6
+    for petal in part.strokes:
+        gaps = np.hypot(*(petal - (128, 90)).T)
+        assert gaps.min() < 22 + 6 and 22 + 10 < gaps.max() < 22 + 40  # from the rim, out
+
+
+def test_spots_go_in_every_half_of_a_shell_and_stripes_across_a_body():
+    shell, line = _ring(128, 140, 70), np.array([[128.0, 70.0], [128.0, 210.0]])
+    _, (plan, drawn) = _shapes([shell, line], "add spots to the ladybug")
+    (part,) = drawn
+    centres = np.array([s.mean(axis=0) for s in part.strokes])
+    assert len(centres) == 5 and (centres[:, 0] < 128).any() and (centres[:, 0] > 128).any()
+    assert (np.hypot(*(centres - (128, 140)).T) < 70 - 6).all()  # inside, clear of the shell
+    body = np.array([[40, 100], [200, 100], [210, 140], [200, 170], [40, 170], [30, 135], [40, 100]], float)
+    _, (plan, drawn) = _shapes([body], "add three stripes to the zebra")
+    (part,) = drawn
+    assert part.shape == "stripes" and len(part.strokes) == 3
+    for stripe in part.strokes:
+        (x0, y0), (x1, y1) = stripe[0], stripe[-1]
+        assert x0 == x1 and 100 < min(y0, y1) < 115 and 155 < max(y0, y1) < 170  # upright, across it

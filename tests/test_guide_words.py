@@ -88,8 +88,8 @@ def test_a_word_added_to_a_copy_is_read_from_it(tmp_path: Path) -> None:
     assert places["flange"] == prompt.NEXT_TO
     assert {k: v for k, v in places.items() if k != "flange"} == prompt.PART_PLACES
     assert "flange" not in prompt.PART_PLACES  # the bundled tables are unchanged
-    path = _copy(tmp_path, "[numbers]\n", "[numbers]\ndozen = 12\n")
-    assert word_counts("numbers", path)["dozen"] == 12
+    path = _copy(tmp_path, "[numbers]\n", "[numbers]\nscore = 20\n")
+    assert word_counts("numbers", path)["score"] == 20
 
 
 @pytest.mark.parametrize(

@@ -52,9 +52,11 @@ from scipy.ndimage import binary_fill_holes
 
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.dial_numbers import numbers
+from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
+from autosketch.guide.radial_shapes import petals, rays
 from autosketch.guide.shape_outline import Outline, arc, line, runs, spread
 from autosketch.guide.words import word_map
 
@@ -83,6 +85,8 @@ MAX_RADII = 64
 # to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
 RIM_BINS = 16
 RIM_REACH = 2.0
+# Shapes set round the drawing, not along one side (``room_for``).
+ROUND_SHAPES = frozenset({"rays", "petals"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box.
 FACE_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
@@ -536,6 +540,10 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
     "numbers": (numbers, frozenset({IN})),
     "ground": (_ground, frozenset({GROUND})),
+    "rays": (rays, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
+    "petals": (petals, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
+    "spots": (spots, frozenset({IN})),
+    "stripes": (stripes, frozenset({IN})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
@@ -571,11 +579,12 @@ def count_of(item: PlanItem, box: Box) -> int:
     return 2
 
 
-def room_for(o: Outline) -> int:
+def room_for(o: Outline, shape: str = "") -> int:
     """The most parts the outline holds side by side: one per ``OPENING_WIDTHS`` line widths
-    of its box's longer side (closer, they overlap into a blot); "a million legs" draws
-    that many."""
-    return max(1, int(max(o.box.width, o.box.height) // (OPENING_WIDTHS * o.line_width)))
+    of its box's longer side, or of the ring round it for parts set round it (rays,
+    petals); closer, they overlap into a blot. "A million legs" draws that many."""
+    span = np.pi * (o.box.width + o.box.height) / 2 if shape in ROUND_SHAPES else max(o.box.width, o.box.height)
+    return max(1, int(span // (OPENING_WIDTHS * o.line_width)))
 
 
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
@@ -603,7 +612,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
             items.append(item)
             continue
         on = outline.head() if shape in FACE_SHAPES else outline
-        laid = SHAPES[shape][0](on, min(count_of(item, on.box), room_for(on)), item)
+        laid = SHAPES[shape][0](on, min(count_of(item, on.box), room_for(on, shape)), item)
         strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
             items.append(item)

@@ -1,0 +1,97 @@
+"""Shapes that fill what the drawing encloses: spots (a ladybug's, a cookie's chips, a
+pizza's toppings) and stripes (a zebra's, a tiger's).
+
+They go in the spaces the ink encloses that are at least ``HEAD_SHARE`` of the drawing's
+box (a body, a cookie, both halves of a shell; not an eye), kept ``CLEAR_WIDTHS`` line
+widths off its ink; with none enclosed, in the drawing's box.
+
+- ``spots``: ``SPOTS`` small rings (or as many as the prompt counts) spread over the
+  space, each as far from the others as the space allows (farthest-point order from the
+  spot nearest its middle), ``SPOT_SHARE`` of the space's smaller side across;
+- ``stripes``: ``STRIPES`` lines (or as many as counted) across the space's long
+  direction, evenly spread along it, each spanning the space where it crosses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.ndimage import binary_fill_holes, label
+
+from autosketch.guide.freespace import Box, dilate, ink_bbox
+from autosketch.guide.plan import PlanItem
+from autosketch.guide.shape_outline import HEAD_SHARE, Outline, arc, runs, spread
+
+# The spots and stripes a quick drawing carries, unless the prompt counts them.
+SPOTS = 5
+STRIPES = 4
+# A spot is this share of the space's smaller side across, at least three line widths (a
+# smaller ring closes into a dot).
+SPOT_SHARE = 0.12
+SPOT_MIN_WIDTHS = 3.0
+# Spots and stripes keep this many line widths off the drawing's ink.
+CLEAR_WIDTHS = 1.5
+# Spots are tried on a grid at most this many places across the space.
+PLACES_PER_SIDE = 64
+
+
+def _room(o: Outline, clear: float) -> np.ndarray:
+    """(H, W) bool: the spaces the ink encloses that are a body's, not an eye's (each at
+    least ``HEAD_SHARE`` of B: both halves of a ladybug's shell), else all of B; at least
+    ``clear`` pixels off the ink."""
+    b = o.box
+    holes, count = label(binary_fill_holes(o.ink) & ~o.ink)
+    sizes = np.bincount(holes.ravel(), minlength=count + 1)
+    large = np.flatnonzero(sizes >= HEAD_SHARE * b.width * b.height)
+    room = np.isin(holes, large[large > 0])
+    if not room.any():
+        room = np.zeros_like(o.ink)
+        room[int(max(b.y0, 0)) : int(np.ceil(b.y1)), int(max(b.x0, 0)) : int(np.ceil(b.x1))] = True
+    return room & ~dilate(o.ink, int(np.ceil(clear)))
+
+
+def _room_box(room: np.ndarray, o: Outline) -> Box:
+    found = ink_bbox(room)
+    return found if found is not None else o.box
+
+
+def spots(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = _room_box(_room(o, 0.0), o)
+    radius = max(SPOT_SHARE * min(b.width, b.height), SPOT_MIN_WIDTHS * o.line_width) / 2
+    room = _room(o, radius + CLEAR_WIDTHS * o.line_width)
+    step = max(1, int(max(b.width, b.height) // PLACES_PER_SIDE))
+    ys, xs = np.nonzero(room[::step, ::step])
+    if not len(xs):
+        return []
+    places = np.stack([xs, ys], axis=1).astype(np.float64) * step + 0.5
+    count = n if item.count is not None else SPOTS
+    middle = places.mean(axis=0)
+    chosen = [int(np.argmin(np.hypot(*(places - middle).T)))]
+    nearest = np.hypot(*(places - places[chosen[0]]).T)
+    while len(chosen) < count:
+        k = int(np.argmax(nearest))
+        if nearest[k] < 2 * radius + o.line_width:  # no room for another clear of the rest
+            break
+        chosen.append(k)
+        nearest = np.minimum(nearest, np.hypot(*(places - places[k]).T))
+    return [arc(tuple(places[k]), (radius, radius), 0.0, 2 * np.pi, o.step) for k in chosen]
+
+
+def stripes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    room = _room(o, CLEAR_WIDTHS * o.line_width)
+    b = _room_box(room, o)
+    count = n if item.count is not None else STRIPES
+    level = b.width >= b.height  # a body longer than tall: upright stripes across it
+    a, z = (b.x0, b.x1) if level else (b.y0, b.y1)
+    lines = []
+    for at in spread(a, z, count):
+        k = int(np.clip(at, 0, (room.shape[1] if level else room.shape[0]) - 1))
+        cut = room[:, k] if level else room[k, :]
+        spans = runs(cut)
+        if not spans:
+            continue
+        s, e = max(spans, key=lambda r: r[1] - r[0])
+        if level:
+            lines.append(np.array([[at, s + 0.5], [at, e - 0.5]]))
+        else:
+            lines.append(np.array([[s + 0.5, at], [e - 0.5, at]]))
+    return lines
