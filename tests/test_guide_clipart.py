@@ -18,7 +18,7 @@ from autosketch.errors import BackendUnavailableError, InputError
 from autosketch.guide import clipart as clipart_module
 from autosketch.guide import embedding
 from autosketch.guide.base import GuideRequest
-from autosketch.guide.clipart import ClipartGuide, estimate_line_width
+from autosketch.guide.clipart import NAME_SIZES, ClipartGuide, estimate_line_width, object_size
 from autosketch.guide.freespace import Box, enclosed, free_space
 from autosketch.guide.layout import GROUND, SKY, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatcher, singular_forms
@@ -126,13 +126,21 @@ def test_prompt_relations():
 
 
 @pytest.mark.parametrize(
-    "word, head", [("tree", "tree"), ("sun", "sun"), ("dog", "dog"), ("house", "house"), ("cat", "cat")]
+    "word, head", [("tree", "tree"), ("sun", "button"), ("dog", "dog"), ("house", "house"), ("cat", "cat")]
 )
 def test_exact_matches(exact_matcher, word, head):
+    # A sun is the "bright button" (data/words.toml's preferred icon): a ring with its rays apart.
     found = exact_matcher.match(phrase(word))
     assert found is not None and found.match == "exact"
     assert found.icon.head == head
     assert found.icon.plain
+
+
+def test_an_icon_is_sized_and_zoned_as_what_the_user_named(exact_matcher):
+    # The sun's icon is named "bright button"; it still goes in the sky, at a sun's size.
+    icon = exact_matcher.match(phrase("sun")).icon
+    assert object_size(icon, "the sun") == NAME_SIZES["sun"] and NAME_SIZES["sun"][1] == SKY
+    assert object_size(icon) != NAME_SIZES["sun"]  # by its own name it is no sky thing
 
 
 def test_plural_and_tag_matches_without_a_model(exact_matcher):

@@ -7,7 +7,7 @@ import numpy as np
 
 from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.freespace import dilate
-from autosketch.guide.mirror import NEAR_WIDTHS, OWN_STROKES, mirror_sibling
+from autosketch.guide.mirror import NEAR_WIDTHS, OWN_STROKES, mirror_sibling, near_radius
 from guide_scenes import far_doodle_guide, scene_request
 
 BODY_X = 128.0
@@ -58,3 +58,21 @@ def test_the_doodle_guide_mirrors_a_sibling_and_fits_no_doodle_for_it(tmp_path):
     assert result.plan.items[0].source.startswith(OWN_STROKES)
     new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
     assert new_ink[:, int(BODY_X) + 10 :].sum() > 0.8 * new_ink.sum() > 0
+
+
+def test_a_mirrored_sibling_is_drawn_whole_across_the_lines_it_crosses():
+    # A bicycle's back wheel and a frame that runs up to where the front wheel goes: the
+    # mirrored wheel is a whole ring up to the frame, not what of it lies clear of it.
+    t = np.linspace(0, 2 * np.pi, 80)
+    wheel = np.column_stack([60 + 30 * np.cos(t), 160 + 30 * np.sin(t)])
+    frame = [np.array([[99.0, 160.0], [128.0, 120.0], [157.0, 160.0]]), np.array([[128.0, 120.0], [128.0, 40.0]])]
+    request = scene_request([wheel, *frame], "add the missing front wheel")
+    (item,) = request.plan.items
+    width = estimate_line_width(request.input_mask, request.input_render)
+    done = mirror_sibling(request.input_render, request.input_mask, item.box, width)
+    assert done is not None
+    # Where the ring passes the frame's end, within a redrawn line's reach of it, it is drawn too.
+    reach = near_radius(request.input_mask.shape, width)
+    assert (done.added & dilate(request.input_mask, reach)).any()
+    assert done.added.sum() >= 0.9 * scene_request([wheel], "x").input_mask.sum()  # the whole ring
+    assert not (done.added & request.input_mask).any()  # never over the user's own ink

@@ -41,6 +41,7 @@ from autosketch.guide.prompt import (
     parse_prompt,
     part_place,
     relative_scale,
+    singular,
 )
 from autosketch.guide.words import word_sizes
 from autosketch.options import config_from_options
@@ -216,7 +217,7 @@ class ClipartGuide:
                 held = [a for a in targets(rel.anchor)[:1] if a != DRAWING]
                 relations.extend((h, HELD_BY, s) for s in subjects[:1] for h in held)
                 for h in held:
-                    objects[h]["size"] = (object_size(objects[h]["match"].icon)[0], FREE)
+                    objects[h]["size"] = (object_size(objects[h]["match"].icon, objects[h]["phrase"])[0], FREE)
                 continue
             if subjects == [DRAWING]:
                 if rel.kind == BETWEEN:  # "a girl (drawn) between her parents": one on each side
@@ -237,7 +238,10 @@ class ClipartGuide:
             place = place or NEXT_TO
             place = UNDERSIDE if place == BELOW else place
             for obj in first_object[index]:
-                objects[obj]["size"] = (min(object_size(objects[obj]["match"].icon)[0], PART_SIZE), FREE)
+                objects[obj]["size"] = (
+                    min(object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], PART_SIZE),
+                    FREE,
+                )
                 if whole != DRAWING:
                     relations.append((obj, NEXT_TO, first_object[whole][0]))
                 elif not any(a == obj and b == DRAWING for a, _, b in relations):
@@ -273,7 +277,7 @@ class ClipartGuide:
                 continue
             relative = float(np.clip(ratio, *SCALE_RANGE))
             for obj in objs:
-                objects[obj]["size"] = (relative, object_size(icon)[1])
+                objects[obj]["size"] = (relative, object_size(icon, phrases[index].text)[1])
             notes.append(f"'{phrases[index].text}' is sized {relative:.2g}× the drawn '{reference.text}'")
 
     def generate(self, request: GuideRequest) -> GuideResult:
@@ -302,7 +306,7 @@ class ClipartGuide:
         arts = [library.line_art(o["match"].icon.hexcode) for o in objects]
         items = []
         for obj, art in zip(objects, arts):
-            relative, zone = obj.get("size") or object_size(obj["match"].icon)
+            relative, zone = obj.get("size") or object_size(obj["match"].icon, obj["phrase"])
             x0, y0, x1, y1 = art.bbox
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
             items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone))
@@ -380,8 +384,13 @@ def _whole(index: int, phrases: tuple[Phrase, ...], drawn: set[int], first_objec
     return DRAWING if whole == DRAWING or whole in drawn else whole
 
 
-def object_size(icon: Icon) -> tuple[float, str]:
-    """(relative height, zone) of an icon: by a word of its name, then its subgroup."""
+def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:
+    """(relative height, zone) of an icon drawn for ``phrase``: by the phrase's head word
+    (what the user named: a "sun" drawn with the "bright button" icon is a sun), then by a
+    word of the icon's name, then its subgroup."""
+    words = phrase.split()
+    if words and (words[-1] in NAME_SIZES or singular(words[-1]) in NAME_SIZES):
+        return NAME_SIZES.get(words[-1]) or NAME_SIZES[singular(words[-1])]
     for word in reversed(icon.words):
         if word in NAME_SIZES:
             return NAME_SIZES[word]

@@ -94,7 +94,7 @@ def mirror_sibling(
             continue
         if best is not None and own <= best[0]:
             continue
-        added = _sibling_ink(pieces, k, xs, near) & inside
+        added = _sibling_ink(pieces, k, xs, near, ink) & inside
         if added.sum() >= MIN_NEW_SHARE * total:
             best = (own, k, own / landed, added)
     if best is None:
@@ -112,18 +112,19 @@ def _pieces(ink: np.ndarray) -> list[np.ndarray]:
     return [labels == piece for piece in range(1, count + 1)]
 
 
-def _sibling_ink(pieces: list[np.ndarray], k: int, xs: np.ndarray, near: np.ndarray) -> np.ndarray:
+def _sibling_ink(pieces: list[np.ndarray], k: int, xs: np.ndarray, near: np.ndarray, ink: np.ndarray) -> np.ndarray:
     """(H, W) bool: the mirror about x = k / 2 of each piece of the user's ink whose mirror
     lands mostly (``KEEP_SHARE``) off the user's ink (``near``): a drawn part whose sibling
-    is missing. A piece whose mirror lands mostly on the ink is shared by the two sides (a
-    face's outline): its slivers off the ink are the sides' hand-drawn differences."""
+    is missing, drawn whole up to the user's lines it crosses (a wheel over its frame). A
+    piece whose mirror lands mostly on the ink is shared by the two sides (a face's
+    outline): its slivers off the ink are the sides' hand-drawn differences."""
     added = np.zeros_like(near)
     for piece in pieces:
         mirrored = _reflect(piece, k, xs)
         landed = int(mirrored.sum())
         if landed and (mirrored & near).sum() < KEEP_SHARE * landed:
-            added |= mirrored & ~near
-    return added
+            added |= mirrored
+    return added & ~ink
 
 
 def near_radius(size: tuple[int, ...], line_width: float) -> int:

@@ -634,14 +634,17 @@ def _dense(stroke: np.ndarray, step: float) -> np.ndarray:
 
 def _cut(strokes: list[np.ndarray], box, size: tuple[int, ...]) -> list[np.ndarray]:
     """Each stroke whole when at least ``plan.KEEP_SHARE`` of it lies in ``box`` (x0, y0,
-    x1, y1), as ``Plan.keep`` keeps a doodle's, else its pieces in the box; all within the
-    canvas, two points or more each."""
+    x1, y1), as ``Plan.keep`` keeps a doodle's, or when it is a ring whose middle lies in
+    the box (half a wheel is no wheel), else its pieces in the box; all within the canvas,
+    two points or more each."""
     height, width = size[:2]
     x0, y0, x1, y1 = box if box is not None else (0.0, 0.0, float(width), float(height))
     pieces = []
     for stroke in strokes:
         inside = (stroke[:, 0] >= x0) & (stroke[:, 0] <= x1) & (stroke[:, 1] >= y0) & (stroke[:, 1] <= y1)
-        if inside.mean() >= KEEP_SHARE:
+        mx, my = stroke.mean(axis=0)
+        ring = bool(np.allclose(stroke[0], stroke[-1])) and x0 <= mx <= x1 and y0 <= my <= y1
+        if inside.mean() >= KEEP_SHARE or ring:
             inside[:] = True
         inside &= (stroke[:, 0] >= 0) & (stroke[:, 0] <= width) & (stroke[:, 1] >= 0) & (stroke[:, 1] <= height)
         pieces += [stroke[s:e] for s, e in runs(inside) if e - s >= 2]
