@@ -179,8 +179,8 @@ def test_windows_go_in_the_walls_clear_of_the_door_and_a_chimney_on_the_roof():
 
 def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
     head = [[150, 20], [210, 20], [210, 70], [150, 70], [150, 20]]
-    _, (plan, drawn) = _shapes([head], "draw the cat's body and four legs")
-    assert not drawn and all(i.source == "plan" for i in plan.items)  # legs hang from the body still to draw
+    _, (plan, drawn) = _shapes([head], "draw the cat's neck and four legs")
+    assert not drawn and all(i.source == "plan" for i in plan.items)  # legs hang from a neck still to draw
     clock = np.column_stack([128 + 80 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                              128 + 80 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
     _, (plan, drawn) = _shapes([clock], "add the clock hands and the frame")
@@ -317,3 +317,25 @@ def test_spots_go_in_every_half_of_a_shell_and_stripes_across_a_body():
     for stripe in part.strokes:
         (x0, y0), (x1, y1) = stripe[0], stripe[-1]
         assert x0 == x1 and 100 < min(y0, y1) < 115 and 155 < max(y0, y1) < 170  # upright, across it
+
+
+def test_a_heads_body_lies_level_beside_it_and_its_legs_and_tail_hang_from_the_body():
+    head = _ring(190, 70, 28)
+    _, (plan, drawn) = _shapes([head], "draw the cat's body, four legs and tail attached to the head")
+    shapes = {part.shape: part.strokes for part in drawn}
+    assert set(shapes) == {"body", "legs", "tail"}, plan
+    (trunk,) = shapes["body"]
+    x0, y0 = trunk.min(axis=0)
+    x1, y1 = trunk.max(axis=0)
+    assert x0 < 190 - 60 and x1 - x0 > y1 - y0 and y0 > 70  # out to the roomier left, level, below
+    legs = shapes["legs"]
+    assert len(legs) == 4
+    for leg in legs:
+        assert x0 <= leg[:, 0].mean() <= x1 and leg[:, 1].min() >= y0  # under the body, not the head
+    (tail,) = shapes["tail"]
+    assert tail[:, 0].mean() < x0 + (x1 - x0) / 4  # at the rear, away from the head
+    # Upright wholes get a figure's trunk: a line down from the head.
+    _, (plan, drawn) = _shapes([head], "give the man a body")
+    (part,) = drawn
+    (line,) = part.strokes
+    assert np.ptp(line[:, 0]) < 2 and line[:, 1].min() >= 70 + 28 - 4 and np.ptp(line[:, 1]) > 28

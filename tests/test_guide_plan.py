@@ -113,7 +113,8 @@ def _ring(cx: float, cy: float, r: float) -> list[list[int]]:
 @pytest.mark.parametrize("planned", [True, False])
 def test_the_doodle_guide_leaves_out_the_fits_strokes_outside_the_plan(tmp_path, planned):
     # A cat that draws a head (the user's), a body below it and a star far above: for
-    # "the cat's body", the star is no part of the plan.
+    # "the cat's neck" (no shape draws a neck: the fitted doodle does), the star is no
+    # part of the plan.
     head = _ring(128, 110, 40)
     body = [[90, 80, 80, 180, 180, 166], [140, 160, 250, 250, 160, 140]]
     star = [[20, 30, 40, 20, 40, 20], [10, 30, 10, 22, 22, 10]]
@@ -121,7 +122,7 @@ def test_the_doodle_guide_leaves_out_the_fits_strokes_outside_the_plan(tmp_path,
     library.write_text(json.dumps({"word": "cat", "key_id": "1", "drawing": [head, body, star]}) + "\n")
     guide = guide_config("doodle", library=library, semantic=False).build()
     t = np.linspace(0, 2 * np.pi, 60)
-    request = _request([np.column_stack([128 + 40 * np.cos(t), 110 + 40 * np.sin(t)])], "draw the cat's body")
+    request = _request([np.column_stack([128 + 40 * np.cos(t), 110 + 40 * np.sin(t)])], "draw the cat's neck")
     if not planned:
         request = GuideRequest(request.prompt, request.input_render, request.input_mask)
     result = guide.generate(request)

@@ -67,6 +67,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "whole_part_places",
             "part_shapes",
             "nose_up",
+            "upright_bodies",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

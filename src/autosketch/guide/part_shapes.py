@@ -51,10 +51,11 @@ import numpy as np
 from scipy.ndimage import binary_fill_holes
 
 from autosketch.guide.axis_shapes import fins, flame
+from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
-from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem
+from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
 from autosketch.guide.shape_outline import Outline, arc, line, runs, spread
@@ -85,6 +86,8 @@ MAX_RADII = 64
 # to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
 RIM_BINS = 16
 RIM_REACH = 2.0
+# Shapes that hang from a body drawn for the plan, laid on the body's own outline.
+HUNG_FROM_BODY = frozenset({"legs", "tail"})
 # Shapes set round the drawing, not along one side (``room_for``).
 ROUND_SHAPES = frozenset({"rays", "petals"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box.
@@ -428,7 +431,8 @@ def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     rear = (b.x1 if sign > 0 else b.x0) - sign * b.width / 8
     base_y = o.highest_at(rear) + b.height / 6
     base_x = o.side_at(base_y, sign)
-    reach, rise = b.width / 3, b.height / 3
+    room = (o.ink.shape[1] - base_x if sign > 0 else base_x) - o.line_width  # on the canvas
+    reach, rise = max(min(b.width / 3, room), o.line_width), b.height / 3
     t = np.linspace(0.0, 1.0, max(int(np.ceil(np.hypot(reach, rise) / o.step)), 8) + 1)[:, None]
     # A quadratic curve out from the rear, then up: (1 - t)² base + 2 t (1 - t) out + t² tip.
     base, out, tip = (np.array(p) for p in ((base_x, base_y), (base_x + sign * reach, base_y),
@@ -544,6 +548,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "petals": (petals, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
+    "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
@@ -590,29 +595,40 @@ def room_for(o: Outline, shape: str = "") -> int:
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
     """The plan's parts that have a shape (``shape_of``), drawn on the outline of ``ink``
     ((H, W) bool: the drawing with any sibling already drawn for it) and cut to each
-    item's box. A part on the outline waits for the fitted doodle when the plan adds a
-    part without a shape that would change the outline (legs under a body still to draw).
+    item's box. A body goes first, and the parts of its whole are planned again on the
+    drawing with it (``plan.replanned``: legs under the body, not the head). A part on the
+    outline waits for the fitted doodle when the plan adds a part without a shape that
+    would change the outline (legs under a body still to draw).
 
     Returns:
         the plan with those items' ``source`` saying so, and the parts drawn.
     """
-    box = ink_bbox(np.asarray(ink, dtype=bool))
+    ink = np.asarray(ink, dtype=bool)
+    box = ink_bbox(ink)
     if box is None:
         return plan, []
+    plan, ink, drawn, trunk = _body_first(plan, ink, float(line_width))
+    box = ink_bbox(ink) or box
     pending = [i for i in plan.items if i.source == "plan" or i.source == "region"]
     # A shape on the outline waits while a part without one would change that outline (legs
     # and a tail for a body still to draw); parts inside it (a mouth, a door) never wait.
     reshaped = any(i.kind == PART and shape_of(i) is None and i.place != IN for i in pending)
-    outline = Outline(np.asarray(ink, dtype=bool), box, float(line_width))
-    drawn: list[Shaped] = []
+    outline = Outline(ink, box, float(line_width))
     items = []
     for item in plan.items:
         shape = shape_of(item) if item in pending else None
         if shape is None or (reshaped and item.place != IN):
             items.append(item)
             continue
-        on = outline.head() if shape in FACE_SHAPES else outline
-        laid = SHAPES[shape][0](on, min(count_of(item, on.box), room_for(on, shape)), item)
+        on, asked = outline.head() if shape in FACE_SHAPES else outline, item
+        if trunk is not None and shape in HUNG_FROM_BODY and item.belongs_to == trunk.item.belongs_to:
+            # Legs and a tail hang from the body just drawn: on its outline, the tail at its
+            # rear (the end away from the head).
+            on = trunk.outline
+            asked = replace(item, what=f"{'left' if trunk.rear < 0 else 'right'} {item.what}")
+        count = min(count_of(item, on.box), room_for(on, shape))
+        under_body = on is not outline and shape == "legs"
+        laid = legs_under(on, count) if under_body else SHAPES[shape][0](on, count, asked)
         strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
             items.append(item)
@@ -621,6 +637,58 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         items.append(item)
         drawn.append(Shaped(item, shape, tuple(strokes)))
     return replace(plan, items=tuple(items)), drawn
+
+
+@dataclass(frozen=True)
+class _Trunk:
+    """A body drawn for the plan: its item, its own outline, and its rear's side (+1 right,
+    -1 left: the end away from the head)."""
+
+    item: PlanItem
+    outline: Outline
+    rear: int
+
+
+def _body_first(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, np.ndarray, list[Shaped], _Trunk | None]:
+    """The plan's first body drawn (``body_shape``) on ``ink``'s outline, anywhere on the
+    canvas (a body is larger than the head it is planned from), the ink with it, the plan
+    with the other parts of its whole planned again on that ink, and the body."""
+    index = next(
+        (k for k, i in enumerate(plan.items) if i.source in ("plan", "region") and shape_of(i) == "body"), None
+    )
+    if index is None:
+        return plan, ink, [], None
+    item = plan.items[index]
+    head = Outline(ink, ink_bbox(ink), line_width)  # type: ignore[arg-type]
+    strokes = _cut([_dense(s, head.step) for s in body(head, 1, item, _named_side(item))], None, ink.shape)
+    if not strokes:
+        return plan, ink, [], None
+    item = replace(item, source=f"{SHAPE_SOURCE} (body)")
+    own = _raster(strokes, ink.shape, line_width)
+    ink = ink | own
+    whole = ink_bbox(ink) or head.box
+    size = (int(ink.shape[0]), int(ink.shape[1]))
+    items = [
+        item if k == index
+        else replanned(i, whole, size) if i.kind == PART and i.source == "plan" and i.belongs_to == item.belongs_to
+        else i
+        for k, i in enumerate(plan.items)
+    ]  # fmt: skip
+    trunk_box = ink_bbox(own) or whole
+    rear = 1 if (trunk_box.x0 + trunk_box.x1) / 2 > (head.box.x0 + head.box.x1) / 2 else -1
+    trunk = _Trunk(item, Outline(own, trunk_box, line_width), rear)
+    return replace(plan, items=tuple(items)), ink, [Shaped(item, "body", tuple(strokes))], trunk
+
+
+def _raster(strokes: list[np.ndarray], size: tuple[int, ...], line_width: float) -> np.ndarray:
+    """(H, W) bool: ``strokes`` (canvas pixels) drawn a line width wide."""
+    mask = np.zeros(size[:2], dtype=bool)
+    for stroke in strokes:
+        points = _dense(stroke, 0.5)
+        cols = np.clip(points[:, 0].astype(int), 0, size[1] - 1)
+        rows = np.clip(points[:, 1].astype(int), 0, size[0] - 1)
+        mask[rows, cols] = True
+    return dilate(mask, int(np.ceil(line_width / 2)))
 
 
 def _dense(stroke: np.ndarray, step: float) -> np.ndarray:

@@ -363,6 +363,14 @@ def _side(prompt: str, words: Sequence[str]) -> str | None:
     return None if found is None else _SIDE_WORDS[found.group(1)]
 
 
+def replanned(item: PlanItem, whole: Box, size: tuple[int, int]) -> PlanItem:
+    """``item`` planned again on the whole ``whole`` (the drawing's box once another part
+    changed it: legs under a body just drawn, not under the head), as ``make_plan`` plans
+    a part."""
+    box = _part_box((whole.x0, whole.y0, whole.x1, whole.y1), item.place or NEXT_TO, item.what, item.what.split(), size)
+    return replace(item, box=box, scale=_scale(Box(*box), whole))
+
+
 def _part_box(whole, place: str, text: str, words: Sequence[str], size) -> tuple[float, float, float, float]:
     """Where a part going ``place`` on the box ``whole`` lies (the module docstring)."""
     x0, y0, x1, y1 = whole
