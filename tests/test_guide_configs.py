@@ -19,6 +19,7 @@ from autosketch.guide import (
     ControlNetGuideConfig,
     DoodleGuideConfig,
     ImageGuideConfig,
+    SketchRNNGuideConfig,
     VLMGuideConfig,
     guide_config,
     make_guide,
@@ -42,6 +43,7 @@ def test_registry_names_every_guide():
         "controlnet": ControlNetGuideConfig,
         "doodle": DoodleGuideConfig,
         "vlm": VLMGuideConfig,
+        "sketchrnn": SketchRNNGuideConfig,
     } == GUIDE_CONFIGS
     assert all(cls.name == name for name, cls in GUIDE_CONFIGS.items())
 

@@ -21,12 +21,19 @@ from autosketch.guide.config import (
     ControlNetGuideConfig,
     DoodleGuideConfig,
     ImageGuideConfig,
+    SketchRNNGuideConfig,
     VLMGuideConfig,
 )
 from autosketch.options import choose_config
 
 GuideConfig = (
-    AutoGuideConfig | ClipartGuideConfig | ImageGuideConfig | ControlNetGuideConfig | DoodleGuideConfig | VLMGuideConfig
+    AutoGuideConfig
+    | ClipartGuideConfig
+    | ImageGuideConfig
+    | ControlNetGuideConfig
+    | DoodleGuideConfig
+    | VLMGuideConfig
+    | SketchRNNGuideConfig
 )
 
 
@@ -56,6 +63,7 @@ __all__ = [
     "GuideRequest",
     "GuideResult",
     "ImageGuideConfig",
+    "SketchRNNGuideConfig",
     "VLMGuideConfig",
     "guide_config",
     "make_guide",

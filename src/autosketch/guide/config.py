@@ -27,6 +27,7 @@ if TYPE_CHECKING:
     from autosketch.guide.controlnet import ControlNetGuide
     from autosketch.guide.doodle import DoodleGuide
     from autosketch.guide.image import ImageGuide
+    from autosketch.guide.sketchrnn import SketchRNNGuide
     from autosketch.guide.vlm import VLMGuide
 
 
@@ -379,6 +380,56 @@ class DoodleGuideConfig(BackendConfig):
         return DoodleGuide(self)
 
 
+# ---------------------------------------------------------------------- sketchrnn
+
+# Continuations sampled per request (one batch through the LSTM): enough for a medoid to
+# stand out, and K = 16 takes well under a second on two cores (``autosketch bench``).
+DEFAULT_SKETCHRNN_SAMPLES = 16
+# Ha & Eck's completions use low temperatures (0.1-0.3) for endings that look like the
+# category; higher ones wander (their figure 6).
+DEFAULT_SKETCHRNN_TEMPERATURE = 0.25
+# The most samples one request may ask for (each is a row of the LSTM's batch).
+MAX_SKETCHRNN_SAMPLES = 256
+
+
+@dataclass(frozen=True, kw_only=True)
+class SketchRNNGuideConfig(BackendConfig):
+    """Options of ``SketchRNNGuide``: a SketchRNN decoder continues the user's strokes.
+
+    Attributes:
+        folder: where the decoders are (every ``<category>.gen.json`` and
+            ``.gen.json.gz`` there); None: the cache folder ``autosketch data fetch
+            sketchrnn`` fills (``$AUTOSKETCH_CACHE/sketchrnn``, else the user cache).
+        samples: continuations sampled (K); the best is the guide.
+        temperature: sampling temperature in (0, 1]; lower is tidier and more typical.
+    """
+
+    name: ClassVar[str] = "sketchrnn"
+
+    folder: Path | None = None
+    samples: int = DEFAULT_SKETCHRNN_SAMPLES
+    temperature: float = DEFAULT_SKETCHRNN_TEMPERATURE
+
+    def __post_init__(self) -> None:
+        samples = integer(self.samples, "samples")
+        if samples > MAX_SKETCHRNN_SAMPLES:
+            raise InputError(f"samples must be at most {MAX_SKETCHRNN_SAMPLES}, got {samples}")
+        self._set(
+            folder=None if self.folder is None else file_path(self.folder, "folder").expanduser(),
+            samples=samples,
+            temperature=number(self.temperature, "temperature", low=0, high=1, low_open=True),
+        )
+
+    def input_paths(self) -> tuple[Path, ...]:
+        return (self.folder,) if self.folder is not None else ()
+
+    def build(self) -> SketchRNNGuide:
+        """The guide; the folder is listed now, each decoder read when first used."""
+        from autosketch.guide.sketchrnn import SketchRNNGuide
+
+        return SketchRNNGuide(self)
+
+
 # ---------------------------------------------------------------------- vlm
 
 # The self-check rounds a run may ask for (each is one more request).
@@ -540,5 +591,6 @@ GUIDE_CONFIGS: dict[str, type[BackendConfig]] = {
         ControlNetGuideConfig,
         DoodleGuideConfig,
         VLMGuideConfig,
+        SketchRNNGuideConfig,
     )
 }
