@@ -112,6 +112,19 @@ def bench_doodle_command(
     print_result(bench_doodle(category, count), "doodle guide (one category)", as_json)
 
 
+@bench_app.command("sketchrnn")
+@reports_errors
+def bench_sketchrnn_command(
+    category: str = typer.Option("bird", "--category", "-c", help="A category of the bundled doodles."),
+    samples: int = typer.Option(16, "--samples", "-k", help="Continuations sampled (K)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+) -> None:
+    """K SketchRNN continuations of a partial sketch (the cached decoder, else a stand-in); print load_s, guide_s."""
+    from autosketch.bench.sketchrnn import bench_sketchrnn
+
+    print_result(bench_sketchrnn(category, samples), f"sketchrnn guide ({samples} continuations)", as_json)
+
+
 @app.command("eval")
 @reports_errors
 def eval_command(

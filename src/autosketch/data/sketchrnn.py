@@ -224,16 +224,24 @@ def encode_weights(values: np.ndarray) -> str:
     return base64.b64encode(codes.astype("<i2").tobytes()).decode("ascii")
 
 
-def tiny_decoder_json(name: str, hidden: int = 8, components: int = 20, seed: int = 0) -> list:
+def tiny_decoder_json(
+    name: str, hidden: int = 8, components: int = 20, seed: int = 0, max_seq_len: int = 80, ends: bool = True
+) -> list:
     """A decoder in the published format with ``hidden`` units and small random weights:
-    the code path of a real one, on a machine that has none (tests, ``autosketch bench``)."""
+    the code path of a real one, on a machine that has none (tests, ``autosketch bench``).
+    ``ends=False`` makes the end-of-drawing state all but impossible (its bias at the
+    bottom of the range): every drawing runs to its last step."""
     rng = np.random.default_rng(seed)
     outputs = PARAMS_PER_COMPONENT * components + PEN_STATES
     shapes = [[hidden, outputs], [outputs], [5, 4 * hidden], [hidden, 4 * hidden], [4 * hidden]]
-    weights = [encode_weights(rng.normal(0.0, 0.3, size=s)) for s in shapes]
-    # A real decoder's scale factor is 60-90 and its longest drawing 130-250 steps.
-    info = {"mode": 2, "version": 6, "name": name, "max_seq_len": 80, "scale_factor": 70.0}
-    return [info, shapes, weights]
+    # Weights of about this spread keep a random LSTM's gates off saturation.
+    spread = 0.3
+    values = [rng.normal(0.0, spread, size=s) for s in shapes]
+    if not ends:
+        values[1][PEN_STATES - 1] = -WEIGHT_RANGE
+    # A real decoder's scale factor is 60-90 (the published ones).
+    info = {"mode": 2, "version": 6, "name": name, "max_seq_len": max_seq_len, "scale_factor": 70.0}
+    return [info, shapes, [encode_weights(v) for v in values]]
 
 
 # ---------------------------------------------------------------------- fetching

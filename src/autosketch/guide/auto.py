@@ -5,7 +5,10 @@
 2. Else the vlm guide, when a VLM is named (``vlm=``, ``--guide-vlm``, or a VLM critic:
    ``backends.BackendConfigs.build``); no tokens are spent unless one is. When it gives
    no usable strokes, 3 and 4 choose the offline guide that draws instead.
-3. Else the doodle guide, when the prompt names one of its categories (word for word or
+3. Else the sketchrnn guide, when the plan is the rest of a drawn X ("finish the bird",
+   "complete the dog") and a SketchRNN decoder of X is in the cache folder
+   (``autosketch data fetch sketchrnn``): it continues the user's own strokes.
+   Else the doodle guide, when the prompt names one of its categories (word for word or
    by MiniLM similarity) and adds no new whole object: it completes what is drawn ("give
    the cat four legs", "add the right wing"), which only a fit to the strokes can do.
 4. Else the clip-art guide, whose layout places new whole objects by the prompt's spatial
@@ -22,10 +25,10 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from autosketch.errors import NothingToDrawError
+from autosketch.errors import NothingToDrawError, one_line
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
 from autosketch.guide.matching import DEFAULT_THRESHOLD, singular_forms
-from autosketch.guide.plan import MARKS
+from autosketch.guide.plan import MARKS, REST, Plan
 from autosketch.guide.prompt import parse_prompt
 
 # What to try when no offline guide can draw the prompt.
@@ -90,18 +93,21 @@ class AutoGuide:
         """The options, for the run report."""
         return self.settings.as_dict()
 
-    def choose(self, prompt: str) -> tuple[str, str]:
-        """(guide name, why) for ``prompt``."""
+    def choose(self, prompt: str, plan: Plan | None = None) -> tuple[str, str]:
+        """(guide name, why) for ``prompt`` and its ``plan``."""
         controlnet = self.settings.parts()[0]
         why_not = controlnet_unavailable(controlnet.resolved())
         if why_not is None:
             return "controlnet", "a CUDA device and the ControlNet weights are on this machine"
         if self.settings.vlm is not None:
             return "vlm", f"a VLM is named ({self.settings.vlm}); ControlNet: {why_not}"
-        return self.choose_offline(prompt, f"; ControlNet: {why_not}")
+        return self.choose_offline(prompt, f"; ControlNet: {why_not}", plan)
 
-    def choose_offline(self, prompt: str, tail: str = "") -> tuple[str, str]:
-        """(doodle or clipart, why) for ``prompt``; ``tail`` ends each why."""
+    def choose_offline(self, prompt: str, tail: str = "", plan: Plan | None = None) -> tuple[str, str]:
+        """(sketchrnn, doodle or clipart, why) for ``prompt`` and its ``plan``; ``tail`` ends each why."""
+        decoder = self._decoder_for(prompt, plan)
+        if decoder is not None:
+            return "sketchrnn", f"the prompt finishes a drawn {decoder} and a SketchRNN decoder of it is cached{tail}"
         doodle: Any = self._guide("doodle")
         objects = new_objects(prompt, doodle.library)
         if objects:  # decided without the text model
@@ -115,7 +121,7 @@ class AutoGuide:
         return "clipart", f"the prompt names no doodle category{tail}"
 
     def generate(self, request: GuideRequest) -> GuideResult:
-        name, why = self.choose(request.prompt)
+        name, why = self.choose(request.prompt, request.plan)
         if name == "vlm":
             result = self._guide("vlm").generate(request)
             return GuideResult(result.image, {"why": why, **result.details}, result.plan)
@@ -123,13 +129,16 @@ class AutoGuide:
 
     def generate_offline(self, request: GuideRequest) -> GuideResult:
         """The offline guide's result for ``request`` (doodle or clip-art, never ControlNet or a VLM)."""
-        return self._offline(request, *self.choose_offline(request.prompt))
+        return self._offline(request, *self.choose_offline(request.prompt, plan=request.plan))
 
     def _offline(self, request: GuideRequest, name: str, why: str) -> GuideResult:
         """``name``'s result, the doodle guide's when clip-art finds no icon for a doodle category."""
         try:
             result = self._guide(name).generate(request)
         except NothingToDrawError as exc:
+            if name == "sketchrnn":  # it cannot continue this drawing (a blank canvas): what would draw instead
+                name, why = self.choose_offline(request.prompt)
+                return self._offline(request, name, f"{why}; the sketchrnn guide could not: {one_line(exc)}")
             if name == "clipart" and self._named(request.prompt):
                 why = f"{why}; no icon matched, so the doodle guide draws it"
                 result = self._guide("doodle").generate(request)
@@ -139,6 +148,16 @@ class AutoGuide:
                 f"icon; {NO_OFFLINE_GUIDE}"
             ) from exc
         return GuideResult(result.image, {**result.details, "why": why}, result.plan)
+
+    def _decoder_for(self, prompt: str, plan: Plan | None) -> str | None:
+        """The category of a cached SketchRNN decoder the prompt finishes, when the plan is
+        only the rest of a drawn thing ("finish the bird"), else None."""
+        if plan is None or not plan.items or any(item.kind != REST for item in plan.items):
+            return None
+        from autosketch.data.sketchrnn import cached_decoders
+        from autosketch.guide.sketchrnn import decoder_for
+
+        return decoder_for(prompt, cached_decoders())
 
     def _named(self, prompt: str) -> list[str]:
         """The doodle categories the prompt names, word for word or by similarity."""
@@ -151,6 +170,10 @@ class AutoGuide:
                 from autosketch.guide.vlm import VLMGuide
 
                 self._guides[name] = VLMGuide(self.settings.vlm_part(), self.generate_offline)
+            elif name == "sketchrnn":
+                from autosketch.guide.config import SketchRNNGuideConfig
+
+                self._guides[name] = SketchRNNGuideConfig().build()
             else:
                 parts = dict(zip(("controlnet", "doodle", "clipart"), self.settings.parts(), strict=True))
                 self._guides[name] = parts[name].build()

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from autosketch.data.sketchrnn import CREDIT, cached_decoders, sketchrnn_folder
 from autosketch.errors import InputError, NothingToDrawError
@@ -56,6 +57,10 @@ MIN_STEP_SHARE = 0.5
 SCORE_STEP_PX = 1.0
 # The best continuations the report lists, with their scores.
 REPORTED = 4
+# BLAS threads for the LSTM: a (16, 517) x (517, 2048) product per step is too small to
+# share across cores; threads only add synchronisation (measured here: 0.5 ms a step on
+# one thread, 2.6-12 ms on two while other processes loaded the two cores).
+LSTM_THREADS = 1
 
 
 @dataclass(frozen=True)
@@ -111,7 +116,8 @@ class SketchRNNGuide:
         """The decoder of category ``name`` and its calibration (read once)."""
         if name not in self._loaded:
             decoder = read_decoder(self.decoders[name])
-            self._loaded[name] = decoder, calibrate(decoder, self.settings.temperature)
+            with threadpool_limits(limits=LSTM_THREADS, user_api="blas"):
+                self._loaded[name] = decoder, calibrate(decoder, self.settings.temperature)
         return self._loaded[name]
 
     def generate(self, request: GuideRequest) -> GuideResult:
@@ -128,10 +134,12 @@ class SketchRNNGuide:
             raise NothingToDrawError("the sketchrnn guide continues a drawing and the canvas is blank; draw a start")
         decoder, calibration = self.decoder(name)
         line_width = request.line_width_px or estimate_line_width(request.input_mask, request.input_render)
-        endings, fit = continue_drawing(
-            decoder, calibration, strokes, self.settings.samples, self.settings.temperature, request.seed
-        )
-        scored = [score_continuation(e, request, line_width) for e in endings]
+        with threadpool_limits(limits=LSTM_THREADS, user_api="blas"):
+            endings, fit = continue_drawing(
+                decoder, calibration, strokes, self.settings.samples, self.settings.temperature, request.seed
+            )
+        ink = dilate(request.input_mask, int(np.ceil(line_width)))
+        scored = [score_continuation(e, request, ink) for e in endings]
         ranks = rank(scored, HIT_FRAC * float(np.hypot(*request.size)))
         best = scored[ranks[0]]
         chosen, plan, planned = _planned(list(best.strokes), request.plan)
@@ -283,10 +291,10 @@ def to_lines(steps: np.ndarray, start: np.ndarray, px_per_unit: float) -> list[n
 # ---------------------------------------------------------------------- scoring
 
 
-def score_continuation(lines: list[np.ndarray], request: GuideRequest, line_width: float) -> Continuation:
+def score_continuation(lines: list[np.ndarray], request: GuideRequest, ink: np.ndarray) -> Continuation:
     """A continuation's shares of ink (points every ``SCORE_STEP_PX``): on the canvas (in
-    the region, when given), off the user's ink (farther than a line width from it: the
-    two lines would overlap) and in a plan box (1 without boxes)."""
+    the region, when given), off ``ink`` ((H, W) bool: the user's ink grown by a line
+    width, where the two lines would overlap) and in a plan box (1 without boxes)."""
     if not lines:
         return Continuation((), 0.0, 0.0, 0.0)
     points = np.concatenate([resample(line, SCORE_STEP_PX) for line in lines])
@@ -296,7 +304,6 @@ def score_continuation(lines: list[np.ndarray], request: GuideRequest, line_widt
     ys = np.clip(points[:, 1].astype(int), 0, height - 1)
     if request.region is not None:
         inside &= request.region[ys, xs]
-    ink = dilate(request.input_mask, int(np.ceil(line_width)))
     free = inside & ~ink[ys, xs]
     boxes = request.plan.boxes if request.plan is not None else []
     if boxes:
@@ -311,8 +318,9 @@ def score_continuation(lines: list[np.ndarray], request: GuideRequest, line_widt
 
 def rank(scored: list[Continuation], hit: float) -> list[int]:
     """The continuations best first: each by its score times the score-weighted agreement
-    (F1 at the hit radius) of the others with it, ties to the higher score."""
-    points = [np.concatenate([resample(s, SCORE_STEP_PX) for s in c.strokes]) if c.strokes else np.zeros((0, 2))
+    (F1 at the hit radius, of points half that radius apart) of the others with it, ties
+    to the higher score."""
+    points = [np.concatenate([resample(s, hit / 2) for s in c.strokes]) if c.strokes else np.zeros((0, 2))
               for c in scored]  # fmt: skip
     weights = [c.score for c in scored]
     total = sum(weights)
