@@ -45,3 +45,16 @@ def test_a_given_or_fetched_library_drops_held_out_drawings(tmp_path, monkeypatc
     folder.mkdir(parents=True)
     (folder / "cat.ndjson").write_text(given.read_text())
     assert [d.key_id for d in load_category("cat")] == ["1", "2"]
+
+
+SHARED_SUBSET = SHARED_LIST.parents[1] / "data" / "quickdraw" / "quickdraw-simplified-344x25.ndjson.gz"
+
+
+@pytest.mark.skipif(not SHARED_SUBSET.is_file(), reason="needs ../shared/data/quickdraw beside the checkout")
+def test_the_bundled_library_is_the_shared_subset_less_the_held_out_drawings():
+    """The bundled file is built from ``../shared/data/quickdraw``: the same drawings, in the
+    same order, field for field, without any held-out key_id."""
+    bundled = resources.files("autosketch.guide").joinpath(BUNDLED).read_bytes()
+    ours = [json.loads(line) for line in gzip.decompress(bundled).decode().splitlines() if line.strip()]
+    shared = [json.loads(line) for line in gzip.decompress(SHARED_SUBSET.read_bytes()).decode().splitlines() if line]
+    assert ours == [d for d in shared if d["key_id"] not in excluded_key_ids()]

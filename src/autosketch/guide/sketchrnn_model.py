@@ -197,10 +197,10 @@ class Decoder:
             step = np.zeros((batch, 5), np.float32)
             step[:, 0], step[:, 1] = x, y
             step[rows, PEN_DOWN + pen] = 1.0
+            step[done] = 0.0  # a drawing that has ended draws nothing more
             ended = (pen == PEN_END - PEN_DOWN) & ~done
             lengths[ended] = t
             done |= ended
-            step[done] = 0.0
             out[:, t] = step
             if done.all():
                 return out[:, : t + 1], lengths
