@@ -18,7 +18,8 @@ at 3 % and at 1 % of it. Without ``--full`` the guide's new ink alone is scored 
 off the input's ink, as ``doodle_guide_eval`` does); with it each case is completed by
 ``autosketch.complete(PARTIAL.svg, "finish the <category>", guide="sketchrnn")`` (the
 default preset; ``--no-stage2``: no stage-2 rounds) and the output's text is checked to
-hold every input element byte for byte. The sheet shows each case's partial (black) with
+hold every input element byte for byte; a run that fails is counted apart (its error
+printed), not scored. The sheet shows each case's partial (black) with
 its held-out strokes (green), the guide and the result.
 """
 
@@ -150,7 +151,7 @@ def main() -> None:
     library = load_library()
     guide = SketchRNNGuideConfig(folder=args.decoders, samples=args.samples, temperature=args.temperature).build()
     names = sorted(cached_decoders(args.decoders))
-    results, pictures = [], []
+    results, pictures, failed = [], [], []
     for name in names:
         drawings = [k for k, d in enumerate(library.get(name, ())) if len(d.strokes) >= 2][: args.per_category]
         for index in drawings:
@@ -160,9 +161,14 @@ def main() -> None:
             case_id, partial, heldout, prompt, _ = case
             started = time.perf_counter()
             if args.full:
-                row, guide_image, result = full_run(
-                    args.decoders, partial, heldout, prompt, not args.no_stage2, args.samples, args.temperature
-                )
+                try:
+                    row, guide_image, result = full_run(
+                        args.decoders, partial, heldout, prompt, not args.no_stage2, args.samples, args.temperature
+                    )
+                except Exception as exc:  # a failed run is counted apart, not scored
+                    failed.append(f"{case_id}: {type(exc).__name__}: {str(exc)[:160]}")
+                    print(f"{case_id:18s} FAILED {failed[-1]}", flush=True)
+                    continue
                 tiles = [
                     tile(partial, heldout, None),
                     tile(partial, heldout, guide_image),
@@ -187,8 +193,10 @@ def main() -> None:
         f"MEAN of {len(results)} cases ({int(np.isnan(chamfers).sum())} with no new ink): "
         f"chamfer {kept.mean() if len(kept) else float('nan'):.4f} "
         f"F1@3 {np.mean([r['f1_3'] for r in results]):.3f} F1@1 {np.mean([r['f1_1'] for r in results]):.3f}"
-        + (f"; input byte-exact in {exact} of {len(results)}" if args.full else "")
+        + (f"; input byte-exact in {exact} of {len(results)}; {len(failed)} runs failed" if args.full else "")
     )
+    for line in failed:
+        print("failed:", line)
     if args.sheet is not None and pictures:
         write_sheet(pictures, args.sheet)
 
