@@ -242,3 +242,26 @@ def test_a_shared_decoder_finishes_a_bird_on_the_canvas(tmp_path):
 def test_decoders_are_frozen_value_objects(folder):
     decoder = read_decoder(folder / "cat.gen.json")
     assert isinstance(decoder, Decoder) and decoder.kernel.shape == (5 + 8, 32) and decoder.max_seq_len == 80
+
+
+@pytest.mark.slow
+def test_the_cli_completes_with_the_sketchrnn_guide_keeping_the_input_byte_for_byte(folder, tmp_path, monkeypatch):
+    from typer.testing import CliRunner
+
+    from autosketch.cli import app
+
+    monkeypatch.setenv("AUTOSKETCH_CACHE", str(folder.parent))
+    source = tmp_path / "cat.svg"
+    elements = ['<polyline points="30,30 50,20 70,30 60,50 40,50 30,30" fill="none" stroke="#222" stroke-width="2"/>',
+                '<path d="M35 25 L38 10 L45 22" fill="none" stroke="#222" stroke-width="2"/>']  # fmt: skip
+    source.write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">' + "".join(elements) + "</svg>")
+    out, report = tmp_path / "done.svg", tmp_path / "run.json"
+    args = ["complete", source, "-p", "finish the cat", "-o", out, "--guide", "sketchrnn", "--preset", "fast",
+            "--iterations", "10", "--report", report, "--quiet"]  # fmt: skip
+    result = CliRunner().invoke(app, [str(a) for a in args])
+    assert result.exit_code == 0, result.output
+    text = out.read_text()
+    assert all(e in text for e in elements) and 'data-autosketch="generated"' in text
+    guide = json.loads(report.read_text())["guide"]
+    assert guide["backend"] == "sketchrnn" and guide["samples"] == 16 and guide["temperature"] == 0.25
+    assert guide["decoder"].endswith("cat.gen.json") and guide["scores"]

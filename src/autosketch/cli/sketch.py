@@ -109,7 +109,9 @@ def complete(
     prompt: str = typer.Option(..., "--prompt", "-p", help="What the completed sketch should show."),
     output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
     guide: str = typer.Option(
-        "auto", "--guide", help="Guidance image: auto (default), doodle or clipart (offline), image, controlnet, vlm."
+        "auto",
+        "--guide",
+        help="Guidance image: auto (default), doodle, clipart or sketchrnn (offline), image, controlnet, vlm.",
     ),
     guide_image: Path | None = typer.Option(None, "--guide-image", help="PNG/JPEG for --guide image."),
     guide_vlm: str | None = typer.Option(
