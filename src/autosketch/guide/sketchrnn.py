@@ -20,7 +20,7 @@ batch and the one under which the model finds the user's strokes most likely win
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -340,4 +340,4 @@ def _planned(strokes: list[np.ndarray], plan: Plan | None) -> tuple[list[np.ndar
     keep = plan.keep(strokes)
     if not any(keep):
         return strokes, plan, {"outside_plan": len(keep), "plan_note": "no stroke in a plan box: all drawn"}
-    return [s for s, k in zip(strokes, keep) if k], replace(plan), {"outside_plan": sum(not k for k in keep)}
+    return [s for s, k in zip(strokes, keep) if k], plan, {"outside_plan": sum(not k for k in keep)}
