@@ -339,3 +339,16 @@ def test_a_heads_body_lies_level_beside_it_and_its_legs_and_tail_hang_from_the_b
     (part,) = drawn
     (line,) = part.strokes
     assert np.ptp(line[:, 0]) < 2 and line[:, 1].min() >= 70 + 28 - 4 and np.ptp(line[:, 1]) > 28
+
+
+def test_a_drawn_wheel_with_a_hub_is_the_rim_and_the_new_one_goes_at_the_forks_end():
+    # A thin-lined bicycle: a back wheel with a small hub ring, a frame from the hub to a
+    # fork that ends where the front hub goes (x 200). The hub ring is as round as the rim
+    # but short: the wheel is the rim, and its twin's hub is the fork's end, not the
+    # drawing mirrored across its box.
+    rim, hub = _ring(61, 171, 40), _ring(61, 171, 5)
+    frame = np.array([[61.0, 171.0], [120.0, 171.0], [150.0, 110.0], [200.0, 171.0]])
+    _, (plan, drawn) = _shapes([rim, hub, frame], "add the missing front wheel")
+    (part,) = drawn
+    ((x, y, r),) = [_ring_centre(s) for s in part.strokes]
+    assert abs(r - 40) <= 5 and abs(x - 200) <= 6 and abs(y - 171) <= 6

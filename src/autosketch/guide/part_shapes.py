@@ -125,10 +125,13 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         band = o.ink[int(max(y - r, 0)) : int(y + r) + 1]
         cols = np.flatnonzero(band.any(axis=0))
         cols = cols[(cols - x) * sign > r + o.line_width]
-        # Its hub at the far end of the ink level with the drawn one (a bicycle's frame),
-        # or mirrored across B, whichever is nearer.
+        # A drawn wheel whose hub holds ink is fixed to a frame (a bicycle's): the missing
+        # one's hub is at the far end of the ink level with it; else (a car's body round
+        # its wheels) it is the drawn one mirrored across B.
         end = float(cols.max() if sign > 0 else cols.min()) if cols.size else other
-        far = min(other, end) if sign > 0 else max(other, end)
+        reach = int(np.ceil(o.line_width))
+        hub = o.ink[int(max(y - reach, 0)) : int(y) + reach + 1, int(max(x - reach, 0)) : int(x) + reach + 1]
+        far = end if hub.any() else other
         centres = [x + (far - x) * (k + 1) / new for k in range(new)]
         return [arc((c, y), (r, r), 0.0, 2 * np.pi, o.step) for c in centres]
     xs, low = o.lowest()
@@ -164,15 +167,22 @@ def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
     small = _block_any(o.ink, scale)
     smallest = max(OPENING_WIDTHS * o.line_width / 2 / scale, 2.0)
     largest = max(b.height / 2 / scale, smallest + 1)
-    radii = np.arange(smallest, largest, max(o.line_width / 2 / scale, 1.0, (largest - smallest) / MAX_RADII))
+    step = max(o.line_width / 2 / scale, 1.0, (largest - smallest) / MAX_RADII)
+    radii = np.arange(smallest, largest, step)
     lines = dilate(skeletonize(small), 1)
     votes = hough_circle(lines, radii)
-    found = hough_circle_peaks(votes, radii, min_xdistance=int(smallest), min_ydistance=int(smallest),
-                               threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN)  # fmt: skip
-    circles = [(float(v) * float(r), float(x) * scale, float(y) * scale, float(r) * scale)
-               for v, x, y, r in zip(*found, strict=True)
-               if y * scale > (b.y0 + b.y1) / 2 and _all_round(lines, x, y, r) >= RIM_SHARE]  # fmt: skip
-    return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)]
+    # The peaks of each radius on its own: a wheel and its hub share a centre, and the
+    # hub's small ring is as much ink as the wheel's, so peaks across radii would keep one.
+    found = [(float(v), x, y, float(r)) for k in range(len(radii))
+             for v, x, y, r in zip(*hough_circle_peaks(votes[k : k + 1], radii[k : k + 1],
+                                                       min_xdistance=int(smallest), min_ydistance=int(smallest),
+                                                       threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN),
+                                   strict=True)]  # fmt: skip
+    circles = [(v * r, float(x) * scale, float(y) * scale, r * scale) for v, x, y, r in found
+               if y * scale > (b.y0 + b.y1) / 2
+               # The radii are tried a step apart: a rim is looked for half a step either side.
+               and max(_all_round(lines, x, y, r + d) for d in (-step / 2, 0.0, step / 2)) >= RIM_SHARE]  # fmt: skip
+    return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)[:CIRCLES_SEEN]]
 
 
 def _block_any(mask: np.ndarray, scale: int) -> np.ndarray:
