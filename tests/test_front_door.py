@@ -95,7 +95,7 @@ def test_from_names_routes_options_to_the_backends_that_take_them(tmp_path):
     assert knobs.critic is None and knobs.critic_choice.startswith("none")
 
 
-@pytest.mark.parametrize("module", ["autosketch.completion", "autosketch.pipeline"])
+@pytest.mark.parametrize("module", ["autosketch.completion", "autosketch.pipeline.flow"])
 def test_the_docstring_examples_run(module):
     import importlib
 

@@ -171,10 +171,11 @@ def main() -> None:
     doodle = DoodleGuideConfig(use_cache=False).build()
     guide = doodle if args.guide == "doodle" else ClipartGuideConfig().build()
     if args.full:
+        from autosketch.critic.registry import choose_critic
         from autosketch.pipeline import SketchPipeline
 
-        pipeline = SketchPipeline.from_names(guide="clipart")  # the default preset and critic
-        pipeline.guide = guide  # this guide, whose library leaves each case's drawing out
+        # This guide, whose library leaves each case's drawing out; the default preset and critic.
+        pipeline = SketchPipeline(guide, critic=choose_critic("analytic").critic)
     if args.which == "bench":
         if args.source is None:
             parser.error("bench needs the cases folder")

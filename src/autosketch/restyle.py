@@ -18,9 +18,9 @@ from typing import Any
 import numpy as np
 
 from autosketch.adjust.api import MAX_WIDTH_FRACTION, with_unclipped_input
-from autosketch.adjust.loop import Stage2Config, adjust_style
-from autosketch.critic.registry import choose_critic
+from autosketch.adjust.loop import Stage2Config
 from autosketch.errors import InputError
+from autosketch.pipeline import SketchPipeline
 from autosketch.sketch import Sketch
 from autosketch.svg import read_svg
 from autosketch.svg.write import svg_bytes, without_generated_groups
@@ -69,8 +69,8 @@ def restyle(
         raise InputError("the SVG has no strokes of yours to take the style from")
     if critic == "none":
         raise InputError("restyle runs the style stage; choose a critic other than 'none'")
-    choice = choose_critic(critic, **critic_options)
-    assert choice.critic is not None  # only "none" has no critic
+    # The engine of that critic (its guide, the auto guide's, is built lazily and never runs here).
+    pipeline = SketchPipeline.from_names(critic=critic, **critic_options)
     config = Stage2Config(consolidate=False, **({"max_rounds": style_rounds} if style_rounds is not None else {}))
     # The generated strokes become new ones again (the loop adjusts only strokes not in the document).
     _check_widths(sketch)
@@ -81,11 +81,11 @@ def restyle(
     working = whole.on_canvas()
     if not working.input_strokes:
         raise InputError("none of your strokes lies on the canvas (the viewBox) to take the style from")
-    result = adjust_style(working, choice.critic, prompt, config, fallback=choice.fallback)
+    result, engine = pipeline.restyle(working, prompt, config)
     out = with_unclipped_input(result.sketch, whole)
     restyled = out.generated_strokes
     report = {
-        "critic": choice.note,
+        "critic": pipeline.critic_choice,
         "strokes": len(restyled),
         "input_width": _median_width(sketch.input_strokes),
         "width_before": _median_width(sketch.generated_strokes),
@@ -93,6 +93,7 @@ def restyle(
         "stopped": result.stopped.value,
         "rounds": result.rounds,
         "seconds": round(time.perf_counter() - started, 3),
+        "engine": engine,
     }
     return Restyled(out, report)
 

@@ -191,7 +191,7 @@ def complete(
     from autosketch.completion import PREVIEW_SIZE
     from autosketch.fileio import OutputWriter
     from autosketch.limits import MAX_CANDIDATES, check_range
-    from autosketch.pipeline import SketchPipeline, check_prompt, completion_config
+    from autosketch.pipeline import SketchPipeline, check_inputs, check_prompt, completion_config
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import HIGHLIGHT, encode_png, render_sketch
     from autosketch.region import Region
@@ -247,8 +247,8 @@ def complete(
         if extra is not None:
             writer.check(extra, suffix=suffix, what=what)
     sketch = read_svg(svg, blank_ok=True) if svg is not None else blank_svg(*canvas_size(blank))
+    check_inputs(sketch, prompt, config.canvas_size, style_words)  # before any model is built
     pipeline = SketchPipeline.from_configs(backends, config)
-    pipeline.check_inputs(sketch, prompt, style_words)
     recorder = ProgressRecorder(save_progress, writer) if save_progress is not None else None
 
     bar = Progress(

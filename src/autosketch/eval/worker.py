@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from autosketch.backends import DEFAULT_CRITIC
-from autosketch.critic.registry import NO_CRITIC, choose_critic
+from autosketch.critic.registry import NO_CRITIC
 from autosketch.errors import AutosketchError, InputError, one_line
 from autosketch.eval.cases import Case
 from autosketch.eval.register import guide_shift
@@ -28,6 +28,8 @@ from autosketch.sketch import Sketch
 
 # Lines of a traceback kept in a failed run's record.
 TRACEBACK_LINES = 12
+# The warm-up completion (``init_worker``): just enough to load and run every stage once.
+WARM_UP_STROKES, WARM_UP_ITERATIONS = 4, 3
 
 
 @dataclass(frozen=True)
@@ -255,39 +257,26 @@ def stage2_summary(stage2: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-class _LineGuide:
-    """A guide of one horizontal line: for the worker's warm-up run only."""
-
-    name = "line"
-
-    def generate(self, request):
-        from autosketch.guide.base import GuideResult
-
-        height, width = request.size
-        image = np.ones((height, width, 3), np.float32)
-        image[height // 2 - 1 : height // 2 + 1, width // 8 : -width // 8] = 0.0
-        return GuideResult(image=image, details={})
-
-
 def init_worker(threads: int, critic: str) -> None:
     """Set the worker's torch threads and warm it up, so no run pays first-call costs.
 
     The warm-up completes the bundled example once (a few strokes and steps, with the
-    critic when the runs have one); lazy imports and first-call set-up then do not
-    land in the first real run's timings. A failing warm-up is ignored: the runs report.
+    offline doodle guide matching names word for word, and the critic when the runs have
+    one) on an engine of its own; lazy imports and first-call set-up then do not land in
+    the first real run's timings. A failing warm-up is ignored: the runs report.
     """
     import torch
 
     torch.set_num_threads(threads)
     try:
         from autosketch.examples import example_path, example_prompt
-        from autosketch.pipeline import SketchPipeline, preset
+        from autosketch.pipeline import SketchPipeline
         from autosketch.svg import read_svg, svg_text
 
-        config = preset("fast").with_overrides(num_strokes=4, iterations=3)
         # The analytic critic stands in for any critic: a warm-up never calls a VLM.
-        warm = choose_critic(DEFAULT_CRITIC if critic != NO_CRITIC else NO_CRITIC)
-        pipeline = SketchPipeline(_LineGuide(), config, critic=warm.critic)
+        warm = DEFAULT_CRITIC if critic != NO_CRITIC else NO_CRITIC
+        pipeline = SketchPipeline.from_names(guide="doodle", critic=warm, preset="fast", semantic=False,
+                                             use_cache=False, strokes=WARM_UP_STROKES, iterations=WARM_UP_ITERATIONS)  # fmt: skip
         svg_text(pipeline(read_svg(example_path("house")), example_prompt("house")).sketch)
     except Exception:  # noqa: BLE001 - the warm-up only saves time; real failures show in the runs
         pass

@@ -94,10 +94,18 @@ class VLMGuide:
         return {**self.settings.as_dict(), "client": self.client.config}
 
     def generate(self, request: GuideRequest) -> GuideResult:
-        """The guide of the VLM's strokes, or the offline guide's when none can be used."""
+        """The guide of the VLM's strokes, or the offline guide's when none can be used; the
+        request's exchanges are in its details and not kept on the client (the next starts clean)."""
+        first = len(self.client.transcript)
+        try:
+            return self._generate(request, first)
+        finally:
+            del self.client.transcript[first:]
+
+    def _generate(self, request: GuideRequest, first: int) -> GuideResult:
         if request.sketch is None:
             raise InputError("the vlm guide needs the request's sketch (GuideRequest.sketch)")
-        started, first = time.perf_counter(), len(self.client.transcript)
+        started = time.perf_counter()
         sketch = request.sketch
         canvas = CanvasTransform.fit(sketch.viewbox, max(request.size))
         width = _user_width(request, sketch, canvas)

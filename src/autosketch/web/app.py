@@ -60,7 +60,7 @@ def create_app(settings: ServerSettings) -> FastAPI:
         AutosketchError: an unknown preset or backend name (before anything starts).
     """
     preset(settings.preset)
-    backends = backend_configs(settings.guide, settings.critic, settings.loss, **settings.backend_options())
+    backend_configs(settings.guide, settings.critic, settings.loss, **settings.backend_options())  # names checked now
     board = JobBoard(settings.result_seconds, settings.kept_jobs)
     pool = WorkerPool(settings)
     # Reading a drawing is CPU and memory like a job: as many at once as workers, as many
@@ -110,7 +110,7 @@ def create_app(settings: ServerSettings) -> FastAPI:
         """Queue a completion of the drawing; its progress is at ``events``."""
         with reading():
             try:
-                check_job(request, settings.preset, backends)
+                check_job(request, settings.preset)
             except AutosketchError as exc:
                 raise HTTPException(422, one_line(exc)) from None
         job = Job(request.model_dump())

@@ -13,8 +13,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from autosketch.backends import BackendConfigs
-from autosketch.critic.base import Critic, CritiqueRequest, Difference, StyleRequest
 from autosketch.pipeline import ProgressEvent, SketchPipeline
 from autosketch.progress import gif_bytes, gif_frame
 from autosketch.sketch import Sketch, Stroke
@@ -29,27 +27,6 @@ PRECISION = 3
 
 class JobStopped(Exception):
     """The supervisor asked the running job to stop (cancel or time limit)."""
-
-
-class StyleReporter:
-    """A critic that also reports its style description (stage 1a) the moment it is written."""
-
-    def __init__(self, critic: Critic, report: Callable[[str], None]) -> None:
-        self.critic = critic
-        self.report = report
-        self.name = critic.name
-        self.transcript = critic.transcript  # the same list: the run report reads it
-
-    def describe_style(self, request: StyleRequest) -> str:
-        description = self.critic.describe_style(request)
-        self.report(description)
-        return description
-
-    def find_differences(self, request: CritiqueRequest) -> list[Difference]:
-        return self.critic.find_differences(request)
-
-    def write_adjustment(self, request: CritiqueRequest, differences: list[Difference]) -> str:
-        return self.critic.write_adjustment(request, differences)
 
 
 def stroke_data(stroke: Stroke) -> dict[str, Any]:
@@ -75,24 +52,24 @@ def new_group(written: str) -> str:
 
 
 def run_job(
-    spec: dict[str, Any], preset_name: str, backends: BackendConfigs, send: Send, stop: Callable[[], bool]
+    spec: dict[str, Any], preset_name: str, pipeline: SketchPipeline, send: Send, stop: Callable[[], bool]
 ) -> None:
-    """Complete the drawing of ``spec`` (a ``JobRequest``'s data), sending events as it goes.
+    """Complete the drawing of ``spec`` (a ``JobRequest``'s data) on the worker's ``pipeline``
+    (its engine built once for every job), sending events as it goes.
 
     Raises:
         AutosketchError: the job cannot be done (its message is the job's error).
         JobStopped: ``stop()`` turned true at an event.
     """
     request = JobRequest.model_validate(spec)
-    pipeline = SketchPipeline.from_configs(backends, job_config(preset_name, request))
-    if pipeline.critic is not None:
-        pipeline.critic = StyleReporter(pipeline.critic, lambda text: send("style", {"description": text}))
     sketch = read_drawing(request.svg)
     frames = []
 
     def on_event(event: ProgressEvent) -> None:
         if stop():
             raise JobStopped
+        if event.style_description is not None:
+            send("style", {"description": event.style_description})
         send("progress", {"stage": event.stage, "step": event.step, "total": event.total, "loss": event.loss})
         if event.plan is not None:
             send("plan", event.plan)
@@ -101,7 +78,8 @@ def run_job(
             send("preview", {"stage": event.stage, "step": event.step, "total": event.total, "strokes": strokes})
             frames.append(gif_frame(event.preview))
 
-    result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region)
+    config = job_config(preset_name, request)
+    result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region, config=config)
     send("animation", {"gif": gif_bytes([*frames, gif_frame(result.sketch)])})
     written = svg_text(result.sketch)
     strokes = new_strokes(result.sketch)

@@ -1,7 +1,7 @@
 """A job's request: its fields, the checks run before it is queued, and the config it runs with.
 
 The same gate as the CLI: the SVG goes through ``read_svg`` (always as document bytes,
-never a path) and ``SketchPipeline.check_inputs``; a region is a box of four numbers
+never a path) and ``pipeline.check_inputs`` (no model is built for it); a region is a box of four numbers
 (never a mask path, which would name a file on the server). A drawing that draws nothing
 is a blank canvas, as for the CLI. Text fields must be text UTF-8 can hold (no lone
 surrogate such as ``"\ud800"``, which JSON can spell but no document or report can carry).
@@ -13,10 +13,9 @@ from typing import Annotated
 
 from pydantic import AfterValidator, BaseModel, Field
 
-from autosketch.backends import BackendConfigs
 from autosketch.errors import InputError
 from autosketch.limits import MAX_SEED
-from autosketch.pipeline import CompletionConfig, SketchPipeline, completion_config
+from autosketch.pipeline import CompletionConfig, check_inputs, completion_config
 from autosketch.region import Region
 from autosketch.sketch import Sketch
 from autosketch.svg import read_svg
@@ -73,12 +72,12 @@ def read_drawing(svg: str) -> Sketch:
     return read_svg(svg.encode("utf-8"), blank_ok=True)
 
 
-def check_job(request: JobRequest, preset_name: str, backends: BackendConfigs) -> None:
-    """Refuse, before it is queued, a job the pipeline would refuse.
+def check_job(request: JobRequest, preset_name: str) -> None:
+    """Refuse, before it is queued, a job the pipeline would refuse (no model is built).
 
     Raises:
         AutosketchError: the SVG, prompt, a knob or the region cannot be used (one line).
     """
     sketch = read_drawing(request.svg)
-    SketchPipeline.from_configs(backends, job_config(preset_name, request)).check_inputs(sketch, request.prompt)
+    check_inputs(sketch, request.prompt, job_config(preset_name, request).canvas_size)
     Region.parse(request.region)

@@ -1,4 +1,4 @@
-"""A worker process: builds the backends once, warms up, then runs jobs one at a time.
+"""A worker process: builds its engine once, warms up, then runs jobs one at a time on it.
 
 It talks to its supervisor (``web.pool``) over a pipe: it sends ("ready", {}) once warm,
 then each job's events; it receives job specs. A shared flag asks the running job to
@@ -36,18 +36,20 @@ def serve_jobs(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
 
 
 def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
-    """Build the backends, warm up, then run one job at a time until the pipe closes."""
+    """Build the engine, warm up, then run one job at a time on it until the pipe closes."""
     import torch
 
     from autosketch.backends import backend_configs
+    from autosketch.pipeline import SketchPipeline, preset
     from autosketch.web.run_job import JobStopped, run_job
     from autosketch.web.settings import ServerSettings
 
     config = ServerSettings(**settings)
     torch.set_num_threads(config.threads)
     backends = backend_configs(config.guide, config.critic, config.loss, **config.backend_options())
+    pipeline = SketchPipeline.from_configs(backends, preset(config.preset))
     if config.warm_up:
-        _warm_up(config.preset, backends)
+        _warm_up(pipeline)
     conn.send(("ready", {}))
 
     def send(kind: str, data: dict[str, Any]) -> None:
@@ -60,7 +62,7 @@ def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
             return
         stop.value = 0
         try:
-            run_job(spec, config.preset, backends, send, lambda: bool(stop.value))
+            run_job(spec, config.preset, pipeline, send, lambda: bool(stop.value))
         except JobStopped:
             send("cancelled", {})
         except AutosketchError as exc:
@@ -71,10 +73,10 @@ def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
             send("error", {"message": f"internal error ({type(exc).__name__}): {one_line(exc)}"})
 
 
-def _warm_up(preset_name: str, backends: Any) -> None:
+def _warm_up(pipeline: Any) -> None:
+    """The bundled example for a few steps on the worker's engine (a run of its own)."""
     from autosketch.examples import example_path, example_prompt
-    from autosketch.pipeline import SketchPipeline, completion_config
     from autosketch.svg import read_svg
 
-    config = completion_config(preset_name, iterations=WARM_UP_ITERATIONS)
-    SketchPipeline.from_configs(backends, config)(read_svg(example_path()), example_prompt())
+    config = pipeline.config.with_overrides(iterations=WARM_UP_ITERATIONS)
+    pipeline(read_svg(example_path()), example_prompt(), config=config)
