@@ -135,7 +135,7 @@ def test_rows_take_candidates_a_blank_canvas_and_a_style(tmp_path):
     assert lines["two"]["status"] == "ok" and lines["blank"]["status"] == "ok", result.output
     assert len(json.loads((out / "two.json").read_text())["candidates"]) == 2
     assert all(s.color == (0.0, 0.0, 1.0) for s in read_svg(out / "blank.svg").generated_strokes)
-    assert "style must be words" in lines["bad-style"]["error"]
+    assert "a style is words" in lines["bad-style"]["error"]
 
 
 def test_a_rerun_skips_done_rows_and_reruns_changed_and_failed_ones(tmp_path):

@@ -36,7 +36,7 @@ def test_two_runs_on_one_pipeline_are_each_what_a_fresh_pipeline_makes():
     fresh = SketchPipeline.from_names(preset="fast", seed=0)
     assert fresh.engine is not pipeline.engine
     again = fresh(HOUSE, PROMPT)
-    assert again.report.engine == {"builds": first.report.engine["builds"] + 1, "runs": 1}
+    assert again.report.engine["builds"] == first.report.engine["builds"] + 1 and again.report.engine["runs"] == 1
     assert strokes(first) == strokes(second) == strokes(again)
 
 

@@ -118,8 +118,8 @@ def test_a_served_job_uses_the_servers_vlm_guide(server):
     from web_server import read_events, running_server
 
     server.script(PATH, Reply(200, openai_answer(GOOD)))
-    settings = ServerSettings(workers=1, queue=1, warm_up=False, guide="vlm", guide_vlm="openai:any",
-                              guide_base_url=f"{server.url}/v1", guide_rounds=0)  # fmt: skip
+    settings = ServerSettings(workers=1, queue=1, warm_up=False, guide="vlm",
+                              options={"vlm": "openai:any", "vlm_base_url": f"{server.url}/v1", "vlm_rounds": 0})  # fmt: skip
     with running_server(settings) as url:
         body = {"svg": (CASE / "partial.svg").read_text(), "prompt": PROMPT, "iterations": 20}
         answer = httpx.post(f"{url}/api/jobs", json=body, timeout=30)

@@ -18,8 +18,9 @@ from typing import Any
 
 from autosketch.critic.registry import CriticChoice, choose_critic, critic_options
 from autosketch.errors import InputError
-from autosketch.guide import GUIDE_CONFIGS, AutoGuideConfig, guide_config
+from autosketch.guide import AutoGuideConfig, guide_config
 from autosketch.guide.base import Guide
+from autosketch.guide.plugins import guide_configs
 from autosketch.optimize.fit_losses import LOSS_CONFIGS, loss_config
 from autosketch.vlm.client import VLMClient
 
@@ -95,7 +96,7 @@ def backend_configs(
         InputError: an unknown name, an option no chosen backend takes, or a bad value
             (each backend's config says which).
     """
-    guide_class = _known(GUIDE_CONFIGS, guide, "guide")
+    guide_class = _known(guide_configs(), guide, "guide")
     loss_class = _known(LOSS_CONFIGS, loss, "loss")
     takes = {
         f"guide {guide!r}": set(_fields(guide_class)),

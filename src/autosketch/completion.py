@@ -108,7 +108,8 @@ def complete(
             keep the best by ``candidates.score_candidate``; the rest are ``alternatives``.
         style: on a blank canvas, the new strokes' style in words ("thin grey pencil,
             1.5 px"; see ``style.spec``); None: a thin black pen.
-        options: knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
+        options: the other options of ``pipeline.options.OPTIONS`` (the CLI's flags, by
+            name): knobs (``strokes``, ``iterations``, ``style_rounds``...) and backend
             options (``path=`` of an image guide, ``device=``, ``base_url=``, ``vlm=`` of the
             vlm guide: ``guide="vlm", vlm="openai:gpt-4o"``...).
 
@@ -124,9 +125,13 @@ def complete(
         InputError: a bad sketch, prompt, name or option (the message says which).
         BackendUnavailableError: a chosen backend's package or weights are missing.
     """
+    from autosketch.pipeline.options import read_options
+
+    chosen = read_options({"preset": preset, "guide": guide, "critic": critic, "loss": loss, "seed": seed,
+                           "region": region, "candidates": candidates, "style": style, **options})  # fmt: skip
     sketch, path = _read_source(source)
-    pipeline = SketchPipeline.from_names(guide=guide, critic=critic, loss=loss, preset=preset, seed=seed, **options)
-    result = pipeline(sketch, prompt, on_event=progress, region=region, candidates=candidates, style=style)
+    pipeline = SketchPipeline.from_configs(chosen.backends, chosen.config)
+    result = pipeline(sketch, prompt, on_event=progress, **chosen.run)
     before = {id(s) for s in sketch.strokes}
     new = tuple(s for s in result.sketch.strokes if id(s) not in before and s.origin == "generated")
     return Completion(result.sketch, new, result.report, result.guide_image, path, result.alternatives)

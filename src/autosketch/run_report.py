@@ -32,8 +32,9 @@ class CompletionReport:
             (``candidates.CandidateScore``), best first; None for one.
         plan: what was to be drawn and where (``guide.plan.Plan.as_dict``, boxes in the
             SVG's user units), as the guide filled it; None where no plan was made.
-        engine: ``{"builds": N, "runs": M}``: backend builds in this process so far and
-            the runs its engine has served, this one included (``pipeline.engine``).
+        engine: ``{"builds": N, "runs": M, "build_s": S}``: backend builds in this process
+            so far, the runs its engine has served (this one included) and the seconds
+            its build took (``pipeline.engine``).
     """
 
     autosketch: str
@@ -54,7 +55,7 @@ class CompletionReport:
     region: dict[str, Any] | None = None
     candidates: list[dict[str, Any]] | None = None
     plan: dict[str, Any] | None = None
-    engine: dict[str, int] = field(default_factory=dict)
+    engine: dict[str, Any] = field(default_factory=dict)
 
     def as_dict(self) -> dict[str, Any]:
         """The report as plain JSON-ready data."""

@@ -22,10 +22,8 @@ from typing import Any
 from autosketch.errors import AutosketchError, InputError, one_line
 from autosketch.jsontext import read_json
 
-# The keys of a row, and the options a row (or the command's defaults) may set: the
-# backends, the preset and region, and the completion knobs (``pipeline.CONFIG_KNOBS``).
+# The keys of a row; its options are ``autosketch.complete``'s (``pipeline.options.OPTIONS``).
 ROW_KEYS = ("id", "svg", "prompt", "heldout", "options")
-BACKEND_KEYS = ("guide", "critic", "loss")
 # An id is a file name on every file system: letters, digits, _ . -, not starting with
 # a dot, at most 100 characters (the outputs add ".svg"/".json").
 ID_PATTERN = re.compile(r"[A-Za-z0-9_][\w.-]{0,99}", re.ASCII)
@@ -168,28 +166,18 @@ def read_input(path: Path, what: str) -> bytes:
 
 
 def check_options(options: dict[str, Any]) -> None:
-    """Check a row's options as ``autosketch.complete`` would, before any work.
+    """Check a row's options as ``autosketch.complete`` would, before any work (no model is built).
 
     Raises:
         InputError: an unknown option or name, a bad value, or a region that is not a box.
     """
-    from autosketch.backends import backend_configs
-    from autosketch.limits import MAX_CANDIDATES, check_range
-    from autosketch.pipeline import CONFIG_KNOBS, completion_config
-    from autosketch.region import MASK_SUFFIXES, Region
+    from autosketch.pipeline.options import read_options
+    from autosketch.region import MASK_SUFFIXES
 
-    rest = dict(options)
-    knobs = {k: rest.pop(k) for k in CONFIG_KNOBS if k in rest}
-    completion_config(rest.pop("preset", "default"), **knobs)
-    check_range("candidates", rest.pop("candidates", 1), 1, MAX_CANDIDATES)  # only the best is written
-    style = rest.pop("style", None)  # read against the row's canvas on its worker (style.spec)
-    if style is not None and not isinstance(style, str):
-        raise InputError(f"style must be words such as 'thin grey pencil, 1.5 px', got {style!r}")
-    region = rest.pop("region", None)
+    region = options.get("region")
     if isinstance(region, str) and Path(region).suffix.lower() in MASK_SUFFIXES:
         raise InputError("region must be a box x0,y0,x1,y1 here: a mask is a file, and workers get no files")
-    Region.parse(region)
-    backend_configs(**{k: rest.pop(k) for k in BACKEND_KEYS if k in rest}, **rest)
+    read_options(options)
 
 
 def content_key(task: Task) -> str:

@@ -72,31 +72,38 @@ def served(*options: str, workers: int = 1) -> Iterator[tuple[str, int]]:
             process.wait()
 
 
-def timed_job(url: str, body: dict[str, Any]) -> dict[str, float]:
-    """Submit a job, read its event stream to the end: seconds to the first preview and to done."""
+def timed_job(url: str, body: dict[str, Any]) -> dict[str, Any]:
+    """Submit a job, read its event stream to the end: seconds to the first preview and to
+    done, and the job's run report."""
     import httpx
 
     started = time.perf_counter()
     answer = httpx.post(f"{url}/api/jobs", json=body, timeout=30)
     if answer.status_code != 201:
         raise InputError(f"the server refused the job ({answer.status_code}): {answer.json()['detail']}")
-    first = None
+    first, kind, report = None, "", None
     with httpx.stream("GET", f"{url}{answer.json()['events']}", timeout=JOB_SECONDS) as stream:
         for line in stream.iter_lines():
-            if line == "event: preview" and first is None:
+            if line.startswith("event: "):
+                kind = line[len("event: ") :]
+            if kind == "preview" and first is None:
                 first = time.perf_counter() - started
-            if line in ("event: error", "event: cancelled"):
-                raise InputError(f"the bench job did not finish: {line}")
-    return {"first_preview_s": first if first is not None else float("nan"), "done_s": time.perf_counter() - started}
+            if kind in ("error", "cancelled"):
+                raise InputError(f"the bench job did not finish: {kind} {line}")
+            if kind == "done" and line.startswith("data: "):
+                report = json.loads(line[len("data: ") :])["report"]
+    done = time.perf_counter() - started
+    return {"first_preview_s": first if first is not None else float("nan"), "done_s": done, "report": report}
 
 
-def timed_cli(example: str, preset_name: str, threads: int) -> dict[str, float]:
+def timed_cli(example: str, preset_name: str, threads: int, backend_args: tuple[str, ...] = ()) -> dict[str, float]:
     """``autosketch complete`` of the example on ``threads`` torch threads (OMP_NUM_THREADS):
     wall seconds, the pipeline's own (its report) and the threads it ran on."""
     with tempfile.TemporaryDirectory() as folder:
         out, report = Path(folder) / "out.svg", Path(folder) / "report.json"
         command = [sys.executable, "-m", "autosketch", "complete", str(example_path(example)), "-p",
-                   example_prompt(example), "-o", str(out), "--report", str(report), "--preset", preset_name, "-q"]  # fmt: skip
+                   example_prompt(example), "-o", str(out), "--report", str(report), "--preset", preset_name, "-q",
+                   *backend_args]  # fmt: skip
         started = time.perf_counter()
         subprocess.run(
             command, check=True, stdout=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(threads)}
@@ -107,24 +114,44 @@ def timed_cli(example: str, preset_name: str, threads: int) -> dict[str, float]:
 
 
 def bench_serve(
-    preset_name: str = "fast", *, example: str = "house", repeats: int = 3, threads: int = 1
+    preset_name: str = "fast",
+    *,
+    example: str = "house",
+    repeats: int = 3,
+    threads: int = 1,
+    backend_args: tuple[str, ...] = (),
 ) -> dict[str, Any]:
-    """The example through the app (one warm worker) and through the CLI, both on ``threads``
-    torch threads; medians of ``repeats``."""
+    """The example through the app and through the CLI, both on ``threads`` torch threads.
+
+    The server starts without its warm-up, so its first job builds the engine (the
+    backends named by ``backend_args``, ``complete``'s flags); ``repeats`` jobs after it
+    run on that engine. ``app_*`` are medians of those later jobs; ``app_first_done_s`` is the
+    first job's, and ``first_minus_later_s`` what the build and first calls cost it.
+    The CLI runs (medians of ``repeats``) each build their own.
+    """
     body = {"svg": example_path(example).read_text(), "prompt": example_prompt(example)}
-    with served("--preset", preset_name, "--threads", str(threads)) as (url, _):
-        app = [timed_job(url, body) for _ in range(repeats)]
-    cli = [timed_cli(example, preset_name, threads) for _ in range(repeats)]
-    median = {key: statistics.median(run[key] for run in app) for key in app[0]}
+    if repeats < 1:
+        raise InputError(f"repeats must be at least 1, got {repeats}")
+    with served("--preset", preset_name, "--threads", str(threads), "--no-warm-up", *backend_args) as (url, _):
+        app = [timed_job(url, body) for _ in range(1 + repeats)]
+    cli = [timed_cli(example, preset_name, threads, backend_args) for _ in range(repeats)]
+    first, later = app[0], app[1:]
+    median = {key: statistics.median(run[key] for run in later) for key in ("first_preview_s", "done_s")}
     cli_median = {key: statistics.median(run[key] for run in cli) for key in cli[0]}
+    engines = [run["report"]["engine"] for run in app]
     return {
         "preset": preset_name,
         "example": example,
         "repeats": repeats,
         "threads": threads,
         "cli_threads": cli[0]["threads"],
+        "app_first_done_s": round(first["done_s"], 2),
         "app_first_preview_s": round(median["first_preview_s"], 2),
         "app_done_s": round(median["done_s"], 2),
+        "first_minus_later_s": round(first["done_s"] - median["done_s"], 2),
+        "engine_build_s": engines[0]["build_s"],
+        "engine_builds": [e["builds"] for e in engines],
+        "engine_runs": [e["runs"] for e in engines],
         "cli_wall_s": round(cli_median["wall_s"], 2),
         "cli_pipeline_s": round(cli_median["pipeline_s"], 2),
         # The app's Complete-to-done against the CLI's pipeline time (its imports left out).

@@ -18,6 +18,7 @@ from rich.table import Table
 
 from autosketch import __version__
 from autosketch.errors import AutosketchError, one_line
+from autosketch.pipeline.options import BACKEND_OPTION, flags
 
 EXIT_USER_ERROR = 2
 
@@ -46,7 +47,8 @@ def print_result(result: dict, title: str, as_json: bool) -> None:
 
 
 # Library errors name parameters; the CLI's message also names the flag that sets each:
-# these everywhere, and BACKEND_FLAGS (plainer words) for the backends ``complete`` builds.
+# these everywhere, and BACKEND_FLAGS (plainer words, from the options model) for the
+# backends ``complete`` and ``serve`` choose.
 FLAGS = {
     "clip_model": "--clip-model", "dino_model": "--dino-model", "lpips_weights": "--lpips-weights",
     "base_url": "--critic-base-url", "num_strokes": "--strokes", "iterations": "--iterations",
@@ -54,11 +56,7 @@ FLAGS = {
     "progress folder": "--save-progress", "variants=True": "--variants",
     "gpus_per_task": "--gpus-per-task", "cpus_per_task": "--cpus-per-task",
 }  # fmt: skip
-BACKEND_FLAGS = {
-    "path": "--guide-image", "variant": "--controlnet-variant", "controlnet": "--controlnet-model",
-    "model": "--base-model", "device": "--device",
-    "vlm": "--guide-vlm", "vlm_base_url": "--guide-base-url", "vlm_rounds": "--guide-rounds",
-}  # fmt: skip
+BACKEND_FLAGS = flags(BACKEND_OPTION)
 
 
 def stop_bar(bar: Any) -> None:

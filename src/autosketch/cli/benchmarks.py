@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 from rich.table import Table
 
 from autosketch.cli import executors
 from autosketch.cli.app import app, bench_app, print_result, reports_errors, stdout
+from autosketch.cli.options import option_args, with_options
 from autosketch.errors import InputError, one_line
+from autosketch.pipeline.options import BACKEND, BACKEND_OPTION
 
 
 @bench_app.command("raster")
@@ -69,16 +72,18 @@ def bench_complete_command(
 
 @bench_app.command("serve")
 @reports_errors
+@with_options(BACKEND, BACKEND_OPTION)
 def bench_serve_command(
     preset_name: str = typer.Option("fast", "--preset", help="paper, default or fast."),
-    repeats: int = typer.Option(3, "--repeats", help="Jobs through the app and CLI runs (medians)."),
+    repeats: int = typer.Option(3, "--repeats", help="Jobs through the app after the first, and CLI runs (medians)."),
     threads: int = typer.Option(1, "--threads", help="torch threads of the server's worker and of the CLI."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+    options: dict[str, Any] | None = None,
 ) -> None:
-    """The bundled example through autosketch serve and through the CLI: first preview, done, CLI time."""
+    """The bundled example through autosketch serve (the first job builds the engine) and the CLI."""
     from autosketch.bench.serve import bench_serve
 
-    result = bench_serve(preset_name, repeats=repeats, threads=threads)
+    result = bench_serve(preset_name, repeats=repeats, threads=threads, backend_args=option_args(options or {}))
     print_result(result, "serve vs complete (bundled example)", as_json)
 
 

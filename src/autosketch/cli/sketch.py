@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import typer
 from rich.table import Table
 
 from autosketch.cli.app import BACKEND_FLAGS, app, reports_errors, stdout, stop_bar, with_flags
+from autosketch.cli.options import with_options
 from autosketch.errors import AutosketchError, InputError
+from autosketch.pipeline.options import BACKEND, BACKEND_OPTION, KNOB, PRESET, RUN
 
 
 @app.command()
@@ -102,101 +105,38 @@ def _style_cell(value: object) -> str:
 
 @app.command()
 @reports_errors
+@with_options(BACKEND, BACKEND_OPTION, PRESET, KNOB, RUN)
 def complete(
     svg: Path | None = typer.Argument(
         None, help="The partial sketch (SVG); one that draws nothing is a blank canvas. Leave out with --blank."
     ),
     prompt: str = typer.Option(..., "--prompt", "-p", help="What the completed sketch should show."),
     output: Path = typer.Option(..., "--output", "-o", help="SVG file to write (never the input)."),
-    guide: str = typer.Option(
-        "auto", "--guide", help="Guidance image: auto (default), doodle or clipart (offline), image, controlnet, vlm."
-    ),
-    guide_image: Path | None = typer.Option(None, "--guide-image", help="PNG/JPEG for --guide image."),
-    guide_vlm: str | None = typer.Option(
-        None, "--guide-vlm", help="The VLM that draws the guide: openai:MODEL or gemini:MODEL (--guide vlm or auto)."
-    ),
-    guide_base_url: str | None = typer.Option(
-        None, "--guide-base-url", help="OpenAI-compatible server for --guide-vlm (vLLM, Ollama, LM Studio)."
-    ),
-    guide_rounds: int | None = typer.Option(
-        None,
-        "--guide-rounds",
-        help="Self-check rounds of --guide-vlm: it sees its strokes and corrects them (1; 0: off).",
-    ),
-    controlnet_variant: str | None = typer.Option(
-        None, "--controlnet-variant", help="sdxl (the paper's, default) or sd15."
-    ),
-    controlnet_model: str | None = typer.Option(None, "--controlnet-model", help="ControlNet id or local folder."),
-    base_model: str | None = typer.Option(None, "--base-model", help="Stable Diffusion id or local folder."),
-    device: str | None = typer.Option(
-        None, "--device", help="torch device for model backends (default: cuda if present)."
-    ),
-    loss: str = typer.Option(
-        "pixel", "--loss", help="Fit to the guide: pixel (no weights), clip, clip-lpips (the paper's)."
-    ),
-    clip_model: str | None = typer.Option(
-        None, "--clip-model", help="CLIP id or local folder (default openai/clip-vit-base-patch32)."
-    ),
-    lpips_weights: Path | None = typer.Option(None, "--lpips-weights", help="LPIPS weights file (see README)."),
-    critic: str = typer.Option(
-        "analytic", "--critic", help="Style critic: analytic (offline), openai:MODEL, gemini:MODEL, auto or none."
-    ),
-    critic_base_url: str | None = typer.Option(
-        None, "--critic-base-url", help="OpenAI-compatible server for openai:MODEL (vLLM, Ollama, LM Studio)."
-    ),
-    style_stage: bool = typer.Option(
-        True, "--style-stage/--no-style-stage", help="Stage 2 (the paper's ablation: off)."
-    ),
-    fixed_augmentation: bool = typer.Option(
-        False, "--fixed-augmentation", help="Augment the prompt with the fixed 'non-photorealistic styles' (ablation)."
-    ),
-    style_rounds: int | None = typer.Option(None, "--style-rounds", help="Most stage-2 rounds (default 3)."),
-    consolidate: bool = typer.Option(
-        True, "--consolidate/--no-consolidate", help="Stage 2 first redraws stage 1's strokes as clean strokes."
-    ),
-    preset_name: str = typer.Option("default", "--preset", help="paper, default or fast."),
-    strokes: int | None = typer.Option(None, "--strokes", help="Strokes to optimise (overrides the preset)."),
-    iterations: int | None = typer.Option(None, "--iterations", help="Optimisation steps (overrides the preset)."),
-    init: str | None = typer.Option(None, "--init", help="importance (ours) or uniform (the paper's)."),
-    overlap_penalty: bool = typer.Option(
-        True, "--overlap-penalty/--no-overlap-penalty", help="Keep new strokes off the input's ink."
-    ),
-    seed: int = typer.Option(0, "--seed", help="Fixes every random choice."),
-    region_box: str | None = typer.Option(
-        None, "--region", help="Where the new strokes go: x0,y0,x1,y1 in the SVG's user units."
-    ),
     region_mask: Path | None = typer.Option(
         None, "--region-mask", help="Where the new strokes go: a mask image over the viewBox (white: inside)."
     ),
     blank: str | None = typer.Option(
         None, "--blank", help="Draw on a blank canvas of WxH px (e.g. 512x512) instead of an SVG: text to sketch."
     ),
-    style_words: str | None = typer.Option(
-        None, "--style", help='On a blank canvas: the strokes\' style, e.g. "thin grey pencil, 1.5 px".'
-    ),
-    candidates: int = typer.Option(
-        1,
-        "--candidates",
-        help="Make K completions (one guide, stage 1 from seeds seed..seed+K-1), rank them; the best goes to -o, the others to OUT.2.svg...",
-    ),
     save_progress: Path | None = typer.Option(None, "--save-progress", help="Folder for SVG frames and progress.gif."),
     report: Path | None = typer.Option(None, "--report", help="Write the run report (JSON) here."),
     preview: Path | None = typer.Option(None, "--preview", help="Also write a PNG of the result (new strokes in red)."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    options: dict[str, Any] | None = None,
 ) -> None:
     """Complete a partial sketch: add strokes that draw what the prompt asks for."""
     from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
 
-    from autosketch.backends import backend_configs
     from autosketch.completion import PREVIEW_SIZE
     from autosketch.fileio import OutputWriter
-    from autosketch.limits import MAX_CANDIDATES, check_range
-    from autosketch.pipeline import SketchPipeline, check_inputs, check_prompt, completion_config
+    from autosketch.pipeline import SketchPipeline, check_inputs, check_prompt
+    from autosketch.pipeline.options import read_options
     from autosketch.progress import ProgressRecorder
     from autosketch.raster.preview import HIGHLIGHT, encode_png, render_sketch
     from autosketch.region import Region
     from autosketch.svg import blank_svg, read_svg, svg_bytes
 
+    given = dict(options or {})
     check_prompt(prompt)
     if svg is None and blank is None:
         raise InputError("give the sketch to complete (IN.svg), or --blank WxH for a blank canvas")
@@ -204,39 +144,17 @@ def complete(
         raise InputError("give the sketch to complete (IN.svg) or --blank WxH, not both")
     if blank is not None:
         canvas_size(blank)  # a bad size fails before any work
-    check_range("candidates", candidates, 1, MAX_CANDIDATES)
-    if region_box is not None and region_mask is not None:
+    if given.get("region") is not None and region_mask is not None:
         raise InputError("give --region or --region-mask, not both")
-    region = Region.parse(region_box if region_box is not None else region_mask)
-    options = {
-        "path": guide_image,
-        "vlm": guide_vlm,
-        "vlm_base_url": guide_base_url,
-        "vlm_rounds": guide_rounds,
-        "variant": controlnet_variant,
-        "controlnet": controlnet_model,
-        "model": base_model,
-        "device": device,
-        "clip_model": clip_model,
-        "lpips_weights": lpips_weights,
-        "base_url": critic_base_url,
-    }
-    config = completion_config(
-        preset_name,
-        seed=seed,
-        strokes=strokes,
-        iterations=iterations,
-        init=init,
-        overlap_penalty=overlap_penalty,
-        style_rounds=style_rounds,
-        consolidate=consolidate,
-        style_stage=style_stage,
-        fixed_augmentation=fixed_augmentation,
-    )
+    if region_mask is not None:
+        given["region"] = region_mask
     try:
-        backends = backend_configs(guide, critic, loss, **{k: v for k, v in options.items() if v is not None})
+        chosen = read_options(given)
     except AutosketchError as exc:
         raise type(exc)(with_flags(str(exc), BACKEND_FLAGS)) from exc
+    candidates, style_words = chosen.run.get("candidates", 1), chosen.run.get("style")
+    region = Region.parse(chosen.run.get("region"))
+    backends, config = chosen.backends, chosen.config
     inputs = [*([svg] if svg is not None else []), *backends.input_paths(), *([region_mask] if region_mask else [])]
     writer = OutputWriter(inputs)
     writer.check(output, suffix=".svg", what="--output")

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import errno
 import socket
+from typing import Any
 
 import typer
 
 from autosketch.cli.app import BACKEND_FLAGS, app, reports_errors, with_flags
+from autosketch.cli.options import with_options
 from autosketch.errors import AutosketchError, BackendUnavailableError, InputError
+from autosketch.pipeline.options import BACKEND, BACKEND_OPTION
 
 # Hosts that only this machine can reach; any other is warned about (the app has no login).
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
@@ -16,27 +19,21 @@ LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
 @app.command()
 @reports_errors
+@with_options(BACKEND, BACKEND_OPTION)
 def serve(
     host: str = typer.Option("127.0.0.1", "--host", help="Address to bind (default: this machine only)."),
     port: int = typer.Option(8000, "--port", help="TCP port."),
     preset_name: str = typer.Option("fast", "--preset", help="paper, default or fast (interactive)."),
-    guide: str = typer.Option("auto", "--guide", help="Guide of every job: auto, doodle or clipart (offline), vlm..."),
-    critic: str = typer.Option("analytic", "--critic", help="analytic (offline), openai:MODEL, gemini:MODEL or none."),
-    guide_vlm: str | None = typer.Option(
-        None, "--guide-vlm", help="The VLM that draws each job's guide: openai:MODEL or gemini:MODEL."
-    ),
-    guide_base_url: str | None = typer.Option(
-        None, "--guide-base-url", help="OpenAI-compatible server for --guide-vlm (vLLM, Ollama, LM Studio)."
-    ),
-    guide_rounds: int | None = typer.Option(
-        None, "--guide-rounds", help="Self-check rounds of --guide-vlm (1; 0: off)."
-    ),
     workers: int = typer.Option(1, "--workers", help="Worker processes (jobs run at once)."),
     threads: int = typer.Option(1, "--threads", help="torch CPU threads of each worker (see docs/web.md)."),
     queue: int = typer.Option(8, "--queue", help="Jobs that may wait; one more is refused (HTTP 429)."),
     allow_host: list[str] | None = typer.Option(
         None, "--allow-host", help="Another name this server answers to (its network name); repeatable."
     ),
+    warm_up: bool = typer.Option(
+        True, "--warm-up/--no-warm-up", help="Each worker completes a tiny sketch before its first job."
+    ),
+    options: dict[str, Any] | None = None,
 ) -> None:
     """Serve the drawing page and the job API (docs at /docs); Ctrl-C stops it."""
     from autosketch.limits import check_range
@@ -51,9 +48,10 @@ def serve(
             f"autosketch serve needs the web extra: pip install -e '.[web]' ({exc})"
         ) from None
     check_range("--port", port, 1, 65535)
-    settings = ServerSettings(host=host, allowed_hosts=tuple(allow_host or ()), preset=preset_name, guide=guide,
-                              critic=critic, guide_vlm=guide_vlm, guide_base_url=guide_base_url,
-                              guide_rounds=guide_rounds, workers=workers, threads=threads, queue=queue)  # fmt: skip
+    given = dict(options or {})
+    names = {name: given.pop(name) for name in ("guide", "critic", "loss")}
+    settings = ServerSettings(host=host, allowed_hosts=tuple(allow_host or ()), preset=preset_name, **names,
+                              options=given, workers=workers, threads=threads, queue=queue, warm_up=warm_up)  # fmt: skip
     try:
         application = create_app(settings)
     except AutosketchError as exc:

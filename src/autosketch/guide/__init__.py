@@ -23,6 +23,7 @@ from autosketch.guide.config import (
     ImageGuideConfig,
     VLMGuideConfig,
 )
+from autosketch.guide.plugins import guide_configs
 from autosketch.options import choose_config
 
 GuideConfig = (
@@ -31,13 +32,14 @@ GuideConfig = (
 
 
 def guide_config(name: str, **options: Any) -> GuideConfig:
-    """The config of the guide called ``name`` (a key of ``GUIDE_CONFIGS``) with ``options``.
+    """The config of the guide called ``name`` (a key of ``GUIDE_CONFIGS``, or a plugin's:
+    ``guide.plugins``) with ``options``.
 
     Raises:
         InputError: an unknown name or option (the message lists the choices), a missing
             required option, or a bad value (named in the message).
     """
-    return choose_config(GUIDE_CONFIGS, "guide", name, options)  # type: ignore[return-value]
+    return choose_config(guide_configs(), "guide", name, options)
 
 
 def make_guide(name: str, **options: Any) -> Guide:

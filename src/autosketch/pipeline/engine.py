@@ -7,14 +7,16 @@ asks for those backends and hands the same one out after that: the web app's wor
 batch and eval workers, ``autosketch.complete`` and the CLI all get theirs this way, so
 models load once per process however many runs it serves.
 
-Every run's report says ``engine: {"builds": N, "runs": M}``: N backend builds in this
-process so far, M runs this engine has served (this one included).
+Every run's report says ``engine: {"builds": N, "runs": M, "build_s": S}``: N backend
+builds in this process so far, M runs this engine has served (this one included), and
+the seconds its own build took.
 """
 
 from __future__ import annotations
 
 import json
 import threading
+import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -53,11 +55,13 @@ class EngineUse:
 
     builds: int
     runs: int
+    build_s: float | None
     marks: tuple[int, ...]
 
-    def as_dict(self) -> dict[str, int]:
-        """The run report's ``engine``."""
-        return {"builds": self.builds, "runs": self.runs}
+    def as_dict(self) -> dict[str, Any]:
+        """The run report's ``engine`` (``build_s``: seconds the engine's build took, None for
+        an engine made of parts built elsewhere)."""
+        return {"builds": self.builds, "runs": self.runs, "build_s": self.build_s}
 
 
 class Engine:
@@ -81,6 +85,7 @@ class Engine:
         self.fallback_critic = fallback_critic  # runs when the critic's answer or code fails
         self.critic_choice = critic_choice  # how the critic was chosen, for the report
         self.runs = 0
+        self.build_s: float | None = None  # set by ``build``
         self._lock = threading.Lock()
 
     @classmethod
@@ -90,9 +95,12 @@ class Engine:
         Raises:
             BackendUnavailableError: a chosen backend's package cannot be imported.
         """
+        started = time.perf_counter()
         made = backends.build()
         BUILDS.add()
-        return cls(made.guide, made.fit_loss, made.critic.critic, made.critic.fallback, made.critic.note)
+        engine = cls(made.guide, made.fit_loss, made.critic.critic, made.critic.fallback, made.critic.note)
+        engine.build_s = round(time.perf_counter() - started, 3)
+        return engine
 
     @contextmanager
     def serving(self) -> Iterator[EngineUse]:
@@ -101,7 +109,7 @@ class Engine:
         with self._lock:
             self.runs += 1
             critics = self._critics()
-            use = EngineUse(BUILDS.value, self.runs, tuple(len(c.transcript) for c in critics))
+            use = EngineUse(BUILDS.value, self.runs, self.build_s, tuple(len(c.transcript) for c in critics))
             try:
                 yield use
             finally:

@@ -176,7 +176,7 @@ class SketchPipeline:
         emit = on_event or (lambda event: None)
         return Run(sketch, sketch.on_canvas(), prompt, config, candidates, area, blank, emit)
 
-    def restyle(self, sketch: Sketch, prompt: str, config: Stage2Config) -> tuple[Stage2Result, dict[str, int]]:
+    def restyle(self, sketch: Sketch, prompt: str, config: Stage2Config) -> tuple[Stage2Result, dict[str, Any]]:
         """Stage 2 alone on ``sketch``'s new strokes (``autosketch.restyle``), with this engine's critic.
 
         Returns:

@@ -21,7 +21,7 @@ from autosketch.sketch import Sketch
 
 
 def run_result(run: Run, guide_name: str, transcript: list[dict[str, Any]], critic_choice: str,
-               engine: dict[str, int]) -> CompletionResult:  # fmt: skip
+               engine: dict[str, Any]) -> CompletionResult:  # fmt: skip
     """Step 7: the best candidate, the others, and the report of ``run``.
 
     Args:

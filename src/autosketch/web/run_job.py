@@ -14,11 +14,12 @@ from collections.abc import Callable
 from typing import Any
 
 from autosketch.pipeline import ProgressEvent, SketchPipeline
+from autosketch.pipeline.options import RUN
 from autosketch.progress import gif_bytes, gif_frame
 from autosketch.sketch import Sketch, Stroke
 from autosketch.svg import svg_text
 from autosketch.svg.write import GROUP_OPEN
-from autosketch.web.spec import JobRequest, job_config, read_drawing
+from autosketch.web.spec import JOB_OPTIONS, JobRequest, job_config, read_drawing
 
 Send = Callable[[str, dict[str, Any]], None]
 # Decimals of the coordinates sent to the page: a thousandth of a user unit.
@@ -79,7 +80,8 @@ def run_job(
             frames.append(gif_frame(event.preview))
 
     config = job_config(preset_name, request)
-    result = pipeline(sketch, request.prompt, on_event=on_event, region=request.region, config=config)
+    run = {o.name: getattr(request, o.name) for o in JOB_OPTIONS if o.role == RUN}  # the region
+    result = pipeline(sketch, request.prompt, on_event=on_event, config=config, **run)
     send("animation", {"gif": gif_bytes([*frames, gif_frame(result.sketch)])})
     written = svg_text(result.sketch)
     strokes = new_strokes(result.sketch)

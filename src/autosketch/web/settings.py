@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from autosketch.errors import InputError
@@ -53,9 +53,8 @@ class ServerSettings:
         allowed_hosts: other names this server answers to (its name on a network).
         preset: the completion preset every job starts from ("fast" is interactive).
         guide, critic, loss: the backends by name, as for ``autosketch complete``.
-        guide_vlm, guide_base_url, guide_rounds: the vlm guide's VLM, server and self-check
-            rounds (``complete``'s ``--guide-vlm``, ``--guide-base-url``, ``--guide-rounds``;
-            None: not given).
+        options: the backends' options by name (``pipeline.options``' backend options,
+            ``complete``'s flags: ``{"vlm": "openai:gpt-4o"}`` is ``--guide-vlm``); None: not given.
         workers: worker processes, each running one job at a time.
         threads: torch CPU threads of each worker.
         queue: jobs that may wait for a worker; one more is refused with 429.
@@ -72,9 +71,7 @@ class ServerSettings:
     guide: str = "auto"
     critic: str = "analytic"
     loss: str = "pixel"
-    guide_vlm: str | None = None
-    guide_base_url: str | None = None
-    guide_rounds: int | None = None
+    options: dict[str, Any] = field(default_factory=dict)
     workers: int = 1
     threads: int = DEFAULT_THREADS
     queue: int = 8
@@ -94,5 +91,4 @@ class ServerSettings:
 
     def backend_options(self) -> dict[str, Any]:
         """The backends' options that were given (``backends.backend_configs``'s keywords)."""
-        given = {"vlm": self.guide_vlm, "vlm_base_url": self.guide_base_url, "vlm_rounds": self.guide_rounds}
-        return {name: value for name, value in given.items() if value is not None}
+        return {name: value for name, value in self.options.items() if value is not None}

@@ -9,13 +9,13 @@ surrogate such as ``"\ud800"``, which JSON can spell but no document or report c
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
-from pydantic import AfterValidator, BaseModel, Field
+from pydantic import AfterValidator, BaseModel, Field, create_model
 
 from autosketch.errors import InputError
-from autosketch.limits import MAX_SEED
 from autosketch.pipeline import CompletionConfig, check_inputs, completion_config
+from autosketch.pipeline.options import KNOB, OPTIONS, Option
 from autosketch.region import Region
 from autosketch.sketch import Sketch
 from autosketch.svg import read_svg
@@ -39,30 +39,42 @@ def utf8_text(text: str) -> str:
 Text = Annotated[str, AfterValidator(utf8_text)]
 
 
-class JobRequest(BaseModel):
-    """``POST /api/jobs``: the drawing, the prompt and the knobs of one completion."""
-
+class _Drawing(BaseModel):
     svg: Text = Field(description="The drawing as SVG text (the page's own strokes and any accepted groups).")
     prompt: Text = Field(description="What the completed sketch should show.")
-    seed: int = Field(0, ge=0, le=MAX_SEED, description="Fixes every random choice; 'Try another' takes the next.")
-    iterations: int | None = Field(None, description=f"Stage-1 steps, 1..{MAX_JOB_ITERATIONS} (default: the preset's).")
-    strokes: int | None = Field(None, description=f"Strokes to optimise, 1..{MAX_JOB_STROKES} (default: the preset's).")
-    region: tuple[float, float, float, float] | None = Field(
-        None, description="Where the new strokes go: x0, y0, x1, y1 in the SVG's user units."
-    )
 
 
-def job_config(preset_name: str, request: JobRequest) -> CompletionConfig:
-    """The preset with the request's knobs, previews every ``PREVIEW_EVERY`` steps.
+def _job_field(option: Option) -> tuple[Any, Any]:
+    """A job option's pydantic type and field (None: not given, the server's default then)."""
+    kind = option.json or option.type
+    return (kind if option.default is not None else kind | None), Field(option.default, description=option.help)
+
+
+# The options a job may set (``pipeline.options.OPTIONS`` marked ``job``); the server sets the rest.
+JOB_OPTIONS = tuple(option for option in OPTIONS if option.job)
+# The most a job may ask of the options that bound its cost.
+JOB_BOUNDS = {"iterations": MAX_JOB_ITERATIONS, "strokes": MAX_JOB_STROKES}
+# ``POST /api/jobs``: the drawing, the prompt and the job options (``job_config`` checks their ranges).
+JobRequest: Any = create_model(  # type: ignore[call-overload]
+    "JobRequest",
+    __base__=_Drawing,
+    __doc__="``POST /api/jobs``: the drawing, the prompt and the knobs of one completion.",
+    **{option.name: _job_field(option) for option in JOB_OPTIONS},
+)
+
+
+def job_config(preset_name: str, request: Any) -> CompletionConfig:
+    """The preset with the knobs of ``request`` (a ``JobRequest``), previews every ``PREVIEW_EVERY`` steps.
 
     Raises:
-        InputError: iterations or strokes beyond what one job may ask for.
+        InputError: iterations or strokes beyond what one job may ask for, or a bad knob.
     """
-    for name, value, high in (("iterations", request.iterations, MAX_JOB_ITERATIONS),
-                              ("strokes", request.strokes, MAX_JOB_STROKES)):  # fmt: skip
+    for name, high in JOB_BOUNDS.items():
+        value = getattr(request, name)
         if value is not None and not 1 <= value <= high:
             raise InputError(f"{name} must be in [1, {high}] for a job of this server, got {value}")
-    config = completion_config(preset_name, seed=request.seed, strokes=request.strokes, iterations=request.iterations)
+    knobs = {o.name: getattr(request, o.name) for o in JOB_OPTIONS if o.role == KNOB}
+    config = completion_config(preset_name, **{name: value for name, value in knobs.items() if value is not None})
     return config.with_overrides(preview_every=PREVIEW_EVERY)
 
 
@@ -72,7 +84,7 @@ def read_drawing(svg: str) -> Sketch:
     return read_svg(svg.encode("utf-8"), blank_ok=True)
 
 
-def check_job(request: JobRequest, preset_name: str) -> None:
+def check_job(request: Any, preset_name: str) -> None:
     """Refuse, before it is queued, a job the pipeline would refuse (no model is built).
 
     Raises:

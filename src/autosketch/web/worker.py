@@ -1,5 +1,7 @@
 """A worker process: builds its engine once, warms up, then runs jobs one at a time on it.
 
+Without the warm-up it is ready at once and its first job builds the engine.
+
 It talks to its supervisor (``web.pool``) over a pipe: it sends ("ready", {}) once warm,
 then each job's events; it receives job specs. A shared flag asks the running job to
 stop. A job's own failure is its "error" event; the process keeps serving. The server
@@ -47,8 +49,9 @@ def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
     config = ServerSettings(**settings)
     torch.set_num_threads(config.threads)
     backends = backend_configs(config.guide, config.critic, config.loss, **config.backend_options())
-    pipeline = SketchPipeline.from_configs(backends, preset(config.preset))
+    pipeline: SketchPipeline | None = None
     if config.warm_up:
+        pipeline = SketchPipeline.from_configs(backends, preset(config.preset))
         _warm_up(pipeline)
     conn.send(("ready", {}))
 
@@ -62,6 +65,8 @@ def _serve(conn: Connection, stop: Any, settings: dict[str, Any]) -> None:
             return
         stop.value = 0
         try:
+            if pipeline is None:  # no warm-up: the first job builds the engine
+                pipeline = SketchPipeline.from_configs(backends, preset(config.preset))
             run_job(spec, config.preset, pipeline, send, lambda: bool(stop.value))
         except JobStopped:
             send("cancelled", {})
