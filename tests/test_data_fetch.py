@@ -29,18 +29,12 @@ import pytest
 from typer.testing import CliRunner
 
 from autosketch.cli import EXIT_USER_ERROR, app
-from autosketch.data import quickdraw
+from autosketch.data import download
+from autosketch.data.cache import cache_root
 from autosketch.data.categories import CATEGORIES
-from autosketch.data.quickdraw import (
-    BASE_URL,
-    cache_root,
-    cached_categories,
-    category_name,
-    category_url,
-    fetch_categories,
-    load_category,
-    parse_drawing,
-)
+from autosketch.data.download import fetch_categories
+from autosketch.data.ndjson import parse_drawing
+from autosketch.data.quickdraw import BASE_URL, cached_categories, category_name, category_url, load_category
 from autosketch.errors import BackendUnavailableError, InputError
 
 PREFIX = "/quickdraw_dataset/full/simplified/"
@@ -217,7 +211,7 @@ def first_lines(data: bytes, count: int) -> bytes:
 @pytest.fixture(autouse=True)
 def quick(monkeypatch, tmp_path):
     """No waits between resumes; the cache in a temporary folder; no proxy for 127.0.0.1."""
-    monkeypatch.setattr(quickdraw, "RETRY_WAIT_S", 0.0)
+    monkeypatch.setattr(download, "RETRY_WAIT_S", 0.0)
     monkeypatch.setenv("AUTOSKETCH_CACHE", str(tmp_path / "cache"))
     for name in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
         monkeypatch.delenv(name, raising=False)
@@ -569,7 +563,7 @@ def test_an_announced_size_over_the_cap_is_refused_before_the_body(tmp_path, buc
 
 
 def test_a_server_that_trickles_is_a_stalled_transfer_and_the_fetch_ends(tmp_path, monkeypatch):
-    monkeypatch.setattr(quickdraw, "RATE_WINDOW_S", 0.5)  # a byte every 0.1 s: 10 B/s, under the floor
+    monkeypatch.setattr(download, "RATE_WINDOW_S", 0.5)  # a byte every 0.1 s: 10 B/s, under the floor
     with Bucket(dict(FILES), trickle_s={"cat": 0.1}) as double, pytest.raises(BackendUnavailableError) as raised:
         fetch_categories(["cat"], base_url=double.base_url, retries=1)
     assert (

@@ -5,7 +5,8 @@ from __future__ import annotations
 import typer
 
 from autosketch.cli.app import app, reports_errors
-from autosketch.data.quickdraw import BASE_URL, CACHE_ENV, CREDIT
+from autosketch.data.cache import CACHE_ENV
+from autosketch.data.quickdraw import BASE_URL, CREDIT
 from autosketch.errors import InputError, one_line
 
 data_app = typer.Typer(
@@ -36,7 +37,8 @@ def fetch_command(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no summary."),
 ) -> None:
     """Download categories into the cache; an interrupted download resumes when run again."""
-    from autosketch.data.quickdraw import fetch_categories, quickdraw_folder
+    from autosketch.data.download import fetch_categories
+    from autosketch.data.quickdraw import quickdraw_folder
 
     _dataset(dataset)
     if per_category is not None and per_category < 1:

@@ -55,9 +55,9 @@ class ClipartGuideConfig(BackendConfig):
         gap_px: clearance between objects; None: max(2 × line width, 3 % of the shorter side).
         min_object_px: objects are never shrunk below this on their longer side; None:
             max(16, 6 % of the shorter side).
-        cache_dir: where icon-name embeddings are kept between runs; None: the user
-            cache (``$AUTOSKETCH_CACHE_DIR``, ``$XDG_CACHE_HOME/autosketch`` or
-            ``~/.cache/autosketch``); False: memory only.
+        cache_dir: where icon-name embeddings are kept between runs; None: ``embeddings``
+            under the one cache root (``$AUTOSKETCH_CACHE``, else the user cache folder:
+            ``data.cache``); False: memory only.
         device: torch device of the MiniLM model ("cpu"; None lets sentence-transformers choose).
         assume_subject_drawn: when the prompt names several things, take its first one to
             be what the partial sketch already shows ("a house with a tree and the sun"

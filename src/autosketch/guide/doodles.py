@@ -11,7 +11,6 @@ or fetched) yields a drawing whose ``key_id`` is held out for evaluation
 from __future__ import annotations
 
 import gzip
-import json
 import os
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
@@ -21,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from autosketch.data.ndjson import Drawing, parse_drawing
 from autosketch.data.quickdraw import excluded_key_ids
 from autosketch.errors import InputError
 
@@ -58,13 +58,12 @@ def load_library(path: str | None = None) -> dict[str, tuple[Doodle, ...]]:
         if not line.strip():
             continue
         try:
-            record = json.loads(line)
-            strokes = tuple(np.asarray(s, dtype=np.float64).T for s in record["drawing"] if len(s[0]) >= 1)
-            word, key = str(record["word"]), str(record["key_id"])
-        except (ValueError, KeyError, TypeError, IndexError) as exc:
-            raise InputError(f"line {number} of the doodle library {source} is not a drawing: {exc}") from exc
-        if strokes and key not in excluded:
-            library.setdefault(word, []).append(Doodle(word, key, strokes))
+            drawing = parse_drawing(line)
+        except ValueError as exc:
+            raise InputError(f"line {number} of the doodle library {source} is not a drawing: it {exc}") from exc
+        strokes = doodle_strokes(drawing)
+        if strokes and drawing.key_id not in excluded:
+            library.setdefault(drawing.word, []).append(Doodle(drawing.word, drawing.key_id, strokes))
     return {name: tuple(doodles) for name, doodles in library.items()}
 
 
@@ -108,7 +107,9 @@ def cached_doodles(name: str, limit: int | None, cache: str | os.PathLike[str] |
     """The first ``limit`` drawings of a category in the fetch cache (``data.load_category``)."""
     from autosketch.data import load_category
 
-    return tuple(
-        Doodle(name, d.key_id, tuple(np.asarray(s, dtype=np.float64).T for s in d.strokes if s[0]))
-        for d in load_category(name, limit, cache=cache)
-    )
+    return tuple(Doodle(name, d.key_id, doodle_strokes(d)) for d in load_category(name, limit, cache=cache))
+
+
+def doodle_strokes(drawing: Drawing) -> tuple[np.ndarray, ...]:
+    """A drawing's strokes, each (P, 2) float64 on the 0-255 grid (empty strokes left out)."""
+    return tuple(np.asarray(stroke, dtype=np.float64).T for stroke in drawing.strokes if stroke[0])

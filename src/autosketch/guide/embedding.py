@@ -158,11 +158,11 @@ def _quiet_transformers():
 
 
 def default_cache_dir() -> Path:
-    """``$AUTOSKETCH_CACHE_DIR``, else ``$XDG_CACHE_HOME/autosketch``, else ``~/.cache/autosketch``."""
-    if os.environ.get("AUTOSKETCH_CACHE_DIR"):
-        return Path(os.environ["AUTOSKETCH_CACHE_DIR"])
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "autosketch"
+    """The embeddings' folder under the one cache root (``data.cache``: ``$AUTOSKETCH_CACHE``,
+    else the user cache folder)."""
+    from autosketch.data.cache import cache_folder
+
+    return cache_folder("embeddings")
 
 
 _MEMORY: dict[str, np.ndarray] = {}
