@@ -35,8 +35,6 @@ def markdown(results: dict) -> str:
     summary = results["summary"]
     settings = results["settings"]
     metrics = results.get("model_metrics") or {}
-    computed = [c for c in MODEL_COLUMNS if (metrics.get(c[0]) or {}).get("status") == "computed"]
-    columns = list(TABLE_COLUMNS) + computed
     lines = [
         "# autosketch eval",
         "",
@@ -46,29 +44,8 @@ def markdown(results: dict) -> str:
         f"in all. Each cell is mean / median over the cases; chamfer is a fraction of the canvas diagonal; "
         f"seconds is one completion (guide, stage 1, stage 2).",
         "",
-        "| set-up | runs ok | " + " | ".join(h for _, h, _ in columns) + " | input intact |",
-        "|---|---:|" + "---:|" * len(columns) + "---:|",
+        *setup_table(results),
     ]
-    for name, entry in summary["setups"].items():
-        intact = entry["input_intact"]["verbatim_share"]
-        cells = [_fmt(entry[m], f) for m, _, f in columns]
-        lines.append(
-            f"| `{name}` | {entry['ok']}/{entry['runs']} | "
-            + " | ".join(cells)
-            + f" | {'–' if intact is None else f'{intact:.0%}'} |"
-        )
-    oracle = summary["oracle"]
-    perfect = "1.000 / 1.000"  # F1 at either radius
-    artist = [
-        perfect,
-        perfect,
-        "0 / 0",
-        _fmt(oracle["redraw_oracle"], "{:.3f}"),
-        _fmt(oracle["style_dist_oracle"], "{:.3f}"),
-    ]
-    lines.append(
-        "| artist (held-out strokes) | – | " + " | ".join(artist + ["–"] * (len(columns) - len(artist))) + " | – |"
-    )
     lines += ["", "Set-ups: " + "; ".join(f"`{n}`: {d}" for n, d in results["ablations"].items()) + "."]
     lines += _per_case_tables(results)
     if summary.get("stage2_against_stage1"):
@@ -101,35 +78,70 @@ def markdown(results: dict) -> str:
     return "\n".join(lines)
 
 
+def setup_table(results: dict) -> list[str]:
+    """The set-up table: each set-up's runs and metrics (mean / median), then the artist's row."""
+    summary = results["summary"]
+    metrics = results.get("model_metrics") or {}
+    computed = [c for c in MODEL_COLUMNS if (metrics.get(c[0]) or {}).get("status") == "computed"]
+    columns = list(TABLE_COLUMNS) + computed
+    lines = [
+        "| set-up | runs ok | " + " | ".join(h for _, h, _ in columns) + " | input intact |",
+        "|---|---:|" + "---:|" * len(columns) + "---:|",
+    ]
+    for name, entry in summary["setups"].items():
+        intact = entry["input_intact"]["verbatim_share"]
+        cells = [_fmt(entry[m], f) for m, _, f in columns]
+        lines.append(
+            f"| `{name}` | {entry['ok']}/{entry['runs']} | "
+            + " | ".join(cells)
+            + f" | {'–' if intact is None else f'{intact:.0%}'} |"
+        )
+    oracle = summary["oracle"]
+    perfect = "1.000 / 1.000"  # F1 at either radius
+    artist = [
+        perfect,
+        perfect,
+        "0 / 0",
+        _fmt(oracle["redraw_oracle"], "{:.3f}"),
+        _fmt(oracle["style_dist_oracle"], "{:.3f}"),
+    ]
+    lines.append(
+        "| artist (held-out strokes) | – | " + " | ".join(artist + ["–"] * (len(columns) - len(artist))) + " | – |"
+    )
+    return lines
+
+
 def _overrides(settings: dict) -> str:
     parts = [f"{k} {settings[k]}" for k in ("iterations", "strokes") if settings.get(k) is not None]
     return f" ({', '.join(parts)})" if parts else ""
 
 
+# The per-case tables: (metric, heading, number format).
+PER_CASE_TABLES = (
+    ("f1_strict", f"F1 at {STRICT_RADIUS}", "{:.3f}"),
+    ("f1", f"F1 at {RADIUS}", "{:.3f}"),
+    ("style_dist", "Style distance", "{:.3f}"),
+)
+
+
 def _per_case_tables(results: dict) -> list[str]:
-    names = list(results["ablations"])
-    cases = [c["id"] for c in results["cases"]]
     lines = []
-    tables = (
-        ("f1_strict", f"F1 at {STRICT_RADIUS}", "{:.3f}"),
-        ("f1", f"F1 at {RADIUS}", "{:.3f}"),
-        ("style_dist", "Style distance", "{:.3f}"),
-    )
-    for metric, heading, fmt in tables:
-        lines += [
-            "",
-            f"## {heading} per case",
-            "",
-            "| case | " + " | ".join(f"`{n}`" for n in names) + " |",
-            "|---|" + "---:|" * len(names),
-        ]
-        for case in cases:
-            cells = []
-            for name in names:
-                run = next((r for r in plain_runs(results, name) if r["case"] == case), None)
-                value = metric_value(run, ("scores", metric)) if run and run.get("ok") else None
-                cells.append("failed" if run and not run.get("ok") else "–" if value is None else fmt.format(value))
-            lines.append(f"| {case} | " + " | ".join(cells) + " |")
+    for metric, heading, fmt in PER_CASE_TABLES:
+        lines += ["", f"## {heading} per case", "", *per_case_table(results, metric, fmt)]
+    return lines
+
+
+def per_case_table(results: dict, metric: str, fmt: str) -> list[str]:
+    """One metric of every case (rows) under each set-up (columns), on the plain partial sketches."""
+    names = list(results["ablations"])
+    lines = ["| case | " + " | ".join(f"`{n}`" for n in names) + " |", "|---|" + "---:|" * len(names)]
+    for case in (c["id"] for c in results["cases"]):
+        cells = []
+        for name in names:
+            run = next((r for r in plain_runs(results, name) if r["case"] == case), None)
+            value = metric_value(run, ("scores", metric)) if run and run.get("ok") else None
+            cells.append("failed" if run and not run.get("ok") else "–" if value is None else fmt.format(value))
+        lines.append(f"| {case} | " + " | ".join(cells) + " |")
     return lines
 
 
