@@ -1,7 +1,9 @@
 """One frozen config per guide: its options, checked once, and ``build()`` for the guide.
 
-``ClipartGuideConfig`` (the offline default), ``ImageGuideConfig(path)`` and
-``ControlNetGuideConfig(variant, model, controlnet, ...)``. Every value is checked in
+``AutoGuideConfig`` (the default: it picks one of the others per machine and prompt),
+``ClipartGuideConfig``, ``DoodleGuideConfig``, ``ImageGuideConfig(path)``,
+``ControlNetGuideConfig(variant, model, controlnet, ...)`` and ``VLMGuideConfig``; a guide
+is chosen by its name in ``GUIDE_CONFIGS``. Every value is checked in
 ``__post_init__`` (an ``InputError`` naming the option); files and weights are only read
 by ``build()``, which is also the only place the backend's modules (skia, diffusers...)
 are imported. ``input_paths()`` lists the local files and folders a config reads.
