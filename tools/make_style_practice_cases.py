@@ -63,10 +63,7 @@ def arc(cx, cy, rx, ry, a0, a1, points=24) -> np.ndarray:
 def smooth(*points, closed=False, per=10) -> np.ndarray:
     """A Catmull-Rom curve through the points (a hand's curve through where it means to go)."""
     p = np.asarray(points, dtype=float)
-    if closed:
-        p = np.vstack([p[-1], p, p[0], p[1]])
-    else:
-        p = np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]])
+    p = np.vstack([p[-1], p, p[0], p[1]]) if closed else np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]])
     out = []
     for i in range(1, len(p) - 2):
         p0, p1, p2, p3 = p[i - 1], p[i], p[i + 1], p[i + 2]
@@ -284,7 +281,9 @@ def _boat_bird():
     flag = line((128, 66), (142, 72), (128, 78))
     x = np.linspace(10, 246, 80)
     water = [np.column_stack([x, y + 3 * np.sin(x / 9 + ph)]) for y, ph in ((192, 0.0), (210, 1.7), (228, 3.1))]
-    bird = np.vstack([smooth((74, 48), (84, 38), (96, 40), (102, 50)), smooth((102, 50), (110, 40), (122, 38), (132, 46))[1:]])
+    bird = np.vstack(
+        [smooth((74, 48), (84, 38), (96, 40), (102, 50)), smooth((102, 50), (110, 40), (122, 38), (132, 46))[1:]]
+    )
     return [hull, mast, sail, flag, *water], [bird]
 
 
@@ -306,7 +305,10 @@ def _rocket():
     bottom = line((108, 190), (148, 190))
     window = twice(ring(128, 120, 12))
     flame = line((114, 196), (119, 216), (126, 206), (131, 222), (137, 206), (142, 196))
-    fins = [twice(line((108, 148), (80, 186), (82, 206), (108, 188))), line((148, 148), (176, 186), (174, 206), (148, 188))]
+    fins = [
+        twice(line((108, 148), (80, 186), (82, 206), (108, 188))),
+        line((148, 148), (176, 186), (174, 206), (148, 188)),
+    ]
     return [*sides, nose, seam, bottom, window, flame], fins
 
 
@@ -401,10 +403,12 @@ def main() -> None:
             "hand": hand,
             "kind": kind,
             "license": LICENSE,
-            "note": (f"Authored for the held-out practice set, in the {HAND_WORDS[hand]} hand. The held-out "
-                     f"strokes are {what}, drawn in the same hand before any guide was run on it. The author "
-                     "did not read the project's guide or shape-drawing code (src/), so the drawing is an "
-                     "independent idea of how a person draws this."),  # fmt: skip
+            "note": (
+                f"Authored for the held-out practice set, in the {HAND_WORDS[hand]} hand. The held-out "
+                f"strokes are {what}, drawn in the same hand before any guide was run on it. The author "
+                "did not read the project's guide or shape-drawing code (src/), so the drawing is an "
+                "independent idea of how a person draws this."
+            ),  # fmt: skip
         }
         (folder / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
         print(f"{folder}: [{hand}] {prompt} ({len(kept)} kept, {len(held)} held out)")

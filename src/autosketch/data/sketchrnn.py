@@ -38,8 +38,10 @@ from typing import Any
 import numpy as np
 
 from autosketch import __version__
+from autosketch.data.cache import CACHE_ENV, cache_root
 from autosketch.data.categories import CATEGORIES
-from autosketch.data.quickdraw import CACHE_ENV, TIMEOUT_S, cache_root, category_name
+from autosketch.data.download import TIMEOUT_S
+from autosketch.data.quickdraw import category_name
 from autosketch.errors import BackendUnavailableError, InputError, one_line
 from autosketch.fileio import OutputWriter
 

@@ -1,7 +1,9 @@
 """One frozen config per guide: its options, checked once, and ``build()`` for the guide.
 
-``ClipartGuideConfig`` (the offline default), ``ImageGuideConfig(path)`` and
-``ControlNetGuideConfig(variant, model, controlnet, ...)``. Every value is checked in
+``AutoGuideConfig`` (the default: it picks one of the others per machine and prompt),
+``ClipartGuideConfig``, ``DoodleGuideConfig``, ``ImageGuideConfig(path)``,
+``ControlNetGuideConfig(variant, model, controlnet, ...)`` and ``VLMGuideConfig``; a guide
+is chosen by its name in ``GUIDE_CONFIGS``. Every value is checked in
 ``__post_init__`` (an ``InputError`` naming the option); files and weights are only read
 by ``build()``, which is also the only place the backend's modules (skia, diffusers...)
 are imported. ``input_paths()`` lists the local files and folders a config reads.
@@ -56,9 +58,9 @@ class ClipartGuideConfig(BackendConfig):
         gap_px: clearance between objects; None: max(2 × line width, 3 % of the shorter side).
         min_object_px: objects are never shrunk below this on their longer side; None:
             max(16, 6 % of the shorter side).
-        cache_dir: where icon-name embeddings are kept between runs; None: the user
-            cache (``$AUTOSKETCH_CACHE_DIR``, ``$XDG_CACHE_HOME/autosketch`` or
-            ``~/.cache/autosketch``); False: memory only.
+        cache_dir: where icon-name embeddings are kept between runs; None: ``embeddings``
+            under the one cache root (``$AUTOSKETCH_CACHE``, else the user cache folder:
+            ``data.cache``); False: memory only.
         device: torch device of the MiniLM model ("cpu"; None lets sentence-transformers choose).
         assume_subject_drawn: when the prompt names several things, take its first one to
             be what the partial sketch already shows ("a house with a tree and the sun"
