@@ -12,6 +12,7 @@ from autosketch import InputError, Stroke, ViewBox, read_svg, svg_text
 from autosketch.cli import EXIT_USER_ERROR, app
 from autosketch.measure.ink import INK_STEP_FRAC, stroke_ink
 from autosketch.style import StyleProfile, color_name, compare_profiles, describe_profile
+from autosketch.style.profile import stroke_shape
 from bench_cases import case_params
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "house.svg"
@@ -319,3 +320,9 @@ def test_style_mistakes_give_one_line_and_exit_2(args, message):
     assert result.exit_code == EXIT_USER_ERROR, result.output
     lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0]
+
+
+def test_a_stroke_of_no_length_has_no_shape_and_no_error():
+    # Stage 2 can shrink a new stroke to a dot; measuring it must not fail the run.
+    dot = Stroke.from_polyline(np.array([[10.0, 10.0], [10.0, 10.0]]), width=2.0)
+    assert all(np.isnan(v) for v in stroke_shape(dot, 100.0))

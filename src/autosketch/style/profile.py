@@ -69,7 +69,7 @@ import numpy as np
 
 from autosketch.errors import InputError
 from autosketch.geometry.bezier import cubic_bbox
-from autosketch.measure.ink import INK_STEP_FRAC, stroke_ink
+from autosketch.measure.ink import INK_STEP_FRAC, measured, stroke_ink
 from autosketch.measure.shape import (
     STYLE_STEP_FRAC,
     respaced,
@@ -344,12 +344,15 @@ class StyleProfile:
 
 
 def stroke_shape(stroke: Stroke, diag: float) -> tuple[float, float, float, float]:
-    """(curvature, wobble, tremor, cornerness) of one stroke of positive length; NaN if too short.
+    """(curvature, wobble, tremor, cornerness) of one stroke; NaN if too short (a dot of no
+    length included: stage 2 can shrink a new stroke to one).
 
     The stroke is sampled as the bench samples ink (``measure.ink.stroke_ink``) and respaced
     to points ``STYLE_STEP_FRAC * diag`` apart, as the reference does before wobble and
     cornerness.
     """
+    if not measured([stroke]):
+        return (np.nan, np.nan, np.nan, np.nan)
     points = respaced(stroke_ink(stroke, INK_STEP_FRAC * diag), STYLE_STEP_FRAC * diag)
     return (
         stroke_curvature(points, diag), stroke_wobble(points, diag), stroke_tremor(points, diag),
