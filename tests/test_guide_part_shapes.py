@@ -253,14 +253,18 @@ def test_a_rockets_fins_and_flame_go_at_its_lower_end():
 
 
 def test_a_level_body_takes_its_tail_fin_at_its_thinner_end():
-    # A fish-like body, thick at the left (the head), tapering to the right.
-    x = np.linspace(40, 220, 60)
-    half = 40 * (1 - (x - 40) / 200) + 4
+    # A fish-like body, thick at the left (the head), tapering to the right: its tail fin
+    # is a fan out of the thin end; a plane's one tail fin stands on top of its tail.
+    x = np.linspace(40, 180, 60)
+    half = 40 * (1 - (x - 40) / 160) + 4
     body = np.concatenate([np.column_stack([x, 128 - half]), np.column_stack([x, 128 + half])[::-1]])
     _, (plan, drawn) = _shapes([body], "add a tail fin to the fish")
     (part,) = drawn
     (fin,) = part.strokes  # one fin
-    assert fin[:, 0].mean() > 150 and fin[:, 1].min() < 128 - 10  # at the right, reaching up
+    assert fin[:, 0].max() > 190 and fin[:, 1].min() < 120 and fin[:, 1].max() > 136  # out past it, a fan
+    _, (plan, drawn) = _shapes([body], "add a tail fin to the plane")
+    ((fin,),) = [part.strokes for part in drawn]
+    assert fin[:, 0].mean() > 110 and fin[:, 0].max() <= 195 and fin[:, 1].min() < 128 - 10  # on top, swept back
 
 
 def test_a_clock_gets_the_numbers_its_dial_lacks_at_their_hours():

@@ -68,6 +68,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "part_shapes",
             "nose_up",
             "upright_bodies",
+            "aircraft",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

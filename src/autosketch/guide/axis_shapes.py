@@ -8,8 +8,9 @@ thinner end: a body tapers to its tail. Every length is a share
 of L or of the body's width there.
 
 - ``fins``: swept-back triangles on both sides of the body's last ``FIN_ROOT`` of L, each
-  reaching out half the body's width beyond it; one fin ("a tail fin") stands on the
-  upper side;
+  reaching out half the body's width beyond it; a plane's one fin ("a tail fin",
+  ``aircraft`` in data/words.toml) stands on the upper side, any other's (a fish's) is a
+  triangle out of the tail along the axis;
 - ``flame``: a leaf, ``FLAME_LENGTH`` of L long, out of the tail along the axis, as wide
   as the body's end.
 """
@@ -33,8 +34,14 @@ FIN_SWEEP = 0.05
 FIN_REACH = 0.5
 # The flame is this share of the body's length: shorter than the body, longer than a fin.
 FLAME_LENGTH = 0.35
-# Things whose tail is the lower end of their axis (data/words.toml).
+# Things whose tail is the lower end of their axis, and things whose one fin stands on
+# top of their tail (a plane's; any other's is a fish's, out of the tail: data/words.toml).
 NOSE_UP = word_set("nose_up")
+AIRCRAFT = word_set("aircraft")
+# A fish's tail fin reaches this share of its body's length out of the tail, and spreads
+# this share of it either side of the axis (a fan wider than it is long, as drawn).
+CAUDAL_LENGTH = 0.25
+CAUDAL_SPREAD = 0.18
 
 
 @dataclass(frozen=True)
@@ -95,6 +102,13 @@ def _thickness(a: Axis, band: float) -> float:
 def fins(o: Outline, n: int, item: PlanItem, named: int | None) -> list[np.ndarray]:
     a = axis_of(o, item, named)
     band = max(o.line_width, 1.0)
+    whole = (item.belongs_to or "").split()
+    if n == 1 and not (whole and singular(whole[-1]) in AIRCRAFT):
+        # One fin of a fish (a tail fin): a triangle out of the tail along the axis, its
+        # point on the body.
+        spread = CAUDAL_SPREAD * a.length
+        out = a.station(-CAUDAL_LENGTH)
+        return [np.stack([a.tail, out + a.side * spread, out - a.side * spread, a.tail])]
     sides = (1,) if n == 1 else (1, -1)
     strokes = []
     for s in sides:
