@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from autosketch.errors import InputError
+
 CACHE_ENV = "AUTOSKETCH_CACHE"
 
 
@@ -26,3 +28,18 @@ def cache_root() -> Path:
 def cache_folder(kind: str) -> Path:
     """The folder of one kind of cached data (``"quickdraw"``, ``"embeddings"``...) under ``cache_root()``."""
     return cache_root() / kind
+
+
+def made_folder(folder: Path) -> Path:
+    """``folder``, created with its parents if need be.
+
+    Raises:
+        InputError: it cannot be created (a read-only disk, a file in its place).
+    """
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(
+            f"cannot create the cache folder {folder}: {exc.strerror or exc} (set {CACHE_ENV} to use another)"
+        ) from None
+    return folder

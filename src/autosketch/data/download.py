@@ -39,7 +39,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from autosketch import __version__
-from autosketch.data.cache import CACHE_ENV
+from autosketch.data.cache import CACHE_ENV, made_folder
 from autosketch.data.ndjson import parse_drawing
 from autosketch.data.quickdraw import (
     BASE_URL,
@@ -73,6 +73,13 @@ _RETRIED_STATUS = {429, 500, 502, 503, 504}
 
 
 # ---------------------------------------------------------------------- fetching
+
+
+def check_base_url(base_url: str) -> None:
+    """Raises InputError unless ``base_url`` is an http:// or https:// address."""
+    address = urllib.parse.urlsplit(base_url)
+    if address.scheme not in ("http", "https") or not address.netloc:
+        raise InputError(f"the base URL must be an http:// or https:// address, got {one_line(repr(base_url))}")
 
 
 def fetch_categories(
@@ -112,16 +119,8 @@ def fetch_categories(
         raise InputError("no Quick, Draw! categories given")
     if per_category is not None and (isinstance(per_category, bool) or per_category < 1):
         raise InputError(f"per_category must be >= 1, got {per_category}")
-    address = urllib.parse.urlsplit(base_url)
-    if address.scheme not in ("http", "https") or not address.netloc:
-        raise InputError(f"the base URL must be an http:// or https:// address, got {one_line(repr(base_url))}")
-    folder = quickdraw_folder(cache)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(
-            f"cannot create the cache folder {folder}: {exc.strerror or exc} (set {CACHE_ENV} to use another)"
-        ) from None
+    check_base_url(base_url)
+    folder = made_folder(quickdraw_folder(cache))
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn
 

@@ -38,9 +38,9 @@ from typing import Any
 import numpy as np
 
 from autosketch import __version__
-from autosketch.data.cache import CACHE_ENV, cache_root
+from autosketch.data.cache import cache_root, made_folder
 from autosketch.data.categories import CATEGORIES
-from autosketch.data.download import TIMEOUT_S
+from autosketch.data.download import TIMEOUT_S, check_base_url
 from autosketch.data.quickdraw import category_name
 from autosketch.errors import BackendUnavailableError, InputError, one_line
 from autosketch.fileio import OutputWriter
@@ -269,16 +269,8 @@ def fetch_decoders(
     names = list(dict.fromkeys(category_name(c) for c in categories))
     if not names:
         raise InputError("no categories given")
-    address = urllib.parse.urlsplit(base_url)
-    if address.scheme not in ("http", "https") or not address.netloc:
-        raise InputError(f"the base URL must be an http:// or https:// address, got {one_line(repr(base_url))}")
-    folder = sketchrnn_folder(cache)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(
-            f"cannot create the cache folder {folder}: {exc.strerror or exc} (set {CACHE_ENV} to use another)"
-        ) from None
+    check_base_url(base_url)
+    folder = made_folder(sketchrnn_folder(cache))
     cached = cached_decoders(folder)
     results = []
     for name in names:
