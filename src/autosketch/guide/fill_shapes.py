@@ -34,10 +34,9 @@ CLEAR_WIDTHS = 1.5
 PLACES_PER_SIDE = 64
 
 
-def _room(o: Outline, clear: float) -> np.ndarray:
+def _room(o: Outline) -> np.ndarray:
     """(H, W) bool: the spaces the ink encloses that are a body's, not an eye's (each at
-    least ``HEAD_SHARE`` of B: both halves of a ladybug's shell), else all of B; at least
-    ``clear`` pixels off the ink."""
+    least ``HEAD_SHARE`` of B: both halves of a ladybug's shell), else all of B."""
     b = o.box
     holes, count = label(binary_fill_holes(o.ink) & ~o.ink)
     sizes = np.bincount(holes.ravel(), minlength=count + 1)
@@ -46,6 +45,11 @@ def _room(o: Outline, clear: float) -> np.ndarray:
     if not room.any():
         room = np.zeros_like(o.ink)
         room[int(max(b.y0, 0)) : int(np.ceil(b.y1)), int(max(b.x0, 0)) : int(np.ceil(b.x1))] = True
+    return room
+
+
+def _clear_of_ink(room: np.ndarray, o: Outline, clear: float) -> np.ndarray:
+    """``room`` at least ``clear`` pixels off the ink."""
     return room & ~dilate(o.ink, int(np.ceil(clear)))
 
 
@@ -55,9 +59,10 @@ def _room_box(room: np.ndarray, o: Outline) -> Box:
 
 
 def spots(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    b = _room_box(_room(o, 0.0), o)
+    spaces = _room(o)
+    b = _room_box(spaces & ~o.ink, o)
     radius = max(SPOT_SHARE * min(b.width, b.height), SPOT_MIN_WIDTHS * o.line_width) / 2
-    room = _room(o, radius + CLEAR_WIDTHS * o.line_width)
+    room = _clear_of_ink(spaces, o, radius + CLEAR_WIDTHS * o.line_width)
     step = max(1, int(max(b.width, b.height) // PLACES_PER_SIDE))
     ys, xs = np.nonzero(room[::step, ::step])
     if not len(xs):
@@ -77,7 +82,7 @@ def spots(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def stripes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    room = _room(o, CLEAR_WIDTHS * o.line_width)
+    room = _clear_of_ink(_room(o), o, CLEAR_WIDTHS * o.line_width)
     b = _room_box(room, o)
     count = n if item.count is not None else STRIPES
     level = b.width >= b.height  # a body longer than tall: upright stripes across it
