@@ -7,6 +7,8 @@ Stroke samples are (N, K, 2) pixel coordinates (x right, y down).
 
 from __future__ import annotations
 
+import functools
+
 import torch
 import torch.nn.functional as F
 
@@ -54,18 +56,30 @@ def _gaussian_taps(size: int, sigma: float, device, dtype) -> torch.Tensor:
     return g / g.sum()
 
 
+@functools.lru_cache(maxsize=8)
+def _blur_matrix(n: int, window: int, sigma: float, device: torch.device, dtype: torch.dtype) -> torch.Tensor:
+    """The 1-D Gaussian blur of a length-``n`` signal with replicated edges, as a matrix:
+    (n, n), row i holding the taps that pixel i gathers (taps past an edge fall on it)."""
+    taps = _gaussian_taps(window, sigma, device, dtype)
+    pad = window // 2
+    rows = torch.arange(n, device=device).repeat_interleave(window)
+    columns = (rows + torch.arange(window, device=device).repeat(n) - pad).clamp(0, n - 1)
+    matrix = torch.zeros(n, n, device=device, dtype=dtype)
+    return matrix.index_put_((rows, columns), taps.repeat(n), accumulate=True)
+
+
 def _blur(channels: torch.Tensor, window: int, sigma: float) -> torch.Tensor:
     """Gaussian blur of each channel. channels: (B, C, H, W) -> (B, C, H, W), edges replicated.
 
-    The channels are blurred together by one depthwise convolution, the window split into
-    two 1-D passes (a batch of one-channel convolutions is ~50x slower on CPU).
+    The blur is separable, so it is ``Bh @ X @ Bw^T`` with ``_blur_matrix``'s banded
+    matrices: two batched matrix products whose backward pass is two more. On a 2-core
+    CPU this is ~3x faster forward and backward than a depthwise convolution of the
+    replicate-padded channels, which gives the same image.
     """
-    c = channels.shape[1]
-    taps = _gaussian_taps(window, sigma, channels.device, channels.dtype)
-    pad = window // 2
-    padded = F.pad(channels, (pad, pad, pad, pad), mode="replicate")
-    rows = F.conv2d(padded, taps.view(1, 1, 1, window).expand(c, 1, 1, window), groups=c)
-    return F.conv2d(rows, taps.view(1, 1, window, 1).expand(c, 1, window, 1), groups=c)
+    h, w = channels.shape[-2:]
+    rows = _blur_matrix(h, window, sigma, channels.device, channels.dtype)
+    columns = rows if w == h else _blur_matrix(w, window, sigma, channels.device, channels.dtype)
+    return rows @ channels @ columns.T
 
 
 def target_moments(target: torch.Tensor, window: int = 11, sigma: float = 1.5) -> torch.Tensor:

@@ -26,6 +26,7 @@ import torch
 from autosketch.errors import InputError
 from autosketch.limits import MAX_ITERATIONS, MAX_SEED, MAX_STROKES, check_range
 from autosketch.optimize import losses as L
+from autosketch.optimize.adam import Adam
 from autosketch.optimize.init import sample_strokes, uniform_strokes
 from autosketch.optimize.maps import CompletionMaps
 from autosketch.raster.batch import StrokeBatch
@@ -262,13 +263,7 @@ def _optimize_batch(
     outside = maps.distance_outside_region
     outside_region = None if outside is None else torch.from_numpy(outside)
     clearance = config.overlap_clearance * input_width_px
-    optimizer = torch.optim.Adam(
-        [
-            {"params": [points], "lr": config.lr_points},
-            {"params": [widths], "lr": config.lr_width},
-            {"params": [opacities], "lr": config.lr_opacity},
-        ]
-    )
+    optimizer = Adam([(points, config.lr_points), (widths, config.lr_width), (opacities, config.lr_opacity)])
 
     def current(candidate: int = 0, count: int = k) -> StrokeBatch:
         part = slice(candidate * n, (candidate + count) * n)
@@ -282,7 +277,7 @@ def _optimize_batch(
 
     curve: list[float] = []
     for step in range(1, config.iterations + 1):
-        optimizer.zero_grad(set_to_none=True)
+        optimizer.zero_grad()
         strokes = StrokeBatch(points, index, widths, opacities, colors)
         images = rasterize_images(strokes, image_of_stroke, k, h, w, background=background)
         # Every term is a mean over the candidates' equal shares (images, samples).
