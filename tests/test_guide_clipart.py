@@ -433,3 +433,11 @@ def test_the_prompts_subject_is_taken_as_drawn_and_relations_to_it_go_to_the_dra
     assert [o["phrase"] for o in objects] == ["sun"]
     everything, _, _ = ClipartGuide(semantic=False, assume_subject_drawn=False).find_objects("a house and a tree")
     assert [o["phrase"] for o in everything] == ["house", "tree"]
+
+
+def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
+    guide = ClipartGuide(semantic=False)
+    _, over, _ = guide.find_objects("add a bird above the boat")
+    assert over == [(0, "over", DRAWING)]
+    _, sky, _ = guide.find_objects("add a bird in the sky")
+    assert sky == [(0, ABOVE, DRAWING)]

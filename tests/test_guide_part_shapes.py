@@ -108,6 +108,30 @@ def test_a_cups_handle_is_a_loop_on_its_right_side():
     assert abs(loop[0, 1] - loop[-1, 1]) > 20  # fixed to the side at two heights
 
 
+# A round pot (x 70-170, y 90-190) with a lid knob, and a loop on one side of it.
+POT = [[[70 + 50 + 50 * np.cos(a), 140 + 50 * np.sin(a)] for a in np.linspace(0, 2 * np.pi, 60)],
+       [[110, 90], [120, 80], [130, 90]]]  # fmt: skip
+LEFT_LOOP = [[72, 120], [45, 118], [40, 140], [45, 162], [72, 160]]
+RIGHT_LOOP = [[168, 120], [195, 118], [200, 140], [195, 162], [168, 160]]
+
+
+@pytest.mark.parametrize("loop, free", [(LEFT_LOOP, 1), (RIGHT_LOOP, -1)])
+def test_a_teapots_spout_leaves_the_side_its_handle_is_not_on_and_rises_to_its_top(loop, free):
+    _, (plan, drawn) = _shapes(POT + [loop], "add a spout to the teapot")
+    ((tube,),) = [p.strokes for p in drawn if p.shape == "spout"]
+    side = 170 if free > 0 else 70
+    assert np.all((tube[:, 0] - 120) * free > 30)  # on the free side's edge, not the handle's
+    assert np.max((tube[:, 0] - side) * free) > 25  # reaching out
+    assert tube[:, 1].min() < 115 < 135 < tube[[0, -1], 1].min()  # from the lower half up to the top
+
+
+def test_a_handle_goes_opposite_a_drawn_spout():
+    spout = [[168, 150], [200, 110], [205, 100], [200, 98], [190, 112], [166, 170]]
+    _, (plan, drawn) = _shapes(POT + [spout], "add a handle to the teapot")
+    ((loop,),) = [p.strokes for p in drawn if p.shape == "handle"]
+    assert loop[:, 0].max() <= 90 and loop[:, 0].min() < 62  # on the left, out of the pot
+
+
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])
 def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
     body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
@@ -193,7 +217,8 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
                                            ("add a tail", "tail"), ("add a nose", "nose"),
                                            ("add the whiskers", "whiskers"), ("add a hat", "hat"),
                                            ("add three buttons", "buttons"), ("give it a face", "face"),
-                                           ("add two windows", "windows"), ("add a chimney", "chimney")])  # fmt: skip
+                                           ("add two windows", "windows"), ("add a chimney", "chimney"),
+                                           ("add a spout", "spout")])  # fmt: skip
 def test_every_shape_draws_inside_its_box(prompt, shape):
     face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                             140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip

@@ -22,11 +22,12 @@ from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.config import ClipartGuideConfig
 from autosketch.guide.embedding import MiniLMEmbedder, TextEmbedder, default_cache_dir, minilm_available
 from autosketch.guide.freespace import Box
-from autosketch.guide.layout import FREE, GROUND, HELD_BY, SKY, UNDERSIDE, LayoutItem, layout_objects
+from autosketch.guide.layout import FREE, GROUND, HELD_BY, OVER, SKY, UNDERSIDE, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatch, IconMatcher
 from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconLibrary, LineArt, openmoji_available
 from autosketch.guide.plan import Dropped, Plan
 from autosketch.guide.prompt import (
+    ABOVE,
     BELOW,
     BETWEEN,
     DRAWING,
@@ -228,7 +229,9 @@ class ClipartGuide:
                 relations.extend(r for s in subjects for r in _between(s, [targets(a) for a in rel.anchors]))
                 continue
             anchors = targets(rel.anchor)[:1]
-            relations.extend((s, rel.kind, a) for s in subjects for a in anchors if a != s)
+            # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.
+            kind = OVER if rel.kind == ABOVE and rel.anchor != DRAWING and anchors == [DRAWING] else rel.kind
+            relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
             if whole is None:

@@ -6,6 +6,9 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   neighbourhood), minus a border of ``margin``, minus the regions the drawing encloses
   (the inside of a drawn house is not free: only space connected to the canvas edge
   is); a box may not cover anything else, nor come within ``gap`` of a placed box.
+- *The drawing* is the box of the input's ink without its ground marks (a ground line,
+  waves: ``ground_marks``), what the objects stand beside; the ground line is its lowest
+  ink row.
 - *Size*: an object's box is ``relative_height × R`` tall, where R is the input
   drawing's height clamped to [0.25 S, 0.6 S], so a tree stands about as tall as the
   house that is drawn and the sun is a third of that; on a blank canvas the tallest
@@ -18,7 +21,8 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   box centred on Y's; "X holding Y": Y beside X's upper half, overlapping X's box by a
   quarter of Y's width) make groups that are laid out together, then placed as one
   rectangle; a relation to the existing drawing restricts where the group may go (left
-  or right of the middle of the drawing's bounding box, wholly above or below it; "on":
+  or right of the middle of the drawing's bounding box, wholly above or below it (``OVER``,
+  above what the prompt names: also over its columns); "on":
   above it, over its columns, within 0.3 of its larger side (``UNDERSIDE``: the same
   below it, for legs and wheels); "in": inside its box; ``HELD_BY``: beside it at the
   height of its upper half; beside it, overlapping its rows, for "next to" and the
@@ -30,7 +34,8 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   stand with their bottom on the drawing's lowest ink row (the ground line) and near
   the drawing, and are set down onto the line at the end (``_stand``: the clearance
   from the ink would leave them floating ``margin`` above it); sky objects (sun, moon, clouds, birds, aircraft) go high and away from the
-  drawing's centre line; others stay near the drawing. Places crowding other objects
+  drawing's centre line, except that one ``OVER`` the drawing keeps close over its
+  middle; others stay near the drawing. Places crowding other objects
   cost more; a small seeded jitter breaks ties, so a seed fixes the layout.
 """
 
@@ -42,16 +47,19 @@ import numpy as np
 
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral
+from autosketch.guide.ground_marks import things_box
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
 GROUND, SKY, FREE = "ground", "sky", "free"
 # Layout kinds besides the prompt's: X HELD_BY Y is Y HOLDING X (X beside Y's upper half,
-# overlapping it); X UNDERSIDE Y: just below Y, under its columns (legs, wheels: parts).
-HELD_BY, UNDERSIDE = "held_by", "underside"
+# overlapping it); X UNDERSIDE Y: just below Y, under its columns (legs, wheels: parts);
+# X OVER the drawing: above what the prompt names as drawn, close over its columns ("a
+# bird above the boat"; "in the sky" is plain ABOVE: anywhere high).
+HELD_BY, UNDERSIDE, OVER = "held_by", "underside", "over"
 _AROUND = "around"  # the anchor of IN, placed for its subject
 _INVERSE = {
     LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, ABOVE: BELOW, BELOW: ABOVE, NEXT_TO: NEXT_TO, ON: BELOW,
-    IN: _AROUND, _AROUND: IN, HOLDING: HELD_BY, HELD_BY: HOLDING, BETWEEN: NEXT_TO, UNDERSIDE: ON,
+    IN: _AROUND, _AROUND: IN, HOLDING: HELD_BY, HELD_BY: HOLDING, BETWEEN: NEXT_TO, UNDERSIDE: ON, OVER: BELOW,
 }  # fmt: skip
 _SHRINK = 0.85
 # Cost of shrinking an object to ``scale`` is SHRINK_COST × (1 - scale); for scale, a
@@ -126,7 +134,8 @@ def layout_objects(
     """
     h, w = ink.shape
     s = min(h, w)
-    drawing = ink_bbox(ink)
+    whole = ink_bbox(ink)
+    drawing = things_box(ink)  # what the objects go beside: not the ground line under it
     ref = reference_height(drawing, h, w)
     # No object is larger than half the space it may go in: the canvas, or the region.
     space = ink_bbox(allowed) if allowed is not None else None
@@ -150,7 +159,7 @@ def layout_objects(
     if allowed is not None:
         free &= allowed
     blocked = ~free
-    ground_y = drawing.y1 if drawing is not None else 0.85 * h
+    ground_y = whole.y1 if whole is not None else 0.85 * h
     rng = np.random.default_rng(seed)
     boxes: list[Box | None] = [None] * len(items)
     # Larger groups first: they are the hardest to fit.
@@ -497,6 +506,8 @@ def _best_position(
         distance = np.hypot(cx - dcx, cy - dcy) / s
     if zone == GROUND:
         cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
+    elif kind == OVER and drawing is not None:  # just over it, over its middle
+        cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif zone == SKY:
         cost += 1.5 * top / s - 0.4 * np.minimum(np.abs(cx - dcx) / s, 0.5)
     else:
@@ -514,9 +525,10 @@ def _best_position(
 def _drawing_constraint(kind: str, left, top, right, bottom, drawing: Box) -> np.ndarray:
     """Where a group's rectangle is ``kind`` of the drawing (arrays of corners -> bool).
 
-    Left/right/next to are judged against the drawing's middle, not its edges: a
-    ground line drawn across the canvas widens the box without leaving room beside it.
-    Above/below/on/in are judged against its edges.
+    ``drawing`` is the box of what stands on the ground (``ground_marks.things_box``).
+    Left/right/next to are judged against the drawing's middle, not its edges (a mark the
+    peeling keeps may still widen the box). Above/below/on/in are judged against its
+    edges, above, below and on over its columns.
     """
     middle = (drawing.x0 + drawing.x1) / 2.0
     reach = 0.3 * max(drawing.width, drawing.height)
@@ -536,6 +548,8 @@ def _drawing_constraint(kind: str, left, top, right, bottom, drawing: Box) -> np
         return right <= middle
     if kind == RIGHT_OF:
         return left >= middle
+    if kind == OVER:  # a bird above the (drawn) boat flies over the boat
+        return (bottom <= drawing.y0) & columns
     if kind == ABOVE:
         return bottom <= drawing.y0
     if kind == BELOW:

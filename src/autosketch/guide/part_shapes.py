@@ -17,7 +17,8 @@ plan never enter the guide.
   (beside its drawn legs; above, a head or a neck), else hanging from the drawing's
   bottom half B's height long (splayed from one point under a narrow figure); four under
   a body longer than tall, else two, unless the words say how many;
-- ``handle``: a loop on the side with more room (or the side named), from the side's
+- ``handle``: a loop on the side named, else the free side (``side_shapes.free_side``:
+  a teapot's spout takes the other), else the side with more room, from the side's
   outline at a sixth of B's height down to below its middle; placed below (an
   umbrella's), a hooked shaft from the middle of the underside, as long as B is tall;
 - ``crown``: a scalloped oval on top of the drawing, its lower edge at the drawing's
@@ -33,7 +34,8 @@ plan never enter the guide.
   from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
   three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
   B's middle band inside what the drawing encloses, clear of its ink (a door);
-  ``chimney``: an open box on the top outline three quarters across. A face's parts (a
+  ``chimney``: an open box on the top outline three quarters across; ``spout``: a tube
+  out of the lower half of the side no handle is on (``side_shapes.spout``). A face's parts (a
   mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
   ink encloses in B's top third (``Outline.head``), else B.
 
@@ -58,7 +60,8 @@ from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.shape_outline import Outline, arc, line, runs, spread
+from autosketch.guide.shape_outline import Outline, arc, line, quadratic, runs, spread
+from autosketch.guide.side_shapes import free_side, spout
 from autosketch.guide.words import word_map
 
 # An opening in the underside narrower than this many line widths is a gap between two
@@ -256,7 +259,7 @@ def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     sign = _side_sign(o, item)
     ya, yb = b.y0 + b.height / 6, b.y0 + b.height * 0.6
     xa = o.side_at(ya, sign)
-    xb = o.side_at(yb, sign, within=xa + sign * o.line_width)
+    xb = o.side_at(yb, sign)
     t = np.linspace(-np.pi / 2, np.pi / 2, max(int(np.ceil(np.pi * (yb - ya) / 2 / o.step)), 8) + 1)
     reach = (yb - ya) * 0.4
     loop_x = xa + (xb - xa) * (t + np.pi / 2) / np.pi + sign * reach * np.cos(t)
@@ -272,11 +275,15 @@ def _named_side(item: PlanItem) -> int | None:
 
 def _side_sign(o: Outline, item: PlanItem) -> int:
     """+1 (right) or -1 (left): the side the prompt names ("the left handle"), else the
+    free side (``side_shapes.free_side``: a handle goes opposite a drawn spout), else the
     right (as most handles are drawn) when the canvas has room there for a part a third of
     B's height wide, else the left."""
     named = _named_side(item)
     if named is not None:
         return named
+    free = free_side(o)
+    if free is not None:
+        return free
     return 1 if o.ink.shape[1] - o.box.x1 >= o.box.height / 3 else -1
 
 
@@ -443,11 +450,10 @@ def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     base_x = o.side_at(base_y, sign)
     room = (o.ink.shape[1] - base_x if sign > 0 else base_x) - o.line_width  # on the canvas
     reach, rise = max(min(b.width / 3, room), o.line_width), b.height / 3
-    t = np.linspace(0.0, 1.0, max(int(np.ceil(np.hypot(reach, rise) / o.step)), 8) + 1)[:, None]
-    # A quadratic curve out from the rear, then up: (1 - t)² base + 2 t (1 - t) out + t² tip.
-    base, out, tip = (np.array(p) for p in ((base_x, base_y), (base_x + sign * reach, base_y),
-                                            (base_x + sign * reach, base_y - rise)))  # fmt: skip
-    return [(1 - t) ** 2 * base + 2 * t * (1 - t) * out + t**2 * tip]
+    # A curve out from the rear, then up.
+    return [
+        quadratic((base_x, base_y), (base_x + sign * reach, base_y), (base_x + sign * reach, base_y - rise), o.step)
+    ]
 
 
 def _tail_sign(o: Outline, item: PlanItem) -> int:
@@ -547,6 +553,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "face": (_face, frozenset({IN})),
     "windows": (_windows, frozenset({IN})),
     "chimney": (_chimney, frozenset({ON})),
+    "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),

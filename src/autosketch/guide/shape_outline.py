@@ -86,13 +86,12 @@ class Outline:
         grow = self.line_width
         return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
 
-    def side_at(self, y: float, sign: int, within: float | None = None) -> float:
-        """The outermost ink column on the side ``sign`` (+1 right, -1 left) within a line
-        width of row ``y``, at most ``within`` out; B's side when none."""
+    def side_at(self, y: float, sign: int) -> float:
+        """The outermost ink column on the side ``sign`` (+1 right, -1 left) of B's middle
+        within a line width of row ``y``; B's side when none."""
         lo, hi = int(max(y - self.line_width, 0)), int(min(y + self.line_width + 1, self.ink.shape[0]))
         cols = np.flatnonzero(self.ink[lo:hi].any(axis=0))
-        if within is not None:
-            cols = cols[cols * sign <= within * sign]
+        cols = cols[(cols + 0.5 - (self.box.x0 + self.box.x1) / 2) * sign > 0]
         if not cols.size:
             return self.box.x1 if sign > 0 else self.box.x0
         return float(cols[-1] + 1) if sign > 0 else float(cols[0])
@@ -105,6 +104,14 @@ def arc(centre, radii, start: float, stop: float, step: float) -> np.ndarray:
     length = abs(stop - start) * max(rx, ry, 1e-6)
     t = np.linspace(start, stop, max(int(np.ceil(length / step)), 8) + 1)
     return np.stack([cx + rx * np.cos(t), cy + ry * np.sin(t)], axis=1)
+
+
+def quadratic(start, control, end, step: float) -> np.ndarray:
+    """(P, 2) points of the quadratic Bézier start-control-end, about ``step`` apart."""
+    start, control, end = (np.asarray(p, dtype=np.float64) for p in (start, control, end))
+    length = np.hypot(*(control - start)) + np.hypot(*(end - control))
+    t = np.linspace(0.0, 1.0, max(int(np.ceil(length / step)), 8) + 1)[:, None]
+    return (1 - t) ** 2 * start + 2 * t * (1 - t) * control + t**2 * end
 
 
 def line(*points) -> np.ndarray:

@@ -1,0 +1,83 @@
+"""A drawing's ground marks (a ground line, a horizon, waves) and the box of what stands on them.
+
+A line drawn level across the page is no thing: a tree goes *next to the house*, not
+next to the house and the ground it stands on, and a bird *above the boat* flies over the
+boat, not over the sea. The marks are peeled off the drawing's bottom: in every column the
+lowest run of ink, when it is thin; those runs are a mark when they span at least
+``GROUND_SPAN`` of the ink's width within a band of rows no taller than ``GROUND_FLATNESS``
+of that span, and reach past what stands on them (``LONE_SHARE`` of their columns hold no
+other ink: a long box's lower edge is no ground line). A wall standing on the line makes its column's lowest run tall, so the
+wall stays; what is left after peeling (as many marks as ``MAX_MARKS``: a sea's waves) is
+what stands on the ground.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.freespace import Box, ink_bbox
+
+# A mark spans at least this share of the drawing's width: a ground line runs under the
+# whole scene; a thing's own level edge (a table top, a hull) is part of the thing.
+GROUND_SPAN = 0.5
+# A line drawn level wobbles by less than this share of its length; a thing standing on it
+# is taller than that.
+GROUND_FLATNESS = 1 / 8
+# At least this share of a mark's columns hold no other ink: a ground line runs on past the
+# things standing on it.
+LONE_SHARE = 0.1
+# Marks peeled off at most: a ground line, or a sea drawn as a few waves.
+MAX_MARKS = 3
+
+
+def without_ground_marks(ink: np.ndarray) -> np.ndarray:
+    """(H, W) bool ``ink`` without its ground marks: the lowest marks peeled (up to
+    ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else; the whole
+    of ``ink`` when there are none, or when peeling would leave nothing (a drawing that is
+    only a line)."""
+    ink = np.asarray(ink, dtype=bool)
+    whole = ink_bbox(ink)
+    if whole is None:
+        return ink
+    kept, left = ink, ink
+    marked = np.zeros(ink.shape[1], dtype=bool)  # columns of the marks peeled so far
+    for _ in range(MAX_MARKS):
+        peeled = _peel(left, whole)
+        if peeled is None or not peeled.any():
+            break
+        marked |= (left & ~peeled).any(axis=0)
+        left = peeled
+        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE:
+            kept = left
+    return kept
+
+
+def things_box(ink: np.ndarray) -> Box | None:
+    """The box of the drawing's ink without its ground marks; None when there is no ink."""
+    return ink_bbox(without_ground_marks(ink))
+
+
+def _peel(ink: np.ndarray, whole: Box) -> np.ndarray | None:
+    """``ink`` without its lowest mark, None when its lowest ink is no mark."""
+    columns = np.flatnonzero(ink.any(axis=0))
+    if not columns.size:
+        return None
+    height = ink.shape[0]
+    lowest = height - 1 - np.argmax(ink[::-1, columns], axis=0)  # (C,) each column's lowest ink row
+    run_top = lowest.copy()
+    for k, (x, y) in enumerate(zip(columns, lowest, strict=True)):
+        above = np.flatnonzero(~ink[: y + 1, x][::-1])  # rows up from the lowest to the first gap
+        run_top[k] = y + 1 - (above[0] if above.size else y + 1)
+    span = GROUND_SPAN * whole.width
+    thin = (lowest - run_top + 1) <= GROUND_FLATNESS * span
+    if thin.sum() < span:
+        return None
+    band_bottom = float(np.median(lowest[thin]))
+    # The mark's runs: thin, their bottoms within the band round the median bottom.
+    on_mark = thin & (np.abs(lowest - band_bottom) <= GROUND_FLATNESS * span / 2)
+    if on_mark.sum() < span:
+        return None
+    out = ink.copy()
+    for x, top, bottom in zip(columns[on_mark], run_top[on_mark], lowest[on_mark], strict=True):
+        out[top : bottom + 1, x] = False
+    return out

@@ -1,0 +1,68 @@
+"""Parts that stick out of a drawing's side: which side is free, and a spout.
+
+A drawn thing with something already sticking out of one side (a teapot's handle, a
+jug's spout) leaves the other side for the next part. Its body is the largest space its
+ink encloses (``Outline.dial``; without one, its ink's mean column is the body's middle);
+a part sticking out of one side makes the drawing's box B reach further past the body's
+middle on that side than on the other.
+
+Every length is a share of B's height or width, or a line width.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.shape_outline import Outline, quadratic
+
+# B reaches at least this share of its width further past the body's middle on one side
+# than on the other before that side counts as taken: a handle or a spout sticks out a
+# tenth of the width or more; a hand's wobble moves neither side that far.
+SIDE_REACH = 0.1
+# A spout leaves the body between these shares of its height from its top (its upper and
+# lower edges: the lower half of the body, where the tea is), and its tip rises to the
+# body's top (lower, the pot would spill before it pours).
+SPOUT_TOP, SPOUT_BOTTOM = 0.5, 0.8
+# The tip reaches out this share of the spout's rise beyond the body's side: a spout leans
+# out at about 30 degrees from upright.
+SPOUT_LEAN = 0.6
+# The tip is open this many line widths across: narrower, the two edges merge into one line.
+SPOUT_OPENING_WIDTHS = 2.0
+
+
+def free_side(o: Outline) -> int | None:
+    """+1 (right) or -1 (left): the side nothing sticks out of when something sticks out
+    of the other (B reaches ``SIDE_REACH`` of its width further past the body's middle
+    there), else None."""
+    b, body = o.box, o.dial()
+    if body is not o:
+        middle = (body.box.x0 + body.box.x1) / 2
+    else:
+        columns = o.ink[:, int(b.x0) : int(np.ceil(b.x1))].sum(axis=0)
+        middle = b.x0 + 0.5 + float(np.average(np.arange(columns.size), weights=columns))
+    longer_right = (b.x1 - middle) - (middle - b.x0)
+    if abs(longer_right) < SIDE_REACH * b.width:
+        return None
+    return -1 if longer_right > 0 else 1
+
+
+def spout(o: Outline, sign: int) -> list[np.ndarray]:
+    """A teapot's spout on side ``sign`` (+1 right, -1 left): one stroke from the body's
+    side up and out to an open tip at the body's top and back down to the side, a tube
+    that narrows to its tip."""
+    b, body = o.box, o.dial().box  # the pot's body, below its lid: B when it encloses none
+    y_top, y_bottom = body.y0 + SPOUT_TOP * body.height, body.y0 + SPOUT_BOTTOM * body.height
+    x_top = o.side_at(y_top, sign)
+    x_bottom = o.side_at(y_bottom, sign)
+    # The body's top on this side: its highest ink a quarter of B in from the side.
+    y_tip = o.highest_at(x_top - sign * b.width / 4)
+    room = (o.ink.shape[1] - x_top if sign > 0 else x_top) - o.line_width  # on the canvas
+    reach = max(min(SPOUT_LEAN * (y_bottom - y_tip), room), o.line_width)
+    opening = SPOUT_OPENING_WIDTHS * o.line_width
+    tip_inner = np.array([x_top + sign * (reach - opening / 2), y_tip])
+    tip_outer = np.array([x_top + sign * (reach + opening / 2), y_tip + opening / 2])
+    upper = quadratic(np.array([x_top, y_top]), np.array([x_top + sign * reach * 0.6, y_top]), tip_inner, o.step)
+    lower = quadratic(
+        tip_outer, np.array([x_bottom + sign * reach * 0.8, y_bottom]), np.array([x_bottom, y_bottom]), o.step
+    )
+    return [np.concatenate([upper, lower])]

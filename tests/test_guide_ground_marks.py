@@ -1,0 +1,67 @@
+"""A drawing's ground marks are peeled off; what stands on them is the drawing new objects go beside."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.freespace import Box
+from autosketch.guide.ground_marks import things_box, without_ground_marks
+from autosketch.guide.layout import GROUND, OVER, SKY, LayoutItem, layout_objects
+from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
+
+
+def _figure_on_a_ground_line() -> np.ndarray:
+    """A stick figure (x 60-100, y 50-200) standing on a ground line across the canvas."""
+    mask = np.zeros((256, 256), bool)
+    mask[50:70, 70:90] = True  # head
+    mask[70:200, 79:82] = True  # body down to the line
+    for k in range(40):  # legs, splayed to x 60 and 100 at the line
+        mask[160 + k, 80 - k // 2 : 82 - k // 2] = mask[160 + k, 79 + k // 2 : 81 + k // 2] = True
+    mask[200:203, 10:246] = True  # the ground line, touching the feet
+    return mask
+
+
+def test_a_ground_line_is_peeled_and_the_figure_on_it_stays_whole():
+    mask = _figure_on_a_ground_line()
+    box = things_box(mask)
+    assert box is not None and 55 <= box.x0 <= 66 and 95 <= box.x1 <= 105  # the figure's columns
+    assert box.y0 == 50 and box.y1 >= 199  # its head to its feet
+    assert without_ground_marks(mask)[70:200, 79:82].all()  # its body untouched
+
+
+def test_waves_under_a_boat_are_peeled_and_a_long_box_is_no_ground_line():
+    mask = np.zeros((256, 256), bool)
+    x = np.arange(5, 251)
+    for base in (200, 215, 230):  # three waves across the canvas, 4 px up and down
+        rows = (base + 4 * np.sin(x / 8)).astype(int)
+        for dy in range(3):
+            mask[rows + dy, x] = True
+    mask[150:153, 80:180] = mask[120:152, 80:83] = mask[120:152, 177:180] = True  # a hull
+    mask[60:150, 128:131] = True  # the mast
+    box = things_box(mask)
+    assert box == Box(80.0, 60.0, 180.0, 153.0)
+    # A long box lying alone: its lower edge is its own, not a ground line.
+    bar = np.zeros((256, 256), bool)
+    bar[100:103, 20:236] = bar[130:133, 20:236] = bar[100:133, 20:23] = bar[100:133, 233:236] = True
+    assert things_box(bar) == Box(20.0, 100.0, 236.0, 133.0)
+    # A drawing that is only a line keeps it.
+    line = np.zeros((256, 256), bool)
+    line[200:203, 10:246] = True
+    assert things_box(line) == Box(10.0, 200.0, 246.0, 203.0)
+
+
+def test_a_dog_next_to_a_figure_on_a_ground_line_stands_beside_the_figure():
+    mask = _figure_on_a_ground_line()
+    items = [LayoutItem("dog", 1.1, 0.35, GROUND)]
+    (box,) = layout_objects(items, [(0, NEXT_TO, DRAWING)], mask, margin=5, gap=8, min_side=16).boxes
+    assert box.x0 >= 100 and box.x0 - 100 < 30  # right by the figure, not at the canvas's far side
+    assert abs(box.y1 - 200) <= 2  # standing on the line
+
+
+def test_over_a_named_drawing_is_close_over_its_columns_and_in_the_sky_is_high():
+    mask = _figure_on_a_ground_line()
+    bird = [LayoutItem("bird", 1.3, 0.1, SKY)]
+    (over,) = layout_objects(bird, [(0, OVER, DRAWING)], mask, margin=5, gap=8, min_side=16).boxes
+    assert 60 <= (over.x0 + over.x1) / 2 <= 100 and over.y1 <= 50 and over.y1 > 50 - 25
+    (sky,) = layout_objects(bird, [(0, ABOVE, DRAWING)], mask, margin=5, gap=8, min_side=16).boxes
+    assert sky.y0 < over.y0 and sky.y1 <= 50
