@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from autosketch.guide.clipart import estimate_line_width
+from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.part_shapes import (
     PART_SHAPES,
     SHAPE_SOURCE,
     SHAPES,
-    _drawn_wheels,
     count_of,
     draw_shapes,
     shape_of,
@@ -76,7 +76,7 @@ def test_a_drawn_wheel_is_found_on_a_large_canvas_at_its_size():
     ink[1100:1400, 500:516] = True
     box = ink_bbox(ink)
     assert box is not None
-    ((x, y, r), *_) = _drawn_wheels(Outline(ink, box, 16.0))
+    ((x, y, r), *_) = drawn_wheels(Outline(ink, box, 16.0))
     assert abs(x - 500) <= 16 and abs(y - 1400) <= 16 and abs(r - 240) <= 24
 
 
@@ -130,6 +130,31 @@ def test_a_handle_goes_opposite_a_drawn_spout():
     _, (plan, drawn) = _shapes(POT + [spout], "add a handle to the teapot")
     ((loop,),) = [p.strokes for p in drawn if p.shape == "handle"]
     assert loop[:, 0].max() <= 90 and loop[:, 0].min() < 62  # on the left, out of the pot
+
+
+def _blob(cx: float, cy: float, r: float) -> np.ndarray:
+    """A doodled wheel: a lumpy ring, not a true circle."""
+    t = np.linspace(0, 2 * np.pi, 40)
+    lumps = 1 + 0.12 * np.sin(3 * t)
+    return np.column_stack([cx + r * lumps * np.cos(t), cy + r * 1.1 * lumps * np.sin(t)])
+
+
+def test_a_frame_joins_two_doodled_wheels_and_handlebars_rise_over_the_front_one():
+    wheels = [_blob(50, 150, 35), _blob(200, 150, 35)]
+    _, (plan, drawn) = _shapes(wheels, "connect the two wheels with a frame and add handlebars")
+    shapes = {p.shape: p.strokes for p in drawn}
+    assert set(shapes) == {"frame", "handlebars"}
+    joints = np.concatenate(shapes["frame"])
+    assert np.isclose(joints[:, 0].min(), 50, atol=2) and np.isclose(joints[:, 0].max(), 200, atol=2)  # hub to hub
+    assert joints[:, 1].min() < 150 - 30  # the tubes reach up to about the wheels' tops
+    (bars,) = shapes["handlebars"]
+    assert bars[:, 0].min() > 125 and bars[:, 1].min() < joints[:, 1].min()  # over the front, above the frame
+
+
+def test_no_frame_without_a_pair_of_wheels():
+    box = [[60, 100], [200, 100], [200, 160], [60, 160], [60, 100]]
+    _, (plan, drawn) = _shapes([box], "add a frame")
+    assert not [p for p in drawn if p.shape == "frame"]
 
 
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])

@@ -35,7 +35,8 @@ plan never enter the guide.
   three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
   B's middle band inside what the drawing encloses, clear of its ink (a door);
   ``chimney``: an open box on the top outline three quarters across; ``spout``: a tube
-  out of the lower half of the side no handle is on (``side_shapes.spout``). A face's parts (a
+  out of the lower half of the side no handle is on (``side_shapes.spout``); ``frame``
+  and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``). A face's parts (a
   mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
   ink encloses in B's top third (``Outline.head``), else B.
 
@@ -53,20 +54,19 @@ import numpy as np
 from scipy.ndimage import binary_fill_holes
 
 from autosketch.guide.axis_shapes import fins, flame
+from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import numbers
+from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.shape_outline import Outline, arc, line, quadratic, runs, spread
+from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import free_side, spout
 from autosketch.guide.words import word_map
 
-# An opening in the underside narrower than this many line widths is a gap between two
-# strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
-OPENING_WIDTHS = 4.0
 # Windows are tried every line width, at most this many places across the drawing's box.
 PLACES_PER_SIDE = 128
 # A wheel clears its arch by this many line widths on each side (it turns in it).
@@ -74,21 +74,6 @@ ARCH_CLEARANCE_WIDTHS = 2.0
 # A leafy crown spans half again the larger side of the trunk and branches that hold it:
 # drawn trees carry a crown wider than the trunk is tall.
 CROWN_SPAN = 1.5
-# A circle of the drawing is a drawn wheel when at least this share of its rim, and of
-# each quarter of it, is ink: a hand-drawn ring closes roughly and wobbles off a true
-# circle over the rest; a wheel arch (the upper half of a ring) or a corner that a circle
-# touches on two sides is no wheel.
-RIM_SHARE = 0.5
-# The circles of the Hough transform looked at for a drawn wheel, most ink first; the
-# transform sees the ink at most HOUGH_SIDE pixels across (the default canvas) and tries
-# at most MAX_RADII radii.
-CIRCLES_SEEN = 20
-HOUGH_SIDE = 256
-MAX_RADII = 64
-# A drawn wheel's rim is looked for in this many directions round its Hough circle, out
-# to this many times its radius (a hand-drawn wheel is an oval a circle fits inside).
-RIM_BINS = 16
-RIM_REACH = 2.0
 # Shapes that hang from a body drawn for the plan, laid on the body's own outline.
 HUNG_FROM_BODY = frozenset({"legs", "tail"})
 # Shapes set round the drawing, not along one side (``room_for``).
@@ -119,7 +104,7 @@ class Shaped:
 
 def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
-    drawn = _drawn_wheels(o)
+    drawn = drawn_wheels(o)
     if drawn:  # the missing ones: as big as the drawn one, at the drawing's other end
         x, y, r = drawn[0]
         new = max(n - len(drawn), 1) if n > 1 else 1
@@ -153,74 +138,6 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     else:  # spread along B, each a quarter of its length as one of a pair
         wheels = [(x, min(b.width / (2 * max(n, 2)), b.height)) for x in spread(b.x0, b.x1, n)]
     return [arc((x, b.y1), (d / 2, d / 2), 0.0, 2 * np.pi, o.step) for x, d in wheels]
-
-
-def _drawn_wheels(o: Outline) -> list[tuple[float, float, float]]:
-    """The wheels drawn already: (x, y, radius) of each circle centred in B's lower half
-    whose rim, and each quarter of it (``_all_round``), is at least ``RIM_SHARE`` ink (a circular Hough transform of the ink's centre
-    lines, a pixel either side), the longest rim first (a small circle round a junction
-    of strokes is mostly ink too, but short)."""
-    from skimage.morphology import skeletonize
-    from skimage.transform import hough_circle, hough_circle_peaks
-
-    b = o.box
-    # On a large canvas the ink is looked at HOUGH_SIDE pixels across (block maxima): the
-    # transform's work and memory grow with pixels times radii.
-    scale = max(1, int(np.ceil(max(o.ink.shape) / HOUGH_SIDE)))
-    small = _block_any(o.ink, scale)
-    smallest = max(OPENING_WIDTHS * o.line_width / 2 / scale, 2.0)
-    largest = max(b.height / 2 / scale, smallest + 1)
-    step = max(o.line_width / 2 / scale, 1.0, (largest - smallest) / MAX_RADII)
-    radii = np.arange(smallest, largest, step)
-    lines = dilate(skeletonize(small), 1)
-    votes = hough_circle(lines, radii)
-    # The peaks of each radius on its own: a wheel and its hub share a centre, and the
-    # hub's small ring is as much ink as the wheel's, so peaks across radii would keep one.
-    found = [(float(v), x, y, float(r)) for k in range(len(radii))
-             for v, x, y, r in zip(*hough_circle_peaks(votes[k : k + 1], radii[k : k + 1],
-                                                       min_xdistance=int(smallest), min_ydistance=int(smallest),
-                                                       threshold=RIM_SHARE, total_num_peaks=CIRCLES_SEEN),
-                                   strict=True)]  # fmt: skip
-    circles = [(v * r, float(x) * scale, float(y) * scale, r * scale) for v, x, y, r in found
-               if y * scale > (b.y0 + b.y1) / 2
-               # The radii are tried a step apart: a rim is looked for half a step either side.
-               and max(_all_round(lines, x, y, r + d) for d in (-step / 2, 0.0, step / 2)) >= RIM_SHARE]  # fmt: skip
-    return [(x, y, _rim_radius(o.ink, x, y, r)) for _, x, y, r in sorted(circles, reverse=True)[:CIRCLES_SEEN]]
-
-
-def _block_any(mask: np.ndarray, scale: int) -> np.ndarray:
-    """(H, W) bool -> (ceil(H / scale), ceil(W / scale)): whether each block holds any True."""
-    if scale == 1:
-        return mask
-    height, width = mask.shape
-    padded = np.zeros((-(-height // scale) * scale, -(-width // scale) * scale), dtype=bool)
-    padded[:height, :width] = mask
-    blocks = padded.reshape(padded.shape[0] // scale, scale, padded.shape[1] // scale, scale)
-    return np.asarray(blocks.any(axis=(1, 3)), dtype=bool)
-
-
-def _all_round(lines: np.ndarray, x: float, y: float, r: float) -> float:
-    """The least share of ink over the four quarters of the circle (x, y, r): a wheel's rim
-    goes all round its hub; a wheel arch (its upper half) or a corner a circle touches on
-    two sides does not."""
-    t = np.linspace(0.0, 2 * np.pi, 4 * RIM_BINS, endpoint=False)
-    xs = np.clip((x + r * np.cos(t)).astype(int), 0, lines.shape[1] - 1)
-    ys = np.clip((y + r * np.sin(t)).astype(int), 0, lines.shape[0] - 1)
-    return float(lines[ys, xs].reshape(4, RIM_BINS).mean(axis=1).min())
-
-
-def _rim_radius(ink: np.ndarray, x: float, y: float, r: float) -> float:
-    """The radius of the ring drawn round (x, y): over ``RIM_BINS`` directions, the median
-    of the farthest ink within ``RIM_REACH`` r (a hand-drawn wheel is an oval round the
-    Hough circle; a spoke or a frame line out of it is one direction in many)."""
-    ys, xs = np.nonzero(ink)
-    dx, dy = xs + 0.5 - x, ys + 0.5 - y
-    dist = np.hypot(dx, dy)
-    near = dist <= RIM_REACH * r
-    bins = ((np.arctan2(dy[near], dx[near]) + np.pi) / (2 * np.pi) * RIM_BINS).astype(int) % RIM_BINS
-    far = np.zeros(RIM_BINS)
-    np.maximum.at(far, bins, dist[near])
-    return float(max(np.median(far), r / 2))
 
 
 def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -554,6 +471,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "windows": (_windows, frozenset({IN})),
     "chimney": (_chimney, frozenset({ON})),
     "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "frame": (lambda o, n, item: frame(o), frozenset({IN, ON, NEXT_TO})),
+    "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),

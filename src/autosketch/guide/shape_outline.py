@@ -11,6 +11,9 @@ from scipy.ndimage import binary_fill_holes, label
 
 from autosketch.guide.freespace import Box, ink_bbox
 
+# An opening in the underside narrower than this many line widths is a gap between two
+# strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
+OPENING_WIDTHS = 4.0
 # A shape's outline points lie this many line widths apart: the pen's own resolution.
 SAMPLE_WIDTHS = 1.0
 # The space a head encloses is at least this share of the drawing's box: an eye's ring or
