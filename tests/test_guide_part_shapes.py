@@ -157,6 +157,37 @@ def test_no_frame_without_a_pair_of_wheels():
     assert not [p for p in drawn if p.shape == "frame"]
 
 
+def _oval(cx: float, cy: float, rx: float, ry: float) -> np.ndarray:
+    t = np.linspace(0, 2 * np.pi, 60)
+    return np.column_stack([cx + rx * np.cos(t), cy + ry * np.sin(t)])
+
+
+def test_steam_rises_over_a_cup_a_string_hangs_from_a_balloon_and_a_trunk_stands_under_a_crown():
+    cup = [[80, 120], [90, 200], [150, 200], [160, 120], [80, 120]]
+    _, (_, (wisps,)) = _shapes([cup], "add steam rising from the cup")
+    assert wisps.shape == "steam" and len(wisps.strokes) == 3
+    assert all(w[:, 1].max() < 120 and 90 <= w[:, 0].mean() <= 150 for w in wisps.strokes)  # above its middle
+    _, (_, (string,)) = _shapes([_oval(128, 90, 45, 55)], "give the balloon a string")
+    ((hanging,),) = [string.strokes]
+    assert hanging[0, 1] >= 140 and hanging[-1, 1] > 200  # from its bottom, down
+    _, (_, (trunk,)) = _shapes([_oval(128, 90, 70, 50)], "add a trunk under the crown")
+    assert len(trunk.strokes) == 2 and all(t[:, 1].min() >= 135 and t[:, 1].max() > 220 for t in trunk.strokes)
+    _, (plan, drawn) = _shapes([_oval(128, 120, 70, 40)], "add a trunk to the elephant")
+    assert not drawn  # an elephant's trunk is no tree's
+
+
+def test_hair_stands_on_the_head_and_wings_rise_from_the_body_swept_away_from_the_head():
+    figure = [_oval(128, 80, 35, 40), [[128, 120], [128, 200]]]
+    _, (_, (hair,)) = _shapes(figure, "give the girl some hair")
+    assert len(hair.strokes) >= 3 and all(h[0, 1] <= 50 and h[-1, 1] < 40 for h in hair.strokes)  # up off its top
+    bird = [_oval(120, 150, 50, 30), _oval(185, 120, 18, 18)]
+    _, (_, (wings,)) = _shapes(bird, "add wings to the bird")
+    assert len(wings.strokes) == 2
+    for wing in wings.strokes:
+        assert wing[:, 1].max() <= 125 and wing[:, 0].min() < wing[0, 0] - 10  # on its back, swept left
+        assert 70 <= wing[0, 0] <= 170
+
+
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])
 def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
     body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
@@ -243,7 +274,9 @@ def test_a_part_waits_for_the_doodle_when_a_shapeless_part_goes_the_same_way():
                                            ("add the whiskers", "whiskers"), ("add a hat", "hat"),
                                            ("add three buttons", "buttons"), ("give it a face", "face"),
                                            ("add two windows", "windows"), ("add a chimney", "chimney"),
-                                           ("add a spout", "spout")])  # fmt: skip
+                                           ("add a spout", "spout"), ("add steam", "steam"),
+                                           ("give it some hair", "hair"),
+                                           ("add a string", "string"), ("add a trunk", "trunk")])  # fmt: skip
 def test_every_shape_draws_inside_its_box(prompt, shape):
     face = np.column_stack([128 + 60 * np.cos(np.linspace(0, 2 * np.pi, 80)),
                             140 + 70 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip

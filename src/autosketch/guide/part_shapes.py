@@ -36,7 +36,9 @@ plan never enter the guide.
   B's middle band inside what the drawing encloses, clear of its ink (a door);
   ``chimney``: an open box on the top outline three quarters across; ``spout``: a tube
   out of the lower half of the side no handle is on (``side_shapes.spout``); ``frame``
-  and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``). A face's parts (a
+  and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
+  ``steam``, ``hair``, ``wings``, a ``string`` and a ``trunk`` rise from the top or hang
+  from the bottom (``rising_shapes``). A face's parts (a
   mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
   ink encloses in B's top third (``Outline.head``), else B.
 
@@ -63,6 +65,7 @@ from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
+from autosketch.guide.rising_shapes import hair, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import free_side, spout
 from autosketch.guide.words import word_map
@@ -472,6 +475,11 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "chimney": (_chimney, frozenset({ON})),
     "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "frame": (lambda o, n, item: frame(o), frozenset({IN, ON, NEXT_TO})),
+    "steam": (steam, frozenset({ON, NEXT_TO})),
+    "hair": (hair, frozenset({ON})),
+    "wings": (wings, frozenset({NEXT_TO, ON})),
+    "string": (string, frozenset({BELOW, NEXT_TO})),
+    "trunk": (trunk, frozenset({BELOW})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),

@@ -1,0 +1,121 @@
+"""Shapes that rise from a drawing's top or hang from its bottom: steam, hair, wings, a
+string, a trunk.
+
+On the drawing's box B (w x h) and its line width; every length is a share of B or of
+its head (``Outline.head``, for hair), or a number of line widths.
+
+- ``steam``: ``STEAM_WISPS`` wavy lines (or as many as counted) rising from just above
+  the top of the middle half of B, ``STEAM_RISE`` h tall, each swaying a line width and a
+  half either way twice on the way up (steam from a cup, a bowl, a pot);
+- ``hair``: short strokes standing out of the head's top outline, one every
+  ``HAIR_SPACING_WIDTHS`` line widths over its middle ``HAIR_SPAN``, each ``HAIR_LENGTH``
+  of the head's height long;
+- ``wings``: leaves rising from the top of the body's middle (the largest space the ink
+  encloses), swept back (to the free side, ``side_shapes.free_side``: away from the
+  head), each ``WING_LENGTH`` of the body's longer side long; an aircraft's
+  (``aircraft`` in data/words.toml) is one wing swept down and back across its middle;
+- ``string``: a gentle wave hanging from the drawing's lowest point (a balloon's knot, a
+  kite's tail), ``STRING_LENGTH`` h long;
+- ``trunk``: two lines down from the bottom of the middle of a crown to the ground, a
+  ``TRUNK_WIDTH`` of B's width apart.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.plan import PlanItem
+from autosketch.guide.prompt import singular
+from autosketch.guide.shape_outline import Outline, quadratic, spread
+from autosketch.guide.side_shapes import free_side
+from autosketch.guide.words import word_set
+
+# Steam: three wisps unless counted, rising half the drawing's height, swaying this many
+# line widths either way (a wisp straighter than that reads as a stick).
+STEAM_WISPS = 3
+STEAM_RISE = 0.5
+STEAM_SWAY_WIDTHS = 1.5
+# Hair: a stroke every this many line widths (closer, they merge into a blot) over this
+# share of the head's top, each this share of the head's height long.
+HAIR_SPACING_WIDTHS = 3.0
+HAIR_SPAN = 0.7
+HAIR_LENGTH = 0.25
+# A wing is this share of the body's longer side long and half that wide.
+WING_LENGTH = 0.5
+# A string hangs this share of the drawing's height (a balloon's is longer than the
+# balloon), swaying a line width and a half either way.
+STRING_LENGTH = 1.2
+# A trunk is this share of the crown's width across and stands down to the ground (the
+# canvas's lower edge less a line width), at most this many crown heights long.
+TRUNK_WIDTH = 0.18
+TRUNK_MAX = 1.0
+AIRCRAFT = word_set("aircraft")
+
+
+def steam(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    count = n if item.count is not None else STEAM_WISPS
+    rise = STEAM_RISE * b.height
+    sway = STEAM_SWAY_WIDTHS * o.line_width
+    wisps = []
+    for x in spread(b.x0 + b.width / 4, b.x1 - b.width / 4, count):
+        bottom = o.highest_at(x) - 2 * o.line_width
+        t = np.linspace(0.0, 1.0, max(int(np.ceil(rise / o.step)), 8) + 1)
+        wisps.append(np.column_stack([x + sway * np.sin(4 * np.pi * t), bottom - rise * t]))
+    return wisps
+
+
+def hair(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    head = o.head()
+    b = head.box
+    middle, span = (b.x0 + b.x1) / 2, HAIR_SPAN * b.width
+    length = HAIR_LENGTH * b.height
+    count = max(int(span // (HAIR_SPACING_WIDTHS * o.line_width)), 3)
+    strokes = []
+    for x in spread(middle - span / 2, middle + span / 2, count):
+        top = o.highest_at(x)
+        lean = (x - middle) / (span / 2) * length / 2  # out from the crown of the head
+        strokes.append(np.array([[x, top], [x + lean, top - length]]))
+    return strokes
+
+
+def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    body = o.dial()  # the largest space the ink encloses: a bird's body, not its head
+    b = body.box
+    length = WING_LENGTH * max(b.width, b.height)
+    middle = (b.x0 + b.x1) / 2
+    back = float(free_side(o) or -1)  # away from the head (what sticks out of the body)
+    owner = (item.belongs_to or "").split()
+    if owner and (owner[-1] in AIRCRAFT or singular(owner[-1]) in AIRCRAFT):
+        # One wing swept down and back across the fuselage, from its top to below it.
+        top, low = b.y0, b.y1 + length / 3
+        return [np.array([(middle - back * length / 4, top), (middle + back * length / 4, low),
+                          (middle + back * length / 2, low), (middle, top)])]  # fmt: skip
+    leaves = []
+    count = max(n, 1)
+    for k in range(count):
+        x = middle + (k - (count - 1) / 2) * length / 3
+        root = np.array([x, body.highest_at(x)])
+        tip = root + [back * length / 2, -length * 0.8]  # up and swept back
+        upper = quadratic(root, root + [back * length / 8, -length * 0.7], tip, o.step)
+        lower = quadratic(tip, root + [back * length * 0.6, -length * 0.1], root, o.step)
+        leaves.append(np.concatenate([upper, lower]))
+    return leaves
+
+
+def string(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    xs, low = o.lowest()
+    k = int(np.argmax(low))
+    x, y = xs[k], low[k]
+    drop = STRING_LENGTH * o.box.height
+    room = o.ink.shape[0] - o.line_width - y
+    drop = max(min(drop, room), o.line_width)
+    t = np.linspace(0.0, 1.0, max(int(np.ceil(drop / o.step)), 8) + 1)
+    return [np.column_stack([x + 1.5 * o.line_width * np.sin(2 * np.pi * t), y + drop * t])]
+
+
+def trunk(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    middle, half = (b.x0 + b.x1) / 2, TRUNK_WIDTH * b.width / 2
+    ground = min(o.ink.shape[0] - o.line_width, b.y1 + TRUNK_MAX * b.height)
+    return [np.array([[x, o.lowest_at(x)], [x, ground]]) for x in (middle - half, middle + half)]
