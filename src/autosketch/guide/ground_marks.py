@@ -32,22 +32,26 @@ MAX_MARKS = 3
 
 def without_ground_marks(ink: np.ndarray) -> np.ndarray:
     """(H, W) bool ``ink`` without its ground marks: the lowest marks peeled (up to
-    ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else; the whole
-    of ``ink`` when there are none, or when peeling would leave nothing (a drawing that is
-    only a line)."""
+    ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else and below
+    which nothing is left (things stand on a ground line; a horse's belly line has its
+    legs below it); the whole of ``ink`` when there are none, or when peeling would leave
+    nothing (a drawing that is only a line)."""
     ink = np.asarray(ink, dtype=bool)
     whole = ink_bbox(ink)
     if whole is None:
         return ink
     kept, left = ink, ink
     marked = np.zeros(ink.shape[1], dtype=bool)  # columns of the marks peeled so far
+    highest_mark = float(ink.shape[0])  # the highest of their rows
     for _ in range(MAX_MARKS):
         peeled = _peel(left, whole)
-        if peeled is None or not peeled.any():
+        if peeled is None or not peeled[0].any():
             break
-        marked |= (left & ~peeled).any(axis=0)
-        left = peeled
-        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE:
+        marked |= (left & ~peeled[0]).any(axis=0)
+        left, highest_mark = peeled[0], min(highest_mark, peeled[1])
+        lowest_left = float(np.flatnonzero(left.any(axis=1))[-1])
+        tolerance = GROUND_FLATNESS * GROUND_SPAN * whole.width  # the band a mark lies in
+        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE and highest_mark >= lowest_left - tolerance:
             kept = left
     return kept
 
@@ -57,8 +61,8 @@ def things_box(ink: np.ndarray) -> Box | None:
     return ink_bbox(without_ground_marks(ink))
 
 
-def _peel(ink: np.ndarray, whole: Box) -> np.ndarray | None:
-    """``ink`` without its lowest mark, None when its lowest ink is no mark."""
+def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
+    """``ink`` without its lowest mark and the mark's row, None when its lowest ink is no mark."""
     columns = np.flatnonzero(ink.any(axis=0))
     if not columns.size:
         return None
@@ -80,4 +84,4 @@ def _peel(ink: np.ndarray, whole: Box) -> np.ndarray | None:
     out = ink.copy()
     for x, top, bottom in zip(columns[on_mark], run_top[on_mark], lowest[on_mark], strict=True):
         out[top : bottom + 1, x] = False
-    return out
+    return out, band_bottom

@@ -35,7 +35,8 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   the drawing, and are set down onto the line at the end (``_stand``: the clearance
   from the ink would leave them floating ``margin`` above it); sky objects (sun, moon, clouds, birds, aircraft) go high and away from the
   drawing's centre line, except that one ``OVER`` the drawing keeps close over its
-  middle; others stay near the drawing. Places crowding other objects
+  middle and one *on* it rests on its peak (the column of its highest ink: a star on a
+  tree); others stay near the drawing. Places crowding other objects
   cost more; a small seeded jitter breaks ties, so a seed fixes the layout.
 """
 
@@ -47,7 +48,7 @@ import numpy as np
 
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral
-from autosketch.guide.ground_marks import things_box
+from autosketch.guide.ground_marks import without_ground_marks
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
 GROUND, SKY, FREE = "ground", "sky", "free"
@@ -135,7 +136,10 @@ def layout_objects(
     h, w = ink.shape
     s = min(h, w)
     whole = ink_bbox(ink)
-    drawing = things_box(ink)  # what the objects go beside: not the ground line under it
+    things = without_ground_marks(ink)  # what the objects go beside: not the ground line under it
+    drawing = ink_bbox(things)
+    # The column of the drawing's peak, where a thing set on top of it rests (a star on a tree).
+    peak_x = None if drawing is None else float(np.flatnonzero(things[int(drawing.y0)]).mean()) + 0.5
     ref = reference_height(drawing, h, w)
     # No object is larger than half the space it may go in: the canvas, or the region.
     space = ink_bbox(allowed) if allowed is not None else None
@@ -178,6 +182,7 @@ def layout_objects(
             blocked,
             boxes,
             drawing,
+            peak_x,
             drawing_relations,
             ground_y,
             gap,
@@ -403,6 +408,7 @@ def _place_group(
     blocked: np.ndarray,
     boxes: list[Box | None],
     drawing: Box | None,
+    peak_x: float | None,
     drawing_relations: dict[int, str],
     ground_y: float,
     gap: float,
@@ -440,7 +446,7 @@ def _place_group(
         scaled = {i: b.scaled(scale) for i, b in local.items()}
         gw = max(b.x1 for b in scaled.values())
         gh = max(b.y1 for b in scaled.values())
-        found = _best_position(scaled, gw, gh, table, h, w, drawing, kind, zone, ground_y, others, s, rng)
+        found = _best_position(scaled, gw, gh, table, h, w, drawing, peak_x, kind, zone, ground_y, others, s, rng)
         if found is not None:
             cost, x, y, honoured = found
             cost += SHRINK_COST * (1.0 - scale) + (0.0 if honoured else _UNHONOURED_COST)
@@ -466,6 +472,7 @@ def _best_position(
     h: int,
     w: int,
     drawing: Box | None,
+    peak_x: float | None,
     kind: str | None,
     zone: str,
     ground_y: float,
@@ -508,6 +515,8 @@ def _best_position(
         cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
     elif kind == OVER and drawing is not None:  # just over it, over its middle
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
+    elif kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
+        cost += 0.8 * distance + 0.4 * np.abs(cx - peak_x) / s
     elif zone == SKY:
         cost += 1.5 * top / s - 0.4 * np.minimum(np.abs(cx - dcx) / s, 0.5)
     else:

@@ -62,6 +62,7 @@ from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
+from autosketch.guide.ground_marks import without_ground_marks
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
@@ -538,7 +539,8 @@ def room_for(o: Outline, shape: str = "") -> int:
 
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
     """The plan's parts that have a shape (``shape_of``), drawn on the outline of ``ink``
-    ((H, W) bool: the drawing with any sibling already drawn for it) and cut to each
+    ((H, W) bool: the drawing with any sibling already drawn for it) without its ground
+    marks (``ground_marks``) and cut to each
     item's box. A body goes first, and the parts of its whole are planned again on the
     drawing with it (``plan.replanned``: legs under the body, not the head). A part on the
     outline waits for the fitted doodle when the plan adds a part without a shape that
@@ -547,7 +549,9 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     Returns:
         the plan with those items' ``source`` saying so, and the parts drawn.
     """
-    ink = np.asarray(ink, dtype=bool)
+    # The parts go on the drawn thing, not on the ground line it stands on (a car's wheels
+    # on its underside, not round the line).
+    ink = without_ground_marks(np.asarray(ink, dtype=bool))
     box = ink_bbox(ink)
     if box is None:
         return plan, []
