@@ -188,6 +188,22 @@ def test_hair_stands_on_the_head_and_wings_rise_from_the_body_swept_away_from_th
         assert 70 <= wing[0, 0] <= 170
 
 
+def test_a_fence_stands_on_the_ground_line_beside_the_house_and_a_shell_sits_on_the_snails_back():
+    house = [[60, 120], [60, 200], [140, 200], [140, 120], [100, 80], [60, 120]]
+    ground = [[10, 200], [246, 200]]
+    _, (plan, (fence,)) = _shapes([house, ground], "draw a fence next to the house")
+    assert fence.shape == "fence" and len(fence.strokes) >= 4  # pickets and rails
+    points = np.concatenate(fence.strokes)
+    assert points[:, 0].min() > 140 and points[:, 1].max() == pytest.approx(199, abs=3)  # right of it, on the line
+    assert 200 - points[:, 1].min() < 60  # lower than the house
+    foot = [[40, 200], [200, 200], [200, 186], [60, 192], [40, 200]]  # a low body, flat underneath
+    head = [[200, 186], [210, 170], [215, 150]]  # the head rises at the right end
+    _, (plan, (shell,)) = _shapes([foot, head], "give the snail a shell")
+    ((spiral,),) = [shell.strokes]
+    assert spiral[:, 1].max() <= 202 and spiral[:, 1].min() < 160  # sitting on its back
+    assert spiral[:, 0].mean() < 130  # behind the middle, away from the head
+
+
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])
 def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
     body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]

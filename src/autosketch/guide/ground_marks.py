@@ -8,12 +8,14 @@ lowest run of ink, when it is thin; those runs are a mark when they span at leas
 of that span, and reach past what stands on them (``LONE_SHARE`` of their columns hold no
 other ink: a long box's lower edge is no ground line). A wall standing on the line makes its column's lowest run tall, so the
 wall stays; what is left after peeling (as many marks as ``MAX_MARKS``: a sea's waves) is
-what stands on the ground.
+what stands on the ground. A mark in one piece of ink with a mark peeled below it is the
+outline of a thing, not a second wave, and stops the peeling.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from scipy.ndimage import label
 
 from autosketch.guide.freespace import Box, ink_bbox
 
@@ -24,36 +26,59 @@ GROUND_SPAN = 0.5
 # is taller than that.
 GROUND_FLATNESS = 1 / 8
 # At least this share of a mark's columns hold no other ink: a ground line runs on past the
-# things standing on it.
-LONE_SHARE = 0.1
+# things standing on it, on one side or both; a flat underside (a snail's foot) ends where
+# its body does.
+LONE_SHARE = 0.2
+# More than this share of what is left lies above the marks (the things stand on them; a
+# path may run down in front): a horse's belly line, its legs below it, is no ground.
+STANDING_SHARE = 0.5
 # Marks peeled off at most: a ground line, or a sea drawn as a few waves.
 MAX_MARKS = 3
 
 
 def without_ground_marks(ink: np.ndarray) -> np.ndarray:
     """(H, W) bool ``ink`` without its ground marks: the lowest marks peeled (up to
-    ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else and below
-    which nothing is left (things stand on a ground line; a horse's belly line has its
-    legs below it); the whole of ``ink`` when there are none, or when peeling would leave
-    nothing (a drawing that is only a line)."""
-    ink = np.asarray(ink, dtype=bool)
+    ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else and above
+    which lies more than ``STANDING_SHARE`` of what is left; the whole of ``ink`` when
+    there are none, or when peeling would leave nothing (a drawing that is only a line)."""
+    return _peel_marks(np.asarray(ink, dtype=bool))[0]
+
+
+def ground_row(ink: np.ndarray) -> float | None:
+    """The row the drawing's things stand on: the top of its lowest ground mark (the
+    median over its columns), None when it has none."""
+    return _peel_marks(np.asarray(ink, dtype=bool))[1]
+
+
+def _peel_marks(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
+    """``without_ground_marks`` and ``ground_row`` of ``ink``."""
     whole = ink_bbox(ink)
     if whole is None:
-        return ink
-    kept, left = ink, ink
+        return ink, None
+    kept, left, ground, lowest_top = ink, ink, None, None
     marked = np.zeros(ink.shape[1], dtype=bool)  # columns of the marks peeled so far
     highest_mark = float(ink.shape[0])  # the highest of their rows
+    pieces, _ = label(ink, structure=np.ones((3, 3), dtype=bool))  # the ink's connected pieces
+    peeled_pieces: set[int] = set()  # the pieces the marks peeled so far lie in
     for _ in range(MAX_MARKS):
         peeled = _peel(left, whole)
         if peeled is None or not peeled[0].any():
             break
-        marked |= (left & ~peeled[0]).any(axis=0)
+        removed = left & ~peeled[0]
+        own = set(np.unique(pieces[removed]).tolist())
+        if own & peeled_pieces:
+            break  # one piece with a mark below it: a thing's outline (a body's), not a second wave
+        peeled_pieces |= own
+        if lowest_top is None:  # the lowest mark's top row, column by column
+            columns = np.flatnonzero(removed.any(axis=0))
+            lowest_top = float(np.median(np.argmax(removed[:, columns], axis=0)))
+        marked |= removed.any(axis=0)
         left, highest_mark = peeled[0], min(highest_mark, peeled[1])
-        lowest_left = float(np.flatnonzero(left.any(axis=1))[-1])
-        tolerance = GROUND_FLATNESS * GROUND_SPAN * whole.width  # the band a mark lies in
-        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE and highest_mark >= lowest_left - tolerance:
-            kept = left
-    return kept
+        rows = np.flatnonzero(left.any(axis=1))
+        above = (highest_mark - rows[0]) / max(rows[-1] + 1 - rows[0], 1)  # the share of what is left above them
+        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE and above > STANDING_SHARE:
+            kept, ground = left, lowest_top
+    return kept, ground
 
 
 def things_box(ink: np.ndarray) -> Box | None:

@@ -37,8 +37,9 @@ plan never enter the guide.
   ``chimney``: an open box on the top outline three quarters across; ``spout``: a tube
   out of the lower half of the side no handle is on (``side_shapes.spout``); ``frame``
   and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
-  ``steam``, ``hair``, ``wings``, a ``string`` and a ``trunk`` rise from the top or hang
-  from the bottom (``rising_shapes``). A face's parts (a
+  ``steam``, ``hair``, ``wings``, a ``shell``, a ``string`` and a ``trunk`` rise from the
+  top or hang from the bottom (``rising_shapes``); a ``fence`` (a mark) stands on the
+  ground beside the drawing, on the side with more room (``side_shapes.fence``). A face's parts (a
   mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
   ink encloses in B's top third (``Outline.head``), else B.
 
@@ -62,13 +63,13 @@ from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
-from autosketch.guide.ground_marks import without_ground_marks
+from autosketch.guide.ground_marks import ground_row, without_ground_marks
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.rising_shapes import hair, steam, string, trunk, wings
+from autosketch.guide.rising_shapes import hair, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
-from autosketch.guide.side_shapes import free_side, spout
+from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
 
 # Windows are tried every line width, at most this many places across the drawing's box.
@@ -206,6 +207,14 @@ def _side_sign(o: Outline, item: PlanItem) -> int:
     if free is not None:
         return free
     return 1 if o.ink.shape[1] - o.box.x1 >= o.box.height / 3 else -1
+
+
+def _roomy_side(o: Outline, item: PlanItem) -> int:
+    """+1 (right) or -1 (left): the side the prompt names, else the side with more canvas."""
+    named = _named_side(item)
+    if named is not None:
+        return named
+    return 1 if o.ink.shape[1] - o.box.x1 >= o.box.x0 else -1
 
 
 def _crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -476,6 +485,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "chimney": (_chimney, frozenset({ON})),
     "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "frame": (lambda o, n, item: frame(o), frozenset({IN, ON, NEXT_TO})),
+    "fence": (lambda o, n, item: fence(o, _roomy_side(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "shell": (lambda o, n, item: shell(o, _tail_sign(o, item)), frozenset({ON, NEXT_TO})),
     "steam": (steam, frozenset({ON, NEXT_TO})),
     "hair": (hair, frozenset({ON})),
     "wings": (wings, frozenset({NEXT_TO, ON})),
@@ -497,6 +508,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
+# The marks drawn as a shape (data/words.toml: a fence beside the drawing).
+MARK_SHAPES = word_map("mark_shapes", tuple(SHAPES))
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
 SHAPE_SOURCE = "a drawn shape"
 
@@ -506,6 +519,8 @@ def shape_of(item: PlanItem) -> str | None:
     place does not suit it; a mark on the ground (a ground line) is a ``ground`` line."""
     if item.kind == MARK and item.place == GROUND and item.box is not None:
         return "ground"
+    if item.kind == MARK and item.box is not None and singular(item.what.split()[-1]) in MARK_SHAPES:
+        return MARK_SHAPES[singular(item.what.split()[-1])]
     if item.kind != PART or item.box is None or not item.what:
         return None
     head = item.what.split()[-1]
@@ -551,6 +566,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     """
     # The parts go on the drawn thing, not on the ground line it stands on (a car's wheels
     # on its underside, not round the line).
+    ground = ground_row(np.asarray(ink, dtype=bool))
     ink = without_ground_marks(np.asarray(ink, dtype=bool))
     box = ink_bbox(ink)
     if box is None:
@@ -561,7 +577,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     # A shape on the outline waits while a part without one would change that outline (legs
     # and a tail for a body still to draw); parts inside it (a mouth, a door) never wait.
     reshaped = any(i.kind == PART and shape_of(i) is None and i.place != IN for i in pending)
-    outline = Outline(ink, box, float(line_width))
+    outline = Outline(ink, box, float(line_width), ground)
     items = []
     for item in plan.items:
         shape = shape_of(item) if item in pending else None

@@ -14,6 +14,9 @@ its head (``Outline.head``, for hair), or a number of line widths.
   encloses), swept back (to the free side, ``side_shapes.free_side``: away from the
   head), each ``WING_LENGTH`` of the body's longer side long; an aircraft's
   (``aircraft`` in data/words.toml) is one wing swept down and back across its middle;
+- ``shell``: a spiral sitting on the body's back, ``SHELL_SPAN`` of B's width across,
+  its middle a tenth of B's width toward the rear (a snail's head and stalks go ahead of
+  it);
 - ``string``: a gentle wave hanging from the drawing's lowest point (a balloon's knot, a
   kite's tail), ``STRING_LENGTH`` h long;
 - ``trunk``: two lines down from the bottom of the middle of a crown to the ground, a
@@ -42,6 +45,9 @@ HAIR_SPAN = 0.7
 HAIR_LENGTH = 0.25
 # A wing is this share of the body's longer side long and half that wide.
 WING_LENGTH = 0.5
+# A shell is this share of the body's length across and winds in this many turns.
+SHELL_SPAN = 0.45
+SHELL_TURNS = 2.0
 # A string hangs this share of the drawing's height (a balloon's is longer than the
 # balloon), swaying a line width and a half either way.
 STRING_LENGTH = 1.2
@@ -101,6 +107,19 @@ def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         lower = quadratic(tip, root + [back * length * 0.6, -length * 0.1], root, o.step)
         leaves.append(np.concatenate([upper, lower]))
     return leaves
+
+
+def shell(o: Outline, rear: int) -> list[np.ndarray]:
+    """A spiral shell on the body's back, its middle toward the ``rear`` side (+1 right)."""
+    b = o.box
+    r = SHELL_SPAN * b.width / 2
+    x = (b.x0 + b.x1) / 2 + rear * b.width / 10
+    base = o.highest_at(x)
+    cx, cy = x, base - r
+    t = np.linspace(0.0, 2 * np.pi * SHELL_TURNS, max(int(np.ceil(2 * np.pi * SHELL_TURNS * r / o.step)), 16) + 1)
+    radius = r * (1.0 - 0.85 * t / t[-1])  # from the rim in to a small eye
+    angle = np.pi / 2 + rear * t  # from the base, winding up the rear side first
+    return [np.column_stack([cx + radius * np.cos(angle), cy + radius * np.sin(angle)])]
 
 
 def string(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:

@@ -29,11 +29,14 @@ class Outline:
         ink: (H, W) bool.
         box: B, the ink's box (pixel edges).
         line_width: pixels.
+        ground: the row the drawing stands on when it has a ground line (``ground_marks``
+            peeled it off ``ink``), else None.
     """
 
     ink: np.ndarray
     box: Box
     line_width: float
+    ground: float | None = None
 
     @property
     def step(self) -> float:

@@ -1,4 +1,5 @@
-"""Parts that stick out of a drawing's side: which side is free, and a spout.
+"""Parts that stick out of a drawing's side: which side is free, a spout, and a fence
+standing on the ground beside the drawing.
 
 A drawn thing with something already sticking out of one side (a teapot's handle, a
 jug's spout) leaves the other side for the next part. Its body is the largest space its
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from autosketch.guide.shape_outline import Outline, quadratic
+from autosketch.guide.shape_outline import Outline, line, quadratic
 
 # B reaches at least this share of its width further past the body's middle on one side
 # than on the other before that side counts as taken: a handle or a spout sticks out a
@@ -66,3 +67,31 @@ def spout(o: Outline, sign: int) -> list[np.ndarray]:
         tip_outer, np.array([x_bottom + sign * reach * 0.8, y_bottom]), np.array([x_bottom, y_bottom]), o.step
     )
     return [np.concatenate([upper, lower])]
+
+
+# A garden fence stands this share of the drawing's height (a metre or so against a
+# house's three), its pickets half their height apart, its two rails at these shares of
+# its height; it runs from two line widths off the drawing's side to the canvas's edge,
+# at most as far as the drawing is wide.
+FENCE_HEIGHT = 0.3
+FENCE_SPACING = 0.5
+FENCE_RAILS = (0.3, 0.75)
+
+
+def fence(o: Outline, sign: int) -> list[np.ndarray]:
+    """A picket fence on the ground (the drawing's ground line, else its lowest row) on
+    side ``sign`` of it: pickets with pointed tops and two rails across them."""
+    b = o.box
+    ground = o.ground if o.ground is not None else b.y1
+    height = FENCE_HEIGHT * (ground - b.y0)
+    start = (b.x1 if sign > 0 else b.x0) + sign * 2 * o.line_width
+    edge = o.ink.shape[1] - o.line_width if sign > 0 else o.line_width
+    end = start + sign * min(abs(edge - start), b.width)
+    spacing = max(FENCE_SPACING * height, 2 * o.line_width)
+    count = max(int(abs(end - start) // spacing) + 1, 2)
+    xs = np.linspace(start, end, count)
+    half, top = spacing / 6, ground - height  # a picket a third of the spacing wide
+    pickets = [line((x - half, ground), (x - half, top + half), (x, top), (x + half, top + half), (x + half, ground))
+               for x in xs]  # fmt: skip
+    rails = [line((xs[0], ground - share * height), (xs[-1], ground - share * height)) for share in FENCE_RAILS]
+    return pickets + rails
