@@ -5,7 +5,8 @@ On the drawing's box B (w x h) and its line width; every length is a share of B 
 its head (``Outline.head``, for hair), or a number of line widths.
 
 - ``steam``: ``STEAM_WISPS`` wavy lines (or as many as counted) rising from just above
-  the top of the middle half of B, ``STEAM_RISE`` h tall, each swaying a line width and a
+  the middle three fifths of the drawing's top (the columns with ink in B's top quarter:
+  a cup's rim), ``STEAM_RISE`` h tall, each swaying a line width and a
   half either way twice on the way up (steam from a cup, a bowl, a pot);
 - ``hair``: short strokes standing out of the head's top outline, one every
   ``HAIR_SPACING_WIDTHS`` line widths over its middle ``HAIR_SPAN``, each ``HAIR_LENGTH``
@@ -63,8 +64,12 @@ def steam(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     count = n if item.count is not None else STEAM_WISPS
     rise = STEAM_RISE * b.height
     sway = STEAM_SWAY_WIDTHS * o.line_width
+    # The opening steam leaves by: the columns with ink in B's top quarter (a cup's rim,
+    # not its saucer or the spoon beside it), their middle three fifths.
+    top = np.flatnonzero(o.ink[int(b.y0) : int(np.ceil(b.y0 + b.height / 4)), int(b.x0) : int(np.ceil(b.x1))].any(0))
+    a, z = (b.x0 + top[0], b.x0 + top[-1] + 1) if top.size else (b.x0, b.x1)
     wisps = []
-    for x in spread(b.x0 + b.width / 4, b.x1 - b.width / 4, count):
+    for x in spread(a + (z - a) / 5, z - (z - a) / 5, count):
         bottom = o.highest_at(x) - 2 * o.line_width
         t = np.linspace(0.0, 1.0, max(int(np.ceil(rise / o.step)), 8) + 1)
         wisps.append(np.column_stack([x + sway * np.sin(4 * np.pi * t), bottom - rise * t]))
