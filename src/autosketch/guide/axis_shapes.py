@@ -9,7 +9,9 @@ of L or of the body's width there.
 
 - ``fins``: swept-back triangles on both sides of the body's last ``FIN_ROOT`` of L, each
   reaching out half the body's width beyond it; a plane's one fin ("a tail fin",
-  ``aircraft`` in data/words.toml) stands on the upper side, any other's (a fish's) is a
+  ``aircraft`` in data/words.toml) stands on the upper side, as tall as the fuselage is
+  thick (the median over its columns of the ink's height: its wings stick out of a few
+  columns only), any other's (a fish's) is a
   triangle out of the tail along the axis;
 - ``flame``: a leaf, ``FLAME_LENGTH`` of L long, out of the tail along the axis, as wide
   as the body's end.
@@ -94,6 +96,15 @@ def axis_of(o: Outline, item: PlanItem, named: int | None) -> Axis:
     return axis if _thickness(axis, band) <= _thickness(flipped, band) else flipped
 
 
+def _thickness_down(o: Outline) -> float:
+    """The median over B's columns with ink of the ink's height there (top to bottom)."""
+    columns = o.ink[:, int(o.box.x0) : int(np.ceil(o.box.x1))]
+    has = columns.any(axis=0)
+    top = np.argmax(columns, axis=0)
+    bottom = columns.shape[0] - np.argmax(columns[::-1], axis=0)
+    return float(np.median((bottom - top)[has])) if has.any() else o.line_width
+
+
 def _thickness(a: Axis, band: float) -> float:
     """The body's width a sixth of its length in from the tail end."""
     return a.half_width(1 / 6, 1, band) + a.half_width(1 / 6, -1, band)
@@ -117,6 +128,8 @@ def fins(o: Outline, n: int, item: PlanItem, named: int | None) -> list[np.ndarr
         back_reach = a.half_width(0.0, s, band)
         back = back + a.side * s * back_reach
         body = max(a.half_width(FIN_ROOT / 2, s, band), back_reach, o.line_width)
+        if n == 1:  # a plane's tail fin: as tall as its fuselage (not its wings) is thick
+            body = max(_thickness_down(o) / 2, o.line_width)
         tip = a.station(-FIN_SWEEP) + a.side * s * (body * (1 + 2 * FIN_REACH))
         strokes.append(np.stack([front, tip, back]))
     return strokes
