@@ -204,6 +204,14 @@ def test_a_fence_stands_on_the_ground_line_beside_the_house_and_a_shell_sits_on_
     assert spiral[:, 0].mean() < 130  # behind the middle, away from the head
 
 
+def test_an_eye_moves_off_a_line_drawn_where_it_would_go():
+    face = _oval(128, 128, 70, 80)
+    ribs = [[[100, 60], [100, 200]], [[156, 60], [156, 200]]]  # a pumpkin's ribs through the eye spots
+    _, (_, (eyes,)) = _shapes([face, *ribs], "give it two eyes")
+    for eye in eyes.strokes:
+        assert np.min(np.abs(eye[:, 0][:, None] - np.array([100.0, 156.0])[None, :])) > 2  # touching neither rib
+
+
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])
 def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
     body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]

@@ -72,6 +72,8 @@ from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, q
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
 
+# An eye moves at most this share of B's width and height to stand clear of the ink.
+EYE_SHIFT = 0.1
 # Windows are tried every line width, at most this many places across the drawing's box.
 PLACES_PER_SIDE = 128
 # A wheel clears its arch by this many line widths on each side (it turns in it).
@@ -258,7 +260,25 @@ def _eyes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.4
     r = max(b.width / 20, o.line_width)
     spots = [cx - b.width / 5, cx + b.width / 5] if n != 1 else [_one_side(o, item, b.width / 5)]
-    return [arc((x, y), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
+    return [arc(_clear_spot(o, x, y, r), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
+
+
+def _clear_spot(o: Outline, x: float, y: float, r: float) -> tuple[float, float]:
+    """(x, y), or the nearest point to it within ``EYE_SHIFT`` of B's width and height
+    where a dot of radius ``r`` drawn a line wide touches no ink (an eye drawn on a
+    pumpkin's rib would merge into it); (x, y) when there is none."""
+    room = ~dilate(o.ink, int(np.ceil(r + o.line_width / 2)))
+    b, step = o.box, max(o.line_width, 1.0)
+    dx, dy = np.meshgrid(np.arange(-EYE_SHIFT * b.width, EYE_SHIFT * b.width + step, step),
+                         np.arange(-EYE_SHIFT * b.height, EYE_SHIFT * b.height + step, step))  # fmt: skip
+    cols, rows = (x + dx).astype(int), (y + dy).astype(int)
+    inside = (rows >= 0) & (rows < room.shape[0]) & (cols >= 0) & (cols < room.shape[1])
+    clear = np.zeros_like(inside)
+    clear[inside] = room[rows[inside], cols[inside]]
+    if not clear.any():
+        return x, y
+    k = int(np.argmin(np.where(clear, np.hypot(dx, dy), np.inf)))
+    return x + float(dx.flat[k]), y + float(dy.flat[k])
 
 
 def _one_side(o: Outline, item: PlanItem, offset: float) -> float:
