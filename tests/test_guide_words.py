@@ -66,6 +66,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "given_articles",
             "whole_part_places",
             "part_shapes",
+            "mark_shapes",
             "nose_up",
             "upright_bodies",
             "aircraft",
