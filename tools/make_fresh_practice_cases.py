@@ -27,7 +27,6 @@ partial strokes followed by the held-out strokes.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -37,7 +36,6 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from make_style_practice_cases import (  # noqa: E402
-    LICENSE,
     _arclen,
     _drift,
     _normals,
@@ -49,8 +47,8 @@ from make_style_practice_cases import (  # noqa: E402
     line,
     ring,
     smooth,
-    svg,
     twice,
+    write_set,
 )
 
 HANDS = {
@@ -146,15 +144,6 @@ def render(stroke, hand: str, rng) -> list[np.ndarray]:
     if hand == "crayon":
         return _crayon(p, twice_, rng)
     return _fineliner(p, rng)
-
-
-def polyline(points: np.ndarray, hand: str) -> str:
-    """A drawn polyline in this set's hands (the same SVG attributes as the style set writes)."""
-    h = HANDS[hand]
-    xy = " ".join(f"{x:.2f},{y:.2f}" for x, y in points)
-    opacity = f' stroke-opacity="{h["opacity"]}"' if h["opacity"] is not None else ""
-    return (f'<polyline fill="none" stroke="{h["color"]}" stroke-width="{h["width"]}"{opacity} '
-            f'stroke-linecap="round" stroke-linejoin="round" points="{xy}"/>')  # fmt: skip
 
 
 # ---------------------------------------------------------------- a couple more intents
@@ -359,38 +348,9 @@ CASES = {
 
 def main() -> None:
     out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_fresh"
-    for name, (hand, kind, prompt, seed, drawing) in CASES.items():
-        partial, heldout = drawing()
-        rng = np.random.default_rng(seed)  # the same hand-shake on every run
-        kept = [polyline(p, hand) for s in partial for p in render(s, hand, rng)]
-        held = [polyline(p, hand) for s in heldout for p in render(s, hand, rng)]
-        folder = out / name
-        folder.mkdir(parents=True, exist_ok=True)
-        (folder / "partial.svg").write_text(svg(kept))
-        (folder / "heldout.svg").write_text(svg(held))
-        (folder / "full.svg").write_text(svg(kept + held))
-        what = ("the part the prompt asks for" if kind == "part"
-                else "the whole new object the prompt asks for, drawn where the author would put it")  # fmt: skip
-        meta = {
-            "id": name,
-            "source": "authored for the held-out fresh practice set (tools/make_fresh_practice_cases.py)",
-            "prompt": prompt,
-            "viewBox": [0, 0, 256, 256],
-            "stroke_width": HANDS[hand]["width"],
-            "n_kept": len(kept),
-            "n_heldout": len(held),
-            "hand": hand,
-            "kind": kind,
-            "license": LICENSE,
-            "note": (
-                f"Authored for the fresh held-out practice set, in the {HAND_WORDS[hand]} hand. The held-out "
-                f"strokes are {what}, drawn in the same hand before any guide was run on it. The author "
-                "did not read the project's guide or shape-drawing code (src/), so the drawing is an "
-                "independent idea of how a person draws this."
-            ),  # fmt: skip
-        }
-        (folder / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
-        print(f"{folder}: [{hand}] {prompt} ({len(kept)} kept, {len(held)} held out)")
+    write_set(
+        out, CASES, HANDS, HAND_WORDS, render, "make_fresh_practice_cases.py", ("held-out fresh", "fresh held-out")
+    )
 
 
 if __name__ == "__main__":

@@ -366,8 +366,9 @@ HAND_WORDS = {
 }  # fmt: skip
 
 
-def polyline(points: np.ndarray, hand: str) -> str:
-    h = HANDS[hand]
+def polyline(points: np.ndarray, hand: str, hands: dict | None = None) -> str:
+    """One drawn stroke as an SVG polyline in ``hand`` (of ``hands``, this script's by default)."""
+    h = (hands or HANDS)[hand]
     xy = " ".join(f"{x:.2f},{y:.2f}" for x, y in points)
     opacity = f' stroke-opacity="{h["opacity"]}"' if h["opacity"] is not None else ""
     return (f'<polyline fill="none" stroke="{h["color"]}" stroke-width="{h["width"]}"{opacity} '
@@ -378,13 +379,15 @@ def svg(lines: list[str]) -> str:
     return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 256 256">{"".join(lines)}</svg>\n'
 
 
-def main() -> None:
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_styles"
-    for name, (hand, kind, prompt, seed, drawing) in CASES.items():
+def write_set(out: Path, cases: dict, hands: dict, hand_words: dict, draw, script: str, names: tuple[str, str]) -> None:
+    """Write each case of ``cases`` (name: (hand, kind, prompt, seed, drawing)) as a bench case
+    folder under ``out``, its strokes put on paper by ``draw(stroke, hand, rng)`` in ``hands``;
+    ``script`` and the set's ``names`` (in its source and in its note) go into each meta.json."""
+    for name, (hand, kind, prompt, seed, drawing) in cases.items():
         partial, heldout = drawing()
         rng = np.random.default_rng(seed)  # the same hand-shake on every run
-        kept = [polyline(p, hand) for s in partial for p in render(s, hand, rng)]
-        held = [polyline(p, hand) for s in heldout for p in render(s, hand, rng)]
+        kept = [polyline(p, hand, hands) for s in partial for p in draw(s, hand, rng)]
+        held = [polyline(p, hand, hands) for s in heldout for p in draw(s, hand, rng)]
         folder = out / name
         folder.mkdir(parents=True, exist_ok=True)
         (folder / "partial.svg").write_text(svg(kept))
@@ -394,24 +397,29 @@ def main() -> None:
                 else "the whole new object the prompt asks for, drawn where the author would put it")  # fmt: skip
         meta = {
             "id": name,
-            "source": "authored for the held-out style practice set (tools/make_style_practice_cases.py)",
+            "source": f"authored for the {names[0]} practice set (tools/{script})",
             "prompt": prompt,
             "viewBox": [0, 0, 256, 256],
-            "stroke_width": HANDS[hand]["width"],
+            "stroke_width": hands[hand]["width"],
             "n_kept": len(kept),
             "n_heldout": len(held),
             "hand": hand,
             "kind": kind,
             "license": LICENSE,
             "note": (
-                f"Authored for the held-out practice set, in the {HAND_WORDS[hand]} hand. The held-out "
-                f"strokes are {what}, drawn in the same hand before any guide was run on it. The author "
-                "did not read the project's guide or shape-drawing code (src/), so the drawing is an "
+                f"Authored for the {names[1]} practice set, in the {hand_words[hand]} hand. "
+                f"The held-out strokes are {what}, drawn in the same hand before any guide was run on it. "
+                "The author did not read the project's guide or shape-drawing code (src/), so the drawing is an "
                 "independent idea of how a person draws this."
             ),  # fmt: skip
         }
         (folder / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
         print(f"{folder}: [{hand}] {prompt} ({len(kept)} kept, {len(held)} held out)")
+
+
+def main() -> None:
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_styles"
+    write_set(out, CASES, HANDS, HAND_WORDS, render, "make_style_practice_cases.py", ("held-out style", "held-out"))
 
 
 if __name__ == "__main__":
