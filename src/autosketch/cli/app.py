@@ -21,6 +21,8 @@ from autosketch.errors import AutosketchError, one_line
 from autosketch.pipeline.options import BACKEND_OPTION, flags
 
 EXIT_USER_ERROR = 2
+# Exit code after Ctrl-C (a shell's code for SIGINT).
+EXIT_INTERRUPTED = 130
 
 app = typer.Typer(
     name="autosketch",

@@ -7,13 +7,11 @@ from pathlib import Path
 import typer
 
 from autosketch.cli import executors
-from autosketch.cli.app import app, reports_errors, stdout, stop_bar
+from autosketch.cli.app import EXIT_INTERRUPTED, app, reports_errors, stdout, stop_bar
 from autosketch.errors import one_line
 
 # Exit code when the batch ran but some rows failed (each has its line in results.jsonl).
 EXIT_ROWS_FAILED = 1
-# Exit code after Ctrl-C (a shell's code for SIGINT, as cli.app.run uses).
-EXIT_INTERRUPTED = 130
 
 
 @app.command("batch")

@@ -60,8 +60,29 @@ def serve(
     if host not in LOCAL_HOSTS:
         typer.echo(f"warning: serving on {host}: anyone who can reach it can use this server (no login)", err=True)
     typer.echo(f"autosketch serve: http://{host}:{port}/ (API docs at /docs)")
+    server = _uvicorn_server()(uvicorn.Config(application, log_level="warning"))
     with listening:
-        uvicorn.Server(uvicorn.Config(application, log_level="warning")).run(sockets=[listening])
+        server.run(sockets=[listening])
+    if server.stopped_by is not None:
+        # Stopped by a signal: end with a shell's code for it, 128 + its number (130 for
+        # Ctrl-C, as cli.app.run's EXIT_INTERRUPTED). Uvicorn's own re-raise of the signal
+        # after shutting down goes to asyncio's handler, which lets it pass when the
+        # server's task has already finished: the exit code was 0 or 130 by timing.
+        raise typer.Exit(128 + server.stopped_by)
+
+
+def _uvicorn_server() -> type:
+    """uvicorn's Server, remembering the signal that stopped it (imported with the web extra)."""
+    import uvicorn
+
+    class Server(uvicorn.Server):
+        stopped_by: int | None = None
+
+        def handle_exit(self, sig: int, frame: Any) -> None:
+            self.stopped_by = sig
+            super().handle_exit(sig, frame)
+
+    return Server
 
 
 def listen(host: str, port: int) -> socket.socket:
