@@ -3,13 +3,14 @@
 A line drawn level across the page is no thing: a tree goes *next to the house*, not
 next to the house and the ground it stands on, and a bird *above the boat* flies over the
 boat, not over the sea. The marks are peeled off the drawing's bottom: in every column the
-lowest run of ink, when it is thin; those runs are a mark when they span at least
+lowest run of ink, when it is thin. Those runs are a mark when they span at least
 ``GROUND_SPAN`` of the ink's width within a band of rows no taller than ``GROUND_FLATNESS``
-of that span, and reach past what stands on them (``LONE_SHARE`` of their columns hold no
-other ink: a long box's lower edge is no ground line). A wall standing on the line makes its column's lowest run tall, so the
-wall stays; what is left after peeling (as many marks as ``MAX_MARKS``: a sea's waves) is
-what stands on the ground. A mark in one piece of ink with a mark peeled below it is the
-outline of a thing, not a second wave, and stops the peeling.
+of that span; the peel is kept when ``LONE_SHARE`` of the marks' columns hold no other ink
+(a ground line runs on past what stands on it; a long box's lower edge does not) and more
+than ``STANDING_SHARE`` of what is left lies above them. A wall standing on the line makes
+its column's lowest run tall, so the wall stays. Up to ``MAX_MARKS`` marks are peeled (a
+sea's waves); a mark in one piece of ink with a mark peeled below it is the outline of a
+thing, not a second wave, and stops the peeling.
 """
 
 from __future__ import annotations
