@@ -20,7 +20,7 @@ from autosketch.guide import embedding
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import NAME_SIZES, ClipartGuide, estimate_line_width, object_size
 from autosketch.guide.freespace import Box, enclosed, free_space
-from autosketch.guide.layout import GROUND, SKY, LayoutItem, layout_objects
+from autosketch.guide.layout import DRAWN_SKY, GROUND, SKY, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
@@ -441,3 +441,5 @@ def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     assert over == [(0, "over", DRAWING)]
     _, sky, _ = guide.find_objects("add a bird in the sky")
     assert sky == [(0, ABOVE, DRAWING)]
+    _, by_sun, _ = guide.find_objects("add a cloud next to the sun")
+    assert by_sun == [(0, NEXT_TO, DRAWN_SKY)]  # the drawn sun, not the whole scene

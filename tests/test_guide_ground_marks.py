@@ -6,7 +6,7 @@ import numpy as np
 
 from autosketch.guide.freespace import Box
 from autosketch.guide.ground_marks import things_box, without_ground_marks
-from autosketch.guide.layout import GROUND, OVER, SKY, LayoutItem, layout_objects
+from autosketch.guide.layout import DRAWN_SKY, GROUND, OVER, SKY, LayoutItem, layout_objects, sky_thing
 from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
 
 
@@ -65,3 +65,24 @@ def test_over_a_named_drawing_is_close_over_its_columns_and_in_the_sky_is_high()
     assert 60 <= (over.x0 + over.x1) / 2 <= 100 and over.y1 <= 50 and over.y1 > 50 - 25
     (sky,) = layout_objects(bird, [(0, ABOVE, DRAWING)], mask, margin=5, gap=8, min_side=16).boxes
     assert sky.y0 < over.y0 and sky.y1 <= 50
+
+
+def _sun_over_hills() -> np.ndarray:
+    """A sun (x 20-80, y 20-80) over a hill and a flower standing on a ground line."""
+    mask = _figure_on_a_ground_line()
+    mask[:200] = False  # keep only the ground line
+    yy, xx = np.mgrid[:256, :256]
+    mask |= np.abs(np.hypot(xx - 50, yy - 50) - 30) < 1.5  # the sun's disc
+    mask |= np.abs(np.hypot(xx - 128, yy - 260) - 110) < 1.5  # a hill rising from the ground
+    mask[170:200, 200:202] = True  # a flower's stem
+    return mask
+
+
+def test_a_cloud_next_to_the_drawn_sun_goes_beside_the_sun_not_the_scene():
+    mask = _sun_over_hills()
+    sun = sky_thing(without_ground_marks(mask), 5)
+    assert sun is not None and sun.x1 <= 82 and sun.y1 <= 82
+    cloud = [LayoutItem("cloud", 1.6, 0.3, SKY)]
+    (box,) = layout_objects(cloud, [(0, NEXT_TO, DRAWN_SKY)], mask, margin=5, gap=8, min_side=16).boxes
+    assert box.x0 >= 80 and box.x0 - 80 < 30  # right beside the sun
+    assert box.y0 < 80 and box.y1 > 20  # at its height

@@ -22,7 +22,17 @@ from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.config import ClipartGuideConfig
 from autosketch.guide.embedding import MiniLMEmbedder, TextEmbedder, default_cache_dir, minilm_available
 from autosketch.guide.freespace import Box
-from autosketch.guide.layout import FREE, GROUND, HELD_BY, OVER, SKY, UNDERSIDE, LayoutItem, layout_objects
+from autosketch.guide.layout import (
+    DRAWN_SKY,
+    FREE,
+    GROUND,
+    HELD_BY,
+    OVER,
+    SKY,
+    UNDERSIDE,
+    LayoutItem,
+    layout_objects,
+)
 from autosketch.guide.matching import IconMatch, IconMatcher
 from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconLibrary, LineArt, openmoji_available
 from autosketch.guide.plan import Dropped, Plan
@@ -229,8 +239,12 @@ class ClipartGuide:
                 relations.extend(r for s in subjects for r in _between(s, [targets(a) for a in rel.anchors]))
                 continue
             anchors = targets(rel.anchor)[:1]
+            named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names
             # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.
-            kind = OVER if rel.kind == ABOVE and rel.anchor != DRAWING and anchors == [DRAWING] else rel.kind
+            kind = OVER if rel.kind == ABOVE and named else rel.kind
+            # Beside a drawn thing of the sky ("next to the sun"): the sky's drawn thing, not the scene.
+            if named and _zone(phrases[rel.anchor]) == SKY:
+                anchors = [DRAWN_SKY]
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
@@ -385,6 +399,12 @@ def _whole(index: int, phrases: tuple[Phrase, ...], drawn: set[int], first_objec
     if whole is None:
         return None
     return DRAWING if whole == DRAWING or whole in drawn else whole
+
+
+def _zone(phrase: Phrase) -> str | None:
+    """The zone of the thing a phrase names by its head word (``icon_sizes``), None when unknown."""
+    size = NAME_SIZES.get(phrase.head) or NAME_SIZES.get(singular(phrase.head))
+    return None if size is None else size[1]
 
 
 def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:

@@ -35,8 +35,10 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   the drawing, and are set down onto the line at the end (``_stand``: the clearance
   from the ink would leave them floating ``margin`` above it); sky objects (sun, moon, clouds, birds, aircraft) go high and away from the
   drawing's centre line, except that one ``OVER`` the drawing keeps close over its
-  middle and one *on* it rests on its peak (the column of its highest ink: a star on a
-  tree); others stay near the drawing. Places crowding other objects
+  middle, one *on* it rests on its peak (the column of its highest ink: a star on a
+  tree), and one *next to* it (or left or right of it) keeps close beside it at its
+  height, in the sky too; others stay near the drawing. A relation to a drawn thing of the sky that the
+  prompt names ("a cloud next to the sun") is to ``sky_thing``, not the whole scene. Places crowding other objects
   cost more; a small seeded jitter breaks ties, so a seed fixes the layout.
 """
 
@@ -45,9 +47,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.ndimage import label
 
 from autosketch.errors import InputError
-from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral
+from autosketch.guide.freespace import Box, box_sums, dilate, fill_box, free_space, ink_bbox, integral
 from autosketch.guide.ground_marks import without_ground_marks
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
@@ -57,6 +60,9 @@ GROUND, SKY, FREE = "ground", "sky", "free"
 # X OVER the drawing: above what the prompt names as drawn, close over its columns ("a
 # bird above the boat"; "in the sky" is plain ABOVE: anywhere high).
 HELD_BY, UNDERSIDE, OVER = "held_by", "underside", "over"
+# An anchor besides the prompt's: the drawn thing in the drawing's sky ("a cloud next to the
+# drawn sun" in a scene with hills), ``sky_thing``; the whole drawing when there is none.
+DRAWN_SKY = -2
 _AROUND = "around"  # the anchor of IN, placed for its subject
 _INVERSE = {
     LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, ABOVE: BELOW, BELOW: ABOVE, NEXT_TO: NEXT_TO, ON: BELOW,
@@ -148,16 +154,18 @@ def layout_objects(
     unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
     sizes = [_item_size(item, unit, room) for item in items]
     notes: list[str] = []
-    item_relations = [
-        (a, k, b) for a, k, b in relations if b != DRAWING and 0 <= a < len(items) and 0 <= b < len(items)
-    ]
+    item_relations = [(a, k, b) for a, k, b in relations if 0 <= a < len(items) and 0 <= b < len(items)]
     drawing_relations: dict[int, str] = {}
+    sky = sky_thing(things, margin)
+    anchors: dict[int, Box] = {}  # the drawn thing a subject is placed against, when not the drawing
     for a, k, b in relations:
-        if b == DRAWING and 0 <= a < len(items):
+        if b in (DRAWING, DRAWN_SKY) and 0 <= a < len(items):
             if drawing is None:
                 notes.append(f"'{items[a].label}' {k.replace('_', ' ')} the drawing: there is no drawing; ignored")
             else:
                 drawing_relations.setdefault(a, k)
+                if b == DRAWN_SKY and sky is not None:
+                    anchors.setdefault(a, sky)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
     if allowed is not None:
@@ -175,14 +183,15 @@ def layout_objects(
         members = queue.pop(0)
         local, dropped = _arrange(members, sizes, item_relations, items, gap)
         notes.extend(dropped)
+        anchor = next((anchors[i] for i in members if i in anchors), None)
         placed = _place_group(
             members,
             local,
             items,
             blocked,
             boxes,
-            drawing,
-            peak_x,
+            drawing if anchor is None else anchor,
+            peak_x if anchor is None else anchor.center[0],
             drawing_relations,
             ground_y,
             gap,
@@ -209,6 +218,22 @@ def layout_objects(
     if drawing is not None:
         _stand(boxes, items, ink, ground_y, margin)
     return Layout([b for b in boxes if b is not None], notes)
+
+
+def sky_thing(things: np.ndarray, margin: float) -> Box | None:
+    """The box of the drawn thing in the drawing's sky: of the pieces of ``things`` ((H, W)
+    bool, the ink without its ground marks; pieces joined within ``margin``: a sun's rays
+    with its disc), the largest that lies wholly in the upper half of their box, when
+    there are other pieces too; None otherwise."""
+    pieces, count = label(dilate(things, max(int(round(margin)), 1)))
+    whole = ink_bbox(things)
+    if count < 2 or whole is None:
+        return None
+    middle = (whole.y0 + whole.y1) / 2
+    high = [
+        box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None and box.y1 <= middle
+    ]
+    return max(high, key=lambda b: b.width * b.height, default=None)
 
 
 def _stand(boxes: list[Box | None], items: list[LayoutItem], ink: np.ndarray, ground_y: float, margin: float) -> None:
@@ -517,6 +542,8 @@ def _best_position(
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
         cost += 0.8 * distance + 0.4 * np.abs(cx - peak_x) / s
+    elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height
+        cost += 0.8 * distance + 0.4 * np.abs(cy - dcy) / s
     elif zone == SKY:
         cost += 1.5 * top / s - 0.4 * np.minimum(np.abs(cx - dcx) / s, 0.5)
     else:
