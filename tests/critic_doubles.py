@@ -21,8 +21,10 @@ import json
 import threading
 from collections import deque
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from typing import Any, Self
+
+from local_server import LocalServer
 
 
 @dataclass
@@ -57,39 +59,23 @@ class ScriptedServer:
         self.received: list[Received] = []
         self._lock = threading.Lock()
         self._stopping = threading.Event()
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), self._handler_class())
-        self._httpd.daemon_threads = True
-        self._httpd.block_on_close = False
-        self._thread = threading.Thread(target=self._httpd.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
-        self._watchdog = threading.Timer(lifetime_s, self.stop)
-        self._watchdog.daemon = True
-        self._stopped = False
+        self._server = LocalServer(self._handler_class(), lifetime_s, on_stop=self._stopping.set)
 
     # ------------------------------------------------------------------ lifecycle
 
     def __enter__(self) -> Self:
-        self._thread.start()
-        self._watchdog.start()
+        self._server.start()
         return self
 
     def __exit__(self, *exc_info: object) -> None:
         self.stop()
 
     def stop(self) -> None:
-        with self._lock:
-            if self._stopped:
-                return
-            self._stopped = True
-        self._stopping.set()
-        self._watchdog.cancel()
-        self._httpd.shutdown()
-        self._httpd.server_close()
-        self._thread.join(timeout=5)
+        self._server.stop()
 
     @property
     def url(self) -> str:
-        host, port = self._httpd.server_address[:2]
-        return f"http://{host}:{port}"
+        return self._server.url
 
     # ------------------------------------------------------------------ scripting
 

@@ -21,7 +21,7 @@ import threading
 import time
 import urllib.parse
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from pathlib import Path
 from typing import Any, Self
 
@@ -36,6 +36,7 @@ from autosketch.data.download import fetch_categories
 from autosketch.data.ndjson import parse_drawing
 from autosketch.data.quickdraw import BASE_URL, cached_categories, category_name, category_url, load_category
 from autosketch.errors import BackendUnavailableError, InputError
+from local_server import LocalServer
 
 PREFIX = "/quickdraw_dataset/full/simplified/"
 # What an endless body sends at most (the client under test stops far earlier).
@@ -90,26 +91,16 @@ class Bucket:
 
     def __enter__(self) -> Self:
         self._lock = threading.Lock()
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
-        self._httpd.daemon_threads = True
-        self._httpd.block_on_close = False
-        self._thread = threading.Thread(target=self._httpd.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
-        self._thread.start()
-        self._watchdog = threading.Timer(self.lifetime_s, self._httpd.shutdown)
-        self._watchdog.daemon = True
-        self._watchdog.start()
+        self._server = LocalServer(self._handler(), self.lifetime_s)
+        self._server.start()
         return self
 
     def __exit__(self, *exc_info: object) -> None:
-        self._watchdog.cancel()
-        self._httpd.shutdown()
-        self._httpd.server_close()
-        self._thread.join(timeout=5)
+        self._server.stop()
 
     @property
     def base_url(self) -> str:
-        host, port = self._httpd.server_address[:2]
-        return f"http://{host}:{port}{PREFIX.rstrip('/')}"
+        return self._server.url + PREFIX.rstrip("/")
 
     def ranges(self, category: str) -> list[str | None]:
         path = PREFIX + urllib.parse.quote(category) + ".ndjson"

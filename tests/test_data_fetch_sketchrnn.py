@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import json
 import socket
-import threading
 import time
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from pathlib import Path
 from typing import Any, Self
 
@@ -31,6 +30,7 @@ from autosketch.data.sketchrnn import (
     tiny_decoder_json,
 )
 from autosketch.errors import BackendUnavailableError, InputError
+from local_server import LocalServer
 
 PREFIX = "/quickdraw-models/sketchRNN/large_models/"
 runner = CliRunner()
@@ -62,25 +62,16 @@ class Bucket:
                 self.end_headers()
                 self.wfile.write(body)
 
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self._httpd.daemon_threads = True
-        self._thread = threading.Thread(target=self._httpd.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
-        self._thread.start()
-        self._watchdog = threading.Timer(self.lifetime_s, self._httpd.shutdown)
-        self._watchdog.daemon = True
-        self._watchdog.start()
+        self._server = LocalServer(Handler, self.lifetime_s)
+        self._server.start()
         return self
 
     def __exit__(self, *exc_info: object) -> None:
-        self._watchdog.cancel()
-        self._httpd.shutdown()
-        self._httpd.server_close()
-        self._thread.join(timeout=5)
+        self._server.stop()
 
     @property
     def base_url(self) -> str:
-        host, port = self._httpd.server_address[:2]
-        return f"http://{host}:{port}{PREFIX.rstrip('/')}"
+        return self._server.url + PREFIX.rstrip("/")
 
 
 def decoder_bytes(name: str) -> bytes:
