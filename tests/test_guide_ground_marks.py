@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from autosketch.guide.freespace import Box
-from autosketch.guide.ground_marks import things_box, without_ground_marks
+from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.ground_marks import without_ground_marks
 from autosketch.guide.layout import DRAWN_SKY, GROUND, OVER, SKY, LayoutItem, layout_objects, sky_thing
 from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
+
+
+def _things_box(mask: np.ndarray) -> Box | None:
+    return ink_bbox(without_ground_marks(mask))
 
 
 def _figure_on_a_ground_line() -> np.ndarray:
@@ -23,7 +27,7 @@ def _figure_on_a_ground_line() -> np.ndarray:
 
 def test_a_ground_line_is_peeled_and_the_figure_on_it_stays_whole():
     mask = _figure_on_a_ground_line()
-    box = things_box(mask)
+    box = _things_box(mask)
     assert box is not None and 55 <= box.x0 <= 66 and 95 <= box.x1 <= 105  # the figure's columns
     assert box.y0 == 50 and box.y1 >= 199  # its head to its feet
     assert without_ground_marks(mask)[70:200, 79:82].all()  # its body untouched
@@ -38,16 +42,16 @@ def test_waves_under_a_boat_are_peeled_and_a_long_box_is_no_ground_line():
             mask[rows + dy, x] = True
     mask[150:153, 80:180] = mask[120:152, 80:83] = mask[120:152, 177:180] = True  # a hull
     mask[60:150, 128:131] = True  # the mast
-    box = things_box(mask)
+    box = _things_box(mask)
     assert box == Box(80.0, 60.0, 180.0, 153.0)
     # A long box lying alone: its lower edge is its own, not a ground line.
     bar = np.zeros((256, 256), bool)
     bar[100:103, 20:236] = bar[130:133, 20:236] = bar[100:133, 20:23] = bar[100:133, 233:236] = True
-    assert things_box(bar) == Box(20.0, 100.0, 236.0, 133.0)
+    assert _things_box(bar) == Box(20.0, 100.0, 236.0, 133.0)
     # A drawing that is only a line keeps it.
     line = np.zeros((256, 256), bool)
     line[200:203, 10:246] = True
-    assert things_box(line) == Box(10.0, 200.0, 246.0, 203.0)
+    assert _things_box(line) == Box(10.0, 200.0, 246.0, 203.0)
 
 
 def test_a_dog_next_to_a_figure_on_a_ground_line_stands_beside_the_figure():

@@ -42,17 +42,13 @@ def without_ground_marks(ink: np.ndarray) -> np.ndarray:
     ``MAX_MARKS``) for which ``LONE_SHARE`` of their columns hold nothing else and above
     which lies more than ``STANDING_SHARE`` of what is left; the whole of ``ink`` when
     there are none, or when peeling would leave nothing (a drawing that is only a line)."""
-    return _peel_marks(np.asarray(ink, dtype=bool))[0]
+    return peel_ground(ink)[0]
 
 
-def ground_row(ink: np.ndarray) -> float | None:
-    """The row the drawing's things stand on: the top of its lowest ground mark (the
-    median over its columns), None when it has none."""
-    return _peel_marks(np.asarray(ink, dtype=bool))[1]
-
-
-def _peel_marks(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
-    """``without_ground_marks`` and ``ground_row`` of ``ink``."""
+def peel_ground(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
+    """``without_ground_marks(ink)`` and the row its things stand on: the top of its lowest
+    ground mark (the median over its columns), None when it has none."""
+    ink = np.asarray(ink, dtype=bool)
     whole = ink_bbox(ink)
     if whole is None:
         return ink, None
@@ -80,11 +76,6 @@ def _peel_marks(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
         if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE and above > STANDING_SHARE:
             kept, ground = left, lowest_top
     return kept, ground
-
-
-def things_box(ink: np.ndarray) -> Box | None:
-    """The box of the drawing's ink without its ground marks; None when there is no ink."""
-    return ink_bbox(without_ground_marks(ink))
 
 
 def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:

@@ -156,7 +156,7 @@ def layout_objects(
     notes: list[str] = []
     item_relations = [(a, k, b) for a, k, b in relations if 0 <= a < len(items) and 0 <= b < len(items)]
     drawing_relations: dict[int, str] = {}
-    sky = sky_thing(things, margin)
+    sky = sky_thing(things, margin) if any(b == DRAWN_SKY for _, _, b in relations) else None
     anchors: dict[int, Box] = {}  # the drawn thing a subject is placed against, when not the drawing
     for a, k, b in relations:
         if b in (DRAWING, DRAWN_SKY) and 0 <= a < len(items):
@@ -561,7 +561,7 @@ def _best_position(
 def _drawing_constraint(kind: str, left, top, right, bottom, drawing: Box) -> np.ndarray:
     """Where a group's rectangle is ``kind`` of the drawing (arrays of corners -> bool).
 
-    ``drawing`` is the box of what stands on the ground (``ground_marks.things_box``).
+    ``drawing`` is the box of what stands on the ground (``ground_marks.without_ground_marks``).
     Left/right/next to are judged against the drawing's middle, not its edges (a mark the
     peeling keeps may still widen the box). Above/below/on/in are judged against its
     edges, above, below and on over its columns.
