@@ -124,7 +124,9 @@ def guide_pull(samples: torch.Tensor, distance_to_guide: torch.Tensor, scale_px:
     return (sample_map(distance_to_guide, samples) / scale_px).pow(2).mean()
 
 
-def overlap_penalty(samples: torch.Tensor, distance_to_input: torch.Tensor, clearance_px: float) -> torch.Tensor:
+def overlap_penalty(
+    samples: torch.Tensor, distance_to_input: torch.Tensor, clearance_px: float, input_tangent: torch.Tensor | None = None
+) -> torch.Tensor:
     """The paper's overlap penalty (eq. 3), made differentiable.
 
     The paper counts sample points that fall on the input's ink, 1[M(x) = 1]. That count is
@@ -134,11 +136,30 @@ def overlap_penalty(samples: torch.Tensor, distance_to_input: torch.Tensor, clea
     clearance, a growing cost closer in and deeper inside the ink (d < 0 there), and a
     gradient that always points away from the ink.
 
+    With ``input_tangent`` each sample's cost is weighted by cos² of the angle between its
+    stroke and the input line nearest it: a stroke running along the user's line retraces
+    it and pays in full, one crossing it (a wheel over a car's sill) pays nothing there.
+
     samples: (N, K, 2) pixels; distance_to_input: (H, W) signed distance in pixels
-    (negative on the ink) -> scalar (mean per sample).
+    (negative on the ink); input_tangent: (H, W, 2) unit tangents (x, y) -> scalar (mean
+    per sample).
     """
     d = sample_map(distance_to_input, samples)
-    return F.relu(1.0 - d / clearance_px).pow(2).mean()
+    cost = F.relu(1.0 - d / clearance_px).pow(2)
+    if input_tangent is not None:
+        cost = cost * _alignment(samples, input_tangent)
+    return cost.mean()
+
+
+def _alignment(samples: torch.Tensor, input_tangent: torch.Tensor) -> torch.Tensor:
+    """cos² of the angle between each sample's stroke direction and the input tangent at its
+    nearest pixel: samples (N, K, 2) pixels, input_tangent (H, W, 2) -> (N, K)."""
+    step = torch.gradient(samples, dim=1)[0]
+    direction = step / step.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    h, w = input_tangent.shape[:2]
+    col = samples[..., 0].detach().round().long().clamp(0, w - 1)
+    row = samples[..., 1].detach().round().long().clamp(0, h - 1)
+    return (direction * input_tangent[row, col]).sum(dim=-1).pow(2)
 
 
 def region_penalty(samples: torch.Tensor, distance_outside: torch.Tensor, scale_px: float) -> torch.Tensor:

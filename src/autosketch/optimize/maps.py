@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
+from autosketch.optimize.crossing import ink_across, tangent_field
+
 # Guide lines at most this much (px, per side) thicker than the new strokes are left as
 # they are: thinning them would only blur their edges.
 THIN_ENOUGH_PX = 1.0
@@ -41,6 +43,8 @@ class CompletionMaps:
             input, the guide's elsewhere (the guide's copy of the input is not asked for).
         distance_outside_region: distance (px) to the region new strokes must stay in, 0
             inside it; None without a region.
+        input_tangent: (H, W, 2) unit tangent (x, y) of the input line nearest each pixel;
+            None without the input's centre lines and their tangents.
     """
 
     guide_ink: np.ndarray
@@ -51,6 +55,7 @@ class CompletionMaps:
     new_ink: np.ndarray
     target: np.ndarray
     distance_outside_region: np.ndarray | None = None
+    input_tangent: np.ndarray | None = None
 
 
 def completion_maps(
@@ -58,6 +63,7 @@ def completion_maps(
     input_render: np.ndarray,
     *,
     input_centerlines: np.ndarray | None = None,
+    input_tangents: np.ndarray | None = None,
     input_half_width_px: float = 0.0,
     ink_threshold: float = INK_THRESHOLD,
     clearance_px: float = 2.0,
@@ -72,6 +78,9 @@ def completion_maps(
             the distance to the input is measured to the centre lines (minus
             ``input_half_width_px``), which has a slope everywhere inside the ink; without
             them it is the signed distance to the ink mask, flat inside thin lines.
+        input_tangents: (P, 2) unit tangents of the strokes at ``input_centerlines``. With
+            them, guide ink within the clearance that crosses the input's lines (a wheel
+            over a car's sill) stays new ink; only the ink along them is the guide's copy.
         clearance_px: widens the input's ink when deciding which guide ink is new, so
             that a guide drawn slightly off the input's lines does not ask for a second
             copy of them.
@@ -101,14 +110,24 @@ def completion_maps(
     # Thinned before the input's copy is cut out: a guide line wider than the clearance
     # would leave fringes along the input that ask for strokes of their own.
     wanted = guide_ink if line_width_px is None else thinned_ink(guide_ink, line_width_px, ink_threshold)
-    new_ink = np.where(distance_to_input > clearance_px, wanted, 0.0).astype(np.float32) if input_aware else wanted
+    tangent = None
+    if input_tangents is not None and input_centerlines is not None and len(input_centerlines):
+        tangent = tangent_field(input_centerlines, input_tangents, guide_ink.shape)
+    new_ink = wanted
+    if input_aware:
+        keep = distance_to_input > clearance_px
+        if tangent is not None:  # the guide's own ink that crosses the input's lines is new too
+            own = np.clip(guide_ink - input_ink, 0.0, 1.0)  # the guide's ink less the input's copy
+            across = ink_across(own, tangent, max(1.0, line_half_width(own, ink_threshold)))
+            keep |= across & (distance_to_input > 0) & (own > ink_threshold)
+        new_ink = np.where(keep, wanted, 0.0).astype(np.float32)
     if region is not None:  # the guide's content outside the region is not asked for
         new_ink = np.where(region, new_ink, 0.0).astype(np.float32)
     distance_to_guide = _distance_to(new_ink > ink_threshold, guide_ink.shape)
     target = np.maximum(new_ink, input_ink).astype(np.float32) if input_aware else guide_ink
     outside = None if region is None else _distance_to(region, guide_ink.shape)
     return CompletionMaps(
-        guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target, outside
+        guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target, outside, tangent
     )
 
 

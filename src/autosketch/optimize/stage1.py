@@ -260,6 +260,7 @@ def _optimize_batch(
     image_of_stroke = index // n
     fit = _batch_fit(loss_fn, k, n) if loss_fn is not None else PixelLoss(maps, config)
     distance_to_input = torch.from_numpy(maps.distance_to_input)
+    input_tangent = None if maps.input_tangent is None else torch.from_numpy(maps.input_tangent)
     outside = maps.distance_outside_region
     outside_region = None if outside is None else torch.from_numpy(outside)
     clearance = config.overlap_clearance * input_width_px
@@ -285,7 +286,7 @@ def _optimize_batch(
         if config.overlap_penalty or outside_region is not None:
             samples = L.bezier_samples(points, config.samples_per_stroke)
         if config.overlap_penalty:
-            overlap = config.weight_overlap * L.overlap_penalty(samples, distance_to_input, clearance)
+            overlap = config.weight_overlap * L.overlap_penalty(samples, distance_to_input, clearance, input_tangent)
             loss = loss + overlap
             parts = {**parts, "overlap": float(overlap.detach())}
         if outside_region is not None:

@@ -22,6 +22,7 @@ from autosketch.critic.base import Critic, StyleRequest
 from autosketch.errors import InputError
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
 from autosketch.guide.plan import make_plan
+from autosketch.optimize.crossing import polyline_tangents
 from autosketch.optimize.maps import CompletionMaps, completion_maps
 from autosketch.optimize.stage1 import Stage1Event, optimize_candidates
 from autosketch.pipeline.config import CompletionConfig
@@ -129,13 +130,14 @@ def fit_strokes(run: Run, fit_loss: Callable[..., Any] | None) -> None:
     every candidate together."""
     config, canvas, sketch, line = run.config, run.canvas, run.sketch, run.line
     assert run.guide_result is not None  # make_guide ran
-    centerlines = np.concatenate(
-        [np.zeros((0, 2))] + [canvas.to_pixels(s.resample(CENTERLINE_STEP_PX / canvas.scale)) for s in sketch.strokes]
-    )
+    lines = [canvas.to_pixels(s.resample(CENTERLINE_STEP_PX / canvas.scale)) for s in sketch.strokes]
+    centerlines = np.concatenate([np.zeros((0, 2))] + lines)
+    tangents = np.concatenate([np.zeros((0, 2))] + [polyline_tangents(line) for line in lines])
     run.maps = completion_maps(
         run.guide_result.image,
         run.input_render,
         input_centerlines=centerlines,
+        input_tangents=tangents,
         input_half_width_px=line["width_px"] / 2,
         input_aware=config.stage1.input_aware,
         clearance_px=config.stage1.guide_clearance_frac * config.canvas_size,
