@@ -16,6 +16,7 @@ SETS = {
     "make_practice_cases.py": "practice_cases",
     "make_style_practice_cases.py": "practice_cases_styles",
     "make_fresh_practice_cases.py": "practice_cases_fresh",
+    "make_fifth_practice_cases.py": "practice_cases_fifth",
 }
 
 

@@ -125,7 +125,10 @@ def guide_pull(samples: torch.Tensor, distance_to_guide: torch.Tensor, scale_px:
 
 
 def overlap_penalty(
-    samples: torch.Tensor, distance_to_input: torch.Tensor, clearance_px: float, input_tangent: torch.Tensor | None = None
+    samples: torch.Tensor,
+    distance_to_input: torch.Tensor,
+    clearance_px: float,
+    input_tangent: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """The paper's overlap penalty (eq. 3), made differentiable.
 
