@@ -9,7 +9,6 @@ from autosketch.errors import InputError, NothingToDrawError
 from autosketch.guide import guide_config
 from autosketch.guide.auto import controlnet_unavailable, new_objects
 from autosketch.guide.base import GuideRequest
-from autosketch.guide.doodles import load_library
 from autosketch.raster.preview import render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
 
@@ -39,6 +38,7 @@ def _request(prompt):
         ("add a leafy tree to the left of the house", "clipart"),  # a new whole object
         ("a house with a tree and the sun", "clipart"),
         ("a man walking a dog under a tree", "clipart"),
+        ("add a flag on top of the house", "clipart"),  # new, though no doodle category names it
     ],
 )
 def test_without_cuda_it_completes_with_doodles_and_places_new_objects_with_clipart(auto, prompt, chosen):
@@ -47,11 +47,11 @@ def test_without_cuda_it_completes_with_doodles_and_places_new_objects_with_clip
 
 
 def test_new_objects_are_whole_new_things_not_parts_marks_or_the_drawn_subject():
-    library = load_library()
-    assert new_objects("add a leafy tree to the left of the house", library) == ["leafy tree"]
-    assert new_objects("give the cat four legs", library) == []
-    assert new_objects("add a door and the ground line", library) == []
-    assert new_objects("a house with a tree and the sun", library) == ["tree", "sun"]
+    assert new_objects("add a leafy tree to the left of the house") == ["leafy tree"]
+    assert new_objects("add a flag on top of the house") == ["flag"]  # no doodle category: still new
+    assert new_objects("give the cat four legs") == []
+    assert new_objects("add a door and the ground line") == []
+    assert new_objects("a house with a tree and the sun") == ["tree", "sun"]
 
 
 def test_the_report_says_which_guide_and_why(auto):

@@ -126,10 +126,12 @@ def test_prompt_relations():
 
 
 @pytest.mark.parametrize(
-    "word, head", [("tree", "tree"), ("sun", "button"), ("dog", "dog"), ("house", "house"), ("cat", "cat")]
+    "word, head",
+    [("tree", "tree"), ("sun", "button"), ("dog", "dog"), ("house", "house"), ("cat", "cat"), ("flag", "hole")],
 )
 def test_exact_matches(exact_matcher, word, head):
-    # A sun is the "bright button" (data/words.toml's preferred icon): a ring with its rays apart.
+    # A sun is the "bright button" (data/words.toml's preferred icon): a ring with its rays apart;
+    # a flag the golf "flag in hole", a pennant on a pole, not a mailbox's raised flag.
     found = exact_matcher.match(phrase(word))
     assert found is not None and found.match == "exact"
     assert found.icon.head == head

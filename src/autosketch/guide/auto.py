@@ -21,13 +21,12 @@ The report's ``guide`` says which (``backend``) and why (``why``).
 from __future__ import annotations
 
 import importlib.util
-from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from autosketch.errors import NothingToDrawError, one_line
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
-from autosketch.guide.matching import DEFAULT_THRESHOLD, singular_forms
+from autosketch.guide.matching import DEFAULT_THRESHOLD
 from autosketch.guide.plan import MARKS, REST, Plan
 from autosketch.guide.prompt import parse_prompt
 
@@ -38,13 +37,14 @@ NO_OFFLINE_GUIDE = (
 )
 
 
-def new_objects(prompt: str, library: Mapping[str, Any]) -> list[str]:
-    """The new whole objects the prompt adds whose head names a doodle category ("a leafy
-    tree" beside a drawn house), marks (``MARKS``: "the ground line") left out."""
+def new_objects(prompt: str) -> list[str]:
+    """The new whole objects the prompt adds ("a leafy tree" beside a drawn house, "a flag"
+    on top of it), marks (``MARKS``: "the ground line") left out. The doodle guide
+    completes what is drawn; a new object is the clip-art layout's to place, whether or
+    not a doodle category names it (with no icon, the doodle draws its category whole)."""
     parsed = parse_prompt(prompt)
     objects = [(k, p.text) for k, p in enumerate(parsed.phrases)
-               if p.new and p.part_of is None and p.head not in MARKS
-               and any(form in library for form in (p.head, *singular_forms(p.head)))]  # fmt: skip
+               if p.new and p.part_of is None and p.head not in MARKS]  # fmt: skip
     # As the clip-art guide assumes: a prompt without a verb names what is drawn, its
     # scene subject (a definite anchor, else the first object).
     if parsed.verb is None and not parsed.drawn and len(objects) > 1:
@@ -108,12 +108,12 @@ class AutoGuide:
         decoder = self._decoder_for(prompt, plan)
         if decoder is not None:
             return "sketchrnn", f"the prompt finishes a drawn {decoder} and a SketchRNN decoder of it is cached{tail}"
-        doodle: Any = self._guide("doodle")
-        objects = new_objects(prompt, doodle.library)
+        objects = new_objects(prompt)
         if objects:  # decided without the text model
             where = "the clip-art layout places them"
             return "clipart", f"the prompt adds {', '.join(objects)}: {where}{tail}"
         adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
+        doodle: Any = self._guide("doodle")
         named = doodle.named_categories(prompt) or ([] if adds_parts else self._named(prompt))
         if named or adds_parts:
             what = f"a drawn {' or '.join(named[:3])}" if named else "the drawing"
