@@ -12,6 +12,7 @@ from autosketch.guide.clipart import estimate_line_width
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.part_shapes import (
+    EYES_APART_WIDTHS,
     PART_SHAPES,
     SHAPE_SOURCE,
     SHAPES,
@@ -19,6 +20,7 @@ from autosketch.guide.part_shapes import (
     draw_shapes,
     shape_of,
 )
+from autosketch.guide.plan import PART, PlanItem
 from autosketch.guide.shape_outline import Outline
 from guide_scenes import far_doodle_guide, scene_request
 
@@ -210,6 +212,22 @@ def test_an_eye_moves_off_a_line_drawn_where_it_would_go():
     _, (_, (eyes,)) = _shapes([face, *ribs], "give it two eyes")
     for eye in eyes.strokes:
         assert np.min(np.abs(eye[:, 0][:, None] - np.array([100.0, 156.0])[None, :])) > 2  # touching neither rib
+
+
+def test_two_eyes_moved_off_thick_lines_stay_apart_on_their_own_sides():
+    # A pumpkin in crayon: 8 px lines, ribs where the eyes would go, the only clear spots near
+    # them toward the middle. Stage 2 closes gaps under a line width, so the eyes keep two.
+    width, ink = 8.0, np.zeros((256, 256), bool)
+    rows, cols = np.mgrid[:256, :256]
+    ring = np.hypot((cols - 128) / 50.0, (rows - 140) / 60.0)
+    ink |= np.abs(ring - 1.0) * 60 < width / 2
+    for x in (101, 155):  # the ribs, just outside the eye spots: the clear spots nearest are inward
+        ink |= (np.abs(cols - x) < width / 2) & (ring < 1.0)
+    box = ink_bbox(ink)
+    item = PlanItem("eyes", PART, "the drawing", "in", 2, (box.x0, box.y0, box.x1, box.y1))
+    left, right = (e[:, 0] for e in SHAPES["eyes"][0](Outline(ink, box, width), 2, item))
+    assert left.max() < 128 < right.min()  # each on its side of the middle
+    assert right.min() - left.max() >= (EYES_APART_WIDTHS + 1) * width  # edge to edge, the pen's width drawn
 
 
 @pytest.mark.parametrize("count", ["1000000", "99999999999999999999"])

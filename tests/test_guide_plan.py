@@ -41,6 +41,19 @@ def test_parts_go_where_they_sit_on_what_is_drawn():
     assert tail.box[0] < X0 and tail.box[2] > X1  # on either side
 
 
+def test_a_part_of_no_known_place_takes_the_prompts_relation_else_lies_against_its_whole():
+    sail = _items("add a sail on top of the boat")["sail"]  # a known place: on
+    assert sail.place == "on" and sail.box[1] < Y0 < sail.box[3] < Y1
+    shade = _items("give the lamp a shade on top")["shade"]  # no known place: the prompt's "on top"
+    assert shade.kind == PART and shade.place == "on" and shade.box[1] < Y0 < shade.box[3] < Y1
+    spikes = _items("add spikes to the dinosaur")["spikes"]  # none at all: a quarter of its size round it
+    quarter = max(X1 - X0, Y1 - Y0) / 4
+    assert spikes.place is None and spikes.box == (X0 - quarter, Y0 - quarter, X1 + quarter, Y1 + quarter)
+    assert (
+        "spikes (part of the dinosaur): box" in plan_lines(make_plan("add spikes to the dinosaur", _ink()).as_dict())[0]
+    )
+
+
 def test_a_side_word_keeps_that_side_and_names_it():
     wing = _items("add the right wing and the antennae")["right wing"]
     assert wing.box[0] >= (X0 + X1) / 2 and wing.box[2] > X1

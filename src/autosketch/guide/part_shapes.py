@@ -74,6 +74,9 @@ from autosketch.guide.words import word_map
 
 # An eye moves at most this share of B's width and height to stand clear of the ink.
 EYE_SHIFT = 0.1
+# Two eyes' rings are at least this many line widths apart, edge to edge: stage 2 closes
+# gaps narrower than one width (two lines that close read as one), so two leave a clear gap.
+EYES_APART_WIDTHS = 2.0
 # Windows are tried every line width, at most this many places across the drawing's box.
 PLACES_PER_SIDE = 128
 # A wheel clears its arch by this many line widths on each side (it turns in it).
@@ -259,20 +262,31 @@ def _eyes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, y = (b.x0 + b.x1) / 2, b.y0 + b.height * 0.4
     r = max(b.width / 20, o.line_width)
-    spots = [cx - b.width / 5, cx + b.width / 5] if n != 1 else [_one_side(o, item, b.width / 5)]
-    return [arc(_clear_spot(o, x, y, r), (r, r), 0.0, 2 * np.pi, o.step) for x in spots]
+    # Each eye keeps to its side of the middle, EYES_APART_WIDTHS line widths from the other, edge to edge.
+    inner = r + o.line_width / 2 + EYES_APART_WIDTHS * o.line_width / 2
+    offset = max(b.width / 5, inner)
+    if n == 1:
+        return [arc(_clear_spot(o, _one_side(o, item, offset), y, r), (r, r), 0.0, 2 * np.pi, o.step)]
+    left, right = (
+        _clear_spot(o, cx - offset, y, r, (-np.inf, cx - inner)),
+        _clear_spot(o, cx + offset, y, r, (cx + inner, np.inf)),
+    )
+    return [arc(spot, (r, r), 0.0, 2 * np.pi, o.step) for spot in (left, right)]
 
 
-def _clear_spot(o: Outline, x: float, y: float, r: float) -> tuple[float, float]:
-    """(x, y), or the nearest point to it within ``EYE_SHIFT`` of B's width and height
-    where a dot of radius ``r`` drawn a line wide touches no ink (an eye drawn on a
-    pumpkin's rib would merge into it); (x, y) when there is none."""
+def _clear_spot(
+    o: Outline, x: float, y: float, r: float, columns: tuple[float, float] = (-np.inf, np.inf)
+) -> tuple[float, float]:
+    """(x, y), or the nearest point to it within ``EYE_SHIFT`` of B's width and height,
+    and within ``columns`` (x range), where a dot of radius ``r`` drawn a line wide touches
+    no ink (an eye drawn on a pumpkin's rib would merge into it); (x, y) when there is none."""
     room = ~dilate(o.ink, int(np.ceil(r + o.line_width / 2)))
     b, step = o.box, max(o.line_width, 1.0)
     dx, dy = np.meshgrid(np.arange(-EYE_SHIFT * b.width, EYE_SHIFT * b.width + step, step),
                          np.arange(-EYE_SHIFT * b.height, EYE_SHIFT * b.height + step, step))  # fmt: skip
     cols, rows = (x + dx).astype(int), (y + dy).astype(int)
     inside = (rows >= 0) & (rows < room.shape[0]) & (cols >= 0) & (cols < room.shape[1])
+    inside &= (x + dx >= columns[0]) & (x + dx <= columns[1])
     clear = np.zeros_like(inside)
     clear[inside] = room[rows[inside], cols[inside]]
     if not clear.any():

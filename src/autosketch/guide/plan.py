@@ -17,7 +17,10 @@ a tail beside):
   middle;
 - ``in`` (a door, eyes, a mouth): B itself;
 - ``next_to`` (a tail, wings, arms, a handle): s to each side of B, over B's rows
-  widened by s/4 (a part hangs a little above or below what it is fixed to).
+  widened by s/4 (a part hangs a little above or below what it is fixed to);
+- a part word of no known place takes the prompt's relation ("a sail on the boat": on),
+  else it lies against its whole anywhere: B grown by s/4 all round (a part is about a
+  quarter of its whole), not s to each side.
 
 "left"/"right" in the part's words ("the right wing") keep the half of that box on that
 side of B's centre. A mark (``MARKS``) named "ground" is a band along the
@@ -302,12 +305,22 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
         return PlanItem(phrase.text, PART, owner, part_place(phrase.head, _whole_word(phrase, parsed)), phrase.count)
     if whole is None:
         return Dropped(phrase.text, f"it is a part of {owner}, and nothing is drawn")
-    place = part_place(phrase.head, _whole_word(phrase, parsed)) or NEXT_TO
+    place = part_place(phrase.head, _whole_word(phrase, parsed)) or _relation_place(index, parsed)
     box = _part_box(whole, place, prompt, phrase.words, size)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
     sibling = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words))
     return PlanItem(what, PART, owner, place, phrase.count, box, _scale(Box(*box), Box(*whole)), sibling=sibling)
+
+
+# The prompt's relations that say where a part goes on its whole.
+_PART_RELATIONS = frozenset({BELOW, ON, IN, NEXT_TO, LEFT_OF, RIGHT_OF})
+
+
+def _relation_place(index: int, parsed: ParsedPrompt) -> str | None:
+    """The place the prompt's relation gives the part ``index`` ("spikes on its back": on),
+    None when it gives none."""
+    return next((r.kind for r in parsed.relations if r.subject == index and r.kind in _PART_RELATIONS), None)
 
 
 def _cued(prompt: str, words: Sequence[str]) -> bool:
@@ -367,11 +380,11 @@ def replanned(item: PlanItem, whole: Box, size: tuple[int, int]) -> PlanItem:
     """``item`` planned again on the whole ``whole`` (the drawing's box once another part
     changed it: legs under a body just drawn, not under the head), as ``make_plan`` plans
     a part."""
-    box = _part_box((whole.x0, whole.y0, whole.x1, whole.y1), item.place or NEXT_TO, item.what, item.what.split(), size)
+    box = _part_box((whole.x0, whole.y0, whole.x1, whole.y1), item.place, item.what, item.what.split(), size)
     return replace(item, box=box, scale=_scale(Box(*box), whole))
 
 
-def _part_box(whole, place: str, text: str, words: Sequence[str], size) -> tuple[float, float, float, float]:
+def _part_box(whole, place: str | None, text: str, words: Sequence[str], size) -> tuple[float, float, float, float]:
     """Where a part going ``place`` on the box ``whole`` lies (the module docstring)."""
     x0, y0, x1, y1 = whole
     w, h = x1 - x0, y1 - y0
@@ -382,6 +395,8 @@ def _part_box(whole, place: str, text: str, words: Sequence[str], size) -> tuple
         box = Box(x0 - s / 2, y0 - s, x1 + s / 2, y0 + h / 2)
     elif place == IN:
         box = Box(x0, y0, x1, y1)
+    elif place is None:  # against the whole, on no side in particular
+        box = Box(x0 - s / 4, y0 - s / 4, x1 + s / 4, y1 + s / 4)
     else:
         box = Box(x0 - s, y0 - s / 4, x1 + s, y1 + s / 4)
     side = _side(text, words)
