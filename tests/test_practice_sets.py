@@ -17,6 +17,7 @@ SETS = {
     "make_style_practice_cases.py": "practice_cases_styles",
     "make_fresh_practice_cases.py": "practice_cases_fresh",
     "make_fifth_practice_cases.py": "practice_cases_fifth",
+    "make_sixth_practice_cases.py": "practice_cases_sixth",
 }
 
 
