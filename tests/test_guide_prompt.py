@@ -254,6 +254,28 @@ MORE = [
         relations=[(ON, "cat", "mat"), (NEXT_TO, "mat", "dog")],
     ),
     case("a boat in the style of a children's book", ["boat"]),
+    # A need word: what comes before it is drawn, its parts after it ("needs", "is missing").
+    case("the table needs its four legs", ["legs"], ["table"], parts={"legs": "table"}, counts={"legs": 4}),
+    case("the guitar is missing its neck", ["neck"], ["guitar"], parts={"neck": "guitar"}),
+    case("the cat needs a hat", ["hat"], ["cat"], parts={"hat": "cat"}),
+    case("add the missing front wheel", ["missing front wheel"], parts={"missing front wheel": "drawing"}),
+    # A possessive after a drawn whole: its parts, words the part tables lack included...
+    case(
+        "finish the guitar with its neck and headstock",
+        ["neck", "headstock"],
+        ["guitar"],
+        parts={"neck": "guitar", "headstock": "guitar"},
+    ),
+    # ... but not a thing of its own height ("his dog"), nor a new whole's ("her balloon").
+    case(
+        "a man walking his dog next to the house",
+        ["man", "dog", "house"],
+        relations=[(NEXT_TO, "man", "house"), (NEXT_TO, "dog", "house")],
+    ),
+    case("draw a girl holding her balloon", ["girl", "balloon"], relations=[(HOLDING, "girl", "balloon")]),
+    # "behind": a backdrop rises from the far edge (on), a thing of its own size stands beside.
+    case("add some mountains behind the lake", ["mountains"], ["lake"], relations=[(ON, "mountains", "lake")]),
+    case("add a tree behind the house", ["tree"], ["house"], relations=[(NEXT_TO, "tree", "house")]),
 ]
 
 TABLE = BENCH + ISSUE + MORE

@@ -70,6 +70,9 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "nose_up",
             "upright_bodies",
             "aircraft",
+            "need_words",
+            "possessive_pronouns",
+            "backdrops",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

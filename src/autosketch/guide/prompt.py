@@ -36,6 +36,14 @@ New or drawn (``Phrase.drawn``), and parts (``Phrase.part_of``):
   hat for the snowman", "add a handle to the cup", "the wheels of the car" (after a verb),
   "windows along the fuselage", "a tail attached to the body": the whole (cat, snowman,
   cup, car...) is drawn and the thing is new, ``part_of`` the whole;
+- a need word ("the table needs its four legs", "the guitar is missing its neck"): the
+  phrase before it is drawn, the part words after it are its parts;
+- after a possessive pronoun ("its", "his"...) that follows a drawn whole, the phrases up to
+  the clause's end are its parts, words the part tables lack included ("finish the guitar
+  with its neck and headstock"), unless a word names a thing of its own height
+  (``TYPICAL_HEIGHTS``: "a man walking his dog");
+- "behind" puts a backdrop (``backdrops``: mountains, hills...) on its anchor, rising from
+  its far edge; anything else stands beside it;
 - a known part word (legs, tail, wheels, door, handle...: ``PART_PLACES``) with no such
   whole is part of what "with"/"wearing" follows ("a cat with four legs"), else of the
   whole named earlier in the sentence, else of the existing drawing (``DRAWING``);
@@ -78,6 +86,9 @@ _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
 _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
+_NEED_WORDS = word_set("need_words")  # "the table needs its legs"
+_POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
+_BACKDROPS = word_set("backdrops")  # "mountains behind the lake": on its far edge
 _DEFINITE = word_set("definite")  # "the house", "its tail"
 _GIVEN = word_set("given_articles")  # "the house": a known thing
 _GIVE_PRONOUNS = word_set("give_pronouns")  # "give it a hat"
@@ -320,6 +331,7 @@ class _Parser:
         self.recipient: int | None = None  # "give the cat four legs and a tail": the cat
         self.owner: int | None = None  # "a cat with": part words that follow are its parts
         self.sentence_whole: int | None = None  # the last whole named in this sentence
+        self.possessed_by: int | None = None  # "its neck and headstock": the whole they are parts of
 
     # ------------------------------------------------------------------ phrases
 
@@ -399,6 +411,8 @@ class _Parser:
         if not self.drawn[index] and self.part_of[index] is None and is_part(phrase.head):
             default = next((w for w in (self.owner, self.sentence_whole) if w is not None and w != index), DRAWING)
             self.set_part(index, default)
+        if self.possessed_by is not None and self.part_of[index] is None and typical_height(phrase.head) is None:
+            self.set_part(index, self.possessed_by)
 
     def add(self, phrase: Phrase) -> int:
         self.phrases.append(phrase)
@@ -485,8 +499,12 @@ class _Parser:
             return length
         if relational:
             self.flush()
+            self.possessed_by = None
             kind, length = relational
-            self.pending = (self.subjects(), kind) if len(self.phrases) > self.clause_start else None
+            subjects = self.subjects()
+            if token == "behind" and any(singular(self.phrases[k].head) in _BACKDROPS for k in subjects):
+                kind = ON  # a backdrop behind a thing rises from its far edge
+            self.pending = (subjects, kind) if len(self.phrases) > self.clause_start else None
             if self.pending is not None:
                 self.clause_start = len(self.phrases)  # the anchor starts the next clause
             self.give = None
@@ -495,8 +513,12 @@ class _Parser:
         whole = self.whole_marker(i)
         if whole:
             return whole
+        if token in _NEED_WORDS and (self.words or (self.phrases and i > 0 and self.tokens[i - 1] in ("is", "are"))):
+            self.needs()
+            return 1
         if token in _VERBS and self.is_verb(i):
             self.flush()
+            self.possessed_by = None
             self.verb = self.verb or token
             self.verb_kind = _VERBS[token]
             self.clause_start = len(self.phrases)
@@ -534,6 +556,7 @@ class _Parser:
             self.last_was_anchor = True
         elif token in _CLAUSE_BREAKS:
             self.flush()
+            self.possessed_by = None
             self.pending = None
             self.count = None
             self.clause_start = len(self.phrases)
@@ -568,12 +591,36 @@ class _Parser:
                 self.phrases[-1] = replace(last, action=token)
         elif token in _STOP_WORDS or len(token) < 2:
             self.flush()
+            if token in _POSSESSIVES:
+                self.possessed_by = self.possessive_whole()
             if token in _DEFINITE:
                 self.definite = True
             self.given = self.given or token in _GIVEN
         else:
             self.words.append(token)
         return 1
+
+    def needs(self) -> None:
+        """A need word ("the table needs its legs"): the phrase before it is drawn, and the
+        part words after it are its new parts."""
+        self.flush()
+        if not self.phrases:
+            return
+        whole = len(self.phrases) - 1
+        self.drawn[whole], self.part_of[whole] = True, None
+        self.sentence_whole = self.owner = whole
+        self.verb = self.verb or "need"
+        self.verb_kind = _PLACE
+        self.clause_start = len(self.phrases)
+        self.pending = None
+
+    def possessive_whole(self) -> int | None:
+        """The drawn whole a possessive pronoun refers to: the one the sentence names (given
+        to, finished, needing), else the last drawn phrase; None when nothing drawn is named."""
+        for whole in (self.recipient, self.owner, self.sentence_whole):
+            if whole is not None and (whole == DRAWING or self.drawn[whole]):
+                return whole
+        return next((k for k in range(len(self.phrases) - 1, -1, -1) if self.drawn[k]), None)
 
     def with_word(self) -> None:
         """ "with"/"wearing"/"has": the part words after it belong to the phrase before it;
