@@ -3,7 +3,9 @@
 It composes a guidance image from OpenMoji line art: the prompt's objects are found
 (``prompt`` → ``matching``), laid out in the canvas's free space at sizes that fit the
 drawing (``layout``), and their ``<g id="line">`` strokes are drawn in black over the
-input render with lines about as wide as the input's.
+input render with lines about as wide as the input's. A new whole thing that no icon is
+named after but a Quick, Draw! category is ("a bench": only a tag of the flexed biceps
+says bench) is drawn as that category's doodle instead (``doodle_art``).
 
 OpenMoji – the open-source emoji and icon project. License: CC BY-SA 4.0
 (https://openmoji.org); every result carries that credit in ``details["credit"]``.
@@ -20,6 +22,8 @@ import numpy as np
 from autosketch.errors import BackendUnavailableError, NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.config import ClipartGuideConfig
+from autosketch.guide.doodle_art import DOODLE_MATCH, doodle_line_art, doodle_match
+from autosketch.guide.doodles import load_library
 from autosketch.guide.embedding import MiniLMEmbedder, TextEmbedder, default_cache_dir, minilm_available
 from autosketch.guide.freespace import Box
 from autosketch.guide.layout import (
@@ -53,6 +57,7 @@ from autosketch.guide.prompt import (
     part_place,
     relative_scale,
     singular,
+    typical_height,
 )
 from autosketch.guide.words import word_sizes
 from autosketch.options import config_from_options
@@ -181,6 +186,8 @@ class ClipartGuide:
             if index in drawn:
                 continue
             match = matcher.match(phrase)
+            if phrase.part_of is None:  # a new whole thing: a doodle of it, when no icon is named so
+                match = doodle_match(phrase, match, load_library())
             if match is None:
                 notes.append(f"no icon for '{phrase.text}'")
             else:
@@ -320,7 +327,7 @@ class ClipartGuide:
         margin = settings.margin_px if settings.margin_px is not None else max(2.0 * line_width, 0.02 * s)
         gap = settings.gap_px if settings.gap_px is not None else max(2.0 * line_width, 0.03 * s)
         min_side = settings.min_object_px if settings.min_object_px is not None else max(16.0, 0.06 * s)
-        arts = [library.line_art(o["match"].icon.hexcode) for o in objects]
+        arts = [_line_art(o["match"], library) for o in objects]
         items = []
         for obj, art in zip(objects, arts):
             relative, zone = obj.get("size") or object_size(obj["match"].icon, obj["phrase"])
@@ -362,13 +369,22 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+def _line_art(match: IconMatch, library: IconLibrary) -> LineArt:
+    """The line art of a match: the icon's, or the doodle's that stands in for one (``doodle_art``)."""
+    if match.match != DOODLE_MATCH:
+        return library.line_art(match.icon.hexcode)
+    key = match.icon.hexcode.removeprefix("doodle-")
+    return doodle_line_art(next(d for d in load_library()[match.icon.name] if d.key_id == key))
+
+
 def _planned(plan: Plan | None, objects: list[dict[str, Any]], boxes: list[Box], notes: list[str]) -> Plan | None:
     """``plan`` with each laid-out icon's box on its new object and each phrase that found
     no icon dropped (from the notes of ``find_objects``)."""
     if plan is None:
         return None
     for obj, box in zip(objects, boxes):
-        plan = plan.placed(obj["phrase"], box, f"clip-art icon ({obj['match'].icon.name})")
+        kind = "doodle" if obj["match"].match == DOODLE_MATCH else "clip-art icon"
+        plan = plan.placed(obj["phrase"], box, f"{kind} ({obj['match'].icon.name})")
     missing = [note.split("'")[1] for note in notes if note.startswith("no icon for '")]
     return plan.with_dropped([Dropped(what, "no clip-art icon matches it") for what in missing])
 
@@ -417,6 +433,8 @@ def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:
     for word in reversed(icon.words):
         if word in NAME_SIZES:
             return NAME_SIZES[word]
+    if icon.subgroup == DOODLE_MATCH:  # a doodle has no subgroup: a thing of a usual height stands
+        return (DEFAULT_SIZE[0], GROUND if typical_height(icon.name) is not None else FREE)
     return SUBGROUP_SIZES.get(icon.subgroup, DEFAULT_SIZE)
 
 

@@ -1,0 +1,66 @@
+"""A doodle drawn by the clip-art layout where the doodle library names a thing better than
+any icon does.
+
+OpenMoji finds an icon by its name, the end of its name or one of its tags. A tag is weak
+evidence: "bench" is a tag of the flexed biceps, "shade" of a dozen faces. When no icon
+is named by the phrase itself (an icon match scores below 1.0: ``matching._EXACT_SCORES``)
+and a Quick, Draw! category is (the phrase, or its head word, singular or plural), that
+category's first doodle stands in for the icon: a person's drawing of the very thing,
+laid out, sized and placed like any icon (``clipart.ClipartGuide``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from autosketch.guide.doodles import GRID, Doodle
+from autosketch.guide.matching import IconMatch, singular_forms
+from autosketch.guide.openmoji import Icon, LineArt
+from autosketch.guide.prompt import Phrase
+
+# An icon match at this score is by the icon's own name (``matching._EXACT_SCORES``).
+NAMED_SCORE = 1.0
+# A doodle's strokes are drawn as wide as an icon's usual line: 2 of its 72 units.
+DOODLE_WIDTH = 2.0 * GRID / 72.0
+# The match kind a doodle stands in under (``IconMatch.match``).
+DOODLE_MATCH = "doodle"
+
+
+def doodle_named(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> Doodle | None:
+    """The first doodle of the category the phrase names (its words, else its head word, as
+    given or singular), None when no category is named so."""
+    for name in (phrase.text, phrase.head, *singular_forms(phrase.head)):
+        doodles = library.get(name) if name in library else None
+        if doodles:
+            return doodles[0]
+    return None
+
+
+def doodle_match(
+    phrase: Phrase, found: IconMatch | None, library: Mapping[str, tuple[Doodle, ...]]
+) -> IconMatch | None:
+    """``found``, or a doodle's stand-in when no icon is named by the phrase and a category is."""
+    if found is not None and found.score >= NAMED_SCORE:
+        return found
+    doodle = doodle_named(phrase, library)
+    if doodle is None:
+        return found
+    icon = Icon(f"doodle-{doodle.key_id}", doodle.category, DOODLE_MATCH, DOODLE_MATCH, (), 1 << 30, True)
+    plural = phrase.head != doodle.category.split()[-1]
+    return IconMatch(icon, DOODLE_MATCH, NAMED_SCORE, doodle.category, plural)
+
+
+def doodle_line_art(doodle: Doodle) -> LineArt:
+    """A doodle as line art: each stroke's segments as straight cubics (S, 4, 2), on its grid."""
+    strokes = []
+    for points in doodle.strokes:
+        if len(points) < 2:
+            continue
+        a, b = points[:-1], points[1:]
+        chain = np.stack([a, a + (b - a) / 3.0, a + 2.0 * (b - a) / 3.0, b], axis=1)
+        strokes.append((chain, DOODLE_WIDTH))
+    points = np.concatenate(doodle.strokes)
+    low, high = points.min(axis=0), points.max(axis=0)
+    return LineArt(tuple(strokes), (), (float(low[0]), float(low[1]), float(high[0]), float(high[1])))
