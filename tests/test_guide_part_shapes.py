@@ -214,6 +214,14 @@ def test_an_eye_moves_off_a_line_drawn_where_it_would_go():
         assert np.min(np.abs(eye[:, 0][:, None] - np.array([100.0, 156.0])[None, :])) > 2  # touching neither rib
 
 
+def test_eyes_go_on_the_main_piece_when_nothing_is_enclosed_not_on_the_twig_beside_it():
+    body = [[90, 60], [80, 120], [90, 180], [150, 180], [160, 120], [150, 60]]  # an owl open at the top
+    twig = [[210, 180], [225, 150], [240, 140]]
+    _, (_, (eyes,)) = _shapes([body, twig], "give the owl two eyes")
+    for eye in eyes.strokes:
+        assert 80 < eye[:, 0].min() and eye[:, 0].max() < 160  # both inside the body's columns
+
+
 def test_two_eyes_moved_off_thick_lines_stay_apart_on_their_own_sides():
     # A pumpkin in crayon: 8 px lines, ribs where the eyes would go, the only clear spots near
     # them toward the middle. Stage 2 closes gaps under a line width, so the eyes keep two.

@@ -9,7 +9,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.ndimage import binary_fill_holes, label
 
-from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.freespace import Box, dilate, ink_bbox
 
 # An opening in the underside narrower than this many line widths is a gap between two
 # strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
@@ -66,16 +66,16 @@ class Outline:
         """The drawing's head, where a face's parts go: the largest space its ink encloses
         whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
         outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
-        the whole drawing when it encloses none."""
-        return self._largest_space(self.box.y0 + self.box.height / 3)
+        when it encloses none, its main piece (``main_piece``)."""
+        return self._largest_space(self.box.y0 + self.box.height / 3) or self.main_piece()
 
     def dial(self) -> Outline:
         """The drawing's dial, where a clock's numbers go: the largest space its ink
         encloses anywhere (at least ``HEAD_SHARE`` of B, grown by a line width), else the
-        whole drawing."""
-        return self._largest_space(self.box.y1)
+        whole drawing (itself)."""
+        return self._largest_space(self.box.y1) or self
 
-    def _largest_space(self, top_above: float) -> Outline:
+    def _largest_space(self, top_above: float) -> Outline | None:
         b = self.box
         holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
         best: Box | None = None
@@ -88,9 +88,20 @@ class Outline:
             ):
                 best = found
         if best is None:
-            return self
+            return None
         grow = self.line_width
         return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
+
+    def main_piece(self) -> Outline:
+        """The drawing seen from the box of its largest piece of ink (most ink pixels), its
+        pieces joined across gaps of up to a line width (a felt tip's breaks): the figure,
+        not the twig or the tuft of grass beside it. Itself when it has no ink."""
+        pieces, count = label(dilate(self.ink, int(np.ceil(self.line_width))))
+        if count <= 1:
+            return self
+        sizes = np.bincount(pieces[self.ink], minlength=count + 1)
+        found = ink_bbox(self.ink & (pieces == int(np.argmax(sizes[1:])) + 1))
+        return self if found is None else replace(self, box=found)
 
     def side_at(self, y: float, sign: int) -> float:
         """The outermost ink column on the side ``sign`` (+1 right, -1 left) of B's middle
