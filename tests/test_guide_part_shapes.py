@@ -219,7 +219,7 @@ def test_eyes_go_on_the_main_piece_when_nothing_is_enclosed_not_on_the_twig_besi
     twig = [[210, 180], [225, 150], [240, 140]]
     _, (_, (eyes,)) = _shapes([body, twig], "give the owl two eyes")
     for eye in eyes.strokes:
-        assert 80 < eye[:, 0].min() and eye[:, 0].max() < 160  # both inside the body's columns
+        assert eye[:, 0].min() > 80 and eye[:, 0].max() < 160  # both inside the body's columns
 
 
 def test_two_eyes_moved_off_thick_lines_stay_apart_on_their_own_sides():
