@@ -429,6 +429,12 @@ def test_clipart_sizes_new_objects_against_the_drawn_one(guide):
     objects, _, notes = guide.find_objects("add a tree next to the tent")
     assert objects[0]["size"][0] > 1.0  # taller than the tent that is drawn
     assert any("sized" in n and "'tent'" in n for n in notes)
+    # Hills are a backdrop, far off: a kite flying over them keeps its own (sky) size.
+    from autosketch.guide.clipart import object_size
+
+    objects, _, notes = guide.find_objects("draw a kite flying over the hills")
+    assert "size" not in objects[0] and not any("sized" in n for n in notes)
+    assert object_size(objects[0]["match"].icon, "kite") == (0.35, "sky")
 
 
 def test_clipart_holding_and_between_with_a_drawn_subject(guide):

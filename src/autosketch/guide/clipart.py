@@ -42,6 +42,7 @@ from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconL
 from autosketch.guide.plan import Dropped, Plan
 from autosketch.guide.prompt import (
     ABOVE,
+    BACKDROPS,
     BELOW,
     BETWEEN,
     DRAWING,
@@ -287,7 +288,9 @@ class ClipartGuide:
     ) -> None:
         """Size new whole objects by their usual height against the drawn object's (the one
         they are related to, else the first drawn one): a tree next to a drawn tent stands
-        taller than it. The ratio is clamped to ``SCALE_RANGE`` of the drawing's height."""
+        taller than it. The ratio is clamped to ``SCALE_RANGE`` of the drawing's height. A
+        drawn backdrop (hills, mountains: ``prompt.BACKDROPS``) is far off, no measure of a
+        kite flying over it: against one, objects keep their own sizes."""
         if not drawn:
             return
         for index, objs in first_object.items():
@@ -295,6 +298,8 @@ class ClipartGuide:
                 continue
             related = [r.anchor for r in relations if r.subject == index and r.anchor in drawn]
             reference = phrases[(related or sorted(drawn))[0]]
+            if singular(reference.head) in BACKDROPS:  # far off: no measure of what stands or flies here
+                continue
             icon = objects[objs[0]]["match"].icon
             ratio = relative_scale(phrases[index].head, reference.head) or relative_scale(icon.head, reference.head)
             if ratio is None:

@@ -88,7 +88,7 @@ _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
-_BACKDROPS = word_set("backdrops")  # "mountains behind the lake": on its far edge
+BACKDROPS = word_set("backdrops")  # "mountains behind the lake": on its far edge
 _DEFINITE = word_set("definite")  # "the house", "its tail"
 _GIVEN = word_set("given_articles")  # "the house": a known thing
 _GIVE_PRONOUNS = word_set("give_pronouns")  # "give it a hat"
@@ -502,7 +502,7 @@ class _Parser:
             self.possessed_by = None
             kind, length = relational
             subjects = self.subjects()
-            if token == "behind" and any(singular(self.phrases[k].head) in _BACKDROPS for k in subjects):
+            if token == "behind" and any(singular(self.phrases[k].head) in BACKDROPS for k in subjects):
                 kind = ON  # a backdrop behind a thing rises from its far edge
             self.pending = (subjects, kind) if len(self.phrases) > self.clause_start else None
             if self.pending is not None:
