@@ -178,6 +178,17 @@ def test_steam_rises_over_a_cup_a_string_hangs_from_a_balloon_and_a_trunk_stands
     assert not drawn  # an elephant's trunk is no tree's
 
 
+def test_a_guitars_neck_rises_from_the_middle_of_its_body_and_a_giraffes_is_no_such_box():
+    body = _oval(128, 190, 45, 50)  # a guitar's body, its top at y 140
+    _, (_, (neck,)) = _shapes([body], "finish the guitar with its neck")
+    assert neck.shape == "neck" and len(neck.strokes) == 2  # the neck and its head
+    shaft, head = neck.strokes
+    assert shaft[:, 1].max() == pytest.approx(140, abs=4) and shaft[:, 1].min() < 60  # up from the top
+    assert abs(shaft[:, 0].mean() - 128) < 4 and np.ptp(head[:, 0]) > np.ptp(shaft[:, 0])  # centred, a wider head
+    _, (_, drawn) = _shapes([body], "give the giraffe a long neck")
+    assert not drawn  # a giraffe's neck goes below its head: no instrument's box
+
+
 def test_hair_stands_on_the_head_and_wings_rise_from_the_body_swept_away_from_the_head():
     figure = [_oval(128, 80, 35, 40), [[128, 120], [128, 200]]]
     _, (_, (hair,)) = _shapes(figure, "give the girl some hair")

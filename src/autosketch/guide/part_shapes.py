@@ -67,7 +67,7 @@ from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.rising_shapes import hair, shell, steam, string, trunk, wings
+from autosketch.guide.rising_shapes import hair, neck, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
@@ -526,6 +526,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "wings": (wings, frozenset({NEXT_TO, ON})),
     "string": (string, frozenset({BELOW, NEXT_TO})),
     "trunk": (trunk, frozenset({BELOW})),
+    "neck": (neck, frozenset({ON})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),

@@ -21,7 +21,10 @@ its head (``Outline.head``, for hair), or a number of line widths.
 - ``string``: a gentle wave hanging from the drawing's lowest point (a balloon's knot, a
   kite's tail), ``STRING_LENGTH`` h long;
 - ``trunk``: two lines down from the bottom of the middle of a crown to the ground, a
-  ``TRUNK_WIDTH`` of B's width apart.
+  ``TRUNK_WIDTH`` of B's width apart;
+- ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
+  middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
+  long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
 """
 
 from __future__ import annotations
@@ -56,6 +59,11 @@ STRING_LENGTH = 1.2
 # canvas's lower edge less a line width), at most this many crown heights long.
 TRUNK_WIDTH = 0.18
 TRUNK_MAX = 1.0
+# A neck is this share of the body's width across and this share of its height long (a
+# guitar's neck is about as long as its body), ending in a head this many times as wide.
+NECK_WIDTH = 0.15
+NECK_LENGTH = 1.0
+NECK_HEAD = 1.6
 AIRCRAFT = word_set("aircraft")
 
 
@@ -143,3 +151,19 @@ def trunk(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     middle, half = (b.x0 + b.x1) / 2, TRUNK_WIDTH * b.width / 2
     ground = min(o.ink.shape[0] - o.line_width, b.y1 + TRUNK_MAX * b.height)
     return [np.array([[x, o.lowest_at(x)], [x, ground]]) for x in (middle - half, middle + half)]
+
+
+def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    top = np.flatnonzero(o.ink[int(b.y0) : int(np.ceil(b.y0 + b.height / 4)), int(b.x0) : int(np.ceil(b.x1))].any(0))
+    middle = b.x0 + (top[0] + top[-1] + 1) / 2 if top.size else (b.x0 + b.x1) / 2
+    half, head = NECK_WIDTH * b.width / 2, NECK_HEAD * NECK_WIDTH * b.width / 2
+    base = o.highest_at(middle)
+    ceiling = max(item.box[1] if item.box is not None else 0.0, 0.0) + o.line_width  # the part's box, the canvas
+    length = max(min(NECK_LENGTH * b.height, base - ceiling - 2 * head), 2 * o.line_width)
+    end, tip = base - length, base - length - 2 * head
+    return [
+        np.array([[middle - half, base], [middle - half, end], [middle + half, end], [middle + half, base]]),
+        np.array([[middle - half, end], [middle - head, end - head / 2], [middle - head, tip],
+                  [middle + head, tip], [middle + head, end - head / 2], [middle + half, end]]),
+    ]  # fmt: skip
