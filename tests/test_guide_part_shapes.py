@@ -189,6 +189,17 @@ def test_a_guitars_neck_rises_from_the_middle_of_its_body_and_a_giraffes_is_no_s
     assert not drawn  # a giraffe's neck goes below its head: no instrument's box
 
 
+def test_a_candles_flame_rises_from_its_top_a_rockets_leaves_its_tail():
+    candle = [[110, 120], [110, 220], [146, 220], [146, 120], [110, 120]]
+    holder = _oval(128, 222, 50, 8)  # wider than the candle: its top, not its holder, says where
+    _, (_, (flame,)) = _shapes([candle, holder], "add a flame to the candle")
+    ((leaf,),) = [flame.strokes]
+    assert leaf[:, 1].max() < 120 and abs(leaf[:, 0].mean() - 128) < 3 and np.ptp(leaf[:, 0]) < 36
+    rocket = [[118, 60], [128, 40], [138, 60], [138, 160], [118, 160], [118, 60]]
+    _, (_, (exhaust,)) = _shapes([rocket], "add a flame to the rocket")
+    assert exhaust.strokes[0][:, 1].min() >= 155  # out of its tail, below
+
+
 def test_hair_stands_on_the_head_and_wings_rise_from_the_body_swept_away_from_the_head():
     figure = [_oval(128, 80, 35, 40), [[128, 120], [128, 200]]]
     _, (_, (hair,)) = _shapes(figure, "give the girl some hair")

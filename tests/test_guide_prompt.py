@@ -273,6 +273,9 @@ MORE = [
         relations=[(NEXT_TO, "man", "house"), (NEXT_TO, "dog", "house")],
     ),
     case("draw a girl holding her balloon", ["girl", "balloon"], relations=[(HOLDING, "girl", "balloon")]),
+    # "light the candle": the candle is drawn; a dash standing alone ends a sentence.
+    case("light the candle - draw its flame", ["flame"], ["candle"], parts={"flame": "candle"}),
+    case("a light blue bird", ["light blue bird"]),
     # "behind": a backdrop rises from the far edge (on), a thing of its own size stands beside.
     case("add some mountains behind the lake", ["mountains"], ["lake"], relations=[(ON, "mountains", "lake")]),
     case("add a tree behind the house", ["tree"], ["house"], relations=[(NEXT_TO, "tree", "house")]),

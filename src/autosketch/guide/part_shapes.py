@@ -67,7 +67,7 @@ from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.rising_shapes import hair, neck, shell, steam, string, trunk, wings
+from autosketch.guide.rising_shapes import flame_on_top, hair, neck, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
@@ -489,6 +489,8 @@ def _fins(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def _flame(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    if item.place == ON:  # a candle's, rising from its top
+        return flame_on_top(o)
     return flame(o, n, item, _named_side(item))
 
 
@@ -532,7 +534,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),
     "fins": (_fins, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF, ON})),
-    "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "numbers": (numbers, frozenset({IN})),
     "ground": (_ground, frozenset({GROUND})),
     "rays": (rays, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),

@@ -102,7 +102,8 @@ _CLAUSE_BREAKS = word_set("clause_breaks")
 _SENTENCE_ENDS = word_set("sentence_ends")
 _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
-_TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]")
+_TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
+_DASHES = re.compile(r"[-–—]+")
 
 # Parts of things, and where a part usually goes on its whole (a relation kind: legs go
 # below the body, a hat on the head, a door in the house; NEXT_TO: at its side).
@@ -218,8 +219,11 @@ class ParsedPrompt:
 
 
 def tokenize(prompt: str) -> list[str]:
-    """Lower-case words (with inner apostrophes/hyphens) and clause punctuation."""
-    return _TOKEN.findall(prompt.lower().replace("’", "'"))
+    """Lower-case words (with inner apostrophes/hyphens) and clause punctuation, a dash
+    standing alone as "-"."""
+    return [
+        _DASHES.sub("-", t) if _DASHES.fullmatch(t) else t for t in _TOKEN.findall(prompt.lower().replace("’", "'"))
+    ]
 
 
 def noun_phrases(prompt: str) -> list[str]:
@@ -408,11 +412,13 @@ class _Parser:
             first, *rest = self.connecting
             self.relations.append(Relation(index, BETWEEN, first, rest[0] if rest else None))
             self.connecting = None
-        if not self.drawn[index] and self.part_of[index] is None and is_part(phrase.head):
-            default = next((w for w in (self.owner, self.sentence_whole) if w is not None and w != index), DRAWING)
-            self.set_part(index, default)
-        if self.possessed_by is not None and self.part_of[index] is None and typical_height(phrase.head) is None:
-            self.set_part(index, self.possessed_by)
+        if not self.drawn[index] and self.part_of[index] is None:
+            known = is_part(phrase.head)
+            if self.possessed_by is not None and (known or typical_height(phrase.head) is None):
+                self.set_part(index, self.possessed_by)  # "its flame": the whole the pronoun means
+            elif known:
+                default = next((w for w in (self.owner, self.sentence_whole) if w is not None and w != index), DRAWING)
+                self.set_part(index, default)
 
     def add(self, phrase: Phrase) -> int:
         self.phrases.append(phrase)

@@ -22,6 +22,9 @@ its head (``Outline.head``, for hair), or a number of line widths.
   kite's tail), ``STRING_LENGTH`` h long;
 - ``trunk``: two lines down from the bottom of the middle of a crown to the ground, a
   ``TRUNK_WIDTH`` of B's width apart;
+- ``flame`` on top (a candle's, a torch's): a teardrop rising from the middle of the
+  drawing's top, ``FLAME_WIDTH`` of the top's width across (the columns inked in B's top
+  quarter: the candle, not its holder) and ``FLAME_TALL`` times as tall as it is wide;
 - ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
   middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
   long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
@@ -59,6 +62,9 @@ STRING_LENGTH = 1.2
 # canvas's lower edge less a line width), at most this many crown heights long.
 TRUNK_WIDTH = 0.18
 TRUNK_MAX = 1.0
+# A flame on top is this share of the top's width across and this many times as tall.
+FLAME_WIDTH = 0.6
+FLAME_TALL = 1.6
 # A neck is this share of the body's width across and this share of its height long (a
 # guitar's neck is about as long as its body), ending in a head this many times as wide.
 NECK_WIDTH = 0.15
@@ -153,10 +159,30 @@ def trunk(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [np.array([[x, o.lowest_at(x)], [x, ground]]) for x in (middle - half, middle + half)]
 
 
-def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+def _top_span(o: Outline) -> tuple[float, float]:
+    """(middle, width) of the columns inked in B's top quarter (a candle's top, a cup's rim)."""
     b = o.box
     top = np.flatnonzero(o.ink[int(b.y0) : int(np.ceil(b.y0 + b.height / 4)), int(b.x0) : int(np.ceil(b.x1))].any(0))
-    middle = b.x0 + (top[0] + top[-1] + 1) / 2 if top.size else (b.x0 + b.x1) / 2
+    if not top.size:
+        return (b.x0 + b.x1) / 2, b.width
+    return b.x0 + (top[0] + top[-1] + 1) / 2, float(top[-1] + 1 - top[0])
+
+
+def flame_on_top(o: Outline) -> list[np.ndarray]:
+    middle, width = _top_span(o)
+    half = max(FLAME_WIDTH * width / 2, o.line_width)
+    tall = FLAME_TALL * 2 * half
+    base = o.highest_at(middle) - o.line_width
+    t = np.linspace(0.0, 1.0, max(int(np.ceil(tall / o.step)), 8) + 1)
+    bulge = half * np.sin(np.pi * t) * (1 - 0.5 * t)  # round below, a point at the tip
+    one = np.column_stack([middle + bulge, base - tall * t])
+    other = np.column_stack([middle - bulge, base - tall * t])
+    return [np.concatenate([one, other[::-1][1:]])]
+
+
+def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    middle, _ = _top_span(o)
     half, head = NECK_WIDTH * b.width / 2, NECK_HEAD * NECK_WIDTH * b.width / 2
     base = o.highest_at(middle)
     ceiling = max(item.box[1] if item.box is not None else 0.0, 0.0) + o.line_width  # the part's box, the canvas
