@@ -189,6 +189,16 @@ def test_a_guitars_neck_rises_from_the_middle_of_its_body_and_a_giraffes_is_no_s
     assert not drawn  # a giraffe's neck goes below its head: no instrument's box
 
 
+def test_ears_stand_on_the_head_and_long_ears_are_longer():
+    rabbit = [_oval(128, 90, 30, 30), _oval(128, 170, 55, 50)]  # a head on a wider body
+    _, (_, (ears,)) = _shapes(rabbit, "give the rabbit two ears")
+    _, (_, (long_ears,)) = _shapes(rabbit, "give the rabbit two long ears")
+    for ear in ears.strokes:
+        assert ear[:, 0].min() >= 98 and ear[:, 0].max() <= 158  # on the head, not the body's width
+    tall = [np.ptp(e[:, 1]) for e in ears.strokes]
+    assert all(np.ptp(e[:, 1]) > 1.5 * t for e, t in zip(long_ears.strokes, tall, strict=True))
+
+
 def test_a_candles_flame_rises_from_its_top_a_rockets_leaves_its_tail():
     candle = [[110, 120], [110, 220], [146, 220], [146, 120], [110, 120]]
     holder = _oval(128, 222, 50, 8)  # wider than the candle: its top, not its holder, says where

@@ -73,6 +73,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "need_words",
             "possessive_pronouns",
             "backdrops",
+            "length_words",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -40,8 +40,10 @@ plan never enter the guide.
   ``steam``, ``hair``, ``wings``, a ``shell``, a ``string`` and a ``trunk`` rise from the
   top or hang from the bottom (``rising_shapes``); a ``fence`` (a mark) stands on the
   ground beside the drawing, on the side with more room (``side_shapes.fence``). A face's parts (a
-  mouth, eyes, a nose, whiskers, a face) go on the drawing's head: the largest space its
-  ink encloses in B's top third (``Outline.head``), else B.
+  mouth, eyes, a nose, whiskers, a face) and the ears go on the drawing's head: the largest
+  space its ink encloses in B's top third (``Outline.head``), else its main piece. Words of
+  length ("two long ears", "a short tail": ``length_words``) stretch ears, tails, arms, hair
+  and a neck.
 
 Every length is a share of B or a number of line widths (``line_width``); the shapes are
 sampled every ``SAMPLE_WIDTHS`` line widths. Stage 1 then fits the user's strokes to
@@ -68,7 +70,7 @@ from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
 from autosketch.guide.rising_shapes import flame_on_top, hair, neck, shell, steam, string, trunk, wings
-from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs, spread
+from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
 
@@ -88,8 +90,9 @@ CROWN_SPAN = 1.5
 HUNG_FROM_BODY = frozenset({"legs", "tail"})
 # Shapes set round the drawing, not along one side (``room_for``).
 ROUND_SHAPES = frozenset({"rays", "petals"})
-# Shapes drawn on the drawing's head (``Outline.head``), not on its whole box.
-FACE_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face"})
+# Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
+# parts, and the ears on top of it (a rabbit's, not across its wider body).
+HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
@@ -302,7 +305,7 @@ def _one_side(o: Outline, item: PlanItem, offset: float) -> float:
 
 def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
-    tall = b.width / 4
+    tall = b.width / 4 * length_factor(item.what)
     ears = []
     for a, z in ((0.1, 0.35), (0.65, 0.9)):
         xa, xz = b.x0 + a * b.width, b.x0 + z * b.width
@@ -413,7 +416,8 @@ def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     base_y = o.highest_at(rear) + b.height / 6
     base_x = o.side_at(base_y, sign)
     room = (o.ink.shape[1] - base_x if sign > 0 else base_x) - o.line_width  # on the canvas
-    reach, rise = max(min(b.width / 3, room), o.line_width), b.height / 3
+    stretch = length_factor(item.what)
+    reach, rise = max(min(stretch * b.width / 3, room), o.line_width), stretch * b.height / 3
     # A curve out from the rear, then up.
     return [
         quadratic((base_x, base_y), (base_x + sign * reach, base_y), (base_x + sign * reach, base_y - rise), o.step)
@@ -469,7 +473,7 @@ def _hat(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 def _arms(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     y = b.y0 + 0.4 * b.height  # below the head, at the shoulders
-    reach = b.height / 3
+    reach = b.height / 3 * length_factor(item.what)
     sides = (-1, 1) if n != 1 else (_side_sign(o, item),)
     return [line((o.side_at(y, s), y), (o.side_at(y, s) + s * reach, y - reach / 3)) for s in sides]
 
@@ -620,7 +624,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         if shape is None or (reshaped and item.place != IN):
             items.append(item)
             continue
-        on, asked = outline.head() if shape in FACE_SHAPES else outline, item
+        on, asked = outline.head() if shape in HEAD_SHAPES else outline, item
         if trunk is not None and shape in HUNG_FROM_BODY and item.belongs_to == trunk.item.belongs_to:
             # Legs and a tail hang from the body just drawn: on its outline, the tail at its
             # rear (the end away from the head).

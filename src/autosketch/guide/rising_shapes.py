@@ -36,7 +36,7 @@ import numpy as np
 
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.prompt import singular
-from autosketch.guide.shape_outline import Outline, quadratic, spread
+from autosketch.guide.shape_outline import Outline, length_factor, quadratic, spread
 from autosketch.guide.side_shapes import free_side
 from autosketch.guide.words import word_set
 
@@ -94,7 +94,7 @@ def hair(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     head = o.head()
     b = head.box
     middle, span = (b.x0 + b.x1) / 2, HAIR_SPAN * b.width
-    length = HAIR_LENGTH * b.height
+    length = HAIR_LENGTH * b.height * length_factor(item.what)
     count = max(int(span // (HAIR_SPACING_WIDTHS * o.line_width)), 3)
     strokes = []
     for x in spread(middle - span / 2, middle + span / 2, count):
@@ -186,7 +186,7 @@ def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     half, head = NECK_WIDTH * b.width / 2, NECK_HEAD * NECK_WIDTH * b.width / 2
     base = o.highest_at(middle)
     ceiling = max(item.box[1] if item.box is not None else 0.0, 0.0) + o.line_width  # the part's box, the canvas
-    length = max(min(NECK_LENGTH * b.height, base - ceiling - 2 * head), 2 * o.line_width)
+    length = max(min(NECK_LENGTH * b.height * length_factor(item.what), base - ceiling - 2 * head), 2 * o.line_width)
     end, tip = base - length, base - length - 2 * head
     return [
         np.array([[middle - half, base], [middle - half, end], [middle + half, end], [middle + half, base]]),

@@ -10,12 +10,15 @@ import numpy as np
 from scipy.ndimage import binary_fill_holes, label
 
 from autosketch.guide.freespace import Box, dilate, ink_bbox
+from autosketch.guide.words import word_heights
 
 # An opening in the underside narrower than this many line widths is a gap between two
 # strokes, not an arch a wheel sits in: the smallest legible ring is about that wide.
 OPENING_WIDTHS = 4.0
 # A shape's outline points lie this many line widths apart: the pen's own resolution.
 SAMPLE_WIDTHS = 1.0
+# Words that stretch a part's shape along its length ("long ears": ``length_factor``).
+LENGTH_WORDS = word_heights("length_words")
 # The space a head encloses is at least this share of the drawing's box: an eye's ring or
 # the gap in a letter is not a head.
 HEAD_SHARE = 0.02
@@ -112,6 +115,12 @@ class Outline:
         if not cols.size:
             return self.box.x1 if sign > 0 else self.box.x0
         return float(cols[-1] + 1) if sign > 0 else float(cols[0])
+
+
+def length_factor(what: str) -> float:
+    """How much a part's words stretch its shape along its length (``length_words`` in
+    data/words.toml: "long ears" 2.0), 1.0 when they say nothing of it."""
+    return float(np.prod([LENGTH_WORDS.get(word, 1.0) for word in what.split()[:-1]]))
 
 
 def arc(centre, radii, start: float, stop: float, step: float) -> np.ndarray:
