@@ -382,6 +382,17 @@ def test_layout_on_and_underside_the_drawing():
     assert not boxes.notes
 
 
+def test_a_ground_object_stands_on_the_ground_line_not_at_the_end_of_a_path_in_front():
+    ink = np.zeros((256, 256), bool)
+    ink[178:181, :] = True  # the ground line
+    for row in range(180, 256):  # a path running down in front of it, to the canvas's edge
+        half = 10 + (row - 180) // 2
+        ink[row, 128 - half - 1 : 128 - half + 1] = ink[row, 128 + half - 1 : 128 + half + 1] = True
+    ink[60:178, 196:206] = True  # a tree trunk standing on the line: most of the ink is above it
+    (bench,) = layout_objects([LayoutItem("bench", 1.6, 0.3, "ground")], [], ink, margin=4, gap=6, min_side=12).boxes
+    assert 160 <= bench.y1 <= 178  # on the line, not down at the path's end
+
+
 def test_layout_in_and_held_by_between_items():
     ink = np.zeros((256, 256), dtype=bool)
     ink[250:, :] = True  # a ground line

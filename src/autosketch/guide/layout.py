@@ -51,7 +51,7 @@ from scipy.ndimage import label
 
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, dilate, fill_box, free_space, ink_bbox, integral
-from autosketch.guide.ground_marks import without_ground_marks
+from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
 GROUND, SKY, FREE = "ground", "sky", "free"
@@ -142,7 +142,8 @@ def layout_objects(
     h, w = ink.shape
     s = min(h, w)
     whole = ink_bbox(ink)
-    things = without_ground_marks(ink)  # what the objects go beside: not the ground line under it
+    # What the objects go beside (not the ground line under it), and the row things stand on.
+    things, ground_row = peel_ground(ink)
     drawing = ink_bbox(things)
     # The column of the drawing's peak, where a thing set on top of it rests (a star on a tree).
     peak_x = None if drawing is None else float(np.flatnonzero(things[int(drawing.y0)]).mean()) + 0.5
@@ -171,7 +172,9 @@ def layout_objects(
     if allowed is not None:
         free &= allowed
     blocked = ~free
-    ground_y = whole.y1 if whole is not None else 0.85 * h
+    # Things stand on the drawing's ground line, else on its lowest ink (a path may run on
+    # down in front of the line: what stands is set on the line, not at the path's end).
+    ground_y = ground_row if ground_row is not None else (whole.y1 if whole is not None else 0.85 * h)
     rng = np.random.default_rng(seed)
     boxes: list[Box | None] = [None] * len(items)
     # Larger groups first: they are the hardest to fit.
@@ -561,7 +564,7 @@ def _best_position(
 def _drawing_constraint(kind: str, left, top, right, bottom, drawing: Box) -> np.ndarray:
     """Where a group's rectangle is ``kind`` of the drawing (arrays of corners -> bool).
 
-    ``drawing`` is the box of what stands on the ground (``ground_marks.without_ground_marks``).
+    ``drawing`` is the box of what stands on the ground (``ground_marks.peel_ground``).
     Left/right/next to are judged against the drawing's middle, not its edges (a mark the
     peeling keeps may still widen the box). Above/below/on/in are judged against its
     edges, above, below and on over its columns.
