@@ -42,7 +42,8 @@ def test_a_tag_match_gives_way_to_a_named_doodle_and_a_named_icon_does_not(exact
     assert doodle_match(phrase("benches"), None, library).plural  # no icon at all: the doodle still draws
     named = exact_matcher.match(phrase("kite"))
     assert named.score == 1.0 and doodle_match(phrase("kite"), named, library) is named
-    assert doodle_match(phrase("shade"), exact_matcher.match(phrase("shade")), library).match != DOODLE_MATCH
+    assert exact_matcher.match(phrase("shade")) is None  # no face by a slang tag, and no doodle: nothing
+    assert exact_matcher.match(phrase("smiling face")).icon.group == "smileys-emotion"  # faces by name
 
 
 def test_a_doodles_line_art_is_its_strokes_as_straight_cubics():

@@ -7,7 +7,8 @@ Rules, first hit wins:
    plural made singular ("trees" → "tree"). For each form, in order: a word of
    ``PREFERRED`` (generic words whose icons all carry a qualifier: "tree" → "deciduous
    tree"); an icon named exactly so (score 1.0); icons whose name ends with it ("stone"
-   → "gem stone", 0.9); icons tagged with it ("pine" → evergreen tree, 0.8).
+   → "gem stone", 0.9); icons tagged with it ("pine" → evergreen tree, 0.8), faces aside
+   (``MOOD_GROUP``: their tags are moods and slang, "shade" of a dozen faces).
    Among several icons, plain ones (not extras, not several people) come first, then
    groups of physical things (animals-nature, travel-places, objects, food-drink,
    people-body) before events, faces and symbols, then, for name-ending and tag
@@ -33,6 +34,9 @@ from autosketch.guide.openmoji import Icon, IconLibrary
 from autosketch.guide.prompt import Phrase
 from autosketch.guide.words import word_map
 
+# The group whose icons are not found by their tags: faces, tagged with moods and slang
+# ("shade" is a tag of a dozen faces); a face is found by its name ("smiling face").
+MOOD_GROUP = "smileys-emotion"
 # Default cosine similarity a semantic match needs. Measured with all-MiniLM-L6-v2 on
 # OpenMoji names: synonyms and hyponyms score 0.6-0.9 (kitten-cat 0.79, puppy-dog 0.80,
 # lady-woman 0.77, pony-horse 0.67); nonsense words score below 0.55 (zxqv 0.55 with
@@ -112,6 +116,8 @@ class IconMatcher:
             words = icon.words
             for k in range(1, len(words)):
                 self._by_ending.setdefault(" ".join(words[k:]), []).append(icon)
+            if icon.group == MOOD_GROUP:  # a face's tags are moods and slang ("shade", "cool")
+                continue
             for tag in icon.tags:
                 self._by_tag.setdefault(tag, []).append(icon)
         self._vocabulary = set(self._by_name) | set(self._by_ending) | set(self._by_tag)
