@@ -199,6 +199,17 @@ def test_ears_stand_on_the_head_and_long_ears_are_longer():
     assert all(np.ptp(e[:, 1]) > 1.5 * t for e, t in zip(long_ears.strokes, tall, strict=True))
 
 
+def test_smoke_rises_horns_stand_and_one_horn_stands_in_the_middle():
+    head = _oval(128, 140, 60, 50)
+    _, (_, (smoke,)) = _shapes([head], "add some smoke")
+    assert smoke.shape == "steam" and all(w[:, 1].max() < 90 for w in smoke.strokes)
+    _, (_, (horns,)) = _shapes([head], "give the goat two horns")
+    assert horns.shape == "ears" and len(horns.strokes) == 2
+    _, (_, (horn,)) = _shapes([head], "give the horse one horn")
+    ((spike,),) = [horn.strokes]
+    assert abs(spike[:, 0].mean() - 128) < 6  # a unicorn's, in the middle
+
+
 def test_a_candles_flame_rises_from_its_top_a_rockets_leaves_its_tail():
     candle = [[110, 120], [110, 220], [146, 220], [146, 120], [110, 120]]
     holder = _oval(128, 222, 50, 8)  # wider than the candle: its top, not its holder, says where

@@ -307,7 +307,8 @@ def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     tall = b.width / 4 * length_factor(item.what)
     ears = []
-    for a, z in ((0.1, 0.35), (0.65, 0.9)):
+    spans = ((0.1, 0.35), (0.65, 0.9)) if n != 1 else ((0.375, 0.625),)  # one (a unicorn's horn): the middle
+    for a, z in spans:
         xa, xz = b.x0 + a * b.width, b.x0 + z * b.width
         ya, yz = o.highest_at(xa), o.highest_at(xz)
         ears.append(line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
