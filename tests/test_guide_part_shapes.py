@@ -265,6 +265,15 @@ def test_eyes_go_on_the_main_piece_when_nothing_is_enclosed_not_on_the_twig_besi
         assert eye[:, 0].min() > 80 and eye[:, 0].max() < 160  # both inside the body's columns
 
 
+def test_a_head_left_open_at_a_join_is_still_the_head():
+    t = np.linspace(0.15, 2 * np.pi - 0.15, 60)  # a gel pen's head: its ring stops short of closing
+    head = np.column_stack([128 + 30 * np.cos(t), 80 + 30 * np.sin(t)])
+    body = _oval(128, 170, 55, 55)
+    _, (_, (eyes,)) = _shapes([head, body], "give it two eyes")
+    for eye in eyes.strokes:
+        assert eye[:, 1].min() > 50 and eye[:, 1].max() < 110 and eye[:, 0].min() > 98  # in the head
+
+
 def test_two_eyes_moved_off_thick_lines_stay_apart_on_their_own_sides():
     # A pumpkin in crayon: 8 px lines, ribs where the eyes would go, the only clear spots near
     # them toward the middle. Stage 2 closes gaps under a line width, so the eyes keep two.

@@ -17,6 +17,10 @@ from autosketch.guide.words import word_heights
 OPENING_WIDTHS = 4.0
 # A shape's outline points lie this many line widths apart: the pen's own resolution.
 SAMPLE_WIDTHS = 1.0
+# Gaps a pen leaves at joins (an outline not quite closed, a felt tip's breaks) are closed
+# up to twice this share of the canvas's shorter side: half the clip-art layout's gap
+# between separate things (3 %), so things drawn apart stay apart.
+JOIN_SHARE = 0.015
 # Words that stretch a part's shape along its length ("long ears": ``length_factor``).
 LENGTH_WORDS = word_heights("length_words")
 # The space a head encloses is at least this share of the drawing's box: an eye's ring or
@@ -68,7 +72,8 @@ class Outline:
     def head(self) -> Outline:
         """The drawing's head, where a face's parts go: the largest space its ink encloses
         whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
-        outline), at least ``HEAD_SHARE`` of B, grown by a line width to its outline;
+        outline; gaps at its joins closed: ``join_radius``), at least ``HEAD_SHARE`` of B,
+        grown to its outline;
         when it encloses none, its main piece (``main_piece``)."""
         return self._largest_space(self.box.y0 + self.box.height / 3) or self.main_piece()
 
@@ -78,9 +83,16 @@ class Outline:
         whole drawing (itself)."""
         return self._largest_space(self.box.y1) or self
 
+    @property
+    def join_radius(self) -> int:
+        """Pixels by which the ink is grown to close the gaps a pen leaves at joins: a line
+        width, or ``JOIN_SHARE`` of the canvas's shorter side when more."""
+        return int(np.ceil(max(self.line_width, JOIN_SHARE * min(self.ink.shape))))
+
     def _largest_space(self, top_above: float) -> Outline | None:
         b = self.box
-        holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
+        closed = dilate(self.ink, self.join_radius)  # an outline left open at a join still encloses
+        holes, count = label(binary_fill_holes(closed) & ~closed)
         best: Box | None = None
         for k in range(1, count + 1):
             found = ink_bbox(holes == k)
@@ -92,14 +104,14 @@ class Outline:
                 best = found
         if best is None:
             return None
-        grow = self.line_width
+        grow = self.join_radius + self.line_width
         return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
 
     def main_piece(self) -> Outline:
         """The drawing seen from the box of its largest piece of ink (most ink pixels), its
-        pieces joined across gaps of up to a line width (a felt tip's breaks): the figure,
-        not the twig or the tuft of grass beside it. Itself when it has no ink."""
-        pieces, count = label(dilate(self.ink, int(np.ceil(self.line_width))))
+        pieces joined across the gaps a pen leaves (``join_radius``): the figure, not the
+        twig or the tuft of grass beside it. Itself when it has no ink."""
+        pieces, count = label(dilate(self.ink, self.join_radius))
         if count <= 1:
             return self
         sizes = np.bincount(pieces[self.ink], minlength=count + 1)
