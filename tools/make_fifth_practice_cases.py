@@ -49,10 +49,11 @@ from make_style_practice_cases import (  # noqa: E402
     _unit,
     arc,
     dot,
+    is_closed,
     line,
     ring,
     smooth,
-    write_set,
+    write_set_from_argv,
 )
 
 HANDS = {
@@ -66,10 +67,6 @@ HAND_WORDS = {
 }
 
 # ---------------------------------------------------------------- the two new hands
-
-
-def _closed(p: np.ndarray) -> bool:
-    return bool(np.linalg.norm(p[0] - p[-1]) < 1.0)
 
 
 def _eased(q: np.ndarray, closed: bool, k: int = 5) -> np.ndarray:
@@ -89,7 +86,7 @@ def _eased(q: np.ndarray, closed: bool, k: int = 5) -> np.ndarray:
 def _brushpen(p: np.ndarray, rng) -> list[np.ndarray]:
     """Smooth and steady; a longer stroke ends in a flick lifted off as its own short path."""
     step = HANDS["brushpen"]["step"]
-    closed = _closed(p)
+    closed = is_closed(p)
     q = _eased(_resample(p, 1.0), closed)
     if closed:  # the brush comes round a little past where it began
         q = np.vstack([q, _span(q, 0.0, rng.uniform(2.0, 5.0))[1:]])
@@ -112,7 +109,7 @@ def _felttip(p: np.ndarray, rng) -> list[np.ndarray]:
     """Slightly wobbly; closed shapes overlap their start; some long strokes drawn in two pieces."""
     step = HANDS["felttip"]["step"]
     q = _resample(p, 1.0)
-    if _closed(p):  # the pen runs on over the start
+    if is_closed(p):  # the pen runs on over the start
         q = np.vstack([q, _span(q, 0.0, rng.uniform(4.0, 9.0))[1:]])
     total = _arclen(q)[-1]
     pieces = [q]
@@ -377,9 +374,14 @@ CASES = {
 
 
 def main() -> None:
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_fifth"
-    write_set(
-        out, CASES, HANDS, HAND_WORDS, render, "make_fifth_practice_cases.py", ("fifth held-out", "fifth held-out")
+    write_set_from_argv(
+        CASES,
+        HANDS,
+        HAND_WORDS,
+        render,
+        "make_fifth_practice_cases.py",
+        ("fifth held-out", "fifth held-out"),
+        "practice_cases_fifth",
     )
 
 

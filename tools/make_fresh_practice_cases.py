@@ -44,11 +44,12 @@ from make_style_practice_cases import (  # noqa: E402
     _unit,
     arc,
     dot,
+    is_closed,
     line,
     ring,
     smooth,
     twice,
-    write_set,
+    write_set_from_argv,
 )
 
 HANDS = {
@@ -64,15 +65,11 @@ HAND_WORDS = {
 # ---------------------------------------------------------------- the two new hands
 
 
-def _closed(p: np.ndarray) -> bool:
-    return bool(np.linalg.norm(p[0] - p[-1]) < 1.0)
-
-
 def _crayon(p: np.ndarray, twice_: bool, rng) -> list[np.ndarray]:
     """Thick and jagged: a slow drift plus an unsmoothed jitter across the line; some strokes twice."""
     step = HANDS["crayon"]["step"]
     q = _resample(p, 1.0)
-    if _closed(p):  # the crayon comes back round a little past where it began
+    if is_closed(p):  # the crayon comes back round a little past where it began
         q = np.vstack([q, _span(q, 0.0, rng.uniform(3.0, 8.0))[1:]])
     passes = [q]
     if twice_:
@@ -112,7 +109,7 @@ def _extend(q: np.ndarray, a: float, b: float) -> np.ndarray:
 def _fineliner(p: np.ndarray, rng) -> list[np.ndarray]:
     """Thin and sketchy: short overlapping dashes along the stroke, small overshoots at ends and corners."""
     step = HANDS["fineliner"]["step"]
-    closed_curve = _closed(p) and len(_split_at_corners(p)) == 1
+    closed_curve = is_closed(p) and len(_split_at_corners(p)) == 1
     pieces = [p] if closed_curve else _split_at_corners(p)
     drawn = []
     for piece in pieces:
@@ -347,9 +344,14 @@ CASES = {
 
 
 def main() -> None:
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_fresh"
-    write_set(
-        out, CASES, HANDS, HAND_WORDS, render, "make_fresh_practice_cases.py", ("held-out fresh", "fresh held-out")
+    write_set_from_argv(
+        CASES,
+        HANDS,
+        HAND_WORDS,
+        render,
+        "make_fresh_practice_cases.py",
+        ("held-out fresh", "fresh held-out"),
+        "practice_cases_fresh",
     )
 
 

@@ -47,10 +47,11 @@ from make_style_practice_cases import (  # noqa: E402
     _span,
     arc,
     dot,
+    is_closed,
     line,
     ring,
     smooth,
-    write_set,
+    write_set_from_argv,
 )
 
 HANDS = {
@@ -67,14 +68,10 @@ HAND_WORDS = {
 # ---------------------------------------------------------------- the two new hands
 
 
-def _closed(p: np.ndarray) -> bool:
-    return bool(np.linalg.norm(p[0] - p[-1]) < 1.0)
-
-
 def _gelpen(p: np.ndarray, rng) -> list[np.ndarray]:
     """Smooth; closed shapes left a little open, ends stopping short, a rare skip of the ball."""
     step = HANDS["gelpen"]["step"]
-    closed = _closed(p)
+    closed = is_closed(p)
     q = _resample(p, 1.0)
     total = _arclen(q)[-1]
     if total >= 12.0:
@@ -94,7 +91,7 @@ def _gelpen(p: np.ndarray, rng) -> list[np.ndarray]:
 def _chalk(p: np.ndarray, rng) -> list[np.ndarray]:
     """Two or three rough passes over each stroke, each a little off the others."""
     step = HANDS["chalk"]["step"]
-    closed = _closed(p)
+    closed = is_closed(p)
     q = _resample(p, 1.0)
     total = _arclen(q)[-1]
     passes = 3 if rng.random() < 0.4 else 2
@@ -413,9 +410,14 @@ CASES = {
 
 
 def main() -> None:
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_sixth"
-    write_set(
-        out, CASES, HANDS, HAND_WORDS, render, "make_sixth_practice_cases.py", ("sixth held-out", "sixth held-out")
+    write_set_from_argv(
+        CASES,
+        HANDS,
+        HAND_WORDS,
+        render,
+        "make_sixth_practice_cases.py",
+        ("sixth held-out", "sixth held-out"),
+        "practice_cases_sixth",
     )
 
 

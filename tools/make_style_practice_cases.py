@@ -379,6 +379,18 @@ def svg(lines: list[str]) -> str:
     return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 256 256">{"".join(lines)}</svg>\n'
 
 
+def is_closed(p: np.ndarray) -> bool:
+    """Whether a stroke (P, 2) ends where it began (within a unit)."""
+    return bool(np.linalg.norm(p[0] - p[-1]) < 1.0)
+
+
+def write_set_from_argv(cases: dict, hands: dict, hand_words: dict, draw, script: str, names: tuple[str, str],
+                        default: str) -> None:  # fmt: skip
+    """``write_set`` into the folder the command line names, else ``tools/<default>``."""
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / default
+    write_set(out, cases, hands, hand_words, draw, script, names)
+
+
 def write_set(out: Path, cases: dict, hands: dict, hand_words: dict, draw, script: str, names: tuple[str, str]) -> None:
     """Write each case of ``cases`` (name: (hand, kind, prompt, seed, drawing)) as a bench case
     folder under ``out``, its strokes put on paper by ``draw(stroke, hand, rng)`` in ``hands``;
@@ -418,8 +430,8 @@ def write_set(out: Path, cases: dict, hands: dict, hand_words: dict, draw, scrip
 
 
 def main() -> None:
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "practice_cases_styles"
-    write_set(out, CASES, HANDS, HAND_WORDS, render, "make_style_practice_cases.py", ("held-out style", "held-out"))
+    write_set_from_argv(CASES, HANDS, HAND_WORDS, render, "make_style_practice_cases.py",
+                        ("held-out style", "held-out"), "practice_cases_styles")  # fmt: skip
 
 
 if __name__ == "__main__":
