@@ -90,21 +90,28 @@ class Outline:
         return int(np.ceil(max(self.line_width, JOIN_SHARE * min(self.ink.shape))))
 
     def _largest_space(self, top_above: float) -> Outline | None:
+        """The largest space the ink encloses whose top is above ``top_above``, or None: as
+        drawn, else with the gaps a pen leaves at joins closed (``join_radius``)."""
+        return self._space_in(self.ink, 0, top_above) or self._space_in(
+            dilate(self.ink, self.join_radius), self.join_radius, top_above
+        )
+
+    def _space_in(self, ink: np.ndarray, grown: int, top_above: float) -> Outline | None:
         b = self.box
-        closed = dilate(self.ink, self.join_radius)  # an outline left open at a join still encloses
-        holes, count = label(binary_fill_holes(closed) & ~closed)
+        holes, count = label(binary_fill_holes(ink) & ~ink)
         best: Box | None = None
         for k in range(1, count + 1):
             found = ink_bbox(holes == k)
             if found is None or found.y0 > top_above:
                 continue
+            found = Box(found.x0 - grown, found.y0 - grown, found.x1 + grown, found.y1 + grown)  # as drawn
             if found.width * found.height >= HEAD_SHARE * b.width * b.height and (
                 best is None or found.width * found.height > best.width * best.height
             ):
                 best = found
         if best is None:
             return None
-        grow = self.join_radius + self.line_width
+        grow = self.line_width
         return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
 
     def main_piece(self) -> Outline:
