@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from autosketch.guide.freespace import Box, ink_bbox
-from autosketch.guide.ground_marks import without_ground_marks
+from autosketch.guide.ground_marks import peel_ground, without_ground_marks
 from autosketch.guide.layout import DRAWN_SKY, GROUND, OVER, SKY, LayoutItem, layout_objects, sky_thing
 from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
 
@@ -31,6 +31,20 @@ def test_a_ground_line_is_peeled_and_the_figure_on_it_stays_whole():
     assert box is not None and 55 <= box.x0 <= 66 and 95 <= box.x1 <= 105  # the figure's columns
     assert box.y0 == 50 and box.y1 >= 199  # its head to its feet
     assert without_ground_marks(mask)[70:200, 79:82].all()  # its body untouched
+
+
+def test_a_wide_thing_on_a_line_of_its_own_hardly_longer_than_it_stands_on_it():
+    mask = np.zeros((256, 256), bool)
+    rows, cols = np.mgrid[:256, :256]
+    mask |= (np.abs(np.hypot((cols - 128) / 100.0, (rows - 170) / 40.0) - 1.0) * 40 < 3) & (rows < 171)  # a shell
+    mask[170:173, 28:229] = True  # its flat underside
+    mask[190:196, 14:242] = True  # the line it stands on: apart from it, barely longer
+    ground = peel_ground(mask)[1]
+    assert ground is not None and 188 <= ground <= 192
+    box = ink_bbox(without_ground_marks(mask))
+    assert box.y1 <= 175  # the shell, without the line
+    mask[172:190, 30:33] = True  # a leg joins the line to the shell: one piece, a thing's outline
+    assert ink_bbox(without_ground_marks(mask)).y1 >= 195
 
 
 def test_waves_under_a_boat_are_peeled_and_a_long_box_is_no_ground_line():

@@ -94,6 +94,15 @@ def test_back_legs_stand_under_the_body_beside_the_drawn_legs_down_to_the_ground
         assert abs(y0 - 141) <= 4 and abs(y1 - 221) <= 4  # from the underside to the ground
 
 
+def test_legs_stand_down_to_the_ground_line_a_body_floats_over():
+    shell = [[40, 150], [60, 110], [128, 95], [196, 110], [216, 150], [40, 150]]
+    ground = [[20, 205], [236, 205]]
+    _, (_, (legs,)) = _shapes([shell, ground], "give the turtle four legs")
+    assert len(legs.strokes) == 4
+    for leg in legs.strokes:
+        assert leg[:, 1].min() >= 140 and 200 <= leg[:, 1].max() <= 206  # from its underside to the line
+
+
 def test_four_legs_under_a_long_body_and_the_count_the_words_give():
     body = [[40, 100], [200, 100], [200, 140], [40, 140], [40, 100]]
     _, (plan, drawn) = _shapes([body], "give the cow legs")
@@ -208,6 +217,14 @@ def test_smoke_rises_horns_stand_and_one_horn_stands_in_the_middle():
     _, (_, (horn,)) = _shapes([head], "give the horse one horn")
     ((spike,),) = [horn.strokes]
     assert abs(spike[:, 0].mean() - 128) < 6  # a unicorn's, in the middle
+
+
+def test_a_scoop_of_ice_cream_sits_on_the_cones_rim():
+    cone = [[100, 120], [156, 120], [128, 210], [100, 120]]
+    _, (_, (ball,)) = _shapes([cone], "put a scoop of ice cream on the cone")
+    ((edge,),) = [ball.strokes]
+    assert edge[:, 1].max() <= 126 and edge[:, 1].min() < 70  # on the rim, rising above it
+    assert 56 <= np.ptp(edge[:, 0]) <= 72 and abs(edge[:, 0].mean() - 128) < 3  # a little wider than the rim
 
 
 def test_a_candles_flame_rises_from_its_top_a_rockets_leaves_its_tail():

@@ -273,6 +273,23 @@ MORE = [
         relations=[(NEXT_TO, "man", "house"), (NEXT_TO, "dog", "house")],
     ),
     case("draw a girl holding her balloon", ["girl", "balloon"], relations=[(HOLDING, "girl", "balloon")]),
+    # A thing given to hold is held, not worn ("to hold", or a held thing); "it needs": the drawing's parts.
+    case(
+        "give the girl three balloons to hold",
+        ["balloons"],
+        ["girl"],
+        relations=[(HOLDING, "girl", "balloons")],
+        counts={"balloons": 3},
+    ),
+    case("give the boy a kite", ["kite"], ["boy"], relations=[(HOLDING, "boy", "kite")]),
+    case("it needs four legs", ["legs"], parts={"legs": "drawing"}, counts={"legs": 4}),
+    case(
+        "put a scoop of ice cream on the cone",
+        ["scoop"],
+        ["ice cream", "cone"],
+        relations=[(ON, "ice cream", "cone")],
+        parts={"scoop": "ice cream"},
+    ),  # fmt: skip
     # "light the candle": the candle is drawn; a dash standing alone ends a sentence.
     case("light the candle - draw its flame", ["flame"], ["candle"], parts={"flame": "candle"}),
     case("a light blue bird", ["light blue bird"]),

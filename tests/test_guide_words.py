@@ -74,6 +74,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "possessive_pronouns",
             "backdrops",
             "length_words",
+            "hold_verbs",
+            "held_things",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

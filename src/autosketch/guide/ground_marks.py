@@ -6,8 +6,10 @@ boat, not over the sea. The marks are peeled off the drawing's bottom: in every 
 lowest run of ink, when it is thin. Those runs are a mark when they span at least
 ``GROUND_SPAN`` of the ink's width within a band of rows no taller than ``GROUND_FLATNESS``
 of that span; the peel is kept when ``LONE_SHARE`` of the marks' columns hold no other ink
-(a ground line runs on past what stands on it; a long box's lower edge does not) and more
-than ``STANDING_SHARE`` of what is left lies above them. A wall standing on the line makes
+(each mark over its own columns: a ground line runs on past what stands on it; a long box's
+lower edge does not), or when
+the marks run under the largest thing left, in no piece of ink with it (a wide turtle on
+its line), and more than ``STANDING_SHARE`` of what is left lies above them. A wall standing on the line makes
 its column's lowest run tall, so the wall stays. Up to ``MAX_MARKS`` marks are peeled (a
 sea's waves); a mark in one piece of ink with a mark peeled below it is the outline of a
 thing, not a second wave, and stops the peeling.
@@ -53,7 +55,6 @@ def peel_ground(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
     if whole is None:
         return ink, None
     kept, left, ground, lowest_top = ink, ink, None, None
-    marked = np.zeros(ink.shape[1], dtype=bool)  # columns of the marks peeled so far
     highest_mark = float(ink.shape[0])  # the highest of their rows
     pieces, _ = label(ink, structure=np.ones((3, 3), dtype=bool))  # the ink's connected pieces
     peeled_pieces: set[int] = set()  # the pieces the marks peeled so far lie in
@@ -69,13 +70,29 @@ def peel_ground(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
         if lowest_top is None:  # the lowest mark's top row, column by column
             columns = np.flatnonzero(removed.any(axis=0))
             lowest_top = float(np.median(np.argmax(removed[:, columns], axis=0)))
-        marked |= removed.any(axis=0)
         left, highest_mark = peeled[0], min(highest_mark, peeled[1])
         rows = np.flatnonzero(left.any(axis=1))
         above = (highest_mark - rows[0]) / max(rows[-1] + 1 - rows[0], 1)  # the share of what is left above them
-        if (~left[:, marked].any(axis=0)).mean() >= LONE_SHARE and above > STANDING_SHARE:
+        this = removed.any(axis=0)  # this mark's own columns: a body's flat bottom over a wider line is no wave
+        lone = (~left[:, this].any(axis=0)).mean() >= LONE_SHARE
+        if (lone or _apart_and_under(pieces, removed, left, this)) and above > STANDING_SHARE:
             kept, ground = left, lowest_top
     return kept, ground
+
+
+def _apart_and_under(pieces: np.ndarray, mark: np.ndarray, left: np.ndarray, columns: np.ndarray) -> bool:
+    """Whether the mark runs under the largest thing left (its columns reach past that
+    thing's on both sides) and is in no piece of ink with it: a ground line a wide thing
+    stands on (a turtle on a line hardly longer than it), not that thing's flat underside."""
+    sizes = np.bincount(pieces[left], minlength=int(pieces.max()) + 1)
+    sizes[0] = 0
+    if not sizes.any():
+        return False
+    largest = int(np.argmax(sizes))
+    if largest in set(np.unique(pieces[mark]).tolist()):
+        return False
+    under, thing = np.flatnonzero(columns), np.flatnonzero((pieces == largest).any(axis=0))
+    return bool(under.size and under[0] <= thing[0] and under[-1] >= thing[-1])
 
 
 def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:

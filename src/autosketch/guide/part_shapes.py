@@ -69,7 +69,7 @@ from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.rising_shapes import flame_on_top, hair, neck, shell, steam, string, trunk, wings
+from autosketch.guide.rising_shapes import flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
@@ -168,10 +168,13 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         s, e = max(bodies, key=lambda r: r[1] - r[0])
         if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
             return [line((x, o.lowest_at(x)), (x, b.y1)) for x in spread(xs[s], xs[e - 1] + 1, n)]
-    # No drawn legs: they hang from where the drawing meets its bottom, half its height long.
+    # No drawn legs: they hang from where the drawing meets its bottom, half its height long,
+    # down to its ground line when it stands on one.
     length = b.height / 2
     s, e = max(contacts, key=lambda r: r[1] - r[0])
     a, z = xs[s], xs[e - 1] + 1
+    if o.ground is not None and o.ground > b.y1:
+        return [line((x, o.lowest_at(x)), (x, o.ground)) for x in spread(a, z, n)]
     if z - a < b.width / 4:  # one point (a figure's torso): splayed from it
         x = (a + z) / 2
         return [line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
@@ -534,6 +537,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "string": (string, frozenset({BELOW, NEXT_TO})),
     "trunk": (trunk, frozenset({BELOW})),
     "neck": (neck, frozenset({ON})),
+    "scoop": (scoop, frozenset({ON})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),

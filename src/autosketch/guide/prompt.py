@@ -88,6 +88,8 @@ _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
+_HOLD_VERBS = word_set("hold_verbs")  # "give the girl balloons to hold"
+_HELD_THINGS = word_set("held_things")  # "give the girl a balloon": she holds it
 BACKDROPS = word_set("backdrops")  # "mountains behind the lake": on its far edge
 _DEFINITE = word_set("definite")  # "the house", "its tail"
 _GIVEN = word_set("given_articles")  # "the house": a known thing
@@ -399,7 +401,10 @@ class _Parser:
             # "give the cat four legs": the cat is drawn, the legs are its new parts
             self.drawn[self.give_first] = True
             self.part_of[self.give_first] = None
-            self.set_part(index, self.give_first)
+            if phrase.text in _HELD_THINGS or singular(phrase.head) in _HELD_THINGS:
+                self.relations.append(Relation(self.give_first, HOLDING, index))  # "give the girl a balloon"
+            else:
+                self.set_part(index, self.give_first)
             self.sentence_whole = self.recipient = self.give_first
             self.give = None
         elif self.give == "drawing":
@@ -516,11 +521,15 @@ class _Parser:
             self.give = None
             self.owner = self.recipient = None
             return length
+        if token == "to" and i + 1 < len(self.tokens) and self.tokens[i + 1] in _HOLD_VERBS and self.hold_given():
+            return 2
         whole = self.whole_marker(i)
         if whole:
             return whole
-        if token in _NEED_WORDS and (self.words or (self.phrases and i > 0 and self.tokens[i - 1] in ("is", "are"))):
-            self.needs()
+        previous = self.tokens[i - 1] if i > 0 else None
+        if token in _NEED_WORDS and (self.words or previous in _DRAWING_WORDS
+                                     or (self.phrases and previous in ("is", "are"))):  # fmt: skip
+            self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
             return 1
         if token in _VERBS and self.is_verb(i):
             self.flush()
@@ -606,14 +615,30 @@ class _Parser:
             self.words.append(token)
         return 1
 
-    def needs(self) -> None:
-        """A need word ("the table needs its legs"): the phrase before it is drawn, and the
-        part words after it are its new parts."""
+    def hold_given(self) -> bool:
+        """ "give the girl three balloons *to hold*": the last thing given is held by whom it
+        is given to, a new whole, not a part. False (nothing done) when nothing was given."""
         self.flush()
-        if not self.phrases:
+        giver = self.recipient
+        if giver is None or not self.phrases or len(self.phrases) - 1 == giver:
+            return False
+        held = len(self.phrases) - 1
+        self.part_of[held] = None
+        if not any(r.kind == HOLDING and r.anchor == held for r in self.relations):
+            self.relations.append(Relation(giver, HOLDING, held))
+        return True
+
+    def needs(self, drawing: bool = False) -> None:
+        """A need word ("the table needs its legs"): the phrase before it is drawn (the
+        drawing, after "it"/"this": ``drawing``), and the part words after it are its new parts."""
+        self.flush()
+        if drawing:
+            whole = DRAWING
+        elif not self.phrases:
             return
-        whole = len(self.phrases) - 1
-        self.drawn[whole], self.part_of[whole] = True, None
+        else:
+            whole = len(self.phrases) - 1
+            self.drawn[whole], self.part_of[whole] = True, None
         self.sentence_whole = self.owner = whole
         self.verb = self.verb or "need"
         self.verb_kind = _PLACE

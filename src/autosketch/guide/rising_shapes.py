@@ -25,6 +25,8 @@ its head (``Outline.head``, for hair), or a number of line widths.
 - ``flame`` on top (a candle's, a torch's): a teardrop rising from the middle of the
   drawing's top, ``FLAME_WIDTH`` of the top's width across (the columns inked in B's top
   quarter: the candle, not its holder) and ``FLAME_TALL`` times as tall as it is wide;
+- ``scoop``: a scoop of ice cream, a wavy-edged ball ``SCOOP_SPAN`` times the top's width
+  across, sitting on the middle of the drawing's top (a cone's rim);
 - ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
   middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
   long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
@@ -65,6 +67,8 @@ TRUNK_MAX = 1.0
 # A flame on top is this share of the top's width across and this many times as tall.
 FLAME_WIDTH = 0.6
 FLAME_TALL = 1.6
+# A scoop is this many times as wide as the top it sits on (it bulges past a cone's rim).
+SCOOP_SPAN = 1.15
 # A neck is this share of the body's width across and this share of its height long (a
 # guitar's neck is about as long as its body), ending in a head this many times as wide.
 NECK_WIDTH = 0.15
@@ -178,6 +182,16 @@ def flame_on_top(o: Outline) -> list[np.ndarray]:
     one = np.column_stack([middle + bulge, base - tall * t])
     other = np.column_stack([middle - bulge, base - tall * t])
     return [np.concatenate([one, other[::-1][1:]])]
+
+
+def scoop(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    middle, width = _top_span(o)
+    r = SCOOP_SPAN * width / 2
+    base = o.highest_at(middle)
+    cy = base - r + o.line_width  # resting in the rim, not floating over it
+    t = np.linspace(0.0, 2 * np.pi, max(int(np.ceil(2 * np.pi * r / o.step)), 16) + 1)
+    wave = 1.0 - 0.08 * np.abs(np.sin(3.0 * t))  # a soft, lumpy edge: ice cream, not a ring
+    return [np.column_stack([middle + r * wave * np.cos(t), cy + r * wave * np.sin(t)])]
 
 
 def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
