@@ -219,6 +219,17 @@ def test_smoke_rises_horns_stand_and_one_horn_stands_in_the_middle():
     assert abs(spike[:, 0].mean() - 128) < 6  # a unicorn's, in the middle
 
 
+def test_a_windmills_sails_are_blades_round_its_hub_and_a_boats_a_triangle():
+    mill = [[100, 220], [110, 100], [146, 100], [156, 220], [100, 220]]
+    _, (_, (sails,)) = _shapes([mill], "add four sails to the windmill")
+    assert sails.shape == "blades" and len(sails.strokes) == 4
+    tips = [s[2] for s in sails.strokes]  # each blade's far corner: out on all four sides of the hub
+    assert {np.sign(t[0] - 128) for t in tips} == {-1.0, 1.0} and {np.sign(t[1] - 100) for t in tips} == {-1.0, 1.0}
+    hull = [[60, 160], [196, 160], [176, 190], [80, 190], [60, 160]]
+    _, (_, (sail,)) = _shapes([hull], "add a sail to the boat")
+    assert sail.shape == "roof" and sail.strokes[0][:, 1].min() < 120  # a triangle standing on the hull
+
+
 def test_a_scoop_of_ice_cream_sits_on_the_cones_rim():
     cone = [[100, 120], [156, 120], [128, 210], [100, 120]]
     _, (_, (ball,)) = _shapes([cone], "put a scoop of ice cream on the cone")

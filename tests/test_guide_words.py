@@ -76,6 +76,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "length_words",
             "hold_verbs",
             "held_things",
+            "whole_part_shapes",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -69,7 +69,7 @@ from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
-from autosketch.guide.rising_shapes import flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
+from autosketch.guide.rising_shapes import blades, flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
 from autosketch.guide.words import word_map
@@ -538,6 +538,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "trunk": (trunk, frozenset({BELOW})),
     "neck": (neck, frozenset({ON})),
     "scoop": (scoop, frozenset({ON})),
+    "blades": (blades, frozenset({ON, NEXT_TO})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
@@ -554,6 +555,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
 }
 # The part words and their shape (data/words.toml).
 PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
+# A whole's part drawn with another shape than the part word's, or ("") with none, left to
+# the fitted doodle: a windmill's sails are blades, no boat's triangle (data/words.toml).
+WHOLE_PART_SHAPES = word_map("whole_part_shapes", (*SHAPES, ""))
 # The marks drawn as a shape (data/words.toml: a fence beside the drawing).
 MARK_SHAPES = word_map("mark_shapes", tuple(SHAPES))
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
@@ -569,8 +573,13 @@ def shape_of(item: PlanItem) -> str | None:
         return MARK_SHAPES[singular(item.what.split()[-1])]
     if item.kind != PART or item.box is None or not item.what:
         return None
-    head = item.what.split()[-1]
-    shape = PART_SHAPES.get(head) or PART_SHAPES.get(singular(head))
+    head = singular(item.what.split()[-1])
+    whole = (item.belongs_to or "").split()
+    key = f"{singular(whole[-1])} {head}" if whole else ""
+    if key in WHOLE_PART_SHAPES:  # this whole's part is drawn otherwise (a windmill's sails)
+        shape = WHOLE_PART_SHAPES[key] or None
+    else:
+        shape = PART_SHAPES.get(item.what.split()[-1]) or PART_SHAPES.get(head)
     if shape is None or item.place not in SHAPES[shape][1]:
         return None
     return shape

@@ -27,6 +27,9 @@ its head (``Outline.head``, for hair), or a number of line widths.
   quarter: the candle, not its holder) and ``FLAME_TALL`` times as tall as it is wide;
 - ``scoop``: a scoop of ice cream, a wavy-edged ball ``SCOOP_SPAN`` times the top's width
   across, sitting on the middle of the drawing's top (a cone's rim);
+- ``blades``: a windmill's sails, four (or as many as counted) long narrow blades spread
+  evenly round a hub at the middle of the drawing's top, crossed like an X, each
+  ``BLADE_LENGTH`` h long;
 - ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
   middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
   long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
@@ -69,6 +72,10 @@ FLAME_WIDTH = 0.6
 FLAME_TALL = 1.6
 # A scoop is this many times as wide as the top it sits on (it bulges past a cone's rim).
 SCOOP_SPAN = 1.15
+# A windmill's blade is this share of the mill's height long (its sails span about its
+# height) and this share of its length wide.
+BLADE_LENGTH = 0.55
+BLADE_WIDTH = 0.18
 # A neck is this share of the body's width across and this share of its height long (a
 # guitar's neck is about as long as its body), ending in a head this many times as wide.
 NECK_WIDTH = 0.15
@@ -192,6 +199,24 @@ def scoop(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     t = np.linspace(0.0, 2 * np.pi, max(int(np.ceil(2 * np.pi * r / o.step)), 16) + 1)
     wave = 1.0 - 0.08 * np.abs(np.sin(3.0 * t))  # a soft, lumpy edge: ice cream, not a ring
     return [np.column_stack([middle + r * wave * np.cos(t), cy + r * wave * np.sin(t)])]
+
+
+def blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    middle, _ = _top_span(o)
+    hub = np.array([middle, o.highest_at(middle) + o.line_width])
+    count = n if item.count is not None else 4
+    length = BLADE_LENGTH * o.box.height
+    if item.box is not None:  # as long as the part's box allows above the hub
+        length = max(min(length, hub[1] - item.box[1] - o.line_width), 2 * o.line_width)
+    strokes = []
+    for k in range(count):
+        a = np.pi / 4 + 2 * np.pi * k / count  # an X first, as sails are drawn at rest
+        along, across = np.array([np.cos(a), -np.sin(a)]), np.array([np.sin(a), np.cos(a)])
+        near, tip = hub + along * length * 0.15, hub + along * length
+        half = BLADE_WIDTH * length / 2
+        strokes.append(np.stack([near, near + across * half, tip + across * half, tip - across * half,
+                                 near - across * half, near]))  # fmt: skip
+    return strokes
 
 
 def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
