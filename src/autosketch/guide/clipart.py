@@ -232,8 +232,8 @@ class ClipartGuide:
         relations: list[tuple[int, str, int]] = []
         for rel in parsed.relations:
             subjects = targets(rel.subject)
-            if rel.kind == HOLDING:  # the held thing goes by the holder's upper half
-                held = [a for a in targets(rel.anchor)[:1] if a != DRAWING]
+            if rel.kind == HOLDING:  # the held things go by the holder's upper half (every copy: three balloons)
+                held = [a for a in targets(rel.anchor) if a != DRAWING]
                 relations.extend((h, HELD_BY, s) for s in subjects[:1] for h in held)
                 for h in held:
                     objects[h]["size"] = (object_size(objects[h]["match"].icon, objects[h]["phrase"])[0], FREE)
