@@ -32,7 +32,7 @@ def doodle_named(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> D
     """The first doodle of the category the phrase names (its words, else its head word, as
     given or singular), None when no category is named so."""
     for name in (phrase.text, phrase.head, *singular_forms(phrase.head)):
-        doodles = library.get(name) if name in library else None
+        doodles = library.get(name)
         if doodles:
             return doodles[0]
     return None

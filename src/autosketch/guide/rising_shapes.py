@@ -91,8 +91,8 @@ def steam(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     sway = STEAM_SWAY_WIDTHS * o.line_width
     # The opening steam leaves by: the columns with ink in B's top quarter (a cup's rim,
     # not its saucer or the spoon beside it), their middle three fifths.
-    top = np.flatnonzero(o.ink[int(b.y0) : int(np.ceil(b.y0 + b.height / 4)), int(b.x0) : int(np.ceil(b.x1))].any(0))
-    a, z = (b.x0 + top[0], b.x0 + top[-1] + 1) if top.size else (b.x0, b.x1)
+    middle, width = _top_span(o)
+    a, z = middle - width / 2, middle + width / 2
     wisps = []
     for x in spread(a + (z - a) / 5, z - (z - a) / 5, count):
         bottom = o.highest_at(x) - 2 * o.line_width

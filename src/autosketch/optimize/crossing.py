@@ -29,6 +29,15 @@ def polyline_tangents(points: np.ndarray) -> np.ndarray:
     return np.divide(step, length, out=np.zeros_like(step), where=length > 0)
 
 
+def canvas_cells(points: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """The pixel cells (x, y) of ``points`` (P, 2) that lie on a canvas of ``shape`` (H, W):
+    (M, 2) int cells and the (P,) bool mask of the points they come from."""
+    h, w = shape
+    cells = np.floor(np.asarray(points)).astype(int).reshape(-1, 2)
+    on = (cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) & (cells[:, 1] < h)
+    return cells[on], on
+
+
 def tangent_field(points: np.ndarray, tangents: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     """The unit tangent of the input line nearest each pixel: (H, W, 2) (x, y).
 
@@ -37,11 +46,10 @@ def tangent_field(points: np.ndarray, tangents: np.ndarray, shape: tuple[int, in
     """
     h, w = shape
     field = np.zeros((h, w, 2), np.float32)
-    cells = np.floor(np.asarray(points)).astype(int)
-    on = (cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) & (cells[:, 1] < h)
+    cells, on = canvas_cells(points, shape)
     if not on.any():
         return field
-    cells, tangents = cells[on], np.asarray(tangents)[on]
+    tangents = np.asarray(tangents)[on]
     at_cell = np.zeros((h, w, 2), np.float32)
     at_cell[cells[:, 1], cells[:, 0]] = tangents
     centre = np.zeros((h, w), bool)

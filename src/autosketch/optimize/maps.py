@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from autosketch.optimize.crossing import ink_across, tangent_field
+from autosketch.optimize.crossing import canvas_cells, ink_across, tangent_field
 
 # Guide lines at most this much (px, per side) thicker than the new strokes are left as
 # they are: thinning them would only blur their edges.
@@ -99,9 +99,7 @@ def completion_maps(
     guide_ink, input_ink = darkness(guide), darkness(input_render)
     input_mask = input_ink > ink_threshold
     if input_centerlines is not None and len(input_centerlines):
-        h, w = input_mask.shape
-        cells = np.floor(input_centerlines).astype(int)
-        cells = cells[(cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) & (cells[:, 1] < h)]
+        cells, _ = canvas_cells(input_centerlines, input_mask.shape)
         centre = np.zeros_like(input_mask)
         centre[cells[:, 1], cells[:, 0]] = True
         distance_to_input = _distance_to(centre, guide_ink.shape) - np.float32(input_half_width_px)
