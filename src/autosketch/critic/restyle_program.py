@@ -197,12 +197,14 @@ def adjust_sketch(sketch):
                 # smooth() scales with the stroke's length; keep the Gaussian's width on
                 # the canvas, widening it for stubborn tremor. Every pass keeps the
                 # corners (tremor makes none at their scale).
-                before = stroke.points
+                before, shaky = stroke.points, stroke.tremor
                 strength = min(1.0, spread * diagonal / max(stroke.length, 1e-9))
                 stroke.smooth(strength, corners=KEEP_TURN)
                 # Smoothing is for tremor and kinks, not for the shape: a pass that pulls
-                # the line off what was drawn is undone.
-                if stroke.moved_from(drawn) > DRIFT * diagonal:
+                # the line off what was drawn is undone, and so is one that leaves it no
+                # steadier: what reads as tremor there is the line's own bend (a small
+                # ring's, at the measure's sampling), and more smoothing only shrinks it.
+                if stroke.moved_from(drawn) > DRIFT * diagonal or stroke.tremor >= shaky:
                     stroke.points = before
                     break
                 spread *= SMOOTH_GROWTH
