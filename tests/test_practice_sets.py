@@ -18,6 +18,7 @@ SETS = {
     "make_fresh_practice_cases.py": "practice_cases_fresh",
     "make_fifth_practice_cases.py": "practice_cases_fifth",
     "make_sixth_practice_cases.py": "practice_cases_sixth",
+    "make_seventh_practice_cases.py": "practice_cases_seventh",
 }
 
 
