@@ -46,6 +46,8 @@ def test_a_part_of_no_known_place_takes_the_prompts_relation_else_lies_against_i
     assert sail.place == "on" and sail.box[1] < Y0 < sail.box[3] < Y1
     shade = _items("give the lamp a shade on top")["shade"]  # no known place: the prompt's "on top"
     assert shade.kind == PART and shade.place == "on" and shade.box[1] < Y0 < shade.box[3] < Y1
+    light = _items("the lighthouse needs a light at the top")["light"]  # "at the top" of its whole: on it
+    assert light.kind == PART and light.place == "on" and light.box[1] < Y0 < light.box[3] < Y1
     spikes = _items("add spikes to the dinosaur")["spikes"]  # none at all: a quarter of its size round it
     quarter = max(X1 - X0, Y1 - Y0) / 4
     assert spikes.place is None and spikes.box == (X0 - quarter, Y0 - quarter, X1 + quarter, Y1 + quarter)

@@ -296,6 +296,19 @@ MORE = [
     # "behind": a backdrop rises from the far edge (on), a thing of its own size stands beside.
     case("add some mountains behind the lake", ["mountains"], ["lake"], relations=[(ON, "mountains", "lake")]),
     case("add a tree behind the house", ["tree"], ["house"], relations=[(NEXT_TO, "tree", "house")]),
+    # Everything a drawn thing needs is its own, a word the part tables lack included; a tree
+    # grows what it needs, a figure holds it.
+    case("the lighthouse needs a light", ["light"], ["lighthouse"], parts={"light": "lighthouse"}),
+    case("the tree needs apples", ["apples"], ["tree"], parts={"apples": "tree"}),
+    case("the girl needs a balloon", ["balloon"], ["girl"], relations=[(HOLDING, "girl", "balloon")]),
+    # "there should be", "I want", "I need": what follows is new, as after "add".
+    case("there should be a sun in the sky", ["sun"], relations=[(ABOVE, "sun", "drawing")]),
+    case("there's a cat on the mat", ["cat"], ["mat"], relations=[(ON, "cat", "mat")]),
+    case("I want a cloud near the sun", ["cloud"], ["sun"], relations=[(NEXT_TO, "cloud", "sun")]),
+    case("I need a tree next to the house", ["tree"], ["house"], relations=[(NEXT_TO, "tree", "house")]),
+    # A length word after the one given to starts the gift; "the girl" made to hold is drawn.
+    case("give the bunny long ears", ["long ears"], ["bunny"], parts={"long ears": "bunny"}),
+    case("make the girl hold a balloon", ["balloon"], ["girl"], relations=[(HOLDING, "girl", "balloon")]),
 ]
 
 TABLE = BENCH + ISSUE + MORE

@@ -77,6 +77,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "hold_verbs",
             "held_things",
             "whole_part_shapes",
+            "existential_starts",
+            "growers",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

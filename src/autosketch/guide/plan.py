@@ -41,6 +41,7 @@ import numpy as np
 
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.prompt import (
+    ABOVE,
     BELOW,
     DRAWING,
     IN,
@@ -320,7 +321,8 @@ _PART_RELATIONS = frozenset({BELOW, ON, IN, NEXT_TO, LEFT_OF, RIGHT_OF})
 def _relation_place(index: int, parsed: ParsedPrompt) -> str | None:
     """The place the prompt's relation gives the part ``index`` ("spikes on its back": on),
     None when it gives none."""
-    return next((r.kind for r in parsed.relations if r.subject == index and r.kind in _PART_RELATIONS), None)
+    kind = next((r.kind for r in parsed.relations if r.subject == index and r.kind in (*_PART_RELATIONS, ABOVE)), None)
+    return ON if kind == ABOVE else kind  # a part "at the top" of its whole is on it
 
 
 def _cued(prompt: str, words: Sequence[str]) -> bool:

@@ -87,9 +87,12 @@ _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
+_EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
+_LENGTH_WORDS = frozenset(word_heights("length_words"))  # "give the bunny long ears": the gift starts there
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
 _HOLD_VERBS = word_set("hold_verbs")  # "give the girl balloons to hold"
 _HELD_THINGS = word_set("held_things")  # "give the girl a balloon": she holds it
+_GROWERS = word_set("growers")  # "the tree needs apples": they grow on it
 BACKDROPS = word_set("backdrops")  # "mountains behind the lake": on its far edge
 _DEFINITE = word_set("definite")  # "the house", "its tail"
 _GIVEN = word_set("given_articles")  # "the house": a known thing
@@ -401,7 +404,7 @@ class _Parser:
             # "give the cat four legs": the cat is drawn, the legs are its new parts
             self.drawn[self.give_first] = True
             self.part_of[self.give_first] = None
-            if phrase.text in _HELD_THINGS or singular(phrase.head) in _HELD_THINGS:
+            if _held(phrase, self.phrases[self.give_first]):
                 self.relations.append(Relation(self.give_first, HOLDING, index))  # "give the girl a balloon"
             else:
                 self.set_part(index, self.give_first)
@@ -412,7 +415,10 @@ class _Parser:
             self.recipient = DRAWING
             self.give = None
         elif self.recipient is not None:
-            self.set_part(index, self.recipient)
+            if self.recipient != DRAWING and _held(phrase, self.phrases[self.recipient]):
+                self.relations.append(Relation(self.recipient, HOLDING, index))  # "the girl needs a balloon"
+            else:
+                self.set_part(index, self.recipient)
         if self.connecting is not None and not self.drawn[index] and self.connecting:
             first, *rest = self.connecting
             self.relations.append(Relation(index, BETWEEN, first, rest[0] if rest else None))
@@ -441,6 +447,8 @@ class _Parser:
     def relate(self, subjects: list[int], kind: str, anchor: int) -> None:
         created = []
         for s in subjects:
+            if kind == HOLDING and self.phrases[s].given and self.verb_kind != _COMPLETE:
+                self.drawn[s], self.part_of[s] = True, None  # "make the girl hold a balloon": she is drawn
             created.append(len(self.relations))
             self.relations.append(Relation(s, kind, anchor))
         if kind == BETWEEN and anchor != DRAWING and self.single(anchor):
@@ -496,6 +504,9 @@ class _Parser:
         """Read the token(s) at ``i``; return how many were used."""
         tokens = self.tokens
         token = tokens[i]
+        opening = self.existential(i)
+        if opening:
+            return opening
         absolute = _match(tokens, i, _ABSOLUTE)
         relational = _match(tokens, i, _RELATIONAL)
         if absolute and (
@@ -532,17 +543,10 @@ class _Parser:
             self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
             return 1
         if token in _VERBS and self.is_verb(i):
-            self.flush()
-            self.possessed_by = None
-            self.verb = self.verb or token
-            self.verb_kind = _VERBS[token]
-            self.clause_start = len(self.phrases)
-            self.pending = None
-            self.owner = None
-            self.connecting = [] if token in _CONNECT_VERBS else None
-            self.give = "want" if token in ("give", "giving") else None
-            self.recipient = None
+            self.start_verb(token, _VERBS[token])
             return 1
+        if self.give == "want" and self.words and token in _LENGTH_WORDS:
+            self.flush()  # "give the bunny long ears": the bunny, then its long ears
         if token.endswith("'s"):
             stem = token[:-2]
             self.flush()
@@ -615,6 +619,30 @@ class _Parser:
             self.words.append(token)
         return 1
 
+    def start_verb(self, token: str, kind: str) -> None:
+        """A verb starts a clause: what it makes of its objects is ``kind``."""
+        self.flush()
+        self.possessed_by = None
+        self.verb = self.verb or token
+        self.verb_kind = kind
+        self.clause_start = len(self.phrases)
+        self.pending = None
+        self.owner = None
+        self.connecting = [] if token in _CONNECT_VERBS else None
+        self.give = "want" if token in ("give", "giving") else None
+        self.recipient = None
+
+    def existential(self, i: int) -> int:
+        """Tokens used by an opening that says what follows is new ("there should be a sun"),
+        read as the verb "add"; 0 when none starts at ``i`` or a phrase is being read."""
+        previous = self.tokens[i - 1] if i > 0 else None
+        if self.words or not (previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS):
+            return 0
+        length = max((len(t.split()) for t in _EXISTENTIAL if _starts(self.tokens, i, t)), default=0)
+        if length:
+            self.start_verb("add", _PLACE)
+        return length
+
     def hold_given(self) -> bool:
         """ "give the girl three balloons *to hold*": the last thing given is held by whom it
         is given to, a new whole, not a part. False (nothing done) when nothing was given."""
@@ -639,7 +667,8 @@ class _Parser:
         else:
             whole = len(self.phrases) - 1
             self.drawn[whole], self.part_of[whole] = True, None
-        self.sentence_whole = self.owner = whole
+        # every thing named after it is the whole's ("the lighthouse needs a light")
+        self.sentence_whole = self.owner = self.recipient = whole
         self.verb = self.verb or "need"
         self.verb_kind = _PLACE
         self.clause_start = len(self.phrases)
@@ -704,6 +733,12 @@ class _Parser:
         if self.tokens[i] == "sketch":
             return previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS
         return True
+
+
+def _held(phrase: Phrase, holder: Phrase) -> bool:
+    """Whether a thing given to ``holder`` is held by it ("a balloon"), not worn or grown."""
+    held = phrase.text in _HELD_THINGS or singular(phrase.head) in _HELD_THINGS
+    return held and singular(holder.head) not in _GROWERS
 
 
 def _starts(tokens: list[str], i: int, text: str) -> bool:
