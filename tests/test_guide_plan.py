@@ -70,6 +70,9 @@ def test_a_ground_line_is_a_band_across_the_canvas_at_the_drawings_feet():
 
 
 def test_finishing_a_drawing_plans_its_rest_around_it():
+    for prompt in ("draw what's missing", "help me finish the bicycle"):
+        (item,) = make_plan(prompt, _ink()).items
+        assert item.kind == REST, prompt
     (rest,) = make_plan("finish the snowman", _ink()).items
     assert rest.kind == REST and rest.what == "the rest of the snowman"
     assert rest.box[0] < X0 and rest.box[2] > X1 and rest.box[1] < Y0 and rest.box[3] > Y1

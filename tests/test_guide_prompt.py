@@ -309,6 +309,14 @@ MORE = [
     # A length word after the one given to starts the gift; "the girl" made to hold is drawn.
     case("give the bunny long ears", ["long ears"], ["bunny"], parts={"long ears": "bunny"}),
     case("make the girl hold a balloon", ["balloon"], ["girl"], relations=[(HOLDING, "girl", "balloon")]),
+    case("give the cat ears", ["ears"], ["cat"], parts={"ears": "cat"}),  # a part word starts the gift
+    # A clause's first word before an article is a verb the table lacks ("plant", "stick").
+    case("plant a tree next to the house", ["tree"], ["house"], relations=[(NEXT_TO, "tree", "house")]),
+    case("stick a flag on top of the castle", ["flag"], ["castle"], relations=[(ON, "flag", "castle")]),
+    case("two more windows", ["windows"], parts={"windows": "drawing"}, counts={"windows": 2}),  # not a number
+    # "but", "yet", "help" are no nouns; "at" puts a thing by its anchor.
+    case("the fish has no fins yet", ["fish", "fins"], parts={"fins": "fish"}),  # the scene reading draws the fish
+    case("put a ball at the dog's feet", ["ball"], ["dog", "feet"], relations=[(NEXT_TO, "ball", "dog")]),
 ]
 
 TABLE = BENCH + ISSUE + MORE

@@ -79,6 +79,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "whole_part_shapes",
             "existential_starts",
             "growers",
+            "completing_phrases",
+            "object_starts",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

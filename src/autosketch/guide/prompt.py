@@ -88,6 +88,8 @@ _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
+_COMPLETING = word_list("completing_phrases")  # "draw what's missing"
+_OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
 _LENGTH_WORDS = frozenset(word_heights("length_words"))  # "give the bunny long ears": the gift starts there
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
 _HOLD_VERBS = word_set("hold_verbs")  # "give the girl balloons to hold"
@@ -504,7 +506,7 @@ class _Parser:
         """Read the token(s) at ``i``; return how many were used."""
         tokens = self.tokens
         token = tokens[i]
-        opening = self.existential(i)
+        opening = self.existential(i) or self.completing(i)
         if opening:
             return opening
         absolute = _match(tokens, i, _ABSOLUTE)
@@ -545,8 +547,11 @@ class _Parser:
         if token in _VERBS and self.is_verb(i):
             self.start_verb(token, _VERBS[token])
             return 1
-        if self.give == "want" and self.words and token in _LENGTH_WORDS:
-            self.flush()  # "give the bunny long ears": the bunny, then its long ears
+        if self.give == "want" and self.words and (token in _LENGTH_WORDS or is_part(token)):
+            self.flush()  # "give the bunny long ears", "give the car wheels": the bunny, then its ears
+        if self.unknown_verb(i):
+            self.start_verb(token, _PLACE)  # "plant a tree next to the house"
+            return 1
         if token.endswith("'s"):
             stem = token[:-2]
             self.flush()
@@ -642,6 +647,28 @@ class _Parser:
         if length:
             self.start_verb("add", _PLACE)
         return length
+
+    def completing(self, i: int) -> int:
+        """Tokens used by a phrase that asks for the rest of the drawing ("what's missing"),
+        read as "finish"; 0 when none starts at ``i``."""
+        length = max((len(t.split()) for t in _COMPLETING if _starts(self.tokens, i, t)), default=0)
+        if length:
+            self.flush()
+            if not self.phrases:
+                self.verb = None  # "draw what's missing": the verb is "finish"
+            self.start_verb("finish", _COMPLETE)
+        return length
+
+    def unknown_verb(self, i: int) -> bool:
+        """Whether the token at ``i`` is an imperative verb the verb table lacks: the first
+        word of a clause, no stop word, before a word that starts an object ("a", "the")."""
+        tokens = self.tokens
+        previous = tokens[i - 1] if i > 0 else None
+        if self.words or not (previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS):
+            return False
+        if tokens[i] in _STOP_WORDS or tokens[i] in _VERBS or tokens[i] in _NUMBERS or i + 1 >= len(tokens):
+            return False
+        return tokens[i + 1] in _OBJECT_STARTS and not tokens[i].endswith("'s")
 
     def hold_given(self) -> bool:
         """ "give the girl three balloons *to hold*": the last thing given is held by whom it
