@@ -20,7 +20,7 @@ from autosketch.guide import embedding
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import NAME_SIZES, ClipartGuide, estimate_line_width, object_size
 from autosketch.guide.freespace import Box, enclosed, free_space
-from autosketch.guide.layout import DRAWN_SKY, GROUND, SKY, LayoutItem, layout_objects
+from autosketch.guide.layout import DRAWN_MAIN, DRAWN_SKY, GROUND, SKY, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
@@ -440,8 +440,12 @@ def test_the_prompts_subject_is_taken_as_drawn_and_relations_to_it_go_to_the_dra
 def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     guide = ClipartGuide(semantic=False)
     _, over, _ = guide.find_objects("add a bird above the boat")
-    assert over == [(0, "over", DRAWING)]
+    assert over == [(0, "over", DRAWN_MAIN)]  # over the scene's main piece
     _, sky, _ = guide.find_objects("add a bird in the sky")
     assert sky == [(0, ABOVE, DRAWING)]
+    apple, _, notes = guide.find_objects("put an apple on the plate")  # a flat support is no measure
+    assert "size" not in apple[0] and not any("sized" in n for n in notes)
+    cat, _, _ = guide.find_objects("put a cat on the sofa")  # a sofa is: the cat is smaller than it
+    assert cat[0]["size"][0] < 1.0 and cat[0]["against_drawn"]
     _, by_sun, _ = guide.find_objects("add a cloud next to the sun")
     assert by_sun == [(0, NEXT_TO, DRAWN_SKY)]  # the drawn sun, not the whole scene

@@ -6,7 +6,17 @@ import numpy as np
 
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_ground_marks
-from autosketch.guide.layout import DRAWN_SKY, GROUND, OVER, SKY, LayoutItem, layout_objects, sky_thing
+from autosketch.guide.layout import (
+    DRAWN_MAIN,
+    DRAWN_SKY,
+    GROUND,
+    OVER,
+    SKY,
+    LayoutItem,
+    layout_objects,
+    main_thing,
+    sky_thing,
+)
 from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
 
 
@@ -104,3 +114,27 @@ def test_a_cloud_next_to_the_drawn_sun_goes_beside_the_sun_not_the_scene():
     (box,) = layout_objects(cloud, [(0, NEXT_TO, DRAWN_SKY)], mask, margin=5, gap=8, min_side=16).boxes
     assert box.x0 >= 80 and box.x0 - 80 < 30  # right beside the sun
     assert box.y0 < 80 and box.y1 > 20  # at its height
+
+
+def _place_setting() -> np.ndarray:
+    """A table's edge across the canvas (y 100), a plate (an ellipse at x 150, y 175) and a
+    knife (x 230-234, y 140-210) under it."""
+    mask = np.zeros((256, 256), bool)
+    mask[99:102, :] = True
+    yy, xx = np.mgrid[:256, :256]
+    mask |= np.abs(np.hypot((xx - 150) / 60.0, (yy - 175) / 20.0) - 1.0) < 0.04
+    mask[140:210, 230:235] = True
+    return mask
+
+
+def test_on_a_named_drawn_thing_is_on_the_scenes_main_piece_not_on_the_line_across_it():
+    mask = _place_setting()
+    plate = main_thing(mask, 5)
+    assert plate is not None and plate.x0 >= 85 and plate.x1 <= 215 and plate.y0 >= 150  # no edge, no knife
+    assert main_thing(mask[150:], 5) is not None  # the plate and the knife: the plate
+    one = np.zeros((256, 256), bool)
+    one[100:150, 100:150] = True
+    assert main_thing(one, 5) is None  # one piece and no line across: the drawing itself
+    apple = [LayoutItem("apple", 1.0, 0.25, GROUND)]
+    (box,) = layout_objects(apple, [(0, "on", DRAWN_MAIN)], mask, margin=5, gap=8, min_side=16).boxes
+    assert box.y0 > 102 and box.y1 <= 160 and 90 < box.center[0] < 210  # between the edge and the plate, over it

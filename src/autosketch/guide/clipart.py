@@ -27,6 +27,7 @@ from autosketch.guide.doodles import load_library
 from autosketch.guide.embedding import MiniLMEmbedder, TextEmbedder, default_cache_dir, minilm_available
 from autosketch.guide.freespace import Box
 from autosketch.guide.layout import (
+    DRAWN_MAIN,
     DRAWN_SKY,
     FREE,
     GROUND,
@@ -253,6 +254,8 @@ class ClipartGuide:
             # Beside a drawn thing of the sky ("next to the sun"): the sky's drawn thing, not the scene.
             if named and _zone(phrases[rel.anchor]) == SKY:
                 anchors = [DRAWN_SKY]
+            elif named and kind in _ON_THINGS:  # on, in, under a drawn thing: the scene's main piece
+                anchors = [DRAWN_MAIN]
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
@@ -297,16 +300,21 @@ class ClipartGuide:
             if "size" in objects[objs[0]]:
                 continue
             related = [r.anchor for r in relations if r.subject == index and r.anchor in drawn]
-            reference = phrases[(related or sorted(drawn))[0]]
+            at = (related or sorted(drawn))[0]
+            reference = phrases[at]
             if singular(reference.head) in BACKDROPS:  # far off: no measure of what stands or flies here
                 continue
             icon = objects[objs[0]]["match"].icon
             ratio = relative_scale(phrases[index].head, reference.head) or relative_scale(icon.head, reference.head)
             if ratio is None:
                 continue
+            resting = any(r.subject == index and r.kind in (ON, IN) and r.anchor == at for r in relations)
+            if resting and ratio > 1.0:
+                continue  # a support flatter than what it carries (an apple on a plate): its height is no measure
             relative = float(np.clip(ratio, *SCALE_RANGE))
             for obj in objs:
                 objects[obj]["size"] = (relative, object_size(icon, phrases[index].text)[1])
+                objects[obj]["against_drawn"] = True
             notes.append(f"'{phrases[index].text}' is sized {relative:.2g}× the drawn '{reference.text}'")
 
     def generate(self, request: GuideRequest) -> GuideResult:
@@ -338,7 +346,8 @@ class ClipartGuide:
             relative, zone = obj.get("size") or object_size(obj["match"].icon, obj["phrase"])
             x0, y0, x1, y1 = art.bbox
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
-            items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone))
+            against = obj.get("against_drawn", False)
+            items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone, against))
         placed = layout_objects(
             items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region
         )
@@ -372,6 +381,10 @@ class ClipartGuide:
 
     def __repr__(self) -> str:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
+
+
+# Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
+_ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 
 
 def _line_art(match: IconMatch, library: IconLibrary) -> LineArt:

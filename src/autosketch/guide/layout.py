@@ -38,7 +38,10 @@ Rules (all sizes in pixels, S = the canvas's shorter side):
   middle, one *on* it rests on its peak (the column of its highest ink: a star on a
   tree), and one *next to* it (or left or right of it) keeps close beside it at its
   height, in the sky too; others stay near the drawing. A relation to a drawn thing of the sky that the
-  prompt names ("a cloud next to the sun") is to ``sky_thing``, not the whole scene. Places crowding other objects
+  prompt names ("a cloud next to the sun") is to ``sky_thing``, not the whole scene; one on,
+  in, under or over a drawn thing it names ("an apple on the plate") is to ``main_thing``,
+  the scene's largest piece less the lines across it (a table's edge, a horizon), and an
+  object sized against that thing (``LayoutItem.against_drawn``) takes its height from it. Places crowding other objects
   cost more; a small seeded jitter breaks ties, so a seed fixes the layout.
 """
 
@@ -63,6 +66,13 @@ HELD_BY, UNDERSIDE, OVER = "held_by", "underside", "over"
 # An anchor besides the prompt's: the drawn thing in the drawing's sky ("a cloud next to the
 # drawn sun" in a scene with hills), ``sky_thing``; the whole drawing when there is none.
 DRAWN_SKY = -2
+# ... and the drawn thing the prompt names that others rest on, in or under ("an apple on the
+# plate" laid by a knife and fork under a table's edge): ``main_thing``.
+DRAWN_MAIN = -3
+# A piece of ink at least this share of the canvas wide and at most SCENE_LINE_FLATNESS as tall
+# as it is wide is a line across the scene (a horizon, a table's edge, the ground), no thing.
+SCENE_LINE_SHARE = 0.75
+SCENE_LINE_FLATNESS = 0.1
 _AROUND = "around"  # the anchor of IN, placed for its subject
 _INVERSE = {
     LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, ABOVE: BELOW, BELOW: ABOVE, NEXT_TO: NEXT_TO, ON: BELOW,
@@ -88,12 +98,16 @@ class LayoutItem:
         aspect: width / height of its ink.
         relative_height: box height as a fraction of the drawing's (clamped) height.
         zone: "ground", "sky" or "free" (see the module docstring).
+        against_drawn: ``relative_height`` is a share of the drawn thing it was sized
+            against: of the scene's main piece's height where it rests on, in or under it
+            (``DRAWN_MAIN``), not of the drawing's.
     """
 
     label: str
     aspect: float
     relative_height: float
     zone: str = FREE
+    against_drawn: bool = False
 
 
 @dataclass
@@ -153,20 +167,27 @@ def layout_objects(
     room = s if space is None else min(s, space.width, space.height)
     # With no drawing to size them against, the tallest object stands the reference height.
     unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
-    sizes = [_item_size(item, unit, room) for item in items]
+    main = main_thing(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) else None
+    on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
+    sizes = [
+        _item_size(item, main.height if main is not None and i in on_main and item.against_drawn else unit, room)
+        for i, item in enumerate(items)
+    ]
     notes: list[str] = []
     item_relations = [(a, k, b) for a, k, b in relations if 0 <= a < len(items) and 0 <= b < len(items)]
     drawing_relations: dict[int, str] = {}
     sky = sky_thing(things, margin) if any(b == DRAWN_SKY for _, _, b in relations) else None
     anchors: dict[int, Box] = {}  # the drawn thing a subject is placed against, when not the drawing
     for a, k, b in relations:
-        if b in (DRAWING, DRAWN_SKY) and 0 <= a < len(items):
+        if b in (DRAWING, DRAWN_SKY, DRAWN_MAIN) and 0 <= a < len(items):
             if drawing is None:
                 notes.append(f"'{items[a].label}' {k.replace('_', ' ')} the drawing: there is no drawing; ignored")
             else:
                 drawing_relations.setdefault(a, k)
                 if b == DRAWN_SKY and sky is not None:
                     anchors.setdefault(a, sky)
+                if b == DRAWN_MAIN and main is not None:
+                    anchors.setdefault(a, main)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
     if allowed is not None:
@@ -237,6 +258,20 @@ def sky_thing(things: np.ndarray, margin: float) -> Box | None:
         box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None and box.y1 <= middle
     ]
     return max(high, key=lambda b: b.width * b.height, default=None)
+
+
+def main_thing(things: np.ndarray, margin: float) -> Box | None:
+    """The box of the drawn thing others rest on, in or under: of the pieces of ``things``
+    ((H, W) bool, the ink without its ground marks; pieces joined within ``margin``) less the
+    lines across the scene (``SCENE_LINE_SHARE``), the largest box; None when the drawing is
+    one piece and no such line."""
+    pieces, count = label(dilate(things, max(int(round(margin)), 1)))
+    boxes = [box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None]
+    width = things.shape[1]
+    kept = [b for b in boxes if not (b.width >= SCENE_LINE_SHARE * width and b.height <= SCENE_LINE_FLATNESS * b.width)]
+    if not kept or (len(kept) == len(boxes) and len(kept) < 2):
+        return None
+    return max(kept, key=lambda b: b.width * b.height)
 
 
 def _stand(boxes: list[Box | None], items: list[LayoutItem], ink: np.ndarray, ground_y: float, margin: float) -> None:
