@@ -317,6 +317,11 @@ MORE = [
     # "but", "yet", "help" are no nouns; "at" puts a thing by its anchor.
     case("the fish has no fins yet", ["fish", "fins"], parts={"fins": "fish"}),  # the scene reading draws the fish
     case("put a ball at the dog's feet", ["ball"], ["dog", "feet"], relations=[(NEXT_TO, "ball", "dog")]),
+    # A place on a thing before "of" says where on it, not what it is.
+    case("add a propeller to the front of the airplane", ["propeller"], ["airplane"], parts={"propeller": "airplane"}),
+    case("put a bow on the back of the cat", ["bow"], ["cat"], relations=[(ON, "bow", "cat")]),
+    case("draw a flag at the top of the castle", ["flag"], ["castle"], relations=[(ON, "flag", "castle")]),
+    case("add the tail of the cat", ["tail"], ["cat"], parts={"tail": "cat"}),
 ]
 
 TABLE = BENCH + ISSUE + MORE

@@ -81,6 +81,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "growers",
             "completing_phrases",
             "object_starts",
+            "location_nouns",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -90,6 +90,7 @@ _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
 _COMPLETING = word_list("completing_phrases")  # "draw what's missing"
 _OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
+_LOCATION_NOUNS = word_set("location_nouns")  # "to the front of the plane": the plane
 _LENGTH_WORDS = frozenset(word_heights("length_words"))  # "give the bunny long ears": the gift starts there
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
 _HOLD_VERBS = word_set("hold_verbs")  # "give the girl balloons to hold"
@@ -536,6 +537,8 @@ class _Parser:
             return length
         if token == "to" and i + 1 < len(self.tokens) and self.tokens[i + 1] in _HOLD_VERBS and self.hold_given():
             return 2
+        if self.at_location(i):
+            return 2
         whole = self.whole_marker(i)
         if whole:
             return whole
@@ -647,6 +650,21 @@ class _Parser:
         if length:
             self.start_verb("add", _PLACE)
         return length
+
+    def at_location(self, i: int) -> bool:
+        """Whether ``tokens[i:i + 2]`` is a place on the anchor or whole being waited for
+        ("to the *front of* the plane", "at the *end of* the tail"): they are skipped."""
+        tokens = self.tokens
+        waiting = self.pending is not None or self.whole_pending is not None
+        return (
+            waiting
+            and not self.words
+            and tokens[i] in _LOCATION_NOUNS
+            and i + 1 < len(tokens)
+            and tokens[i + 1] == "of"
+            and i > 0
+            and tokens[i - 1] in _DEFINITE
+        )
 
     def completing(self, i: int) -> int:
         """Tokens used by a phrase that asks for the rest of the drawing ("what's missing"),
