@@ -20,7 +20,7 @@ from autosketch.guide.part_shapes import (
     draw_shapes,
     shape_of,
 )
-from autosketch.guide.plan import PART, PlanItem
+from autosketch.guide.plan import PART, PlanItem, make_plan
 from autosketch.guide.shape_outline import Outline
 from guide_scenes import far_doodle_guide, scene_request
 
@@ -569,3 +569,23 @@ def test_a_drawn_wheel_with_a_hub_is_the_rim_and_the_new_one_goes_at_the_forks_e
     (part,) = drawn
     ((x, y, r),) = [_ring_centre(s) for s in part.strokes]
     assert abs(r - 40) <= 5 and abs(x - 200) <= 6 and abs(y - 171) <= 6
+
+
+@pytest.mark.parametrize(
+    "prompt, shape",
+    [
+        ("add leaves to the tree", "crown"),  # a tree's leaves are its crown
+        ("give the cat paws", "legs"),
+        ("give the pig a snout", "nose"),
+        ("put a helmet on the knight", "hat"),
+        ("give the king a crown", "hat"),  # a king's crown is worn, no tree's
+        ("add portholes to the ship", "windows"),
+        ("add a smokestack to the ship", "chimney"),
+        ("give the lion a mane", "rays"),
+    ],
+)
+def test_a_word_for_a_known_part_draws_its_shape(prompt, shape):
+    ink = np.zeros((256, 256), bool)
+    ink[80:180, 60:200] = True
+    (item,) = make_plan(prompt, ink).items
+    assert shape_of(item) == shape, prompt
