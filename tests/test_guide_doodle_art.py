@@ -31,6 +31,8 @@ def test_a_category_is_named_by_the_phrase_or_its_head_singular_or_plural():
     assert doodle_named(phrase("park bench"), library).key_id == "1"  # by its head word
     assert doodle_named(phrase("benches"), library).key_id == "1"  # singular
     assert doodle_named(phrase("shade"), library) is None
+    couch = {"couch": (Doodle("couch", "2", (np.zeros((2, 2)),)),)}
+    assert doodle_named(phrase("sofas"), couch).key_id == "2"  # under its category's name (doodle_names)
 
 
 def test_a_tag_match_gives_way_to_a_named_doodle_and_a_named_icon_does_not(exact_matcher):

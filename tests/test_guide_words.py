@@ -82,6 +82,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "completing_phrases",
             "object_starts",
             "location_nouns",
+            "doodle_names",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

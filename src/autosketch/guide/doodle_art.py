@@ -19,6 +19,7 @@ from autosketch.guide.doodles import GRID, Doodle
 from autosketch.guide.matching import IconMatch, singular_forms
 from autosketch.guide.openmoji import Icon, LineArt
 from autosketch.guide.prompt import Phrase
+from autosketch.guide.words import word_map
 
 # An icon match at this score is by the icon's own name (``matching._EXACT_SCORES``).
 NAMED_SCORE = 1.0
@@ -26,12 +27,15 @@ NAMED_SCORE = 1.0
 DOODLE_WIDTH = 2.0 * GRID / 72.0
 # The match kind a doodle stands in under (``IconMatch.match``).
 DOODLE_MATCH = "doodle"
+# Categories that draw a thing under another name ("sofa": couch; data/words.toml).
+DOODLE_NAMES = word_map("doodle_names")
 
 
 def doodle_named(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> Doodle | None:
     """The first doodle of the category the phrase names (its words, else its head word, as
-    given or singular), None when no category is named so."""
-    for name in (phrase.text, phrase.head, *singular_forms(phrase.head)):
+    given or singular; each also under its ``DOODLE_NAMES`` name), None when none is named so."""
+    names = (phrase.text, phrase.head, *singular_forms(phrase.head))
+    for name in (*names, *(DOODLE_NAMES[n] for n in names if n in DOODLE_NAMES)):
         doodles = library.get(name)
         if doodles:
             return doodles[0]
