@@ -82,10 +82,11 @@ def dilate(mask: np.ndarray, radius: int) -> np.ndarray:
     return sums > 0
 
 
-def free_space(ink: np.ndarray, margin: int) -> np.ndarray:
+def free_space(ink: np.ndarray, margin: int, enclosures: bool = False) -> np.ndarray:
     """True where a box may go: away from the dilated ink and the canvas border, and
-    outside the regions the ink encloses. ink: (H, W) bool -> (H, W) bool."""
-    blocked = dilate(ink, margin) | enclosed(ink)
+    outside the regions the ink encloses (inside them too with ``enclosures``: what goes
+    in a drawn thing). ink: (H, W) bool -> (H, W) bool."""
+    blocked = dilate(ink, margin) if enclosures else dilate(ink, margin) | enclosed(ink)
     if margin > 0:
         blocked[:margin] = blocked[-margin:] = True
         blocked[:, :margin] = blocked[:, -margin:] = True

@@ -190,9 +190,12 @@ def layout_objects(
                     anchors.setdefault(a, main)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
+    # What goes in a drawn thing may go inside what it encloses (a fish in the bowl).
+    free_inside = free_space(ink, round(margin), enclosures=True) if IN in drawing_relations.values() else free
     if allowed is not None:
         free &= allowed
-    blocked = ~free
+        free_inside = free_inside & allowed
+    blocked, blocked_inside = ~free, ~free_inside
     # Things stand on the drawing's ground line, else on its lowest ink (a path may run on
     # down in front of the line: what stands is set on the line, not at the path's end).
     ground_y = ground_row if ground_row is not None else (whole.y1 if whole is not None else 0.85 * h)
@@ -208,13 +211,16 @@ def layout_objects(
         local, dropped = _arrange(members, sizes, item_relations, items, gap)
         notes.extend(dropped)
         anchor = next((anchors[i] for i in members if i in anchors), None)
+        kind = next((drawing_relations[i] for i in members if i in drawing_relations), None)
+        target = drawing if anchor is None else anchor
         placed = _place_group(
             members,
             local,
             items,
-            blocked,
+            blocked_inside if kind == IN else blocked,
             boxes,
-            drawing if anchor is None else anchor,
+            target,
+            None if target is None else envelope(things, target),
             peak_x if anchor is None else anchor.center[0],
             drawing_relations,
             ground_y,
@@ -258,6 +264,44 @@ def sky_thing(things: np.ndarray, margin: float) -> Box | None:
         box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None and box.y1 <= middle
     ]
     return max(high, key=lambda b: b.width * b.height, default=None)
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """A drawn thing's outline seen from above and below: per canvas column, the row of its
+    highest (``top``) and lowest (``low``) ink; NaN in columns it has no ink in. (W,) float64."""
+
+    top: np.ndarray
+    low: np.ndarray
+
+    def over(self, x0: np.ndarray, x1: np.ndarray, lowest: bool) -> tuple[np.ndarray, np.ndarray]:
+        """Over each span of columns [x0, x1) (arrays alike): the highest top row (or, with
+        ``lowest``, the lowest low row) of the thing's ink there, NaN where it has none, and
+        whether the span's middle column has its ink."""
+        rows = self.low if lowest else self.top
+        w = len(rows)
+        spans = np.stack([np.asarray(x0, dtype=np.float64), np.asarray(x1, dtype=np.float64)])
+        flat = spans.reshape(2, -1)
+        found = np.full(flat.shape[1], np.nan)
+        for k, (a, b) in enumerate(zip(np.clip(flat[0], 0, w).astype(int), np.clip(flat[1], 0, w).astype(int))):
+            part = rows[a : max(b, a + 1)]
+            if np.isfinite(part).any():
+                found[k] = np.nanmax(part) if lowest else np.nanmin(part)
+        middle = np.clip(((flat[0] + flat[1]) / 2.0).astype(int), 0, w - 1)
+        return found.reshape(spans.shape[1:]), np.isfinite(rows[middle]).reshape(spans.shape[1:])
+
+
+def envelope(things: np.ndarray, box: Box) -> Envelope:
+    """The ``Envelope`` of the ink of ``things`` ((H, W) bool) inside ``box``."""
+    h, w = things.shape
+    inside = np.zeros_like(things)
+    y0, y1 = max(int(box.y0), 0), min(int(np.ceil(box.y1)) + 1, h)
+    x0, x1 = max(int(box.x0), 0), min(int(np.ceil(box.x1)) + 1, w)
+    inside[y0:y1, x0:x1] = things[y0:y1, x0:x1]
+    inked = inside.any(axis=0)
+    top = np.where(inked, np.argmax(inside, axis=0), np.nan).astype(np.float64)
+    low = np.where(inked, h - 1 - np.argmax(inside[::-1], axis=0), np.nan).astype(np.float64)
+    return Envelope(top, low)
 
 
 def main_thing(things: np.ndarray, margin: float) -> Box | None:
@@ -471,6 +515,7 @@ def _place_group(
     blocked: np.ndarray,
     boxes: list[Box | None],
     drawing: Box | None,
+    outline: Envelope | None,
     peak_x: float | None,
     drawing_relations: dict[int, str],
     ground_y: float,
@@ -509,7 +554,9 @@ def _place_group(
         scaled = {i: b.scaled(scale) for i, b in local.items()}
         gw = max(b.x1 for b in scaled.values())
         gh = max(b.y1 for b in scaled.values())
-        found = _best_position(scaled, gw, gh, table, h, w, drawing, peak_x, kind, zone, ground_y, others, s, rng)
+        found = _best_position(
+            scaled, gw, gh, table, h, w, drawing, outline, peak_x, kind, zone, ground_y, others, s, rng
+        )
         if found is not None:
             cost, x, y, honoured = found
             cost += SHRINK_COST * (1.0 - scale) + (0.0 if honoured else _UNHONOURED_COST)
@@ -535,6 +582,7 @@ def _best_position(
     h: int,
     w: int,
     drawing: Box | None,
+    outline: Envelope | None,
     peak_x: float | None,
     kind: str | None,
     zone: str,
@@ -559,7 +607,7 @@ def _best_position(
     left, top, right, bottom = px, py, px + gw, py + gh
     honoured = True
     if kind is not None and drawing is not None:
-        wanted = _drawing_constraint(kind, left, top, right, bottom, drawing)
+        wanted = _drawing_constraint(kind, left, top, right, bottom, drawing, outline)
         if (valid & wanted).any():
             valid &= wanted
         else:
@@ -596,18 +644,29 @@ def _best_position(
     return float(cost.flat[k]), float(px.flat[k]), float(py.flat[k]), honoured
 
 
-def _drawing_constraint(kind: str, left, top, right, bottom, drawing: Box) -> np.ndarray:
+def _drawing_constraint(
+    kind: str, left, top, right, bottom, drawing: Box, outline: Envelope | None = None
+) -> np.ndarray:
     """Where a group's rectangle is ``kind`` of the drawing (arrays of corners -> bool).
 
     ``drawing`` is the box of what stands on the ground (``ground_marks.peel_ground``).
     Left/right/next to are judged against the drawing's middle, not its edges (a mark the
-    peeling keeps may still widen the box). Above/below/on/in are judged against its
-    edges, above, below and on over its columns.
+    peeling keeps may still widen the box). Above/in are judged against its edges; on and
+    below against its ink's ``outline`` where given (on: resting on the highest of its ink
+    under the rectangle, a cat on a sloping roof; below: under all of its ink over the
+    rectangle, a bench under a tree's crown beside the trunk), else its edges, over its
+    columns.
     """
     middle = (drawing.x0 + drawing.x1) / 2.0
     reach = 0.3 * max(drawing.width, drawing.height)
     cx = (left + right) / 2.0
     columns = (cx >= drawing.x0) & (cx <= drawing.x1)
+    if kind == ON and outline is not None:  # resting on the ink under it, close to it
+        rest, inked = outline.over(left, right, lowest=False)
+        return inked & (bottom <= rest) & (bottom >= rest - reach)
+    if kind == BELOW and outline is not None:  # under the ink over it
+        roof, inked = outline.over(left, right, lowest=True)
+        return inked & (top >= roof)
     if kind == ON:  # resting on top: above it, over its columns, close to its top
         return (bottom <= drawing.y0) & (bottom >= drawing.y0 - reach) & columns
     if kind == UNDERSIDE:  # hanging under it: below it, under its columns, close to its bottom

@@ -1,0 +1,61 @@
+"""Placing a new object on, under or in a drawn thing by its ink, not its bounding box
+(``autosketch.guide.layout``: ``Envelope``, ``free_space(enclosures=True)``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.freespace import Box
+from autosketch.guide.layout import DRAWN_MAIN, GROUND, SKY, LayoutItem, envelope, layout_objects
+from autosketch.guide.prompt import BELOW, DRAWING, IN, ON
+
+SIZE = 256
+
+
+def _house() -> np.ndarray:
+    """A roof from the canvas's top (apex x 128, y 10) down to the eaves (y 90), walls to the
+    ground (y 240): open under the roof, so its inside is free space."""
+    ink = np.zeros((SIZE, SIZE), bool)
+    for x in range(20, 237):
+        y = int(10 + 80 * abs(x - 128) / 108)
+        ink[y : y + 3, x] = True
+    ink[90:240, 40:43] = ink[90:240, 214:217] = True
+    ink[238:241, 20:237] = True
+    return ink
+
+
+def _tree() -> np.ndarray:
+    """A crown (a ring, centre x 128, y 90, radius 70) on a trunk (x 124-132) to the ground."""
+    yy, xx = np.mgrid[:SIZE, :SIZE]
+    ink = np.abs(np.hypot(xx - 128, yy - 90) - 70) < 2
+    ink[160:245, 124:132] = True
+    return ink
+
+
+def test_the_envelope_is_the_highest_and_lowest_ink_of_each_column():
+    ink = _tree()
+    outline = envelope(ink, Box(0, 0, SIZE, SIZE))
+    assert outline.top[128] == 19 and outline.low[128] == 244  # the crown's top, the trunk's foot
+    assert outline.low[80] < 160 and np.isnan(outline.top[5])  # under the crown's side; no ink
+    rest, inked = outline.over(np.array([100.0]), np.array([160.0]), lowest=False)
+    assert rest[0] == 19 and inked[0]
+
+
+def test_a_thing_on_a_sloping_roof_rests_on_it_not_inside_the_house():
+    cat = [LayoutItem("cat", 1.5, 0.2, GROUND)]
+    (box,) = layout_objects(cat, [(0, ON, DRAWING)], _house(), margin=5, gap=8, min_side=16).boxes
+    roof_at = 10 + 80 * abs(box.center[0] - 128) / 108  # the roof's row under the cat's middle
+    assert box.y1 <= roof_at + 1 and box.y1 >= roof_at - 40  # on the roof line, just above it
+
+
+def test_a_thing_under_a_tree_is_under_its_crown_beside_the_trunk():
+    bench = [LayoutItem("bench", 2.0, 0.12, GROUND)]
+    (box,) = layout_objects(bench, [(0, BELOW, DRAWING)], _tree(), margin=5, gap=8, min_side=16).boxes
+    assert box.y0 >= 160 - 1 and 58 < box.center[0] < 198  # below the crown, within its columns
+    assert box.x1 <= 124 or box.x0 >= 132  # beside the trunk
+
+
+def test_a_thing_in_a_drawn_thing_may_go_inside_what_it_encloses():
+    bird = [LayoutItem("bird", 1.2, 0.15, SKY)]
+    (box,) = layout_objects(bird, [(0, IN, DRAWN_MAIN)], _tree(), margin=5, gap=8, min_side=16).boxes
+    assert np.hypot(box.center[0] - 128, box.center[1] - 90) < 70  # inside the crown's ring
