@@ -447,5 +447,9 @@ def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     assert "size" not in apple[0] and not any("sized" in n for n in notes)
     cat, _, _ = guide.find_objects("put a cat on the sofa")  # a sofa is: the cat is smaller than it
     assert cat[0]["size"][0] < 1.0 and cat[0]["against_drawn"]
+    doghouse, _, notes = guide.find_objects("draw a doghouse")  # a compound by its end
+    assert doghouse[0]["match"].icon.name == "house" and "the end of its name" in notes[-1]
+    bag, held, _ = guide.find_objects("give the man a bag to carry")  # one bag, by his hand
+    assert len(bag) == 1 and held == [(0, "held_by", DRAWING)]
     _, by_sun, _ = guide.find_objects("add a cloud next to the sun")
     assert by_sun == [(0, NEXT_TO, DRAWN_SKY)]  # the drawn sun, not the whole scene

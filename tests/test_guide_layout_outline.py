@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from autosketch.guide.freespace import Box
-from autosketch.guide.layout import DRAWN_MAIN, GROUND, SKY, LayoutItem, envelope, layout_objects
+from autosketch.guide.layout import DRAWN_MAIN, FREE, GROUND, HELD_BY, OVER, SKY, LayoutItem, envelope, layout_objects
 from autosketch.guide.prompt import BELOW, DRAWING, IN, ON
 
 SIZE = 256
@@ -59,3 +59,37 @@ def test_a_thing_in_a_drawn_thing_may_go_inside_what_it_encloses():
     bird = [LayoutItem("bird", 1.2, 0.15, SKY)]
     (box,) = layout_objects(bird, [(0, IN, DRAWN_MAIN)], _tree(), margin=5, gap=8, min_side=16).boxes
     assert np.hypot(box.center[0] - 128, box.center[1] - 90) < 70  # inside the crown's ring
+
+
+def _stick_figure() -> np.ndarray:
+    """A head (centre x 128, y 60, radius 22), a body down to y 160, arms to (90, 130) and
+    (166, 130), legs to the ground (y 220)."""
+    yy, xx = np.mgrid[:SIZE, :SIZE]
+    ink = np.abs(np.hypot(xx - 128, yy - 60) - 22) < 2
+    ink[82:160, 127:130] = True
+    for t in np.linspace(0.0, 1.0, 200):
+        for x1, y1, x2, y2 in ((128, 100, 90, 130), (128, 100, 166, 130), (128, 160, 104, 220), (128, 160, 152, 220)):
+            ink[int(y1 + t * (y2 - y1)), int(x1 + t * (x2 - x1))] = True
+    return ink
+
+
+def test_a_figures_hands_are_its_reach_sideways_below_the_head():
+    hands = envelope(_stick_figure(), Box(0, 0, SIZE, SIZE)).hands
+    assert [(x, y) for x, y in hands] == [(90.0, 129.0), (166.0, 130.0)]  # the arms' tips
+
+
+def test_a_held_thing_rises_from_the_hand_and_a_bag_hangs_from_it():
+    figure = _stick_figure()
+    balloon = [LayoutItem("balloon", 0.8, 0.2, FREE)]
+    (box,) = layout_objects(balloon, [(0, HELD_BY, DRAWING)], figure, margin=5, gap=8, min_side=16).boxes
+    assert min(np.hypot(box.center[0] - x, box.y1 - 130) for x in (90, 166)) < 20  # its bottom at a hand
+    bag = [LayoutItem("bag", 1.0, 0.2, FREE, hangs=True)]
+    (box,) = layout_objects(bag, [(0, HELD_BY, DRAWING)], figure, margin=5, gap=8, min_side=16).boxes
+    assert min(np.hypot(box.center[0] - x, box.y0 - 130) for x in (90, 166)) < 20  # its top at a hand
+
+
+def test_above_a_named_thing_is_above_its_ink_not_inside_its_box():
+    clouds = [LayoutItem("cloud", 1.6, 0.15, SKY)]
+    (box,) = layout_objects(clouds, [(0, OVER, DRAWN_MAIN)], _house(), margin=5, gap=8, min_side=16).boxes
+    roof_at = min(10 + 80 * abs(x - 128) / 108 for x in (box.x0, box.x1))
+    assert box.y1 <= roof_at  # over the roof, not in the open house under it

@@ -63,6 +63,11 @@ def test_a_side_word_keeps_that_side_and_names_it():
     assert leg.box[2] <= (X0 + X1) / 2
 
 
+def test_a_road_under_the_car_is_a_mark_on_the_ground():
+    (road,) = make_plan("add a road under the car", _ink()).items
+    assert road.kind == MARK and road.place == "ground"
+
+
 def test_a_ground_line_is_a_band_across_the_canvas_at_the_drawings_feet():
     ground = _items("add a door and the ground line")["ground line"]
     assert ground.kind == MARK and ground.place == "ground"

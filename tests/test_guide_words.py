@@ -83,6 +83,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "object_starts",
             "location_nouns",
             "doodle_names",
+            "ground_words",
+            "hanging_things",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -61,7 +61,7 @@ from autosketch.guide.prompt import (
     singular,
     typical_height,
 )
-from autosketch.guide.words import word_sizes
+from autosketch.guide.words import word_set, word_sizes
 from autosketch.options import config_from_options
 
 SUGGESTION = "give a guidance image (the image guide, path=FILE), or use the controlnet guide"
@@ -190,6 +190,8 @@ class ClipartGuide:
             match = matcher.match(phrase)
             if phrase.part_of is None:  # a new whole thing: a doodle of it, when no icon is named so
                 match = doodle_match(phrase, match, load_library())
+            if match is None and phrase.part_of is None:
+                match = self._compound_match(phrase, notes)
             if match is None:
                 notes.append(f"no icon for '{phrase.text}'")
             else:
@@ -280,6 +282,20 @@ class ClipartGuide:
         self._scale_to_drawn(phrases, parsed.relations, drawn, first_object, objects, notes)
         return objects, relations, notes
 
+    def _compound_match(self, phrase: Phrase, notes: list[str]) -> IconMatch | None:
+        """What a compound word names by its end ("doghouse": a house, "armchair": a chair),
+        the longest end of at least ``MIN_COMPOUND_END`` letters that names an icon or a
+        doodle exactly; None when none does."""
+        head = phrase.head
+        for start in range(1, len(head) - MIN_COMPOUND_END + 1):
+            end = head[start:]
+            part = Phrase(end, (end,), phrase.count)
+            match = doodle_match(part, self.matcher.exact(part), load_library())
+            if match is not None:
+                notes.append(f"'{phrase.text}' is drawn as a {match.icon.name} (the end of its name)")
+                return match
+        return None
+
     @staticmethod
     def _scale_to_drawn(
         phrases: tuple[Phrase, ...],
@@ -347,7 +363,8 @@ class ClipartGuide:
             x0, y0, x1, y1 = art.bbox
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
             against = obj.get("against_drawn", False)
-            items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone, against))
+            hangs = obj["phrase"] in HANGING_THINGS or singular(obj["phrase"].split()[-1]) in HANGING_THINGS
+            items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone, against, hangs))
         placed = layout_objects(
             items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region
         )
@@ -383,6 +400,11 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+# Held things that hang from the hand, their top at it (data/words.toml).
+HANGING_THINGS = word_set("hanging_things")
+# The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
+# "bobcat"; no two-letter word).
+MIN_COMPOUND_END = 3
 # Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
 _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 

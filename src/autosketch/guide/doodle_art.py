@@ -52,7 +52,8 @@ def doodle_match(
     if doodle is None:
         return found
     icon = Icon(f"doodle-{doodle.key_id}", doodle.category, DOODLE_MATCH, DOODLE_MATCH, (), 1 << 30, True)
-    plural = phrase.head != doodle.category.split()[-1]
+    names = {doodle.category.split()[-1], *(w for w, c in DOODLE_NAMES.items() if c == doodle.category)}
+    plural = phrase.head not in names  # "benches"; not "bag", a purse's other name
     return IconMatch(icon, DOODLE_MATCH, NAMED_SCORE, doodle.category, plural)
 
 

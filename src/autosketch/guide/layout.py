@@ -73,6 +73,13 @@ DRAWN_MAIN = -3
 # as it is wide is a line across the scene (a horizon, a table's edge, the ground), no thing.
 SCENE_LINE_SHARE = 0.75
 SCENE_LINE_FLATNESS = 0.1
+# A drawn figure's hands are its ink's furthest reach sideways between these shares of its
+# height from its top: below a head (the top fifth, a head a figure's fifth to seventh) and
+# above its legs and a skirt's hem (from two thirds down).
+HAND_ROWS = (0.2, 0.65)
+# How much a held thing's grip (its bottom, or top if it hangs) away from the nearest hand
+# costs, per canvas side: more than a ground object's standing off the ground line (2.0).
+HAND_COST = 3.0
 _AROUND = "around"  # the anchor of IN, placed for its subject
 _INVERSE = {
     LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, ABOVE: BELOW, BELOW: ABOVE, NEXT_TO: NEXT_TO, ON: BELOW,
@@ -98,6 +105,8 @@ class LayoutItem:
         aspect: width / height of its ink.
         relative_height: box height as a fraction of the drawing's (clamped) height.
         zone: "ground", "sky" or "free" (see the module docstring).
+        hangs: held by a drawn figure, its top is at the hand (a bag, a bucket); else its
+            bottom (a balloon's string, an umbrella's handle, a flag's pole).
         against_drawn: ``relative_height`` is a share of the drawn thing it was sized
             against: of the scene's main piece's height where it rests on, in or under it
             (``DRAWN_MAIN``), not of the drawing's.
@@ -108,6 +117,7 @@ class LayoutItem:
     relative_height: float
     zone: str = FREE
     against_drawn: bool = False
+    hangs: bool = False  # held, it hangs from the hand (a bag); else it rises from it (a balloon)
 
 
 @dataclass
@@ -269,10 +279,13 @@ def sky_thing(things: np.ndarray, margin: float) -> Box | None:
 @dataclass(frozen=True)
 class Envelope:
     """A drawn thing's outline seen from above and below: per canvas column, the row of its
-    highest (``top``) and lowest (``low``) ink; NaN in columns it has no ink in. (W,) float64."""
+    highest (``top``) and lowest (``low``) ink; NaN in columns it has no ink in. (W,) float64.
+    ``hands``: where a figure drawn so holds things, (x, y) pixels: its ink's furthest reach
+    to the left and to the right in the rows of ``HAND_ROWS`` of its height (an arm's tip)."""
 
     top: np.ndarray
     low: np.ndarray
+    hands: tuple[tuple[float, float], ...] = ()
 
     def over(self, x0: np.ndarray, x1: np.ndarray, lowest: bool) -> tuple[np.ndarray, np.ndarray]:
         """Over each span of columns [x0, x1) (arrays alike): the highest top row (or, with
@@ -301,7 +314,17 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
     inked = inside.any(axis=0)
     top = np.where(inked, np.argmax(inside, axis=0), np.nan).astype(np.float64)
     low = np.where(inked, h - 1 - np.argmax(inside[::-1], axis=0), np.nan).astype(np.float64)
-    return Envelope(top, low)
+    hands: list[tuple[float, float]] = []
+    rows = np.flatnonzero(inside.any(axis=1))
+    if rows.size:
+        a, b = rows[0] + HAND_ROWS[0] * (rows[-1] - rows[0]), rows[0] + HAND_ROWS[1] * (rows[-1] - rows[0])
+        band = inside.copy()
+        band[: int(np.ceil(a))] = band[int(b) + 1 :] = False
+        ys, xs = np.nonzero(band)
+        if xs.size:
+            for pick in (np.argmin(xs), np.argmax(xs)):
+                hands.append((float(xs[pick]), float(ys[pick])))
+    return Envelope(top, low, tuple(hands))
 
 
 def main_thing(things: np.ndarray, margin: float) -> Box | None:
@@ -542,6 +565,7 @@ def _place_group(
     zones = {items[i].zone for i in members}
     zone = SKY if zones == {SKY} else (GROUND if GROUND in zones else FREE)
     kind = next((drawing_relations[i] for i in members if i in drawing_relations), None)
+    hangs = any(items[i].hangs for i in members)
     others = [b for b in boxes if b is not None]
     best: tuple[float, float, float, float] | None = None  # (cost, scale, x, y)
     best_honoured = best_standing = True
@@ -555,7 +579,7 @@ def _place_group(
         gw = max(b.x1 for b in scaled.values())
         gh = max(b.y1 for b in scaled.values())
         found = _best_position(
-            scaled, gw, gh, table, h, w, drawing, outline, peak_x, kind, zone, ground_y, others, s, rng
+            scaled, gw, gh, table, h, w, drawing, outline, peak_x, kind, zone, hangs, ground_y, others, s, rng
         )
         if found is not None:
             cost, x, y, honoured = found
@@ -586,6 +610,7 @@ def _best_position(
     peak_x: float | None,
     kind: str | None,
     zone: str,
+    hangs: bool,
     ground_y: float,
     others: list[Box],
     s: float,
@@ -628,6 +653,10 @@ def _best_position(
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
         cost += 0.8 * distance + 0.4 * np.abs(cx - peak_x) / s
+    elif kind == HELD_BY and outline is not None and outline.hands:  # its grip at a hand
+        grip_y = top if hangs else bottom
+        reach = np.min([np.hypot(cx - hx, grip_y - hy) for hx, hy in outline.hands], axis=0)
+        cost += HAND_COST * reach / s
     elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height
         cost += 0.8 * distance + 0.4 * np.abs(cy - dcy) / s
     elif zone == SKY:
@@ -667,13 +696,19 @@ def _drawing_constraint(
     if kind == BELOW and outline is not None:  # under the ink over it
         roof, inked = outline.over(left, right, lowest=True)
         return inked & (top >= roof)
+    if kind in (OVER, ABOVE) and outline is not None:  # above the ink under it (over it: its columns)
+        rest, inked = outline.over(left, right, lowest=False)
+        clear = np.where(np.isnan(rest), kind == ABOVE, bottom <= rest)
+        return clear & (inked | (kind == ABOVE))
     if kind == ON:  # resting on top: above it, over its columns, close to its top
         return (bottom <= drawing.y0) & (bottom >= drawing.y0 - reach) & columns
     if kind == UNDERSIDE:  # hanging under it: below it, under its columns, close to its bottom
         return (top >= drawing.y1) & (top <= drawing.y1 + reach) & columns
-    if kind == HELD_BY:  # beside it, at the height of its upper half
+    if kind == HELD_BY:  # beside it, at the height of its upper half (where its hands are, when known)
         cy = (top + bottom) / 2.0
         beside = (right <= middle) | (left >= middle)
+        if outline is not None and outline.hands:
+            return beside  # the hand's cost puts the grip at a hand: a bag hangs below it
         return beside & (cy >= drawing.y0) & (cy <= drawing.y0 + drawing.height / 2.0)
     if kind == IN:
         return (left >= drawing.x0) & (right <= drawing.x1) & (top >= drawing.y0) & (bottom <= drawing.y1)

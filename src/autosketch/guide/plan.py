@@ -74,7 +74,7 @@ KEEP_SHARE = 0.5
 # Words that name a side of the whole in a part's phrase ("the right wing").
 _SIDE_WORDS = {"left": LEFT_OF, "right": RIGHT_OF}
 # Words that mark the ground in a mark's phrase ("the ground line").
-_GROUND_WORDS = frozenset({"ground", "floor", "horizon"})
+_GROUND_WORDS = word_set("ground_words")  # "the ground line", "a road": on the ground
 
 
 @dataclass(frozen=True)

@@ -112,6 +112,8 @@ _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
 _DASHES = re.compile(r"[-–—]+")
+# A relation seen from its anchor ("the mug on a table": the table below the mug).
+_INVERSE = {ON: BELOW, ABOVE: BELOW, BELOW: ABOVE, LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, NEXT_TO: NEXT_TO}
 
 # Parts of things, and where a part usually goes on its whole (a relation kind: legs go
 # below the body, a hat on the head, a door in the house; NEXT_TO: at its side).
@@ -325,6 +327,7 @@ class _Parser:
         self.count: int | None = None
         self.definite = False  # the phrase being read has a definite determiner
         self.given = False  # ... an article that marks a known thing (``_GIVEN``)
+        self.indefinite = False  # ... "a" or "an": a thing not yet named
         self.clause_start = 0  # index into phrases where the current clause began
         self.pending: tuple[list[int], str] | None = None  # (subjects, kind) waiting for an anchor
         self.prefix: str | None = None  # "on the left, a tree": a kind waiting for its subject
@@ -352,10 +355,10 @@ class _Parser:
         if not self.words:
             return
         phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given)
-        definite = self.definite
+        definite, indefinite = self.definite, self.indefinite
         self.words.clear()
         self.count = None
-        self.definite = False
+        self.definite = self.indefinite = False
         self.given = False
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
@@ -392,6 +395,14 @@ class _Parser:
             self.possessed_drawn = False
         if self.pending is not None:
             subjects, kind = self.pending
+            if self.given_onto_new(subjects, kind, indefinite):
+                # "put the mug on a table": the mug is drawn, the table is new and goes under it
+                for k in subjects:
+                    self.drawn[k], self.part_of[k] = True, None
+                self.relations.extend(Relation(index, _INVERSE[kind], k) for k in subjects)
+                self.pending = None
+                self.last_was_anchor = True
+                return
             self.relate(subjects, kind, index)
             if self.anchor_drawn(kind, definite):
                 self.drawn[index] = True
@@ -461,6 +472,17 @@ class _Parser:
         """Whether a phrase names one thing ("the house", not "her parents", "two trees")."""
         phrase = self.phrases[index]
         return (phrase.count or 1) == 1 and singular(phrase.head) == phrase.head
+
+    def given_onto_new(self, subjects: list[int], kind: str, indefinite: bool) -> bool:
+        """Whether "put" sets things already named ("the mug") on, under or by one not yet
+        named ("a table"): then the named ones are drawn and the new one goes by them."""
+        return (
+            self.verb_kind == _PLACE
+            and indefinite
+            and kind in _INVERSE
+            and bool(subjects)
+            and all(self.phrases[k].given and self.part_of[k] is None for k in subjects)
+        )
 
     def anchor_drawn(self, kind: str, definite: bool) -> bool:
         """Whether a relation's anchor is in the sketch: after "add"/"put"/"give", or after
@@ -622,6 +644,7 @@ class _Parser:
                 self.possessed_by = self.possessive_whole()
             if token in _DEFINITE:
                 self.definite = True
+            self.indefinite = self.indefinite or token in ("a", "an")
             self.given = self.given or token in _GIVEN
         else:
             self.words.append(token)
