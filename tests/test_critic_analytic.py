@@ -295,6 +295,15 @@ def test_its_program_keeps_a_round_new_stroke_round_beside_an_angular_input():
     oval = _polyline(np.c_[40 + 25 * np.cos(t), 150 + 20 * np.sin(t)])  # a hand's ring: 5:4
     _, new = _run_program(angular.with_generated([circle, arc, oval]))
     assert new.summary()["cornerness"] < 0.1
+    # A hook's round bend under a straight shaft (an umbrella's handle) stays round beside
+    # angular open lines, while a bent line takes their corners.
+    ells = [_polyline([(x, 20.0), (x, 60.0), (x + 30, 60.0)]) for x in (10.0, 60.0, 110.0)]
+    open_angular = Sketch(viewbox=ViewBox(0.0, 0.0, 200.0, 200.0), strokes=tuple(ells))
+    bend = np.linspace(np.pi, 0.0, 60)
+    hook = _polyline(np.r_[np.c_[np.full(40, 150.0), np.linspace(100.0, 160.0, 40)],
+                           np.c_[158 + 8 * np.cos(bend), 160 + 8 * np.sin(bend)]])  # fmt: skip
+    _, kept = _run_program(open_angular.with_generated([hook]))
+    assert kept.summary()["cornerness"] < 0.1
     # A ring that is not one circle (a rounded square) is sharpened as before.
     rounded = _polyline(np.c_[160 + 20 * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** 0.3,
                               150 + 20 * np.sign(np.sin(t)) * np.abs(np.sin(t)) ** 0.3])  # fmt: skip

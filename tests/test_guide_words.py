@@ -85,6 +85,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "doodle_names",
             "ground_words",
             "hanging_things",
+            "scene_words",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -61,6 +61,9 @@ ARC_SAMPLES = 48  # points along a stroke where its fit to one circle is read (a
 ARC_SWEEP = 1.5707963  # radians: a stroke that runs along one circle for a quarter turn or more is drawn
 # round (a wheel, a handle, a smile; a bent straight line sweeps less): it has no bend for the corners step
 # to sharpen, and simplifying it would draw a polygon ...
+ARC_PIECES = 4  # ... or a stretch of this share of it does (a hook's bend under its straight shaft) ...
+ARC_PIECE_WOBBLE = 0.5  # ... within this many line widths of one circle (inside the line; a rounded square's
+# corner strays 0.65 widths off its circle, a smoothed hook's bend 0.27)
 ARC_WOBBLE = 0.12  # ... along one circle: within half a line width of it, or this share of its radius (an
 # oval up to 5:4, a sun or a face, strays 0.11 of its radius off its circle; a square's corners 0.17)
 FIRST_TOLERANCE = 0.001  # simplify() tolerances tried, from this fraction of the diagonal ...
@@ -124,9 +127,24 @@ def adjust_sketch(sketch):
         return targets
 
     def round_arc(stroke):
-        # Whether the stroke runs along one circle (an algebraic least-squares fit: x^2 + y^2
-        # + d x + e y + f = 0) within ARC_WOBBLE, sweeping at least ARC_SWEEP.
+        # Whether the stroke, or a stretch of a quarter of it (a hook's bend below a
+        # straight shaft), runs along one circle sweeping at least ARC_SWEEP.
         points = stroke.samples(ARC_SAMPLES)
+        if along_circle(points, stroke.length, False):
+            return True
+        size = ARC_SAMPLES // ARC_PIECES + 1
+        starts = list(range(0, ARC_SAMPLES - size + 1, max(1, size // 2))) + [ARC_SAMPLES - size]  # to its end
+        for start in starts:
+            stretch = stroke.length * (size - 1) / (ARC_SAMPLES - 1)
+            if along_circle(points[start : start + size], stretch, True):
+                return True
+        return False
+
+    def along_circle(points, length, piece):
+        # Whether points [(x, y), ...] along a line ``length`` long lie on one circle (an
+        # algebraic least-squares fit: x^2 + y^2 + d x + e y + f = 0) within ARC_WOBBLE,
+        # sweeping at least ARC_SWEEP; a ``piece`` of a stroke within ARC_PIECE_WOBBLE and
+        # no tighter than a line is wide (a corner's bend is not a drawn curve).
         n = float(len(points))
         mx, my = sum(p[0] for p in points) / n, sum(p[1] for p in points) / n
         xs, ys = [p[0] - mx for p in points], [p[1] - my for p in points]
@@ -140,10 +158,11 @@ def adjust_sketch(sketch):
         cy = 0.5 * (syz * sxx - sxz * sxy) / det
         radii = [((x - cx) ** 2 + (y - cy) ** 2) ** 0.5 for x, y in zip(xs, ys)]
         radius = sum(radii) / n
-        if max(abs(r - radius) for r in radii) > max(0.5 * target_width, ARC_WOBBLE * radius):
+        wobble = ARC_PIECE_WOBBLE * target_width if piece else max(0.5 * target_width, ARC_WOBBLE * radius)
+        if (piece and radius < target_width) or max(abs(r - radius) for r in radii) > wobble:
             return False
         # Along the circle, the sweep is the length over the radius.
-        return stroke.length >= ARC_SWEEP * radius
+        return length >= ARC_SWEEP * radius
 
     def input_quantile(name, u):
         low, mid, high = profile[name + "_q25"], profile[name], profile[name + "_q75"]

@@ -59,7 +59,6 @@ from autosketch.guide.prompt import (
     part_place,
     relative_scale,
     singular,
-    typical_height,
 )
 from autosketch.guide.words import word_set, word_sizes
 from autosketch.options import config_from_options
@@ -256,7 +255,8 @@ class ClipartGuide:
             # Beside a drawn thing of the sky ("next to the sun"): the sky's drawn thing, not the scene.
             if named and _zone(phrases[rel.anchor]) == SKY:
                 anchors = [DRAWN_SKY]
-            elif named and kind in _ON_THINGS:  # on, in, under a drawn thing: the scene's main piece
+            elif named and kind in _ON_THINGS and singular(phrases[rel.anchor].head) not in SCENES:
+                # on, in, under a drawn thing: the scene's main piece (in a park: the whole scene)
                 anchors = [DRAWN_MAIN]
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
@@ -400,6 +400,8 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+# Places a thing is in without being inside a drawn piece ("a bench in the park"; data/words.toml).
+SCENES = word_set("scene_words")
 # Held things that hang from the hand, their top at it (data/words.toml).
 HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
@@ -473,8 +475,8 @@ def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:
     for word in reversed(icon.words):
         if word in NAME_SIZES:
             return NAME_SIZES[word]
-    if icon.subgroup == DOODLE_MATCH:  # a doodle has no subgroup: a thing of a usual height stands
-        return (DEFAULT_SIZE[0], GROUND if typical_height(icon.name) is not None else FREE)
+    if icon.subgroup == DOODLE_MATCH:  # a doodle has no subgroup: it stands (what flies is named in icon_sizes)
+        return (DEFAULT_SIZE[0], GROUND)
     return SUBGROUP_SIZES.get(icon.subgroup, DEFAULT_SIZE)
 
 

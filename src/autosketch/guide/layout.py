@@ -201,7 +201,8 @@ def layout_objects(
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
     # What goes in a drawn thing may go inside what it encloses (a fish in the bowl).
-    free_inside = free_space(ink, round(margin), enclosures=True) if IN in drawing_relations.values() else free
+    in_named = {a for a, k, b in relations if k == IN and b == DRAWN_MAIN}  # in a drawn thing the prompt names
+    free_inside = free_space(ink, round(margin), enclosures=True) if in_named else free
     if allowed is not None:
         free &= allowed
         free_inside = free_inside & allowed
@@ -221,13 +222,12 @@ def layout_objects(
         local, dropped = _arrange(members, sizes, item_relations, items, gap)
         notes.extend(dropped)
         anchor = next((anchors[i] for i in members if i in anchors), None)
-        kind = next((drawing_relations[i] for i in members if i in drawing_relations), None)
         target = drawing if anchor is None else anchor
         placed = _place_group(
             members,
             local,
             items,
-            blocked_inside if kind == IN else blocked,
+            blocked_inside if any(i in in_named for i in members) else blocked,
             boxes,
             target,
             None if target is None else envelope(things, target),
@@ -647,16 +647,17 @@ def _best_position(
     else:
         dcx, dcy = w / 2.0, h / 2.0
         distance = np.hypot(cx - dcx, cy - dcy) / s
-    if zone == GROUND:
-        cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
-    elif kind == OVER and drawing is not None:  # just over it, over its middle
-        cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
-    elif kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
+    # What rests on a drawn thing or is held stands there, not on the ground line.
+    if kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
         cost += 0.8 * distance + 0.4 * np.abs(cx - peak_x) / s
     elif kind == HELD_BY and outline is not None and outline.hands:  # its grip at a hand
         grip_y = top if hangs else bottom
         reach = np.min([np.hypot(cx - hx, grip_y - hy) for hx, hy in outline.hands], axis=0)
         cost += HAND_COST * reach / s
+    elif zone == GROUND:
+        cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
+    elif kind == OVER and drawing is not None:  # just over it, over its middle
+        cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height
         cost += 0.8 * distance + 0.4 * np.abs(cy - dcy) / s
     elif zone == SKY:
