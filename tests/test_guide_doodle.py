@@ -353,6 +353,8 @@ def test_categories_come_from_the_prompt_not_its_style_description_nor_parts_of_
     # The drawing a new part goes on has the part; it is not one: no wheel doodle over a bicycle.
     wheel = [name for name, _ in guide.categories("add the missing front wheel")]
     assert "wheel" not in wheel and {"bicycle", "motorbike"} & set(wheel)
+    # A whole named by another word than its category's: a sofa is a couch.
+    assert guide_config("doodle", semantic=False).build().named_categories("the sofa needs its legs") == ["couch"]
 
 
 def test_a_cached_category_is_read_only_when_asked_for(tmp_path, monkeypatch):
