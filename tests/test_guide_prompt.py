@@ -322,6 +322,9 @@ MORE = [
     case("put a bow on the back of the cat", ["bow"], ["cat"], relations=[(ON, "bow", "cat")]),
     case("draw a flag at the top of the castle", ["flag"], ["castle"], relations=[(ON, "flag", "castle")]),
     case("add the tail of the cat", ["tail"], ["cat"], parts={"tail": "cat"}),
+    # "give her": she is the drawing; "give her dog": the dog is hers.
+    case("give her a hat", ["hat"], parts={"hat": "drawing"}),
+    case("give her an umbrella to hold", ["umbrella"], relations=[(HOLDING, "drawing", "umbrella")]),
     # "put" a named thing by one not yet named: the named one is drawn, the new one by it.
     case("put the mug on a table", ["table"], ["mug"], relations=[(BELOW, "table", "mug")]),
     case("put the cat next to a dog", ["dog"], ["cat"], relations=[(NEXT_TO, "dog", "cat")]),

@@ -594,7 +594,7 @@ class _Parser:
                     # the anchor or whole named "the girl's hand": the hand is drawn as well
                     self.possessed_drawn = self.last_was_anchor
             return 1
-        if self.give == "want" and not self.words and token in _GIVE_PRONOUNS:
+        if self.give == "want" and not self.words and (token in _GIVE_PRONOUNS or self.object_pronoun(i)):
             self.give = "drawing"  # "give it a hat"
             return 1
         if self.pending is not None and not self.words and token in _DRAWING_WORDS:
@@ -688,6 +688,12 @@ class _Parser:
             and i > 0
             and tokens[i - 1] in _DEFINITE
         )
+
+    def object_pronoun(self, i: int) -> bool:
+        """Whether a possessive pronoun at ``i`` is the one given to ("give *her* a hat"), not
+        an owner ("give her dog a bone"): a word that starts an object follows it."""
+        tokens = self.tokens
+        return tokens[i] in _POSSESSIVES and i + 1 < len(tokens) and tokens[i + 1] in _OBJECT_STARTS
 
     def completing(self, i: int) -> int:
         """Tokens used by a phrase that asks for the rest of the drawing ("what's missing"),
