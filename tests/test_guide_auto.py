@@ -46,6 +46,13 @@ def test_without_cuda_it_completes_with_doodles_and_places_new_objects_with_clip
     assert name == chosen and "; ControlNet: no CUDA device" in why
 
 
+def test_parts_beside_a_new_thing_nothing_can_draw_go_to_the_doodle_guide():
+    exact = guide_config("auto", semantic=False).build()  # no likeness: "zzzqs" names no icon
+    name, why = exact.choose("the tree needs its leaves - draw the zzzqs too")
+    assert name == "doodle" and "no icon or doodle for zzzqs" in why
+    assert exact.choose("the tree needs its leaves - draw a sun too")[0] == "clipart"
+
+
 def test_new_objects_are_whole_new_things_not_parts_marks_or_the_drawn_subject():
     assert new_objects("add a leafy tree to the left of the house") == ["leafy tree"]
     assert new_objects("add a flag on top of the house") == ["flag"]  # no doodle category: still new

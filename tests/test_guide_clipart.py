@@ -447,6 +447,10 @@ def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     assert "size" not in apple[0] and not any("sized" in n for n in notes)
     cat, _, _ = guide.find_objects("put a cat on the sofa")  # a sofa is: the cat is smaller than it
     assert cat[0]["size"][0] < 1.0 and cat[0]["against_drawn"]
+    hat, _, _ = guide.find_objects("give the snowman a hat and add a tree")  # a part's icon by its name
+    assert [o["phrase"] for o in hat] == ["hat", "tree"]
+    arms, _, _ = guide.find_objects("the sofa needs two armrests and add a tree")  # none by a tag
+    assert [o["phrase"] for o in arms] == ["tree"]
     doghouse, _, notes = guide.find_objects("draw a doghouse")  # a compound by its end
     assert doghouse[0]["match"].icon.name == "house" and "the end of its name" in notes[-1]
     bag, held, _ = guide.find_objects("give the man a bag to carry")  # one bag, by his hand

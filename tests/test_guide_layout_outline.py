@@ -93,3 +93,13 @@ def test_above_a_named_thing_is_above_its_ink_not_inside_its_box():
     (box,) = layout_objects(clouds, [(0, OVER, DRAWN_MAIN)], _house(), margin=5, gap=8, min_side=16).boxes
     roof_at = min(10 + 80 * abs(x - 128) / 108 for x in (box.x0, box.x1))
     assert box.y1 <= roof_at  # over the roof, not in the open house under it
+
+
+def test_a_thing_under_a_bed_goes_in_the_space_its_legs_and_the_floor_wall_off():
+    ink = np.zeros((SIZE, SIZE), bool)
+    ink[150:154, 40:216] = True  # the frame
+    ink[100:240, 40:44] = ink[120:240, 212:216] = True  # the legs, down to the floor
+    ink[238:241, 10:246] = True  # the floor
+    slipper = [LayoutItem("slipper", 2.5, 0.08, GROUND)]
+    (box,) = layout_objects(slipper, [(0, BELOW, DRAWN_MAIN)], ink, margin=5, gap=8, min_side=16).boxes
+    assert box.x0 > 44 and box.x1 < 212 and box.y0 > 154  # between the legs, under the frame

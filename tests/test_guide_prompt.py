@@ -315,7 +315,16 @@ MORE = [
     case("stick a flag on top of the castle", ["flag"], ["castle"], relations=[(ON, "flag", "castle")]),
     case("two more windows", ["windows"], parts={"windows": "drawing"}, counts={"windows": 2}),  # not a number
     # "but", "yet", "help" are no nouns; "at" puts a thing by its anchor.
-    case("the fish has no fins yet", ["fish", "fins"], parts={"fins": "fish"}),  # the scene reading draws the fish
+    case("the fish has no fins yet", ["fins"], ["fish"], parts={"fins": "fish"}),  # "has no": as "needs"
+    case("this ladder has no rungs yet, add them", ["rungs"], ["ladder"], parts={"rungs": "ladder"}),  # "this": drawn
+    case("my palm tree has no leaves", ["leaves"], ["palm tree"], parts={"leaves": "palm tree"}),  # "my": drawn
+    case(
+        "the sofa needs two armrests, one at each end",
+        ["armrests"],
+        ["sofa"],
+        parts={"armrests": "sofa"},
+        counts={"armrests": 2},
+    ),  # "at each end": where, no thing  # fmt: skip
     case("put a ball at the dog's feet", ["ball"], ["dog", "feet"], relations=[(NEXT_TO, "ball", "dog")]),
     # A place on a thing before "of" says where on it, not what it is.
     case("add a propeller to the front of the airplane", ["propeller"], ["airplane"], parts={"propeller": "airplane"}),

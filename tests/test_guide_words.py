@@ -86,6 +86,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "ground_words",
             "hanging_things",
             "scene_words",
+            "drawn_determiners",
+            "distributive_words",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -109,10 +109,13 @@ class AutoGuide:
         if decoder is not None:
             return "sketchrnn", f"the prompt finishes a drawn {decoder} and a SketchRNN decoder of it is cached{tail}"
         objects = new_objects(prompt)
-        if objects:  # decided without the text model
+        adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
+        drawable = self._drawable(prompt, objects) if objects and adds_parts else objects
+        if drawable:  # decided without the text model
             where = "the clip-art layout places them"
             return "clipart", f"the prompt adds {', '.join(objects)}: {where}{tail}"
-        adds_parts = any(p.part_of is not None for p in parse_prompt(prompt).phrases)
+        if objects:  # none has an icon or a doodle: the parts are what it can draw
+            tail = f"; no icon or doodle for {', '.join(objects)}{tail}"
         doodle: Any = self._guide("doodle")
         named = doodle.named_categories(prompt) or ([] if adds_parts else self._named(prompt))
         if named or adds_parts:
@@ -158,6 +161,14 @@ class AutoGuide:
         from autosketch.guide.sketchrnn import decoder_for
 
         return decoder_for(prompt, cached_decoders())
+
+    def _drawable(self, prompt: str, objects: list[str]) -> list[str]:
+        """The new objects of ``objects`` the clip-art guide finds an icon or a doodle for."""
+        try:
+            found, _, _ = self._guide("clipart").find_objects(prompt)  # type: ignore[attr-defined]
+        except NothingToDrawError:
+            return []
+        return [o for o in objects if any(f["phrase"] == o for f in found)]
 
     def _named(self, prompt: str) -> list[str]:
         """The doodle categories the prompt names, word for word or by similarity."""

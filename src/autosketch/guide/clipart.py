@@ -187,6 +187,8 @@ class ClipartGuide:
             if index in drawn:
                 continue
             match = matcher.match(phrase)
+            if phrase.part_of is not None and match is not None and match.score < PART_ICON_SCORE:
+                match = None  # a part's icon must be named by it: a tag or a likeness draws a wrong thing
             if phrase.part_of is None:  # a new whole thing: a doodle of it, when no icon is named so
                 match = doodle_match(phrase, match, load_library())
             if match is None and phrase.part_of is None:
@@ -253,11 +255,12 @@ class ClipartGuide:
             # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.
             kind = OVER if rel.kind == ABOVE and named else rel.kind
             # Beside a drawn thing of the sky ("next to the sun"): the sky's drawn thing, not the scene.
-            if named and _zone(phrases[rel.anchor]) == SKY:
-                anchors = [DRAWN_SKY]
-            elif named and kind in _ON_THINGS and singular(phrases[rel.anchor].head) not in SCENES:
-                # on, in, under a drawn thing: the scene's main piece (in a park: the whole scene)
+            if named and kind in _ON_THINGS and singular(phrases[rel.anchor].head) not in SCENES:
+                # on, in, under a drawn thing: the scene's main piece (in a park: the whole scene;
+                # under a drawn balloon: the balloon, whatever else flies there)
                 anchors = [DRAWN_MAIN]
+            elif named and _zone(phrases[rel.anchor]) == SKY:
+                anchors = [DRAWN_SKY]
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
@@ -402,6 +405,9 @@ class ClipartGuide:
 
 # Places a thing is in without being inside a drawn piece ("a bench in the park"; data/words.toml).
 SCENES = word_set("scene_words")
+# A part's icon is one its word names or ends ("top hat" for a hat: ``matching._EXACT_SCORES``),
+# no tag ("armrests" drew a mechanical arm by likeness).
+PART_ICON_SCORE = 0.9
 # Held things that hang from the hand, their top at it (data/words.toml).
 HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in

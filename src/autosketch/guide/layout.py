@@ -201,7 +201,9 @@ def layout_objects(
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
     # What goes in a drawn thing may go inside what it encloses (a fish in the bowl).
-    in_named = {a for a, k, b in relations if k == IN and b == DRAWN_MAIN}  # in a drawn thing the prompt names
+    # In or under a drawn thing the prompt names may be inside what it walls off (a fish in the
+    # bowl; slippers under a bed, whose legs and the floor enclose the space under it).
+    in_named = {a for a, k, b in relations if k in (IN, BELOW) and b == DRAWN_MAIN}
     free_inside = free_space(ink, round(margin), enclosures=True) if in_named else free
     if allowed is not None:
         free &= allowed
@@ -656,6 +658,8 @@ def _best_position(
         cost += HAND_COST * reach / s
     elif zone == GROUND:
         cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
+        if kind == BELOW and drawing is not None:  # under it: under its middle (slippers under a bed)
+            cost += 0.4 * np.abs(cx - dcx) / s
     elif kind == OVER and drawing is not None:  # just over it, over its middle
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height

@@ -91,6 +91,8 @@ _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the 
 _COMPLETING = word_list("completing_phrases")  # "draw what's missing"
 _OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
 _LOCATION_NOUNS = word_set("location_nouns")  # "to the front of the plane": the plane
+_SHOWN = word_set("drawn_determiners")  # "this ladder", "my palm tree": drawn
+_DISTRIBUTIVE = word_set("distributive_words")  # "at each end": a place, not a thing
 _LENGTH_WORDS = frozenset(word_heights("length_words"))  # "give the bunny long ears": the gift starts there
 _POSSESSIVES = word_set("possessive_pronouns")  # "its neck and headstock"
 _HOLD_VERBS = word_set("hold_verbs")  # "give the girl balloons to hold"
@@ -328,6 +330,8 @@ class _Parser:
         self.definite = False  # the phrase being read has a definite determiner
         self.given = False  # ... an article that marks a known thing (``_GIVEN``)
         self.indefinite = False  # ... "a" or "an": a thing not yet named
+        self.shown = False  # ... "this", "my": a thing the sketch shows
+        self.distributive = False  # ... "each", "both": one for every place named
         self.clause_start = 0  # index into phrases where the current clause began
         self.pending: tuple[list[int], str] | None = None  # (subjects, kind) waiting for an anchor
         self.prefix: str | None = None  # "on the left, a tree": a kind waiting for its subject
@@ -355,10 +359,10 @@ class _Parser:
         if not self.words:
             return
         phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given)
-        definite, indefinite = self.definite, self.indefinite
+        definite, indefinite, shown, spread = self.definite, self.indefinite, self.shown, self.distributive
         self.words.clear()
         self.count = None
-        self.definite = self.indefinite = False
+        self.definite = self.indefinite = self.shown = self.distributive = False
         self.given = False
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
@@ -381,8 +385,12 @@ class _Parser:
             self.possessor = None
             self.last_was_anchor = True
             return
+        if spread and singular(phrase.head) in _LOCATION_NOUNS and len(phrase.words) == 1:
+            return  # "one at each end", "on both sides": where, not a thing
         index = self.add(phrase)
         self.last_was_anchor = False
+        if shown:  # "this ladder", "my palm tree": the one drawn
+            self.drawn[index], self.part_of[index] = True, None
         if self.prefix is not None:
             self.relations.append(Relation(index, self.prefix, DRAWING))
             self.prefix = None
@@ -627,6 +635,9 @@ class _Parser:
                 self.clause_start = len(self.phrases)
             if token == "with":
                 self.with_word()
+        elif token in _OWNER_WORDS and i + 1 < len(tokens) and tokens[i + 1] == "no" and (self.words or self.phrases):
+            self.needs()  # "this ladder has no rungs": what it lacks is its own, as after "needs"
+            return 2
         elif token in _OWNER_WORDS:
             self.flush()
             self.with_word()
@@ -645,6 +656,8 @@ class _Parser:
             if token in _DEFINITE:
                 self.definite = True
             self.indefinite = self.indefinite or token in ("a", "an")
+            self.shown = self.shown or token in _SHOWN
+            self.distributive = self.distributive or token in _DISTRIBUTIVE
             self.given = self.given or token in _GIVEN
         else:
             self.words.append(token)
