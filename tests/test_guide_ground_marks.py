@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from autosketch.guide.freespace import Box, ink_bbox
-from autosketch.guide.ground_marks import peel_ground, without_ground_marks
+from autosketch.guide.ground_marks import peel_ground, without_ground_marks, without_sky
 from autosketch.guide.layout import (
     DRAWN_MAIN,
     DRAWN_SKY,
@@ -138,3 +138,18 @@ def test_on_a_named_drawn_thing_is_on_the_scenes_main_piece_not_on_the_line_acro
     apple = [LayoutItem("apple", 1.0, 0.25, GROUND)]
     (box,) = layout_objects(apple, [(0, "on", DRAWN_MAIN)], mask, margin=5, gap=8, min_side=16).boxes
     assert box.y0 > 102 and box.y1 <= 160 and 90 < box.center[0] < 210  # between the edge and the plate, over it
+
+
+def test_what_is_drawn_apart_in_the_sky_is_no_part_of_the_thing():
+    ink = np.zeros((256, 256), bool)
+    yy, xx = np.mgrid[:256, :256]
+    ink |= np.abs(np.hypot(xx - 40, yy - 40) - 15) < 1.5  # a sun, top left
+    ink[30:33, 200:220] = True  # a bird, top right
+    ink[120:240, 120:126] = True  # a trunk
+    ink[236:240, 60:200] = True  # its island
+    kept = without_sky(ink)
+    assert not kept[:60].any() and kept[120:240].sum() == ink[120:240].sum()  # the sun and the bird go
+    alone = ink & (yy > 100)
+    assert (without_sky(alone) == alone).all()  # one thing: nothing goes
+    sun = without_sky(ink & (yy < 60))  # a sun and a bird: the sun (the largest) is the thing
+    assert sun[:, :100].sum() == (ink & (yy < 60))[:, :100].sum() and not sun[:, 150:].any()

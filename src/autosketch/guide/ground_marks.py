@@ -119,3 +119,42 @@ def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
     for x, top, bottom in zip(columns[on_mark], run_top[on_mark], lowest[on_mark], strict=True):
         out[top : bottom + 1, x] = False
     return out, band_bottom
+
+
+# Pieces of ink this share of the canvas side apart are apart (stage 1's guide clearance):
+# closer, they are one thing (a sun's rays with its disc).
+SKY_JOIN_SHARE = 0.015
+
+
+def without_sky(ink: np.ndarray) -> np.ndarray:
+    """(H, W) bool ``ink`` without what is drawn apart in its sky: the pieces (joined within
+    ``SKY_JOIN_SHARE`` of the canvas side) that lie wholly in the upper half of the ink's box,
+    are not its largest piece and overlap no other piece's box (a sun, a bird, a cloud over
+    a palm tree: no part of the thing a part goes on). The whole of ``ink`` when that would
+    leave nothing."""
+    ink = np.asarray(ink, dtype=bool)
+    whole = ink_bbox(ink)
+    if whole is None:
+        return ink
+    reach = max(1, round(SKY_JOIN_SHARE * min(ink.shape)))
+    grown = np.zeros_like(ink)
+    ys, xs = np.nonzero(ink)
+    for dy in range(-reach, reach + 1):  # a square neighbourhood: cheap, and only joins pieces
+        for dx in (-reach, 0, reach):
+            grown[np.clip(ys + dy, 0, ink.shape[0] - 1), np.clip(xs + dx, 0, ink.shape[1] - 1)] = True
+    pieces, count = label(grown)
+    if count < 2:
+        return ink
+    boxes = [ink_bbox((pieces == k) & ink) for k in range(1, count + 1)]
+    areas = [0.0 if b is None else b.width * b.height for b in boxes]
+    largest = int(np.argmax(areas))
+    middle = (whole.y0 + whole.y1) / 2.0
+    sky = [
+        k
+        for k, b in enumerate(boxes)
+        if b is not None and k != largest and b.y1 <= middle
+        and not any(o is not None and j != k and b.overlaps(o) for j, o in enumerate(boxes))
+    ]  # fmt: skip
+    if not sky or len(sky) == count:
+        return ink
+    return ink & ~np.isin(pieces, [k + 1 for k in sky])

@@ -65,7 +65,7 @@ from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
 from autosketch.guide.freespace import Box, dilate, ink_bbox
-from autosketch.guide.ground_marks import peel_ground
+from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import petals, rays
@@ -622,6 +622,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     # The parts go on the drawn thing, not on the ground line it stands on (a car's wheels
     # on its underside, not round the line).
     ink, ground = peel_ground(ink)
+    ink = without_sky(ink)  # nor on a sun or a bird drawn apart over it
     box = ink_bbox(ink)
     if box is None:
         return plan, []

@@ -40,6 +40,7 @@ from typing import Any
 import numpy as np
 
 from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.ground_marks import without_sky
 from autosketch.guide.prompt import (
     ABOVE,
     BELOW,
@@ -259,7 +260,9 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
     parsed = parse_prompt(prompt)
     if drawing is not None:
         parsed = parsed.with_subject_drawn()
-    whole = None if drawing is None else (drawing.x0, drawing.y0, drawing.x1, drawing.y1)
+    # Parts go on the drawn thing, not on a sun or a bird drawn apart in its sky.
+    subject = None if drawing is None else ink_bbox(without_sky(np.asarray(ink, dtype=bool)))
+    whole = None if subject is None else (subject.x0, subject.y0, subject.x1, subject.y1)
     ground = None if drawing is None else float(drawing.y1)
     items: list[PlanItem] = []
     dropped: list[Dropped] = []
@@ -280,7 +283,8 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
         box = (area.x0, area.y0, area.x1, area.y1)
         items = [replace(i, box=box, scale=_scale(Box(*box), drawing), source="region") for i in items]
         notes = ("the region overrides where every item goes",)
-    return Plan(tuple(items), tuple(dropped), whole, ground, size, notes)
+    box = None if drawing is None else (drawing.x0, drawing.y0, drawing.x1, drawing.y1)
+    return Plan(tuple(items), tuple(dropped), box, ground, size, notes)
 
 
 # Verbs that complete what is drawn ("finish the cat"): a plan of no new thing is its rest.
