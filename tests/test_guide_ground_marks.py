@@ -151,5 +151,9 @@ def test_what_is_drawn_apart_in_the_sky_is_no_part_of_the_thing():
     assert not kept[:60].any() and kept[120:240].sum() == ink[120:240].sum()  # the sun and the bird go
     alone = ink & (yy > 100)
     assert (without_sky(alone) == alone).all()  # one thing: nothing goes
-    sun = without_sky(ink & (yy < 60))  # a sun and a bird: the sun (the largest) is the thing
+    bird = np.zeros_like(ink)
+    bird[60:90, 80:170] = np.abs(np.hypot((xx[60:90, 80:170] - 125) / 45.0, (yy[60:90, 80:170] - 75) / 15.0) - 1) < 0.1
+    bird[236:240, :] = True  # over a ground line across the canvas: the bird is the thing, no sky
+    assert (without_sky(bird) == bird).all()
+    sun = without_sky(ink & (yy < 60))  # a sun and a bird: the sun (the most drawn) is the thing
     assert sun[:, :100].sum() == (ink & (yy < 60))[:, :100].sum() and not sun[:, 150:].any()

@@ -127,27 +127,29 @@ SKY_JOIN_SHARE = 0.015
 
 
 def without_sky(ink: np.ndarray) -> np.ndarray:
-    """(H, W) bool ``ink`` without what is drawn apart in its sky: the pieces (joined within
-    ``SKY_JOIN_SHARE`` of the canvas side) that lie wholly in the upper half of the ink's box,
-    are not its largest piece and overlap no other piece's box (a sun, a bird, a cloud over
-    a palm tree: no part of the thing a part goes on). The whole of ``ink`` when that would
-    leave nothing."""
+    """(H, W) bool ``ink`` without what is drawn apart in its sky: of the ink without its
+    ground marks (``peel_ground``: a ground line is no thing, a bird over the hills is), the
+    pieces (joined within ``SKY_JOIN_SHARE`` of the canvas side) that lie wholly in the upper
+    half of its box, are not its most drawn piece and overlap no other piece's box (a sun, a
+    bird, a cloud over a palm tree: no part of the thing a part goes on). The whole of
+    ``ink`` when that would leave nothing."""
     ink = np.asarray(ink, dtype=bool)
-    whole = ink_bbox(ink)
+    things = peel_ground(ink)[0]
+    whole = ink_bbox(things)
     if whole is None:
         return ink
     reach = max(1, round(SKY_JOIN_SHARE * min(ink.shape)))
     grown = np.zeros_like(ink)
-    ys, xs = np.nonzero(ink)
+    ys, xs = np.nonzero(things)
     for dy in range(-reach, reach + 1):  # a square neighbourhood: cheap, and only joins pieces
         for dx in (-reach, 0, reach):
             grown[np.clip(ys + dy, 0, ink.shape[0] - 1), np.clip(xs + dx, 0, ink.shape[1] - 1)] = True
     pieces, count = label(grown)
     if count < 2:
         return ink
-    boxes = [ink_bbox((pieces == k) & ink) for k in range(1, count + 1)]
-    areas = [0.0 if b is None else b.width * b.height for b in boxes]
-    largest = int(np.argmax(areas))
+    boxes = [ink_bbox((pieces == k) & things) for k in range(1, count + 1)]
+    drawn = np.bincount(pieces[things], minlength=count + 1)[1:]  # the most drawn piece is the thing
+    largest = int(np.argmax(drawn))
     middle = (whole.y0 + whole.y1) / 2.0
     sky = [
         k
