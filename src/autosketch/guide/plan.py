@@ -283,8 +283,8 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
         box = (area.x0, area.y0, area.x1, area.y1)
         items = [replace(i, box=box, scale=_scale(Box(*box), drawing), source="region") for i in items]
         notes = ("the region overrides where every item goes",)
-    box = None if drawing is None else (drawing.x0, drawing.y0, drawing.x1, drawing.y1)
-    return Plan(tuple(items), tuple(dropped), box, ground, size, notes)
+    scene = None if drawing is None else (drawing.x0, drawing.y0, drawing.x1, drawing.y1)
+    return Plan(tuple(items), tuple(dropped), scene, ground, size, notes)
 
 
 # Verbs that complete what is drawn ("finish the cat"): a plan of no new thing is its rest.
