@@ -57,5 +57,8 @@ def test_the_doodle_guide_alone_beats_clipart_on_every_quickdraw_case():
         # It completes the drawing: a fit to it, or its own strokes mirrored and its parts'
         # shapes (the butterfly's wing and antennae), never a doodle drawn whole beside it.
         assert doodle["mode"] == "completes the drawing" or doodle["mode"] in DRAWER_MODES, name
-        assert doodle["chamfer"] < clipart["chamfer"] and doodle["f1_3"] > clipart["f1_3"], (name, row)
+        if clipart["mode"] == "refused":  # clip-art draws nothing of it (a part's icon must be named)
+            assert doodle["f1_3"] > 0.0, (name, row)
+        else:
+            assert doodle["chamfer"] < clipart["chamfer"] and doodle["f1_3"] > clipart["f1_3"], (name, row)
     assert np.mean([row["doodle"]["chamfer"] for row in rows.values()]) <= MEAN_CHAMFER_MAX
