@@ -134,11 +134,8 @@ def adjust_sketch(sketch):
             return True
         size = ARC_SAMPLES // ARC_PIECES + 1
         starts = list(range(0, ARC_SAMPLES - size + 1, max(1, size // 2))) + [ARC_SAMPLES - size]  # to its end
-        for start in starts:
-            stretch = stroke.length * (size - 1) / (ARC_SAMPLES - 1)
-            if along_circle(points[start : start + size], stretch, True):
-                return True
-        return False
+        stretch = stroke.length * (size - 1) / (ARC_SAMPLES - 1)
+        return any(along_circle(points[start : start + size], stretch, True) for start in starts)
 
     def along_circle(points, length, piece):
         # Whether points [(x, y), ...] along a line ``length`` long lie on one circle (an

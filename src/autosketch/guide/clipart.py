@@ -55,6 +55,7 @@ from autosketch.guide.prompt import (
     RIGHT_OF,
     Phrase,
     Relation,
+    named_in,
     parse_prompt,
     part_place,
     relative_scale,
@@ -366,7 +367,7 @@ class ClipartGuide:
             x0, y0, x1, y1 = art.bbox
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
             against = obj.get("against_drawn", False)
-            hangs = obj["phrase"] in HANGING_THINGS or singular(obj["phrase"].split()[-1]) in HANGING_THINGS
+            hangs = named_in(obj["phrase"], HANGING_THINGS)
             items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone, against, hangs))
         placed = layout_objects(
             items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region

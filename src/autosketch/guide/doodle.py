@@ -31,7 +31,7 @@ import numpy as np
 from autosketch.errors import NothingToDrawError
 from autosketch.guide.base import GuideRequest, GuideResult
 from autosketch.guide.clipart import estimate_line_width
-from autosketch.guide.doodle_art import DOODLE_NAMES
+from autosketch.guide.doodle_art import category_names
 from autosketch.guide.doodle_fit import (
     DoodlePack,
     Ink,
@@ -113,8 +113,7 @@ class DoodleGuide:
         # A part the prompt adds (a cat's legs) is no category to fit: what it is part of is.
         wholes = [p for p in parse_prompt(prompt).phrases if p.part_of is None and p.head not in MARKS]
         for phrase in sorted(wholes, key=lambda p: not p.drawn):
-            forms = (phrase.text, phrase.head, *singular_forms(phrase.head))
-            for form in (*forms, *(DOODLE_NAMES[f] for f in forms if f in DOODLE_NAMES)):  # a sofa: a couch
+            for form in category_names(phrase):  # a sofa: a couch
                 if form in self.library and form not in exact:
                     exact.append(form)
         return exact

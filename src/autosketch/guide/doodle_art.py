@@ -31,11 +31,17 @@ DOODLE_MATCH = "doodle"
 DOODLE_NAMES = word_map("doodle_names")
 
 
+def category_names(phrase: Phrase) -> tuple[str, ...]:
+    """The names a category may have for ``phrase``: its words, its head word as given or
+    singular, then each of those under its ``DOODLE_NAMES`` name (a sofa: a couch)."""
+    names = (phrase.text, phrase.head, *singular_forms(phrase.head))
+    return (*names, *(DOODLE_NAMES[n] for n in names if n in DOODLE_NAMES))
+
+
 def doodle_named(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> Doodle | None:
     """The first doodle of the category the phrase names (its words, else its head word, as
     given or singular; each also under its ``DOODLE_NAMES`` name), None when none is named so."""
-    names = (phrase.text, phrase.head, *singular_forms(phrase.head))
-    for name in (*names, *(DOODLE_NAMES[n] for n in names if n in DOODLE_NAMES)):
+    for name in category_names(phrase):
         doodles = library.get(name)
         if doodles:
             return doodles[0]

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import cast
 
 import numpy as np
+from scipy.ndimage import label
 
 # Enclosed regions are found on a grid this many cells on its longer side.
 _ENCLOSURE_GRID = 160
@@ -86,11 +87,22 @@ def free_space(ink: np.ndarray, margin: int, enclosures: bool = False) -> np.nda
     """True where a box may go: away from the dilated ink and the canvas border, and
     outside the regions the ink encloses (inside them too with ``enclosures``: what goes
     in a drawn thing). ink: (H, W) bool -> (H, W) bool."""
-    blocked = dilate(ink, margin) if enclosures else dilate(ink, margin) | enclosed(ink)
+    blocked = dilate(ink, margin)
+    if not enclosures:
+        blocked |= enclosed(ink)
     if margin > 0:
         blocked[:margin] = blocked[-margin:] = True
         blocked[:, :margin] = blocked[:, -margin:] = True
     return ~blocked
+
+
+def pieces(ink: np.ndarray, reach: int) -> tuple[np.ndarray, list[Box]]:
+    """The pieces of ``ink`` ((H, W) bool), strokes within ``reach`` pixels of each other
+    joined: their labels ((H, W) int, 0 off the ink's grown neighbourhood, piece k as k + 1)
+    and the box of each piece's own ink, in label order (each piece grows from ink, so
+    each has a box)."""
+    labels, count = label(dilate(ink, max(int(reach), 1)))
+    return labels, [cast(Box, ink_bbox((labels == k) & ink)) for k in range(1, count + 1)]
 
 
 def enclosed(ink: np.ndarray) -> np.ndarray:

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.ndimage import label
 
-from autosketch.guide.freespace import Box, ink_bbox
+from autosketch.guide.freespace import Box, ink_bbox, pieces
 
 # A mark spans at least this share of the drawing's width: a ground line runs under the
 # whole scene; a thing's own level edge (a table top, a hull) is part of the thing.
@@ -126,37 +126,31 @@ def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
 SKY_JOIN_SHARE = 0.015
 
 
-def without_sky(ink: np.ndarray) -> np.ndarray:
+def without_sky(ink: np.ndarray, peeled: bool = False) -> np.ndarray:
     """(H, W) bool ``ink`` without what is drawn apart in its sky: of the ink without its
-    ground marks (``peel_ground``: a ground line is no thing, a bird over the hills is), the
+    ground marks (``peel_ground``, unless ``ink`` is ``peeled`` already: a ground line is no
+    thing, a bird over the hills is), the
     pieces (joined within ``SKY_JOIN_SHARE`` of the canvas side) that lie wholly in the upper
     half of its box, are not its most drawn piece and overlap no other piece's box (a sun, a
     bird, a cloud over a palm tree: no part of the thing a part goes on). The whole of
     ``ink`` when that would leave nothing."""
     ink = np.asarray(ink, dtype=bool)
-    things = peel_ground(ink)[0]
+    things = ink if peeled else peel_ground(ink)[0]
     whole = ink_bbox(things)
     if whole is None:
         return ink
-    reach = max(1, round(SKY_JOIN_SHARE * min(ink.shape)))
-    grown = np.zeros_like(ink)
-    ys, xs = np.nonzero(things)
-    for dy in range(-reach, reach + 1):  # a square neighbourhood: cheap, and only joins pieces
-        for dx in (-reach, 0, reach):
-            grown[np.clip(ys + dy, 0, ink.shape[0] - 1), np.clip(xs + dx, 0, ink.shape[1] - 1)] = True
-    pieces, count = label(grown)
+    labels, boxes = pieces(things, round(SKY_JOIN_SHARE * min(ink.shape)))
+    count = len(boxes)
     if count < 2:
         return ink
-    boxes = [ink_bbox((pieces == k) & things) for k in range(1, count + 1)]
-    drawn = np.bincount(pieces[things], minlength=count + 1)[1:]  # the most drawn piece is the thing
+    drawn = np.bincount(labels[things], minlength=count + 1)[1:]  # the most drawn piece is the thing
     largest = int(np.argmax(drawn))
     middle = (whole.y0 + whole.y1) / 2.0
     sky = [
         k
         for k, b in enumerate(boxes)
-        if b is not None and k != largest and b.y1 <= middle
-        and not any(o is not None and j != k and b.overlaps(o) for j, o in enumerate(boxes))
+        if k != largest and b.y1 <= middle and not any(j != k and b.overlaps(o) for j, o in enumerate(boxes))
     ]  # fmt: skip
     if not sky or len(sky) == count:
         return ink
-    return ink & ~np.isin(pieces, [k + 1 for k in sky])
+    return ink & ~np.isin(labels, [k + 1 for k in sky])

@@ -50,10 +50,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.ndimage import label
 
 from autosketch.errors import InputError
-from autosketch.guide.freespace import Box, box_sums, dilate, fill_box, free_space, ink_bbox, integral
+from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral, pieces
 from autosketch.guide.ground_marks import peel_ground
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
@@ -200,7 +199,6 @@ def layout_objects(
                     anchors.setdefault(a, main)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
-    # What goes in a drawn thing may go inside what it encloses (a fish in the bowl).
     # In or under a drawn thing the prompt names may be inside what it walls off (a fish in the
     # bowl; slippers under a bed, whose legs and the floor enclose the space under it).
     in_named = {a for a, k, b in relations if k in (IN, BELOW) and b == DRAWN_MAIN}
@@ -267,15 +265,12 @@ def sky_thing(things: np.ndarray, margin: float) -> Box | None:
     bool, the ink without its ground marks; pieces joined within ``margin``: a sun's rays
     with its disc), the largest that lies wholly in the upper half of their box, when
     there are other pieces too; None otherwise."""
-    pieces, count = label(dilate(things, max(int(round(margin)), 1)))
+    _, boxes = pieces(things, round(margin))
     whole = ink_bbox(things)
-    if count < 2 or whole is None:
+    if len(boxes) < 2 or whole is None:
         return None
     middle = (whole.y0 + whole.y1) / 2
-    high = [
-        box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None and box.y1 <= middle
-    ]
-    return max(high, key=lambda b: b.width * b.height, default=None)
+    return max((b for b in boxes if b.y1 <= middle), key=lambda b: b.width * b.height, default=None)
 
 
 @dataclass(frozen=True)
@@ -295,15 +290,16 @@ class Envelope:
         whether the span's middle column has its ink."""
         rows = self.low if lowest else self.top
         w = len(rows)
-        spans = np.stack([np.asarray(x0, dtype=np.float64), np.asarray(x1, dtype=np.float64)])
-        flat = spans.reshape(2, -1)
-        found = np.full(flat.shape[1], np.nan)
-        for k, (a, b) in enumerate(zip(np.clip(flat[0], 0, w).astype(int), np.clip(flat[1], 0, w).astype(int))):
+        x0, x1 = np.broadcast_arrays(np.asarray(x0, dtype=np.float64), np.asarray(x1, dtype=np.float64))
+        # The candidates of a layout share a few spans (one per column of corners): each once.
+        spans, back = np.unique(np.stack([x0.ravel(), x1.ravel()], axis=1), axis=0, return_inverse=True)
+        found = np.full(len(spans), np.nan)
+        for k, (a, b) in enumerate(np.clip(spans, 0, w).astype(int)):
             part = rows[a : max(b, a + 1)]
             if np.isfinite(part).any():
                 found[k] = np.nanmax(part) if lowest else np.nanmin(part)
-        middle = np.clip(((flat[0] + flat[1]) / 2.0).astype(int), 0, w - 1)
-        return found.reshape(spans.shape[1:]), np.isfinite(rows[middle]).reshape(spans.shape[1:])
+        middle = np.clip(((x0 + x1) / 2.0).astype(int), 0, w - 1)
+        return found[back.ravel()].reshape(x0.shape), np.isfinite(rows[middle])
 
 
 def envelope(things: np.ndarray, box: Box) -> Envelope:
@@ -334,8 +330,7 @@ def main_thing(things: np.ndarray, margin: float) -> Box | None:
     ((H, W) bool, the ink without its ground marks; pieces joined within ``margin``) less the
     lines across the scene (``SCENE_LINE_SHARE``), the largest box; None when the drawing is
     one piece and no such line."""
-    pieces, count = label(dilate(things, max(int(round(margin)), 1)))
-    boxes = [box for k in range(1, count + 1) if (box := ink_bbox((pieces == k) & things)) is not None]
+    _, boxes = pieces(things, round(margin))
     width = things.shape[1]
     kept = [b for b in boxes if not (b.width >= SCENE_LINE_SHARE * width and b.height <= SCENE_LINE_FLATNESS * b.width)]
     if not kept or (len(kept) == len(boxes) and len(kept) < 2):

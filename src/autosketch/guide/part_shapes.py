@@ -622,7 +622,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     # The parts go on the drawn thing, not on the ground line it stands on (a car's wheels
     # on its underside, not round the line).
     ink, ground = peel_ground(ink)
-    ink = without_sky(ink)  # nor on a sun or a bird drawn apart over it
+    ink = without_sky(ink, peeled=True)  # nor on a sun or a bird drawn apart over it
     box = ink_bbox(ink)
     if box is None:
         return plan, []

@@ -679,13 +679,16 @@ class _Parser:
     def existential(self, i: int) -> int:
         """Tokens used by an opening that says what follows is new ("there should be a sun"),
         read as the verb "add"; 0 when none starts at ``i`` or a phrase is being read."""
-        previous = self.tokens[i - 1] if i > 0 else None
-        if self.words or not (previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS):
-            return 0
-        length = max((len(t.split()) for t in _EXISTENTIAL if _starts(self.tokens, i, t)), default=0)
+        length = _opening(self.tokens, i, _EXISTENTIAL) if self.at_clause_start(i) else 0
         if length:
             self.start_verb("add", _PLACE)
         return length
+
+    def at_clause_start(self, i: int) -> bool:
+        """Whether the token at ``i`` begins a clause: no phrase is being read and it is the
+        prompt's first token or follows a clause break or a conjunction."""
+        previous = self.tokens[i - 1] if i > 0 else None
+        return not self.words and (previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS)
 
     def at_location(self, i: int) -> bool:
         """Whether ``tokens[i:i + 2]`` is a place on the anchor or whole being waited for
@@ -711,7 +714,7 @@ class _Parser:
     def completing(self, i: int) -> int:
         """Tokens used by a phrase that asks for the rest of the drawing ("what's missing"),
         read as "finish"; 0 when none starts at ``i``."""
-        length = max((len(t.split()) for t in _COMPLETING if _starts(self.tokens, i, t)), default=0)
+        length = _opening(self.tokens, i, _COMPLETING)
         if length:
             self.flush()
             if not self.phrases:
@@ -723,8 +726,7 @@ class _Parser:
         """Whether the token at ``i`` is an imperative verb the verb table lacks: the first
         word of a clause, no stop word, before a word that starts an object ("a", "the")."""
         tokens = self.tokens
-        previous = tokens[i - 1] if i > 0 else None
-        if self.words or not (previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS):
+        if not self.at_clause_start(i):
             return False
         if tokens[i] in _STOP_WORDS or tokens[i] in _VERBS or tokens[i] in _NUMBERS or i + 1 >= len(tokens):
             return False
@@ -822,10 +824,19 @@ class _Parser:
         return True
 
 
+def named_in(text: str, words: frozenset[str]) -> bool:
+    """Whether a phrase ``text`` ("three balloons") or its last word, singular, is in ``words``."""
+    return text in words or singular(text.split()[-1]) in words
+
+
 def _held(phrase: Phrase, holder: Phrase) -> bool:
     """Whether a thing given to ``holder`` is held by it ("a balloon"), not worn or grown."""
-    held = phrase.text in _HELD_THINGS or singular(phrase.head) in _HELD_THINGS
-    return held and singular(holder.head) not in _GROWERS
+    return named_in(phrase.text, _HELD_THINGS) and singular(holder.head) not in _GROWERS
+
+
+def _opening(tokens: list[str], i: int, phrases: list[str]) -> int:
+    """Tokens of the longest of ``phrases`` that starts at ``tokens[i]``, 0 when none does."""
+    return max((len(t.split()) for t in phrases if _starts(tokens, i, t)), default=0)
 
 
 def _starts(tokens: list[str], i: int, text: str) -> bool:
