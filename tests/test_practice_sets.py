@@ -19,6 +19,7 @@ SETS = {
     "make_fifth_practice_cases.py": "practice_cases_fifth",
     "make_sixth_practice_cases.py": "practice_cases_sixth",
     "make_seventh_practice_cases.py": "practice_cases_seventh",
+    "make_eighth_practice_cases.py": "practice_cases_eighth",
 }
 
 
