@@ -20,7 +20,7 @@ from autosketch.guide import embedding
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import NAME_SIZES, ClipartGuide, estimate_line_width, object_size
 from autosketch.guide.freespace import Box, enclosed, free_space
-from autosketch.guide.layout import DRAWN_MAIN, DRAWN_SKY, GROUND, SKY, LayoutItem, layout_objects
+from autosketch.guide.layout import DRAWN_MAIN, DRAWN_SKY, FREE, GROUND, SKY, UNDERSIDE, LayoutItem, layout_objects
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
@@ -457,3 +457,15 @@ def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     assert len(bag) == 1 and held == [(0, "held_by", DRAWING)]
     _, by_sun, _ = guide.find_objects("add a cloud next to the sun")
     assert by_sun == [(0, NEXT_TO, DRAWN_SKY)]  # the drawn sun, not the whole scene
+
+
+def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_the_anchor():
+    guide = ClipartGuide(semantic=False)
+    umbrella, held, notes = guide.find_objects("she's out in the rain, give her an umbrella to hold")
+    assert [o["phrase"] for o in umbrella] == ["umbrella"] and held == [(0, "held_by", DRAWING)]  # no rain drawn
+    assert umbrella[0]["against_drawn"] and 0.5 < umbrella[0]["size"][0] < 0.7  # 1 m against a person's 1.7
+    assert "holding it" in notes[-1]
+    basket, hung, _ = guide.find_objects("hang a basket under the hot air balloon")
+    assert hung == [(0, UNDERSIDE, DRAWN_MAIN)] and basket[0]["size"][1] == FREE  # from it, not on the ground
+    _, under, _ = guide.find_objects("put a basket under the hot air balloon")
+    assert under == [(0, BELOW, DRAWN_MAIN)]

@@ -88,6 +88,18 @@ def test_a_held_thing_rises_from_the_hand_and_a_bag_hangs_from_it():
     assert min(np.hypot(box.center[0] - x, box.y0 - 130) for x in (90, 166)) < 20  # its top at a hand
 
 
+def test_a_figure_in_the_rain_holds_at_her_own_hand_an_umbrella_sized_against_her():
+    ink = _stick_figure()
+    # Rain all round her, its outermost drops at the height of her hands (x 15 and 241).
+    for x, y in ((15, 95), (240, 105), (60, 20), (200, 30), (30, 200), (225, 190)):
+        ink[y : y + 8, x : x + 2] = True
+    umbrella = [LayoutItem("umbrella", 1.0, 0.3, FREE, against_drawn=True)]
+    (box,) = layout_objects(umbrella, [(0, HELD_BY, DRAWING)], ink, margin=5, gap=8, min_side=16).boxes
+    assert min(np.hypot(box.center[0] - x, box.y1 - 130) for x in (90, 166)) < box.height / 2  # grip by her hand
+    assert 50 < box.center[0] < 206  # not out by a raindrop
+    assert abs(box.height - 0.3 * (222 - 38)) < 4  # a share of her height, not of the rain's spread
+
+
 def test_above_a_named_thing_is_above_its_ink_not_inside_its_box():
     clouds = [LayoutItem("cloud", 1.6, 0.15, SKY)]
     (box,) = layout_objects(clouds, [(0, OVER, DRAWN_MAIN)], _house(), margin=5, gap=8, min_side=16).boxes

@@ -589,3 +589,80 @@ def test_a_word_for_a_known_part_draws_its_shape(prompt, shape):
     ink[80:180, 60:200] = True
     (item,) = make_plan(prompt, ink).items
     assert shape_of(item) == shape, prompt
+
+
+# A ladder's two rails, leaning in towards the top, drawn from a roof line across the scene
+# (so they are one piece with it) beside a window: no rungs yet.
+LADDER = [
+    [[10, 40], [246, 40]],
+    [[106, 40], [92, 230]],
+    [[148, 40], [160, 230]],
+    [[190, 100], [230, 100], [230, 140], [190, 140], [190, 100]],
+]
+
+
+def test_rungs_run_between_the_two_rails_evenly_as_far_apart_as_the_ladder_is_wide():
+    _, (plan, drawn) = _shapes(LADDER, "this ladder has no rungs yet, add them")
+    (part,) = drawn
+    assert part.shape == "rungs"
+    rows = sorted(float(s[:, 1].mean()) for s in part.strokes)
+    assert len(rows) >= 3 and all(40 < y < 230 for y in rows)
+    gaps = np.diff(rows)
+    assert np.ptp(gaps) < 2 and 0.5 * 56 < gaps.mean() < 56  # even, under the ladder's width apart
+    for s in part.strokes:  # each from one rail to the other at its row, level
+        y = float(s[:, 1].mean())
+        left, right = 106 + (92 - 106) * (y - 40) / 190, 148 + (160 - 148) * (y - 40) / 190
+        assert abs(s[:, 0].min() - left) < 3 and abs(s[:, 0].max() - right) < 3 and np.ptp(s[:, 1]) < 1
+
+
+def test_three_rungs_when_the_prompt_counts_them():
+    _, (plan, drawn) = _shapes(LADDER, "add three rungs to the ladder")
+    assert len(drawn[0].strokes) == 3
+
+
+SOFA = [
+    [[70, 90], [190, 90], [190, 170], [70, 170], [70, 90]],  # back and seat
+    [[70, 140], [190, 140]],
+    [[80, 170], [80, 185]],
+    [[180, 170], [180, 185]],  # legs
+]
+
+
+def test_armrests_stand_at_both_ends_of_the_sofa_lower_than_its_back():
+    _, (plan, drawn) = _shapes(SOFA, "the sofa needs two armrests, one at each end")
+    (part,) = drawn
+    assert part.shape == "armrests" and len(part.strokes) == 2
+    left, right = sorted(part.strokes, key=lambda s: s[:, 0].mean())
+    assert left[:, 0].min() < 70 < left[:, 0].max() and right[:, 0].min() < 190 < right[:, 0].max()
+    for arm in (left, right):
+        assert arm[:, 1].min() > 90 + 5 and abs(arm[:, 1].max() - 170) < 4  # below the back's top, down to the seat
+
+
+def test_a_hammers_head_goes_across_the_top_of_its_handle():
+    handle = [[[120, 110], [120, 230], [132, 230], [132, 110], [120, 110]], [[20, 200], [80, 200]]]
+    _, (plan, drawn) = _shapes(handle, "draw the head of the hammer")
+    (part,) = drawn
+    assert part.shape == "tool_head"
+    (block,) = part.strokes
+    assert block[:, 1].max() <= 112 and block[:, 1].min() < 100  # on the handle's top end
+    assert block[:, 0].min() < 110 and block[:, 0].max() > 142 and abs(block[:, 0].mean() - 126) < 4  # across it
+
+
+def test_a_palm_trees_leaves_are_fronds_arching_out_of_its_top():
+    trunk = [[[120, 230], [124, 170], [134, 110]], [[60, 232], [200, 232]]]
+    _, (plan, drawn) = _shapes(trunk, "my palm tree has no leaves")
+    (part,) = drawn
+    assert part.shape == "fronds" and len(part.strokes) >= 5
+    for frond in part.strokes:
+        assert np.hypot(*(frond[0] - [134, 110])) < 4  # out of the trunk's top
+        assert frond[:, 1].min() < frond[-1, 1]  # rising, then drooping
+    assert min(f[-1, 0] for f in part.strokes) < 100 and max(f[-1, 0] for f in part.strokes) > 170  # both ways
+
+
+def test_a_curly_tail_loops_and_is_shorter_than_a_plain_one():
+    body = [[40, 130], [40, 60], [90, 60], [100, 100], [210, 100], [210, 160], [40, 160], [40, 130]]
+    _, (_, plain) = _shapes([body], "give the pig a tail")
+    _, (_, curly) = _shapes([body], "give the pig a curly tail")
+    (straight,), (curl,) = plain[0].strokes, curly[0].strokes
+    assert curl[0, 0] >= 205 and np.ptp(curl[:, 0]) < np.ptp(straight[:, 0])  # from the rear, short
+    assert (np.diff(curl[:, 0]) < 0).any()  # it turns back on itself: a loop

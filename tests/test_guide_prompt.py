@@ -201,7 +201,24 @@ MORE = [
     # wholes and parts
     case("give a hat to the snowman", ["hat"], ["snowman"], parts={"hat": "snowman"}),
     case("give it a hat", ["hat"], parts={"hat": "drawing"}),
-    case("give him a sword and a shield", ["sword", "shield"], parts={"sword": "drawing", "shield": "drawing"}),
+    case(
+        "give him a sword and a shield",
+        ["sword", "shield"],
+        relations=[(HOLDING, "drawing", "sword"), (HOLDING, "drawing", "shield")],
+    ),
+    case("give her a hat and a scarf", ["hat", "scarf"], parts={"hat": "drawing", "scarf": "drawing"}),
+    case("it needs a balloon", ["balloon"], parts={"balloon": "drawing"}),
+    # a clause that says what the sketch shows: its things are drawn
+    case(
+        "she's out in the rain, give her an umbrella to hold",
+        ["umbrella"],
+        ["rain"],
+        relations=[(HOLDING, "drawing", "umbrella")],
+    ),
+    case("it's missing a wheel", ["wheel"], parts={"wheel": "drawing"}),
+    case("it is missing its tail", ["tail"], parts={"tail": "drawing"}),
+    case("he is fishing, give him a fishing rod", ["fishing rod"], relations=[(HOLDING, "drawing", "fishing rod")]),
+    case("it's a sunny day, add a sun", ["sun"], ["sunny day"]),
     case(
         "give the cat four legs and a tail",
         ["legs", "tail"],

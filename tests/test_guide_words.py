@@ -88,6 +88,10 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "scene_words",
             "drawn_determiners",
             "distributive_words",
+            "describing_starts",
+            "person_pronouns",
+            "hang_verbs",
+            "curl_words",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -242,6 +242,9 @@ class ClipartGuide:
                 relations.extend((h, HELD_BY, s) for s in subjects[:1] for h in held)
                 for h in held:
                     objects[h]["size"] = (object_size(objects[h]["match"].icon, objects[h]["phrase"])[0], FREE)
+                if subjects[:1] == [DRAWING]:  # held by a drawn figure: as big against it as usual
+                    holder = HOLDER if rel.subject == DRAWING else phrases[rel.subject].head
+                    _size_against(held, phrases[rel.anchor].head, holder, objects, notes)
                 continue
             if subjects == [DRAWING]:
                 if rel.kind == BETWEEN:  # "a girl (drawn) between her parents": one on each side
@@ -262,6 +265,12 @@ class ClipartGuide:
                 anchors = [DRAWN_MAIN]
             elif named and _zone(phrases[rel.anchor]) == SKY:
                 anchors = [DRAWN_SKY]
+            if kind == BELOW and parsed.verb in HANG_VERBS:  # "hang a basket under the balloon": from its bottom
+                kind = UNDERSIDE
+                for obj in subjects:
+                    if obj != DRAWING:
+                        part = min(object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], PART_SIZE)
+                        objects[obj]["size"] = (part, FREE)
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
@@ -404,8 +413,29 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+def _size_against(held: list[int], word: str, holder: str, objects: list[dict[str, Any]], notes: list[str]) -> None:
+    """Size the ``held`` objects by the usual height of ``word`` against the drawn ``holder``'s
+    (an umbrella is 0.6 of the woman holding it), clamped to ``SCALE_RANGE``; unchanged when
+    either height is unknown."""
+    if not held:
+        return
+    icon = objects[held[0]]["match"].icon
+    ratio = relative_scale(word, holder) or relative_scale(icon.head, holder)
+    if ratio is None:
+        return
+    relative = float(np.clip(ratio, *SCALE_RANGE))
+    for h in held:
+        objects[h]["size"] = (relative, FREE)
+        objects[h]["against_drawn"] = True
+    notes.append(f"'{objects[held[0]]['phrase']}' is sized {relative:.2g}× the {holder} holding it")
+
+
 # Places a thing is in without being inside a drawn piece ("a bench in the park"; data/words.toml).
 SCENES = word_set("scene_words")
+# Verbs that hang a thing under another: it hangs from its bottom (data/words.toml).
+HANG_VERBS = word_set("hang_verbs")
+# Who holds what is given to "her", "him", "them" (a drawn figure): sized against a person.
+HOLDER = "person"
 # A part's icon is one its word names or ends ("top hat" for a hat: ``matching._EXACT_SCORES``),
 # no tag ("armrests" drew a mechanical arm by likeness).
 PART_ICON_SCORE = 0.9

@@ -176,10 +176,15 @@ def layout_objects(
     room = s if space is None else min(s, space.width, space.height)
     # With no drawing to size them against, the tallest object stands the reference height.
     unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
-    main = main_thing(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) else None
+    # A drawn figure holding things is the scene's main piece (not the rain around her).
+    held = {a for a, k, b in relations if k == HELD_BY and b == DRAWING}
+    main = main_thing(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
     on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
+    holder = main if main is not None else drawing
     sizes = [
         _item_size(item, main.height if main is not None and i in on_main and item.against_drawn else unit, room)
+        if not (i in held and item.against_drawn and holder is not None)
+        else _item_size(item, holder.height, room)
         for i, item in enumerate(items)
     ]
     notes: list[str] = []
@@ -195,7 +200,7 @@ def layout_objects(
                 drawing_relations.setdefault(a, k)
                 if b == DRAWN_SKY and sky is not None:
                     anchors.setdefault(a, sky)
-                if b == DRAWN_MAIN and main is not None:
+                if (b == DRAWN_MAIN or a in held) and main is not None:
                     anchors.setdefault(a, main)
     groups = _groups(len(items), item_relations)
     free = free_space(ink, round(margin))
@@ -655,7 +660,7 @@ def _best_position(
         cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
         if kind == BELOW and drawing is not None:  # under it: under its middle (slippers under a bed)
             cost += 0.4 * np.abs(cx - dcx) / s
-    elif kind == OVER and drawing is not None:  # just over it, over its middle
+    elif kind in (OVER, UNDERSIDE) and drawing is not None:  # just over or under it, by its middle
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height
         cost += 0.8 * distance + 0.4 * np.abs(cy - dcy) / s

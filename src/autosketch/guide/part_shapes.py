@@ -39,7 +39,11 @@ plan never enter the guide.
   and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
   ``steam``, ``hair``, ``wings``, a ``shell``, a ``string`` and a ``trunk`` rise from the
   top or hang from the bottom (``rising_shapes``); a ``fence`` (a mark) stands on the
-  ground beside the drawing, on the side with more room (``side_shapes.fence``). A face's parts (a
+  ground beside the drawing, on the side with more room (``side_shapes.fence``); a
+  ladder's ``rungs`` between its two rails, a sofa's ``armrests`` at its ends and a
+  hammer's head (``tool_head``) across the top of its handle (``frame_shapes``); a palm's
+  ``fronds`` arching out of its top (``radial_shapes``); a curly tail ("curly",
+  ``curl_words``) loops out from the rear, smaller than a plain one. A face's parts (a
   mouth, eyes, a nose, whiskers, a face) and the ears go on the drawing's head: the largest
   space its ink encloses in B's top third (``Outline.head``), else its main piece. Words of
   length ("two long ears", "a short tail": ``length_words``) stretch ears, tails, arms, hair
@@ -64,15 +68,16 @@ from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
+from autosketch.guide.frame_shapes import armrests, rungs, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
-from autosketch.guide.radial_shapes import petals, rays
+from autosketch.guide.radial_shapes import fronds, petals, rays
 from autosketch.guide.rising_shapes import blades, flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
-from autosketch.guide.words import word_map
+from autosketch.guide.words import word_map, word_set
 
 # An eye moves at most this share of B's width and height to stand clear of the ink.
 EYE_SHIFT = 0.1
@@ -99,6 +104,11 @@ GROUND_WIDTHS = 2.0
 # A ground line runs this share of the drawing's width past it on each side: the ground
 # things stand on is wider than they are.
 GROUND_REACH = 0.25
+# Words that make a tail curly ("a curly tail": loops, a pig's), its loops this share of
+# B's height high (a pig's tail is a small thing against its body) and this many of them.
+CURL_WORDS = word_set("curl_words")
+CURL_SIZE = 0.15
+CURL_LOOPS = 2
 # Words before a leg word that say it is one pair of a four-legged body's ("back legs").
 _PAIR_WORDS = frozenset({"back", "front", "hind", "rear", "fore"})
 
@@ -421,11 +431,25 @@ def _tail(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     base_x = o.side_at(base_y, sign)
     room = (o.ink.shape[1] - base_x if sign > 0 else base_x) - o.line_width  # on the canvas
     stretch = length_factor(item.what)
+    if CURL_WORDS & set(item.what.split()):  # a pig's: loops out from the rear
+        return [_curl((base_x, base_y), sign, stretch * b.height * CURL_SIZE, o.step)]
     reach, rise = max(min(stretch * b.width / 3, room), o.line_width), stretch * b.height / 3
     # A curve out from the rear, then up.
     return [
         quadratic((base_x, base_y), (base_x + sign * reach, base_y), (base_x + sign * reach, base_y - rise), o.step)
     ]
+
+
+def _curl(base: tuple[float, float], sign: int, size: float, step: float) -> np.ndarray:
+    """A curly tail from ``base`` out to the side ``sign``: ``CURL_LOOPS`` loops of a
+    prolate cycloid ``size`` high (a loop's radius half of it), each loop moving out a
+    third of its radius."""
+    r = size / 2
+    turns = 2 * np.pi * CURL_LOOPS
+    t = np.linspace(0.0, turns, max(int(np.ceil(turns * r / step)), 16) + 1)
+    x = base[0] + sign * (r / 3 * t + r * np.sin(t))
+    y = base[1] - r * (1 - np.cos(t))
+    return np.stack([x, y], axis=1)
 
 
 def _tail_sign(o: Outline, item: PlanItem) -> int:
@@ -549,6 +573,10 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "ground": (_ground, frozenset({GROUND})),
     "rays": (rays, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "petals": (petals, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
+    "fronds": (fronds, frozenset({ON})),
+    "rungs": (rungs, frozenset({IN})),
+    "armrests": (armrests, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "tool_head": (tool_head, frozenset({ON})),
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
@@ -560,6 +588,8 @@ PART_SHAPES = word_map("part_shapes", tuple(SHAPES))
 WHOLE_PART_SHAPES = word_map("whole_part_shapes", (*SHAPES, ""))
 # The marks drawn as a shape (data/words.toml: a fence beside the drawing).
 MARK_SHAPES = word_map("mark_shapes", tuple(SHAPES))
+# Words before a whole's name that are no part of it ("the palm tree"; data/words.toml).
+STOP_WORDS = word_set("stop_words")
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
 SHAPE_SOURCE = "a drawn shape"
 
@@ -574,12 +604,12 @@ def shape_of(item: PlanItem) -> str | None:
     if item.kind != PART or item.box is None or not item.what:
         return None
     head = singular(item.what.split()[-1])
-    whole = (item.belongs_to or "").split()
-    key = f"{singular(whole[-1])} {head}" if whole else ""
-    if key in WHOLE_PART_SHAPES:  # this whole's part is drawn otherwise (a windmill's sails)
-        shape = WHOLE_PART_SHAPES[key] or None
-    else:
-        shape = PART_SHAPES.get(item.what.split()[-1]) or PART_SHAPES.get(head)
+    whole = [w for w in (item.belongs_to or "").split() if w not in STOP_WORDS]  # "the palm tree": palm tree
+    # this whole's part drawn otherwise (a windmill's sails), by its full name first (a palm tree's leaves)
+    keys = [" ".join([*whole[:-1], singular(whole[-1]), head]), f"{singular(whole[-1])} {head}"] if whole else []
+    key = next((k for k in keys if k in WHOLE_PART_SHAPES), None)
+    own = PART_SHAPES.get(item.what.split()[-1]) or PART_SHAPES.get(head)
+    shape = (WHOLE_PART_SHAPES[key] or None) if key is not None else own
     if shape is None or item.place not in SHAPES[shape][1]:
         return None
     return shape

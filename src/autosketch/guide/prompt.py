@@ -88,6 +88,8 @@ _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
+_DESCRIBING = word_list("describing_starts")  # "she's out in the rain": the rain is drawn
+_PERSON_PRONOUNS = word_set("person_pronouns")  # "give her an umbrella": she holds it
 _COMPLETING = word_list("completing_phrases")  # "draw what's missing"
 _OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
 _LOCATION_NOUNS = word_set("location_nouns")  # "to the front of the plane": the plane
@@ -331,6 +333,7 @@ class _Parser:
         self.given = False  # ... an article that marks a known thing (``_GIVEN``)
         self.indefinite = False  # ... "a" or "an": a thing not yet named
         self.shown = False  # ... "this", "my": a thing the sketch shows
+        self.describing = False  # the clause says what the sketch shows ("she's in the rain")
         self.distributive = False  # ... "each", "both": one for every place named
         self.clause_start = 0  # index into phrases where the current clause began
         self.pending: tuple[list[int], str] | None = None  # (subjects, kind) waiting for an anchor
@@ -348,6 +351,7 @@ class _Parser:
         self.possessor: int | None = None  # "the cat's": the next phrase is a part of it
         self.possessed_drawn = False  # "to the girl's hand": the hand is drawn too
         self.recipient: int | None = None  # "give the cat four legs and a tail": the cat
+        self.person = False  # the recipient is the drawing named by "her", "him", "them": a figure
         self.owner: int | None = None  # "a cat with": part words that follow are its parts
         self.sentence_whole: int | None = None  # the last whole named in this sentence
         self.possessed_by: int | None = None  # "its neck and headstock": the whole they are parts of
@@ -432,15 +436,12 @@ class _Parser:
                 self.set_part(index, self.give_first)
             self.sentence_whole = self.recipient = self.give_first
             self.give = None
-        elif self.give == "drawing":
-            self.set_part(index, DRAWING)
-            self.recipient = DRAWING
+        elif self.give in ("drawing", "person"):
+            self.recipient, self.person = DRAWING, self.give == "person"
             self.give = None
+            self.give_to_recipient(index, phrase)
         elif self.recipient is not None:
-            if self.recipient != DRAWING and _held(phrase, self.phrases[self.recipient]):
-                self.relations.append(Relation(self.recipient, HOLDING, index))  # "the girl needs a balloon"
-            else:
-                self.set_part(index, self.recipient)
+            self.give_to_recipient(index, phrase)
         if self.connecting is not None and not self.drawn[index] and self.connecting:
             first, *rest = self.connecting
             self.relations.append(Relation(index, BETWEEN, first, rest[0] if rest else None))
@@ -456,7 +457,7 @@ class _Parser:
     def add(self, phrase: Phrase) -> int:
         self.phrases.append(phrase)
         completing = self.verb_kind == _COMPLETE
-        self.drawn.append(completing)
+        self.drawn.append(completing or self.describing)
         self.part_of.append(None)
         if completing and self.connecting is None:
             self.sentence_whole = len(self.phrases) - 1  # "finish the house by adding a chimney"
@@ -537,9 +538,16 @@ class _Parser:
         """Read the token(s) at ``i``; return how many were used."""
         tokens = self.tokens
         token = tokens[i]
-        opening = self.existential(i) or self.completing(i)
+        opening = self.existential(i) or self.completing(i) or self.describing_start(i)
         if opening:
             return opening
+        if self.describing and not self.words:
+            if token in _NEED_WORDS:  # "it's missing a wheel": what the drawing needs
+                self.describing = False
+                self.needs(drawing=True)
+                return 1
+            if token.endswith("ing") and token not in _VERBS:
+                return 1  # "she's walking her dog": what she does, no thing
         absolute = _match(tokens, i, _ABSOLUTE)
         relational = _match(tokens, i, _RELATIONAL)
         if absolute and (
@@ -603,7 +611,7 @@ class _Parser:
                     self.possessed_drawn = self.last_was_anchor
             return 1
         if self.give == "want" and not self.words and (token in _GIVE_PRONOUNS or self.object_pronoun(i)):
-            self.give = "drawing"  # "give it a hat"
+            self.give = "person" if token in _PERSON_PRONOUNS else "drawing"  # "give her a hat", "give it a hat"
             return 1
         if self.pending is not None and not self.words and token in _DRAWING_WORDS:
             # "above it", "next to this": the anchor is the existing drawing
@@ -620,6 +628,7 @@ class _Parser:
             self.between_open = None
             self.give = None
             self.owner = None
+            self.describing = False
             if token != ",":  # "give the snowman a hat, a face and arms": the list goes on
                 self.recipient = None
             if token in _SENTENCE_ENDS:
@@ -669,6 +678,7 @@ class _Parser:
         self.possessed_by = None
         self.verb = self.verb or token
         self.verb_kind = kind
+        self.describing = False
         self.clause_start = len(self.phrases)
         self.pending = None
         self.owner = None
@@ -682,6 +692,16 @@ class _Parser:
         length = _opening(self.tokens, i, _EXISTENTIAL) if self.at_clause_start(i) else 0
         if length:
             self.start_verb("add", _PLACE)
+        return length
+
+    def describing_start(self, i: int) -> int:
+        """Tokens used by an opening that says what the sketch shows ("she's out in the
+        rain"): the clause's things are drawn; 0 when none starts a clause at ``i``."""
+        length = _opening(self.tokens, i, _DESCRIBING) if self.at_clause_start(i) else 0
+        if length:
+            self.flush()
+            self.describing = True
+            self.clause_start = len(self.phrases)
         return length
 
     def at_clause_start(self, i: int) -> bool:
@@ -745,6 +765,19 @@ class _Parser:
             self.relations.append(Relation(giver, HOLDING, held))
         return True
 
+    def give_to_recipient(self, index: int, phrase: Phrase) -> None:
+        """A thing given to the recipient: held by it when it is a held thing and the
+        recipient holds things (a drawn figure, "her"; no grower, no "it"), else its part."""
+        assert self.recipient is not None
+        if self.recipient == DRAWING:
+            holds = self.person and named_in(phrase.text, _HELD_THINGS)  # "give her an umbrella"
+        else:
+            holds = _held(phrase, self.phrases[self.recipient])  # "the girl needs a balloon"
+        if holds:
+            self.relations.append(Relation(self.recipient, HOLDING, index))
+        else:
+            self.set_part(index, self.recipient)
+
     def needs(self, drawing: bool = False) -> None:
         """A need word ("the table needs its legs"): the phrase before it is drawn (the
         drawing, after "it"/"this": ``drawing``), and the part words after it are its new parts."""
@@ -758,6 +791,7 @@ class _Parser:
             self.drawn[whole], self.part_of[whole] = True, None
         # every thing named after it is the whole's ("the lighthouse needs a light")
         self.sentence_whole = self.owner = self.recipient = whole
+        self.person = False
         self.verb = self.verb or "need"
         self.verb_kind = _PLACE
         self.clause_start = len(self.phrases)

@@ -9,7 +9,10 @@ box's smaller half side.
   counts), each starting ``RAY_GAP_WIDTHS`` line widths off the rim and ``RAY_LENGTH`` r
   long;
 - ``petals``: ``PETALS`` loops (or as many as counted) round the heart, each an oval
-  touching its rim, ``PETAL_LENGTH`` r long and ``PETAL_WIDTH`` r wide.
+  touching its rim, ``PETAL_LENGTH`` r long and ``PETAL_WIDTH`` r wide;
+- ``fronds``: ``FRONDS`` arching leaves (or as many as counted) out of the top of the
+  drawing (a palm's trunk: its highest ink), spread over the upper half turn, each rising
+  and drooping back down, ``FROND_LENGTH`` of B's height long.
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import Outline, arc
+from autosketch.guide.shape_outline import Outline, arc, quadratic
 
 # The rays and petals a quick drawing carries, unless the prompt counts them.
 RAYS = 8
@@ -30,6 +33,13 @@ RAY_LENGTH = 0.6
 # clear of its neighbours (their centres lie 1.6 r out, 1.7 r apart).
 PETAL_LENGTH = 1.2
 PETAL_WIDTH = 0.9
+# A palm's fronds: six, each reaching this share of the palm's height out from its top
+# (drawn palms carry a crown about as wide as they are tall), the outermost this far off
+# level (radians) and the tips drooping this share of their reach below where they rise to.
+FRONDS = 6
+FROND_LENGTH = 0.45
+FROND_LOWEST = np.radians(15.0)
+FROND_DROOP = 0.6
 
 
 def _centre(o: Outline) -> tuple[float, float, float]:
@@ -63,3 +73,22 @@ def petals(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         turn = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
         loops.append(oval @ turn + [cx + (r + long) * np.cos(a), cy + (r + long) * np.sin(a)])
     return loops
+
+
+def fronds(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    top = int(b.y0)
+    rows = o.ink[top : top + max(int(2 * o.line_width), 1) + 1]
+    cols = np.flatnonzero(rows.any(axis=0))
+    cx = float(cols.mean()) + 0.5 if cols.size else (b.x0 + b.x1) / 2
+    length = FROND_LENGTH * b.height
+    count = n if item.count is not None else FRONDS
+    # Directions across the upper half turn (y down: up is -pi/2), from left to right.
+    angles = np.linspace(-np.pi + FROND_LOWEST, -FROND_LOWEST, max(count, 1))
+    leaves = []
+    for a in angles:
+        reach = np.array([np.cos(a), np.sin(a)]) * length
+        control = (cx + reach[0], top + reach[1])
+        tip = (cx + 1.3 * reach[0], top + reach[1] + FROND_DROOP * length)
+        leaves.append(quadratic((cx, float(top)), control, tip, o.step))
+    return leaves
