@@ -100,6 +100,29 @@ def test_a_figure_in_the_rain_holds_at_her_own_hand_an_umbrella_sized_against_he
     assert abs(box.height - 0.3 * (222 - 38)) < 4  # a share of her height, not of the rain's spread
 
 
+def test_a_thing_on_a_desk_rests_on_its_top_not_level_with_the_cup_on_it():
+    ink = np.zeros((SIZE, SIZE), bool)
+    ink[150:153, 40:216] = True  # the desk's top
+    ink[150:240, 44:47] = ink[150:240, 209:212] = True  # its legs
+    ink[110:150, 190:193] = ink[110:150, 207:210] = ink[148:150, 190:210] = True  # a cup on it
+    laptop = [LayoutItem("laptop", 1.2, 0.25, GROUND)]
+    (box,) = layout_objects(laptop, [(0, ON, DRAWN_MAIN)], ink, margin=5, gap=8, min_side=16).boxes
+    assert 145 <= box.y1 <= 150 and box.x1 < 190  # down on the desk, beside the cup
+
+
+def test_under_a_mushroom_whose_cap_spans_its_ground_line_is_under_the_cap_on_the_line():
+    ink = np.zeros((SIZE, SIZE), bool)
+    yy, xx = np.mgrid[:SIZE, :SIZE]
+    ink |= (np.abs(np.hypot((xx - 128) / 115, (yy - 120) / 80) - 1) < 0.02) & (yy <= 120)  # the cap's dome
+    ink[119:122, 13:243] = True  # its rim
+    ink[120:200, 110:113] = ink[120:200, 143:146] = True  # the stem, standing on the line
+    ink[199:202, 8:250] = True  # the ground line, under the whole cap: the peel keeps it
+    mouse = [LayoutItem("mouse", 1.3, 0.12, GROUND)]
+    (box,) = layout_objects(mouse, [(0, BELOW, DRAWN_MAIN)], ink, margin=5, gap=8, min_side=16).boxes
+    assert box.y0 > 121 and box.y1 <= 199 and box.y1 > 199 - 10  # under the cap, standing on the line
+    assert box.x1 <= 110 or box.x0 >= 146  # beside the stem
+
+
 def test_above_a_named_thing_is_above_its_ink_not_inside_its_box():
     clouds = [LayoutItem("cloud", 1.6, 0.15, SKY)]
     (box,) = layout_objects(clouds, [(0, OVER, DRAWN_MAIN)], _house(), margin=5, gap=8, min_side=16).boxes

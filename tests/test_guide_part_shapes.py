@@ -578,10 +578,10 @@ def test_a_drawn_wheel_with_a_hub_is_the_rim_and_the_new_one_goes_at_the_forks_e
         ("give the cat paws", "legs"),
         ("give the pig a snout", "nose"),
         ("put a helmet on the knight", "hat"),
-        ("give the king a crown", "hat"),  # a king's crown is worn, no tree's
+        ("give the king a crown", "royal_crown"),  # a king's crown is worn, no tree's
         ("add portholes to the ship", "windows"),
         ("add a smokestack to the ship", "chimney"),
-        ("give the lion a mane", "rays"),
+        ("give the lion a mane", "mane"),
     ],
 )
 def test_a_word_for_a_known_part_draws_its_shape(prompt, shape):
@@ -666,3 +666,71 @@ def test_a_curly_tail_loops_and_is_shorter_than_a_plain_one():
     (straight,), (curl,) = plain[0].strokes, curly[0].strokes
     assert curl[0, 0] >= 205 and np.ptp(curl[:, 0]) < np.ptp(straight[:, 0])  # from the rear, short
     assert (np.diff(curl[:, 0]) < 0).any()  # it turns back on itself: a loop
+
+
+def test_a_lamps_shade_goes_over_the_top_of_its_stem_not_on_the_tables_leg():
+    table = [[[30, 170], [220, 170]], [[40, 170], [40, 240]], [[210, 170], [210, 240]]]
+    stem = [[[126, 168], [126, 100]], [[131, 168], [131, 100]], [[110, 168], [128, 155], [146, 168]]]
+    _, (plan, drawn) = _shapes(table + stem, "put a shade on the lamp")
+    (part,) = drawn
+    assert part.shape == "shade"
+    (outline,) = part.strokes
+    assert abs(outline[:, 0].mean() - 128.5) < 4  # over the stem, not the legs
+    assert outline[:, 1].min() < 100 < outline[:, 1].max() < 168  # round the stem's top, above the table
+    assert np.ptp(outline[:, 0]) > 30  # wider than the stem: a shade
+
+
+# A castle: two towers (tops at y 90 and 75) and a lower wall between them with a flag pole.
+CASTLE = [
+    [[40, 220], [40, 90], [80, 90], [80, 220]],
+    [[170, 220], [170, 75], [212, 75], [212, 220]],
+    [[80, 125], [170, 125]],
+    [[125, 125], [125, 80]],
+    [[10, 222], [246, 222]],
+]
+
+
+def test_roofs_for_both_towers_go_one_on_each_towers_top():
+    _, (plan, drawn) = _shapes(CASTLE, "both towers of the castle need pointy roofs")
+    (part,) = drawn
+    assert part.shape == "roof" and len(part.strokes) == 2
+    left, right = sorted(part.strokes, key=lambda s: s[:, 0].mean())
+    assert abs(left[:, 0].mean() - 60) < 6 and abs(left[:, 1].max() - 90) < 4  # on the left tower
+    assert abs(right[:, 0].mean() - 191) < 6 and abs(right[:, 1].max() - 75) < 4  # on the right one
+    assert all(s[:, 1].min() < s[:, 1].max() - 25 for s in (left, right))  # pointed
+
+
+def test_a_crown_on_a_figure_is_a_kings_and_on_a_trunk_a_trees():
+    head = np.column_stack([128 + 25 * np.cos(np.linspace(0, 2 * np.pi, 60)),
+                            80 + 25 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
+    figure = [head, [[128, 105], [128, 180]], [[128, 180], [110, 230]], [[128, 180], [146, 230]]]
+    _, (_, worn) = _shapes(figure, "put a crown on her head")
+    assert worn[0].shape == "royal_crown"
+    (band,) = worn[0].strokes
+    assert band[:, 1].max() < 80 and abs(band[:, 0].mean() - 128) < 6  # on top of the head
+    trunk = [[128, 230], [128, 170], [110, 150]], [[128, 170], [146, 150]]
+    _, (_, leafy) = _shapes(trunk, "add a crown")
+    assert leafy[0].shape == "crown"
+
+
+def test_a_chimney_stands_on_the_lower_end_of_the_top_a_locomotives_boiler():
+    engine = [[[30, 180], [30, 130], [150, 130], [150, 90], [210, 90], [210, 180], [30, 180]]]
+    _, (_, drawn) = _shapes(engine, "my steam engine needs a smokestack")
+    (stack,) = drawn[0].strokes
+    assert stack[:, 0].mean() < 120 and stack[:, 1].max() <= 131  # on the boiler, not the cab
+
+
+def test_antlers_branch_up_from_the_head_and_a_pineapples_leaves_fan_up_from_its_top():
+    head = np.column_stack([150 + 20 * np.cos(np.linspace(0, 2 * np.pi, 60)),
+                            70 + 20 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
+    deer = [head, [[140, 88], [110, 140], [60, 140], [60, 200]], [[110, 140], [110, 200]]]
+    _, (_, drawn) = _shapes(deer, "can you give the deer some antlers?")
+    assert drawn[0].shape == "antlers" and len(drawn[0].strokes) == 6  # two beams, two tines each
+    beams = sorted(drawn[0].strokes[::3], key=lambda s: s[-1, 0])
+    assert beams[0][-1, 0] < beams[0][0, 0] and beams[1][-1, 0] > beams[1][0, 0]  # out to each side
+    assert all(b[-1, 1] < 50 and 120 < b[0, 0] < 180 for b in beams)  # up from the head
+    fruit = np.column_stack([128 + 40 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                             170 + 55 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    _, (_, leaves) = _shapes([fruit], "how about the spiky leaves on top of the pineapple?")
+    assert leaves[0].shape == "tuft" and len(leaves[0].strokes) == 5
+    assert all(s[:, 1].max() <= 121 and s[:, 1].min() < 100 for s in leaves[0].strokes)  # up from its top

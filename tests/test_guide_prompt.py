@@ -219,6 +219,21 @@ MORE = [
     case("it is missing its tail", ["tail"], parts={"tail": "drawing"}),
     case("he is fishing, give him a fishing rod", ["fishing rod"], relations=[(HOLDING, "drawing", "fishing rod")]),
     case("it's a sunny day, add a sun", ["sun"], ["sunny day"]),
+    case("what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}),
+    case("how about a hat for the snowman", ["hat"], ["snowman"], parts={"hat": "snowman"}),
+    case(
+        "both towers of the castle need pointy roofs",
+        ["pointy roofs"],
+        ["towers", "castle"],
+        parts={"pointy roofs": "towers"},
+    ),
+    case(
+        "how about the spiky leaves on top of the pineapple?",
+        ["spiky leaves"],
+        ["pineapple"],
+        [(ON, "spiky leaves", "pineapple")],
+        parts={"spiky leaves": "pineapple"},
+    ),
     case(
         "give the cat four legs and a tail",
         ["legs", "tail"],

@@ -14,9 +14,12 @@ ink's centre line (a probabilistic Hough transform of its skeleton, ``straight_l
   roomier side for one), ``ARMREST_WIDTH`` of B wide, a third of it over the end, from
   ``ARMREST_TOP`` of B's height down to the lowest ink at that end (the seat's bottom, not
   the legs inset under it);
-- ``tool_head``: a block across the top end of the handle (the drawing's most elongated
-  piece, its axis by the principal direction of its ink), ``HEAD_LENGTH`` of the handle
-  long across it and ``HEAD_DEPTH`` of it deep along it.
+- ``tool_head``: a block across the top end of the handle (the longest near-upright
+  straight line, else the drawing's most elongated piece), ``HEAD_LENGTH`` of the handle
+  long across it and ``HEAD_DEPTH`` of it deep along it;
+- ``shade``: a lamp's shade over the top of its stem (found as a handle is), a trapezoid
+  ``SHADE_DEPTH`` of the stem deep and ``SHADE_WIDTH`` of it wide at its rim (half that at its
+  top), the stem's top ``SHADE_OVER`` of its depth up inside it (the bulb in the shade).
 """
 
 from __future__ import annotations
@@ -48,8 +51,17 @@ ARMREST_TOP = 0.35
 # A hammer's head is about 0.6 of its handle long across and a fifth of it deep.
 HEAD_LENGTH = 0.6
 HEAD_DEPTH = 0.2
-# A handle is at least this many times as long as it is thick (a hammer's is about eight).
+# A lamp's shade: about half as deep as its stem is long and nearly as wide at its rim, with
+# the stem's top two thirds of the way up inside it.
+SHADE_DEPTH = 0.45
+SHADE_WIDTH = 0.8
+SHADE_OVER = 2 / 3
+# A handle is at least this many times as long as it is thick (a hammer's is about eight),
+# stands at most this far off upright (radians) when drawn as a straight line, and its two
+# edges' tops lie within this many line widths of each other (a handle drawn as a bar).
 HANDLE_ELONGATION = 5.0
+HANDLE_LEAN = np.radians(45.0)
+HANDLE_EDGES_WIDTHS = 12.0
 
 
 def straight_lines(o: Outline, seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -187,9 +199,24 @@ def armrests(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def _handle_axis(o: Outline) -> tuple[np.ndarray, np.ndarray, float]:
-    """The handle's top end, its direction up it (unit (2,)) and its length, pixels: of the
-    drawing's pieces the longest along its own axis, counted in full when it is at least
-    ``HANDLE_ELONGATION`` times as long as thick (a line or a handle), else by that share."""
+    """The top end of the drawing's handle or stem, its direction up it (unit (2,)) and its
+    length, pixels: the longest straight line at most ``HANDLE_LEAN`` off upright whose top
+    is in B's top third (else the longest: no table leg under a lamp's stem; its top
+    between it and a line drawn beside it, a handle's other edge); without one, the piece
+    of ink longest along its own axis (counted in full when at least ``HANDLE_ELONGATION``
+    times as long as thick, else by that share)."""
+    upright = []
+    for a, z in straight_lines(o):
+        dx, dy = z - a
+        if abs(np.arctan2(abs(dx), dy)) <= HANDLE_LEAN:
+            upright.append(extended(a, z, o))
+    if upright:
+        # The handle's top is free, high on the drawing (a table's legs stand under its top).
+        high = o.box.y0 + o.box.height / 3
+        a, z = max(upright, key=lambda seg: (bool(seg[0][1] <= high), float(np.hypot(*(seg[1] - seg[0])))))
+        along = (a - z) / max(float(np.hypot(*(a - z))), 1e-6)
+        beside = [b for b, y in upright if np.hypot(*(b - a)) <= HANDLE_EDGES_WIDTHS * o.line_width]
+        return np.mean([a, *beside], axis=0), along, float(np.hypot(*(a - z)))
     labels, boxes = pieces(o.ink, o.join_radius)
     best: tuple[float, np.ndarray, np.ndarray, float] | None = None
     for k in range(len(boxes)):
@@ -201,8 +228,7 @@ def _handle_axis(o: Outline) -> tuple[np.ndarray, np.ndarray, float]:
         reach = (points - centre) @ along
         length = float(reach.max() - reach.min())
         thick = spread[1] if spread.size > 1 else 0.0
-        elongation = spread[0] / max(thick, 1e-6)
-        score = length * min(elongation / HANDLE_ELONGATION, 1.0)
+        score = length * min(spread[0] / max(thick, 1e-6) / HANDLE_ELONGATION, 1.0)
         if best is None or score > best[0]:
             best = (score, centre + along * reach.max(), along, length)
     assert best is not None  # an outline has ink
@@ -215,4 +241,15 @@ def tool_head(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     half, depth = HEAD_LENGTH * length / 2, HEAD_DEPTH * length
     corners = [tip - across * half, tip + across * half, tip + across * half + along * depth,
                tip - across * half + along * depth, tip - across * half]  # fmt: skip
+    return [line(*[tuple(c) for c in corners])]
+
+
+def shade(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    tip, along, length = _handle_axis(o)
+    across = np.array([-along[1], along[0]])
+    depth, rim = SHADE_DEPTH * length, SHADE_WIDTH * length / 2
+    bottom = tip - along * depth * SHADE_OVER
+    top = bottom + along * depth
+    corners = [bottom - across * rim, top - across * rim / 2, top + across * rim / 2, bottom + across * rim,
+               bottom - across * rim]  # fmt: skip
     return [line(*[tuple(c) for c in corners])]

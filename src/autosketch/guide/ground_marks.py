@@ -95,6 +95,21 @@ def _apart_and_under(pieces: np.ndarray, mark: np.ndarray, left: np.ndarray, col
     return bool(under.size and under[0] <= thing[0] and under[-1] >= thing[-1])
 
 
+def bottom_line(ink: np.ndarray) -> tuple[np.ndarray, float | None]:
+    """(H, W) bool ``ink`` without its lowest mark even where ``peel_ground`` keeps it (a
+    mushroom's cap over the whole of its ground line, its stem standing on it: what is
+    under a thing is never under the line it stands on), and the mark's top row (the median
+    over its columns); ``ink`` and None when its lowest ink is no mark."""
+    ink = np.asarray(ink, dtype=bool)
+    whole = ink_bbox(ink)
+    peeled = None if whole is None else _peel(ink, whole)
+    if peeled is None or not peeled[0].any():
+        return ink, None
+    removed = ink & ~peeled[0]
+    columns = np.flatnonzero(removed.any(axis=0))
+    return peeled[0], float(np.median(np.argmax(removed[:, columns], axis=0)))
+
+
 def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
     """``ink`` without its lowest mark and the mark's row, None when its lowest ink is no mark."""
     columns = np.flatnonzero(ink.any(axis=0))

@@ -53,7 +53,7 @@ import numpy as np
 
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral, pieces
-from autosketch.guide.ground_marks import peel_ground
+from autosketch.guide.ground_marks import bottom_line, peel_ground
 from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
 GROUND, SKY, FREE = "ground", "sky", "free"
@@ -178,7 +178,8 @@ def layout_objects(
     unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
     # A drawn figure holding things is the scene's main piece (not the rain around her).
     held = {a for a, k, b in relations if k == HELD_BY and b == DRAWING}
-    main = main_thing(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
+    found = main_piece(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
+    main, main_ink = (None, things) if found is None else found
     on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
     holder = main if main is not None else drawing
     sizes = [
@@ -214,7 +215,13 @@ def layout_objects(
     blocked, blocked_inside = ~free, ~free_inside
     # Things stand on the drawing's ground line, else on its lowest ink (a path may run on
     # down in front of the line: what stands is set on the line, not at the path's end).
-    ground_y = ground_row if ground_row is not None else (whole.y1 if whole is not None else 0.85 * h)
+    # A bottom line the peel keeps (a mushroom's cap spans it) is still what things stand on
+    # when all the rest stands above it (a car's underside is no ground: its wheels go lower).
+    above, line_top = bottom_line(ink) if ground_row is None else (ink, None)
+    rest = ink_bbox(above)
+    if line_top is not None and (rest is None or rest.y1 > line_top + 2.0 * margin):  # as _stand
+        line_top = None
+    ground_y = next((y for y in (ground_row, line_top) if y is not None), whole.y1 if whole is not None else 0.85 * h)
     rng = np.random.default_rng(seed)
     boxes: list[Box | None] = [None] * len(items)
     # Larger groups first: they are the hardest to fit.
@@ -235,7 +242,9 @@ def layout_objects(
             blocked_inside if any(i in in_named for i in members) else blocked,
             boxes,
             target,
-            None if target is None else envelope(things, target),
+            None
+            if target is None
+            else envelope(_outlined(main_ink if anchor is main else things, members, drawing_relations), target),
             peak_x if anchor is None else anchor.center[0],
             drawing_relations,
             ground_y,
@@ -261,7 +270,8 @@ def layout_objects(
             boxes[i] = box
         _settle(members, boxes, items, item_relations, blocked, ground_y, gap)
     if drawing is not None:
-        _stand(boxes, items, ink, ground_y, margin)
+        resting = frozenset(a for a, k in drawing_relations.items() if k == ON)
+        _stand(boxes, items, ink, ground_y, margin, resting)
     return Layout([b for b in boxes if b is not None], notes)
 
 
@@ -306,6 +316,15 @@ class Envelope:
         middle = np.clip(((x0 + x1) / 2.0).astype(int), 0, w - 1)
         return found[back.ravel()].reshape(x0.shape), np.isfinite(rows[middle])
 
+    def support(self, left: np.ndarray, bottom: np.ndarray, width: float, reach: float) -> np.ndarray:
+        """What a rectangle resting there stands on: the share of the columns under each
+        [left, left + width) whose highest ink lies within ``reach`` rows of its ``bottom``
+        (arrays alike; a laptop on a desk: all, on the pencil cup beside it: a few)."""
+        count = max(int(round(width)), 1)
+        cols = np.clip(np.asarray(left, dtype=np.int64)[..., None] + np.arange(count), 0, len(self.top) - 1)
+        near = np.abs(self.top[cols] - np.asarray(bottom)[..., None]) <= reach  # NaN: no ink, not near
+        return near.mean(axis=-1)
+
 
 def envelope(things: np.ndarray, box: Box) -> Envelope:
     """The ``Envelope`` of the ink of ``things`` ((H, W) bool) inside ``box``."""
@@ -330,29 +349,63 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
     return Envelope(top, low, tuple(hands))
 
 
+def _outlined(ink: np.ndarray, members: list[int], drawing_relations: dict[int, str]) -> np.ndarray:
+    """The ink a group's outline is taken from: without its bottom line when the group goes
+    under the drawn thing (``ground_marks.bottom_line``: a mouse under a mushroom
+    stands on the line, under the cap)."""
+    if any(drawing_relations.get(i) == BELOW for i in members):
+        return bottom_line(ink)[0]
+    return ink
+
+
 def main_thing(things: np.ndarray, margin: float) -> Box | None:
-    """The box of the drawn thing others rest on, in or under: of the pieces of ``things``
-    ((H, W) bool, the ink without its ground marks; pieces joined within ``margin``) less the
-    lines across the scene (``SCENE_LINE_SHARE``), the largest box; None when the drawing is
-    one piece and no such line."""
-    _, boxes = pieces(things, round(margin))
+    """The box of the drawn thing others rest on, in or under (``main_piece``), None when the
+    drawing is one piece and no line across it."""
+    found = main_piece(things, margin)
+    return None if found is None else found[0]
+
+
+def main_piece(things: np.ndarray, margin: float) -> tuple[Box, np.ndarray] | None:
+    """The drawn thing others rest on, in or under, and its own ink ((H, W) bool): of the
+    pieces of ``things`` ((H, W) bool, the ink without its ground marks; pieces joined within
+    ``margin``) less the lines across the scene (``SCENE_LINE_SHARE``), the largest box (not
+    the tuft of grass under a mushroom's cap, inside that box); None when the drawing is one
+    piece and no such line."""
+    labels, boxes = pieces(things, round(margin))
     width = things.shape[1]
-    kept = [b for b in boxes if not (b.width >= SCENE_LINE_SHARE * width and b.height <= SCENE_LINE_FLATNESS * b.width)]
+    kept = [k for k, b in enumerate(boxes)
+            if not (b.width >= SCENE_LINE_SHARE * width and b.height <= SCENE_LINE_FLATNESS * b.width)]  # fmt: skip
     if not kept or (len(kept) == len(boxes) and len(kept) < 2):
         return None
-    return max(kept, key=lambda b: b.width * b.height)
+    k = max(kept, key=lambda j: boxes[j].width * boxes[j].height)
+    return boxes[k], things & (labels == k + 1)
 
 
-def _stand(boxes: list[Box | None], items: list[LayoutItem], ink: np.ndarray, ground_y: float, margin: float) -> None:
-    """Set each ground object that stands within the clearance of the ground line on it.
+def _stand(
+    boxes: list[Box | None],
+    items: list[LayoutItem],
+    ink: np.ndarray,
+    ground_y: float,
+    margin: float,
+    resting: frozenset[int] = frozenset(),
+) -> None:
+    """Set each ground object that stands within the clearance of the ground line on it,
+    and each object resting on a drawn thing (``resting``) on that thing's ink.
 
     The free space keeps every box ``margin`` off the input's ink, so a tree placed on the
     ground line stops that much above it: floating. A ground object whose bottom lies
     within twice the margin above the ground line (placed standing, not up in the air),
     with no ink of the drawing under it before the line (the margin band around the line
-    itself aside), is moved down onto the line's top row.
+    itself aside), is moved down onto the line's top row. A resting object (a laptop on a
+    desk) is moved down onto the first ink under it within twice the margin.
     """
     for i, box in enumerate(boxes):
+        if box is not None and i in resting:
+            x0, x1 = int(max(box.x0, 0)), int(min(np.ceil(box.x1), ink.shape[1]))
+            below = ink[int(box.y1) : int(box.y1 + 2.0 * margin) + 1, x0:x1].any(axis=1)
+            if below.any():
+                boxes[i] = box.shifted(0.0, float(int(box.y1) + int(np.argmax(below))) - box.y1)
+            continue
         if box is None or items[i].zone != GROUND:
             continue
         drop = ground_y - box.y1
@@ -581,7 +634,7 @@ def _place_group(
         gw = max(b.x1 for b in scaled.values())
         gh = max(b.y1 for b in scaled.values())
         found = _best_position(
-            scaled, gw, gh, table, h, w, drawing, outline, peak_x, kind, zone, hangs, ground_y, others, s, rng
+            scaled, gw, gh, table, h, w, drawing, outline, peak_x, kind, zone, hangs, ground_y, others, s, rng, margin
         )
         if found is not None:
             cost, x, y, honoured = found
@@ -617,9 +670,11 @@ def _best_position(
     others: list[Box],
     s: float,
     rng: np.random.Generator,
+    clearance: float = 0.0,
 ) -> tuple[float, float, float, bool] | None:
     """(cost, x, y, drawing relation honoured) of the best top-left corner for a group's
-    bounding rectangle, or None if it fits nowhere."""
+    bounding rectangle, or None if it fits nowhere; ``clearance``: the margin boxes keep
+    off the ink (a resting box stands within twice it of its support)."""
     step = max(1, int(s // 128))
     xs = np.arange(0, max(0, int(np.floor(w - gw))) + 1, step, dtype=np.float64)
     ys = np.arange(0, max(0, int(np.floor(h - gh))) + 1, step, dtype=np.float64)
@@ -650,8 +705,12 @@ def _best_position(
         dcx, dcy = w / 2.0, h / 2.0
         distance = np.hypot(cx - dcx, cy - dcy) / s
     # What rests on a drawn thing or is held stands there, not on the ground line.
-    if kind == ON and peak_x is not None:  # resting on its peak (a star on a tree)
+    if kind == ON and peak_x is not None:  # resting on its peak (a star on a tree), down on its ink
         cost += 0.8 * distance + 0.4 * np.abs(cx - peak_x) / s
+        if outline is not None:  # on what holds it up across its width, not on a peak beside it
+            rest, _ = outline.over(left, right, lowest=False)
+            cost += 2.0 * np.nan_to_num(np.abs(rest - bottom), nan=0.0) / s
+            cost += 1.0 - outline.support(left, bottom, gw, 2.0 * clearance)
     elif kind == HELD_BY and outline is not None and outline.hands:  # its grip at a hand
         grip_y = top if hangs else bottom
         reach = np.min([np.hypot(cx - hx, grip_y - hy) for hx, hy in outline.hands], axis=0)

@@ -24,8 +24,9 @@ plan never enter the guide.
 - ``crown``: a scalloped oval on top of the drawing, its lower edge at the drawing's
   middle (a tree's top half is its crown's), as wide as B's larger side;
 - ``mouth``: a smile in B's lower third; ``eyes``: two dots in B's upper half;
-  ``ears``: two triangles on the top outline; ``roof``: a triangle over B's top;
-  ``hands``: a clock's two hands from B's centre; ``door``: an open rectangle standing
+  ``ears``: two triangles on the top outline; ``roof``: a triangle over B's top (two or
+  more: a pointed one on each tower, ``_towers``); ``hands``: a clock's two hands from
+  B's centre; ``door``: an open rectangle standing
   on the ground under B's middle; ``antennae``: two feelers from the top of the middle;
   ``tail``: a curl out from the rear (the end whose top is lower: a head is the higher
   end), up from a sixth below its back; ``nose``: a hooked tick in B's middle;
@@ -34,15 +35,19 @@ plan never enter the guide.
   from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
   three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
   B's middle band inside what the drawing encloses, clear of its ink (a door);
-  ``chimney``: an open box on the top outline three quarters across; ``spout``: a tube
+  ``chimney``: an open box on the top outline three quarters across;
+  ``royal_crown``: a band with three points on the head (the word "crown" on a drawing with
+  a head, no grower's: ``_worn``); ``spout``: a tube
   out of the lower half of the side no handle is on (``side_shapes.spout``); ``frame``
   and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
   ``steam``, ``hair``, ``wings``, a ``shell``, a ``string`` and a ``trunk`` rise from the
   top or hang from the bottom (``rising_shapes``); a ``fence`` (a mark) stands on the
   ground beside the drawing, on the side with more room (``side_shapes.fence``); a
   ladder's ``rungs`` between its two rails, a sofa's ``armrests`` at its ends and a
-  hammer's head (``tool_head``) across the top of its handle (``frame_shapes``); a palm's
-  ``fronds`` arching out of its top (``radial_shapes``); a curly tail ("curly",
+  hammer's head (``tool_head``) across the top of its handle and a lamp's ``shade`` over
+  the top of its stem (``frame_shapes``); a palm's
+  ``fronds`` arching out of its top, a pineapple's leaves as a pointed ``tuft`` and a
+  deer's branched ``antlers`` on its head (``radial_shapes``); a curly tail ("curly",
   ``curl_words``) loops out from the rear, smaller than a plain one. A face's parts (a
   mouth, eyes, a nose, whiskers, a face) and the ears go on the drawing's head: the largest
   space its ink encloses in B's top third (``Outline.head``), else its main piece. Words of
@@ -61,6 +66,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.ndimage import binary_fill_holes
+from skimage.filters import threshold_otsu
 
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.bicycle_shapes import frame, handlebars
@@ -68,12 +74,12 @@ from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
-from autosketch.guide.frame_shapes import armrests, rungs, tool_head
+from autosketch.guide.frame_shapes import armrests, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
-from autosketch.guide.radial_shapes import fronds, petals, rays
+from autosketch.guide.radial_shapes import antlers, fronds, mane, petals, rays, tuft
 from autosketch.guide.rising_shapes import blades, flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, spout
@@ -88,16 +94,18 @@ EYES_APART_WIDTHS = 2.0
 PLACES_PER_SIDE = 128
 # A wheel clears its arch by this many line widths on each side (it turns in it).
 ARCH_CLEARANCE_WIDTHS = 2.0
+# A tower's pointed roof rises this share of the tower's width above its top.
+TOWER_ROOF = 0.9
 # A leafy crown spans half again the larger side of the trunk and branches that hold it:
 # drawn trees carry a crown wider than the trunk is tall.
 CROWN_SPAN = 1.5
 # Shapes that hang from a body drawn for the plan, laid on the body's own outline.
 HUNG_FROM_BODY = frozenset({"legs", "tail"})
 # Shapes set round the drawing, not along one side (``room_for``).
-ROUND_SHAPES = frozenset({"rays", "petals"})
+ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
-HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears"})
+HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane"})
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
@@ -330,8 +338,33 @@ def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 def _roof(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
+    towers = _towers(o, n) if n >= 2 else []
+    if towers:  # a pointed roof on each tower, as tall as the tower is wide
+        return [line((x0 - (x1 - x0) / 10, y), ((x0 + x1) / 2, y - TOWER_ROOF * (x1 - x0)), (x1 + (x1 - x0) / 10, y))
+                for x0, x1, y in towers]  # fmt: skip
     eave = b.width / 10
     return [line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
+
+
+def _towers(o: Outline, n: int) -> list[tuple[float, float, float]]:
+    """The tops of the drawing's ``n`` towers, left to right, (x0, x1, y) each: the columns'
+    highest ink rows (but those in B's bottom eighth: a ground line alone) split in two by
+    Otsu's threshold (the towers' tops above, a wall's between them below); of the runs of
+    columns above it, the ``n`` widest at least ``OPENING_WIDTHS`` line widths wide (no flag
+    pole), at their highest ink; [] when fewer."""
+    b = o.box
+    x0, x1 = int(b.x0), int(b.x1)
+    columns = o.ink[:, x0:x1]
+    top = np.argmax(columns, axis=0).astype(float)
+    has = columns.any(axis=0) & (top < b.y1 - b.height / 8)
+    if np.unique(top[has]).size < 2:
+        return []
+    level = float(threshold_otsu(top[has]))
+    wide = [(s, e) for s, e in runs(has & (top <= level)) if e - s >= OPENING_WIDTHS * o.line_width]
+    if len(wide) < n:
+        return []
+    chosen = sorted(sorted(wide, key=lambda r: r[0] - r[1])[:n])
+    return [(float(x0 + s), float(x0 + e), float(top[s:e].min())) for s, e in chosen]
 
 
 def _hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -397,10 +430,16 @@ def _fits(room: np.ndarray, x: float, y: float, side: float) -> bool:
 
 
 def _chimney(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    """An open-bottomed box standing on the top outline three quarters across B, a tenth
-    of B wide and a sixth tall."""
+    """An open-bottomed box standing on the top outline three quarters across B (a quarter
+    when the left is the lower end: a locomotive's boiler before its cab), a tenth of B
+    wide and a sixth tall."""
     b = o.box
-    x = b.x0 + 0.72 * b.width
+    named = _named_side(item)
+    quarter = b.width / 4
+    left_top = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
+    right_top = np.mean([o.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
+    lower_left = left_top - right_top > b.height / 8  # rows grow downwards: the left's top is lower
+    x = b.x0 + (0.28 if named == -1 or (named is None and lower_left) else 0.72) * b.width
     half, tall = b.width / 20, b.height / 6
     left, right = o.highest_at(x - half), o.highest_at(x + half)
     top = min(left, right) - tall
@@ -498,6 +537,17 @@ def _hat(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
                   (cx + crown, brim_y))]  # fmt: skip
 
 
+def _royal_crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, head = _head_width(o)
+    base_y = b.y0 + b.height / 24  # sitting just into the top of the head, as a hat does
+    half, tall = 0.4 * head, 0.4 * head
+    # A band with three points, the middle one the tallest, closed along its base.
+    xs = cx + half * np.array([-1.0, -1.0, -0.5, 0.0, 0.5, 1.0, 1.0, -1.0])
+    ys = base_y - tall * np.array([0.0, 1.0, 0.55, 1.15, 0.55, 1.0, 0.0, 0.0])
+    return [np.stack([xs, ys], axis=1)]
+
+
 def _arms(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     y = b.y0 + 0.4 * b.height  # below the head, at the shoulders
@@ -565,6 +615,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "blades": (blades, frozenset({ON, NEXT_TO})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
+    "royal_crown": (_royal_crown, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),
     "fins": (_fins, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF, ON})),
@@ -572,11 +623,15 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "numbers": (numbers, frozenset({IN})),
     "ground": (_ground, frozenset({GROUND})),
     "rays": (rays, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
+    "mane": (mane, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "petals": (petals, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "fronds": (fronds, frozenset({ON})),
+    "tuft": (tuft, frozenset({ON})),
+    "antlers": (antlers, frozenset({ON})),
     "rungs": (rungs, frozenset({IN})),
     "armrests": (armrests, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "tool_head": (tool_head, frozenset({ON})),
+    "shade": (shade, frozenset({ON})),
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
@@ -590,6 +645,8 @@ WHOLE_PART_SHAPES = word_map("whole_part_shapes", (*SHAPES, ""))
 MARK_SHAPES = word_map("mark_shapes", tuple(SHAPES))
 # Words before a whole's name that are no part of it ("the palm tree"; data/words.toml).
 STOP_WORDS = word_set("stop_words")
+# Things whose crown is their leaves, not a hat (data/words.toml).
+GROWERS = word_set("growers")
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
 SHAPE_SOURCE = "a drawn shape"
 
@@ -665,7 +722,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
     outline = Outline(ink, box, float(line_width), ground)
     items = []
     for item in plan.items:
-        shape = shape_of(item) if item in pending else None
+        shape = _worn(shape_of(item) if item in pending else None, item, outline)
         if shape is None or (reshaped and item.place != IN):
             items.append(item)
             continue
@@ -686,6 +743,17 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         items.append(item)
         drawn.append(Shaped(item, shape, tuple(strokes)))
     return replace(plan, items=tuple(items)), drawn
+
+
+def _worn(shape: str | None, item: PlanItem, outline: Outline) -> str | None:
+    """A crown is worn on a drawing with a head that is no grower's (a princess's crown; a
+    tree's crown is its leaves): the word "crown" itself, on a whole not in ``growers``."""
+    if shape != "crown" or singular(item.what.split()[-1]) != "crown":
+        return shape
+    whole = [w for w in (item.belongs_to or "").split() if w not in STOP_WORDS]
+    if whole and singular(whole[-1]) in GROWERS:
+        return shape
+    return "royal_crown" if outline.has_head() else shape
 
 
 @dataclass(frozen=True)

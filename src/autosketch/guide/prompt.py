@@ -418,6 +418,9 @@ class _Parser:
             self.relate(subjects, kind, index)
             if self.anchor_drawn(kind, definite):
                 self.drawn[index] = True
+                for k in subjects:  # "the leaves on top of the pineapple": the pineapple's (no roof's)
+                    if self.part_of[k] == DRAWING and not is_part(phrase.head):
+                        self.part_of[k] = index
             self.pending = None
             self.last_was_anchor = True
         elif self.whole_pending is not None:
@@ -581,6 +584,9 @@ class _Parser:
         if whole:
             return whole
         previous = self.tokens[i - 1] if i > 0 else None
+        if token == "without" and self.verb_kind == _CREATE:  # "draw a man without a hat": no need
+            self.flush()
+            return 1
         if token in _NEED_WORDS and (self.words or previous in _DRAWING_WORDS
                                      or (self.phrases and previous in ("is", "are"))):  # fmt: skip
             self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
@@ -787,8 +793,12 @@ class _Parser:
         elif not self.phrases:
             return
         else:
-            whole = len(self.phrases) - 1
-            self.drawn[whole], self.part_of[whole] = True, None
+            # what the clause names before it is drawn, and what it needs is its subject's
+            # ("both towers of the castle need roofs": the towers')
+            clause = range(min(self.clause_start, len(self.phrases) - 1), len(self.phrases))
+            for k in clause:
+                self.drawn[k], self.part_of[k] = True, None
+            whole = clause[0]
         # every thing named after it is the whole's ("the lighthouse needs a light")
         self.sentence_whole = self.owner = self.recipient = whole
         self.person = False

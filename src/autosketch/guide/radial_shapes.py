@@ -5,14 +5,19 @@ sun's disc: ``Outline.dial``), for petals its head (the largest enclosed space n
 top: a flower's heart on its stem, ``Outline.head``), else the drawing's box; r is that
 box's smaller half side.
 
-- ``rays``: ``RAYS`` straight lines pointing out from the centre (or as many as the prompt
+- ``rays`` (and a lion's ``mane``, round its head's box): ``RAYS`` straight lines pointing out from the centre (or as many as the prompt
   counts), each starting ``RAY_GAP_WIDTHS`` line widths off the rim and ``RAY_LENGTH`` r
   long;
 - ``petals``: ``PETALS`` loops (or as many as counted) round the heart, each an oval
   touching its rim, ``PETAL_LENGTH`` r long and ``PETAL_WIDTH`` r wide;
 - ``fronds``: ``FRONDS`` arching leaves (or as many as counted) out of the top of the
   drawing (a palm's trunk: its highest ink), spread over the upper half turn, each rising
-  and drooping back down, ``FROND_LENGTH`` of B's height long.
+  and drooping back down, ``FROND_LENGTH`` of B's height long;
+- ``tuft``: ``TUFT_LEAVES`` pointed leaves (a pineapple's, a carrot's top) rising in a fan
+  out of the top of the drawing, each a narrow loop ``TUFT_LENGTH`` of B's height long;
+- ``antlers``: a branched antler rising from each side of the head's top, its beam
+  curving out and up ``ANTLER_LENGTH`` of the head's larger side long, with two tines
+  rising off it.
 """
 
 from __future__ import annotations
@@ -38,6 +43,14 @@ PETAL_WIDTH = 0.9
 # level (radians) and the tips drooping this share of their reach below where they rise to.
 FRONDS = 6
 FROND_LENGTH = 0.45
+# A pineapple's crown of leaves: five, each this share of the fruit's height long and a
+# fifth as wide, fanned over this angle either side of upright (radians).
+TUFT_LEAVES = 5
+TUFT_LENGTH = 0.45
+TUFT_FAN = np.radians(50.0)
+# A deer's antlers rise about two thirds of its head's size (the head and the top of its
+# neck, as its ink encloses them), each with two tines.
+ANTLER_LENGTH = 0.7
 FROND_LOWEST = np.radians(15.0)
 FROND_DROOP = 0.6
 
@@ -53,7 +66,16 @@ def _angles(n: int) -> np.ndarray:
 
 
 def rays(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    cx, cy, r = _centre(o.dial())
+    return _rays_round(_centre(o.dial()), o, n, item)
+
+
+def mane(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A lion's mane: rays round its head's box (the head outline ``o`` itself)."""
+    return _rays_round(_centre(o), o, n, item)
+
+
+def _rays_round(centre: tuple[float, float, float], o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    cx, cy, r = centre
     start = r + RAY_GAP_WIDTHS * o.line_width
     count = n if item.count is not None else RAYS
     return [
@@ -92,3 +114,43 @@ def fronds(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         tip = (cx + 1.3 * reach[0], top + reach[1] + FROND_DROOP * length)
         leaves.append(quadratic((cx, float(top)), control, tip, o.step))
     return leaves
+
+
+def _top_point(o: Outline) -> tuple[float, float]:
+    """The drawing's top: the middle of its ink in its highest rows (two line widths deep)."""
+    b = o.box
+    top = int(b.y0)
+    rows = o.ink[top : top + max(int(2 * o.line_width), 1) + 1]
+    cols = np.flatnonzero(rows.any(axis=0))
+    return (float(cols.mean()) + 0.5 if cols.size else (b.x0 + b.x1) / 2), float(top)
+
+
+def tuft(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    cx, top = _top_point(o)
+    length = TUFT_LENGTH * o.box.height
+    count = n if item.count is not None else TUFT_LEAVES
+    leaves = []
+    for a in -np.pi / 2 + np.linspace(-TUFT_FAN, TUFT_FAN, max(count, 1)):
+        tip = np.array([np.cos(a), np.sin(a)]) * length
+        side = np.array([-np.sin(a), np.cos(a)]) * length / 10  # half a leaf's width
+        base = np.array([cx, top])
+        leaves.append(
+            np.array([base - side, base + tip * 0.5 - side, base + tip, base + tip * 0.5 + side, base + side])
+        )
+    return leaves
+
+
+def antlers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    size = ANTLER_LENGTH * max(b.width, b.height)
+    strokes = []
+    for sign, share in ((-1, 0.3), (1, 0.7)):
+        x = b.x0 + share * b.width
+        base = (x, o.highest_at(x))
+        tip = (x + sign * 0.5 * size, base[1] - size)
+        beam = quadratic(base, (x + sign * 0.05 * size, base[1] - 0.7 * size), tip, o.step)
+        strokes.append(beam)
+        for at in (0.45, 0.75):  # tines rising off the beam, leaning out a little
+            fork = beam[int(at * (len(beam) - 1))]
+            strokes.append(np.array([fork, fork + [sign * 0.12 * size, -0.35 * size]]))
+    return strokes

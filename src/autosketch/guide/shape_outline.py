@@ -77,6 +77,10 @@ class Outline:
         when it encloses none, its main piece (``main_piece``)."""
         return self._largest_space(self.box.y0 + self.box.height / 3) or self.main_piece()
 
+    def has_head(self) -> bool:
+        """Whether the drawing encloses a head (``head``): a figure's, not a tree's trunk."""
+        return self._largest_space(self.box.y0 + self.box.height / 3) is not None
+
     def dial(self) -> Outline:
         """The drawing's dial, where a clock's numbers go: the largest space its ink
         encloses anywhere (at least ``HEAD_SHARE`` of B, grown by a line width), else the
@@ -91,10 +95,15 @@ class Outline:
 
     def _largest_space(self, top_above: float) -> Outline | None:
         """The largest space the ink encloses whose top is above ``top_above``, or None: as
-        drawn, else with the gaps a pen leaves at joins closed (``join_radius``)."""
-        return self._space_in(self.ink, 0, top_above) or self._space_in(
-            dilate(self.ink, self.join_radius), self.join_radius, top_above
-        )
+        drawn or with the gaps a pen leaves at joins closed (``join_radius``), whichever is
+        larger (a head left open at a join is larger than the closed tuft of a tail)."""
+        found = [
+            space
+            for space in (self._space_in(self.ink, 0, top_above),
+                          self._space_in(dilate(self.ink, self.join_radius), self.join_radius, top_above))
+            if space is not None
+        ]  # fmt: skip
+        return max(found, key=lambda o: o.box.width * o.box.height, default=None)
 
     def _space_in(self, ink: np.ndarray, grown: int, top_above: float) -> Outline | None:
         b = self.box
