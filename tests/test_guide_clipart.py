@@ -469,3 +469,22 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
     assert hung == [(0, UNDERSIDE, DRAWN_MAIN)] and basket[0]["size"][1] == FREE  # from it, not on the ground
     _, under, _ = guide.find_objects("put a basket under the hot air balloon")
     assert under == [(0, BELOW, DRAWN_MAIN)]
+
+
+def test_two_slippers_under_a_bed_are_a_pair_side_by_side_and_held_balloons_are_not():
+    guide = ClipartGuide(semantic=False)
+    _, pair, _ = guide.find_objects("two slippers under the bed")
+    assert pair == [(0, BELOW, DRAWN_MAIN), (1, BELOW, DRAWN_MAIN), (1, NEXT_TO, 0)]  # one group
+    _, held, _ = guide.find_objects("give the girl three balloons to hold")
+    assert all(k == "held_by" for _, k, _ in held)  # each at her hand, no row
+    ink = np.zeros((256, 256), bool)
+    ink[150:154, 40:216] = True  # the bed's frame
+    ink[100:240, 40:44] = ink[120:240, 212:216] = True  # its legs, down to the floor
+    ink[238:241, 10:246] = True  # the floor
+    render = np.where(ink[..., None], 0.1, 1.0).astype(np.float32) * np.ones(3, np.float32)
+    boxes = [
+        o["box"] for o in guide.generate(GuideRequest("two slippers under the bed", render, ink)).details["objects"]
+    ]
+    (ax0, ay0, ax1, ay1), (bx0, by0, bx1, by1) = sorted(boxes)
+    assert abs((ax1 - ax0) - (bx1 - bx0)) < 1 and abs(ay1 - by1) < 1  # a pair: one size, side by side
+    assert min(ax0, bx0) > 44 and max(ax1, bx1) < 212 and min(ay0, by0) > 154  # both under the bed

@@ -292,6 +292,7 @@ class ClipartGuide:
             what = "the drawing" if whole == DRAWING else f"'{phrases[whole].text}'"
             where = "beside it" if whole != DRAWING else f"{_PLACE_WORDS.get(place, place)} it"
             notes.append(f"'{phrases[index].text}' is a part of {what}: placed {where}")
+        relations.extend(_in_a_row(first_object, relations))
         self._scale_to_drawn(phrases, parsed.relations, drawn, first_object, objects, notes)
         return objects, relations, notes
 
@@ -413,6 +414,23 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+def _in_a_row(first_object: dict[int, list[int]], relations: list[tuple[int, str, int]]) -> list[tuple[int, str, int]]:
+    """Relations that keep the copies of one thing set by the drawing side by side, one
+    group of one size ("two slippers under the bed": a pair, not a large one and one left
+    over): each copy next to the one before, unless held (each held at the hand)."""
+    kinds: dict[int, set[str]] = {}
+    for a, k, b in relations:
+        if b in (DRAWING, DRAWN_MAIN):
+            kinds.setdefault(a, set()).add(k)
+    row = []
+    for objs in first_object.values():
+        # one and the same place for every copy ("her parents": one on each side is no row)
+        same = {frozenset(kinds.get(o, ())) for o in objs}
+        if len(objs) > 1 and len(same) == 1 and next(iter(same)) and next(iter(same)) <= _ROW_KINDS:
+            row += [(objs[k], NEXT_TO, objs[k - 1]) for k in range(1, len(objs))]
+    return row
+
+
 def _size_against(held: list[int], word: str, holder: str, objects: list[dict[str, Any]], notes: list[str]) -> None:
     """Size the ``held`` objects by the usual height of ``word`` against the drawn ``holder``'s
     (an umbrella is 0.6 of the woman holding it), clamped to ``SCALE_RANGE``; unchanged when
@@ -444,6 +462,8 @@ HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
 # "bobcat"; no two-letter word).
 MIN_COMPOUND_END = 3
+# Relations to the drawing whose copies stand in a row (what is held or flies apart is not).
+_ROW_KINDS = frozenset({BELOW, ON, IN, NEXT_TO, LEFT_OF, RIGHT_OF})
 # Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
 _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 

@@ -244,7 +244,10 @@ def layout_objects(
             target,
             None
             if target is None
-            else envelope(_outlined(main_ink if anchor is main else things, members, drawing_relations), target),
+            else envelope(
+                _outlined(main_ink if anchor is main else things, members, drawing_relations, ground_row is None),
+                target,
+            ),
             peak_x if anchor is None else anchor.center[0],
             drawing_relations,
             ground_y,
@@ -349,11 +352,11 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
     return Envelope(top, low, tuple(hands))
 
 
-def _outlined(ink: np.ndarray, members: list[int], drawing_relations: dict[int, str]) -> np.ndarray:
+def _outlined(ink: np.ndarray, members: list[int], drawing_relations: dict[int, str], unpeeled: bool) -> np.ndarray:
     """The ink a group's outline is taken from: without its bottom line when the group goes
-    under the drawn thing (``ground_marks.bottom_line``: a mouse under a mushroom
-    stands on the line, under the cap)."""
-    if any(drawing_relations.get(i) == BELOW for i in members):
+    under the drawn thing and no ground line was peeled off it (``unpeeled``;
+    ``ground_marks.bottom_line``: a mouse under a mushroom stands on the line, under the cap)."""
+    if unpeeled and any(drawing_relations.get(i) == BELOW for i in members):
         return bottom_line(ink)[0]
     return ink
 
