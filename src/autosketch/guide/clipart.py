@@ -462,8 +462,9 @@ HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
 # "bobcat"; no two-letter word).
 MIN_COMPOUND_END = 3
-# Relations to the drawing whose copies stand in a row (what is held or flies apart is not).
-_ROW_KINDS = frozenset({BELOW, ON, IN, NEXT_TO, LEFT_OF, RIGHT_OF})
+# Relations to the drawing whose copies stand in a row (what is held, flies, or is set on or in
+# a thing spreads over it: candles over a cake's top).
+_ROW_KINDS = frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})
 # Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
 _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 
