@@ -471,6 +471,21 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
     assert under == [(0, BELOW, DRAWN_MAIN)]
 
 
+def test_words_of_size_scale_a_things_usual_size():
+    assert [(p.text, p.scale) for p in parse_prompt("add a huge tree and a tiny bird").phrases] == [
+        ("tree", 2.0),
+        ("bird", 0.45),
+    ]
+    render, mask = house_input()
+    guide = ClipartGuide(semantic=False)
+
+    def height(prompt: str) -> float:
+        (obj,) = guide.generate(GuideRequest(prompt, render, mask, seed=1)).details["objects"]
+        return obj["box"][3] - obj["box"][1]
+
+    assert height("add a little mouse next to the house") < 0.75 * height("add a mouse next to the house")
+
+
 def test_two_slippers_under_a_bed_are_a_pair_side_by_side_and_held_balloons_are_not():
     guide = ClipartGuide(semantic=False)
     _, pair, _ = guide.find_objects("two slippers under the bed")

@@ -92,6 +92,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "person_pronouns",
             "hang_verbs",
             "curl_words",
+            "size_words",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

@@ -221,7 +221,7 @@ class ClipartGuide:
                     notes.append(f"more than max_objects={self.settings.max_objects} objects; '{phrase.text}' left out")
                     break
                 first_object.setdefault(index, []).append(len(objects))
-                objects.append({"phrase": phrase.text, "match": match})
+                objects.append({"phrase": phrase.text, "match": match, "scale": phrase.scale})
         if not objects:
             looked = ", ".join(f"'{p.text}'" for i, p in enumerate(phrases) if i not in drawn) or "no candidate words"
             already = "".join(f"; '{phrases[i].text}' is already drawn" for i in sorted(drawn))
@@ -378,7 +378,8 @@ class ClipartGuide:
             aspect = max(x1 - x0, 1.0) / max(y1 - y0, 1.0)
             against = obj.get("against_drawn", False)
             hangs = named_in(obj["phrase"], HANGING_THINGS)
-            items.append(LayoutItem(obj["phrase"], aspect, relative * settings.size_scale, zone, against, hangs))
+            scale = settings.size_scale * obj.get("scale", 1.0)  # "a little mouse"
+            items.append(LayoutItem(obj["phrase"], aspect, relative * scale, zone, against, hangs))
         placed = layout_objects(
             items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region
         )

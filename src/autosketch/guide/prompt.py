@@ -90,6 +90,7 @@ _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
 _DESCRIBING = word_list("describing_starts")  # "she's out in the rain": the rain is drawn
 _PERSON_PRONOUNS = word_set("person_pronouns")  # "give her an umbrella": she holds it
+_SIZE_WORDS = word_heights("size_words")  # "a little mouse": 0.6 of a mouse's usual size
 _COMPLETING = word_list("completing_phrases")  # "draw what's missing"
 _OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
 _LOCATION_NOUNS = word_set("location_nouns")  # "to the front of the plane": the plane
@@ -146,6 +147,8 @@ class Phrase:
             does not name ("add the right wing"), or None.
         given: it has an article that marks a known thing ("the house", not "a house" nor
             "her parents").
+        scale: how much its words of size scale its usual size ("a little mouse": 0.6;
+            ``size_words``), 1.0 when they say nothing of it.
     """
 
     text: str
@@ -155,6 +158,7 @@ class Phrase:
     drawn: bool = False
     part_of: int | None = None
     given: bool = False
+    scale: float = 1.0
 
     @property
     def head(self) -> str:
@@ -334,6 +338,7 @@ class _Parser:
         self.indefinite = False  # ... "a" or "an": a thing not yet named
         self.shown = False  # ... "this", "my": a thing the sketch shows
         self.describing = False  # the clause says what the sketch shows ("she's in the rain")
+        self.scale = 1.0  # ... words of size before it ("a little mouse": ``_SIZE_WORDS``)
         self.distributive = False  # ... "each", "both": one for every place named
         self.clause_start = 0  # index into phrases where the current clause began
         self.pending: tuple[list[int], str] | None = None  # (subjects, kind) waiting for an anchor
@@ -362,12 +367,13 @@ class _Parser:
         """End the phrase being read: add it, or use it as the anchor or whole waited for."""
         if not self.words:
             return
-        phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given)
+        phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given, scale=self.scale)
         definite, indefinite, shown, spread = self.definite, self.indefinite, self.shown, self.distributive
         self.words.clear()
         self.count = None
         self.definite = self.indefinite = self.shown = self.distributive = False
         self.given = False
+        self.scale = 1.0
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
             index = DRAWING if on_drawing else self.add(phrase)
@@ -674,6 +680,7 @@ class _Parser:
             self.shown = self.shown or token in _SHOWN
             self.distributive = self.distributive or token in _DISTRIBUTIVE
             self.given = self.given or token in _GIVEN
+            self.scale *= _SIZE_WORDS.get(token, 1.0)
         else:
             self.words.append(token)
         return 1
