@@ -220,6 +220,23 @@ MORE = [
     case("he is fishing, give him a fishing rod", ["fishing rod"], relations=[(HOLDING, "drawing", "fishing rod")]),
     case("it's a sunny day, add a sun", ["sun"], ["sunny day"]),
     case("what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}),
+    # the speaker's own words, and "to have" / "get" as "needs"
+    case("I'd like the car to have wheels", ["wheels"], ["car"], parts={"wheels": "car"}),
+    case("make the house have a chimney", ["chimney"], ["house"], parts={"chimney": "house"}),
+    case("can the dog get a collar?", ["collar"], ["dog"], parts={"collar": "dog"}),
+    case("I think the cat needs whiskers", ["whiskers"], ["cat"], parts={"whiskers": "cat"}),
+    case("would you mind adding a door to the house", ["door"], ["house"], parts={"door": "house"}),
+    case("why not add a rainbow?", ["rainbow"]),
+    case("she needs an umbrella", ["umbrella"], relations=[(HOLDING, "drawing", "umbrella")]),
+    # "X is missing": X is what to draw; "lost", "gone", "doesn't have" as "needs"
+    case("the roof is missing", ["roof"], parts={"roof": "drawing"}),
+    case("one wheel is gone", ["wheel"], parts={"wheel": "drawing"}, counts={"wheel": 1}),
+    case("the door of the house is missing", ["door"], ["house"], parts={"door": "house"}),
+    case("the bike's front wheel is missing", ["front wheel"], ["bike"], parts={"front wheel": "bike"}),
+    case("the cat lost its tail", ["tail"], ["cat"], parts={"tail": "cat"}),
+    case("the snowman doesn't have a nose", ["nose"], ["snowman"], parts={"nose": "snowman"}),
+    case("he needs a hat", ["hat"], parts={"hat": "drawing"}),
+    case("next, a tail for the fox", ["tail"], ["fox"], parts={"tail": "fox"}),
     case("how about a hat for the snowman", ["hat"], ["snowman"], parts={"hat": "snowman"}),
     case(
         "both towers of the castle need pointy roofs",

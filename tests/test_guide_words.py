@@ -93,6 +93,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "hang_verbs",
             "curl_words",
             "size_words",
+            "have_words",
+            "subject_pronouns",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

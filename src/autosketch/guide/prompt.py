@@ -86,10 +86,12 @@ _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
 _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
+_HAVE_WORDS = word_set("have_words")  # "the car to have wheels": the car needs them
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
 _DESCRIBING = word_list("describing_starts")  # "she's out in the rain": the rain is drawn
 _PERSON_PRONOUNS = word_set("person_pronouns")  # "give her an umbrella": she holds it
+_SUBJECT_PRONOUNS = word_set("subject_pronouns")  # "she needs an umbrella": the drawn figure
 _SIZE_WORDS = word_heights("size_words")  # "a little mouse": 0.6 of a mouse's usual size
 _COMPLETING = word_list("completing_phrases")  # "draw what's missing"
 _OBJECT_STARTS = word_set("object_starts")  # "plant a tree": "plant" is a verb
@@ -593,6 +595,13 @@ class _Parser:
         if token == "without" and self.verb_kind == _CREATE:  # "draw a man without a hat": no need
             self.flush()
             return 1
+        if token in _NEED_WORDS and not self.words and previous in _SUBJECT_PRONOUNS:
+            self.needs(drawing=True)  # "she needs an umbrella": the drawn figure holds it
+            self.person = True
+            return 1
+        if token in _NEED_WORDS and previous in ("is", "are") and self.ends_clause(i + 1):
+            self.missing_itself()  # "the roof is missing": the roof is what to draw
+            return 1
         if token in _NEED_WORDS and (self.words or previous in _DRAWING_WORDS
                                      or (self.phrases and previous in ("is", "are"))):  # fmt: skip
             self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
@@ -656,6 +665,8 @@ class _Parser:
                 self.clause_start = len(self.phrases)
             if token == "with":
                 self.with_word()
+        elif token in _HAVE_WORDS and self.known_before():
+            self.needs()  # "make the house have a chimney": as "the house needs a chimney"
         elif token in _OWNER_WORDS and i + 1 < len(tokens) and tokens[i + 1] == "no" and (self.words or self.phrases):
             self.needs()  # "this ladder has no rungs": what it lacks is its own, as after "needs"
             return 2
@@ -790,6 +801,32 @@ class _Parser:
             self.relations.append(Relation(self.recipient, HOLDING, index))
         else:
             self.set_part(index, self.recipient)
+
+    def ends_clause(self, i: int) -> bool:
+        """Whether the clause ends at token ``i`` (the prompt's end or a clause break)."""
+        return i >= len(self.tokens) or self.tokens[i] in _CLAUSE_BREAKS
+
+    def missing_itself(self) -> None:
+        """ "The roof is missing", "one wheel is gone": what the clause names is new, a
+        part of the drawing when it is a part word, not the thing that lacks it."""
+        self.flush()
+        clause = range(self.clause_start, len(self.phrases))
+        owners = set(self.part_of)  # "the door of the house", "the bike's wheel": drawn
+        for k in clause:
+            if k in owners:
+                self.drawn[k] = True
+                continue
+            self.drawn[k] = False
+            if self.part_of[k] is None and is_part(self.phrases[k].head):
+                self.part_of[k] = DRAWING
+        self.verb = self.verb or "need"
+
+    def known_before(self) -> bool:
+        """Whether the phrase just before is named as a known thing ("the car"), being read
+        or the clause's last."""
+        if self.words:
+            return self.given
+        return len(self.phrases) > self.clause_start and self.phrases[-1].given
 
     def needs(self, drawing: bool = False) -> None:
         """A need word ("the table needs its legs"): the phrase before it is drawn (the
