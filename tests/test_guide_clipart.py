@@ -471,6 +471,25 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
     assert under == [(0, BELOW, DRAWN_MAIN)]
 
 
+def test_balloons_held_by_a_drawn_girl_hang_on_strings_from_her_hand():
+    yy, xx = np.mgrid[:256, :256]
+    ink = np.abs(np.hypot(xx - 128, yy - 120) - 18) < 2  # a head
+    ink[138:200, 127:130] = True  # a body
+    for t in np.linspace(0.0, 1.0, 200):  # arms, the right one raised to (170, 130)
+        for x1, y1, x2, y2 in ((128, 150, 90, 175), (128, 150, 170, 130), (128, 200, 110, 245), (128, 200, 146, 245)):
+            ink[int(y1 + t * (y2 - y1)), int(x1 + t * (x2 - x1))] = True
+    render = np.where(ink[..., None], 0.1, 1.0).astype(np.float32) * np.ones(3, np.float32)
+    result = ClipartGuide(semantic=False).generate(GuideRequest("give the girl three balloons to hold", render, ink))
+    boxes = [o["box"] for o in result.details["objects"]]
+    new_ink = result.image.mean(axis=-1) < 0.5
+    hand_x, hand_y = 170, 130  # the raised arm's tip
+    for x0, _y0, x1, y1 in boxes:  # each balloon's string runs from its bottom down to the hand
+        for t in (0.25, 0.5, 0.75):
+            x, y = (x0 + x1) / 2 + t * (hand_x - (x0 + x1) / 2), y1 + t * (hand_y - y1)
+            assert new_ink[int(y) - 2 : int(y) + 3, int(x) - 2 : int(x) + 3].any()
+    assert all(y1 <= hand_y for _, _, _, y1 in boxes)  # above her hand
+
+
 def test_words_of_size_scale_a_things_usual_size():
     assert [(p.text, p.scale) for p in parse_prompt("add a huge tree and a tiny bird").phrases] == [
         ("tree", 2.0),
@@ -491,7 +510,10 @@ def test_two_slippers_under_a_bed_are_a_pair_side_by_side_and_held_balloons_are_
     _, pair, _ = guide.find_objects("two slippers under the bed")
     assert pair == [(0, BELOW, DRAWN_MAIN), (1, BELOW, DRAWN_MAIN), (1, NEXT_TO, 0)]  # one group
     _, held, _ = guide.find_objects("give the girl three balloons to hold")
-    assert all(k == "held_by" for _, k, _ in held)  # each at her hand, no row
+    assert held == [(0, "held_by", DRAWING), (1, "held_by", DRAWING), (2, "held_by", DRAWING),
+                    (1, NEXT_TO, 0), (2, NEXT_TO, 1)]  # a bunch, side by side  # fmt: skip
+    _, parents, _ = guide.find_objects("a girl between her parents")
+    assert all(k != NEXT_TO for _, k, _ in parents)  # one on each side: no row
     ink = np.zeros((256, 256), bool)
     ink[150:154, 40:216] = True  # the bed's frame
     ink[100:240, 40:44] = ink[120:240, 212:216] = True  # its legs, down to the floor

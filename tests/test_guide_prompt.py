@@ -562,7 +562,7 @@ def test_clipart_holding_and_between_with_a_drawn_subject(guide):
     _, relations, _ = guide.find_objects("a man holding an umbrella")  # the man is the drawing
     assert relations == [(0, HELD_BY, DRAWING)]
     objects, relations, _ = guide.find_objects("give the girl three balloons to hold")
-    assert len(objects) == 3 and relations == [(k, HELD_BY, DRAWING) for k in range(3)]  # every one in hand
+    assert len(objects) == 3 and [r for r in relations if r[1] == HELD_BY] == [(k, HELD_BY, DRAWING) for k in range(3)]
     objects, relations, _ = guide.find_objects("a girl between her parents")
     assert len(objects) == 2 and relations == [(0, LEFT_OF, DRAWING), (1, RIGHT_OF, DRAWING)]
     everything = type(guide)(semantic=False, assume_subject_drawn=False)

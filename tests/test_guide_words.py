@@ -95,6 +95,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "size_words",
             "have_words",
             "subject_pronouns",
+            "string_things",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

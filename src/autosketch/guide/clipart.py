@@ -14,6 +14,7 @@ OpenMoji – the open-source emoji and icon project. License: CC BY-SA 4.0
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +36,7 @@ from autosketch.guide.layout import (
     OVER,
     SKY,
     UNDERSIDE,
+    Layout,
     LayoutItem,
     layout_objects,
 )
@@ -383,7 +385,8 @@ class ClipartGuide:
         placed = layout_objects(
             items, relations, ink, margin=margin, gap=gap, min_side=min_side, seed=request.seed, allowed=request.region
         )
-        layer = render_icons(arts, placed.boxes, (height, width), line_width)
+        strings = _strings(objects, placed, line_width)
+        layer = render_icons(arts, placed.boxes, (height, width), line_width, strings)
         image = np.minimum(np.asarray(request.input_render, dtype=np.float32), layer).clip(0.0, 1.0)
         details = {
             "backend": "clipart",
@@ -415,10 +418,30 @@ class ClipartGuide:
         return f"ClipartGuide(max_objects={self.settings.max_objects}, semantic={self.settings.semantic})"
 
 
+def icon_line_width(box: Box, line_width: float) -> float:
+    """The width an icon in ``box`` is drawn with: the line width, capped at a tenth of the
+    box's shorter side so that small icons do not clog (``render_icons``)."""
+    return min(line_width, max(1.0, min(box.width, box.height) / 10.0))
+
+
+def _strings(objects: list[dict[str, Any]], placed: Layout, line_width: float) -> list[tuple[np.ndarray, float]]:
+    """A string from each held thing that flies on one (``string_things``: a balloon, a
+    kite) down to the hand holding it, from its box's bottom middle, as wide as the icon's
+    lines; none shorter than two line widths (the icon's own string reaches the hand)."""
+    lines = []
+    for obj, box, hand in zip(objects, placed.boxes, placed.grips or [None] * len(objects)):
+        if hand is None or not named_in(obj["phrase"], STRING_THINGS):
+            continue
+        start = np.array([box.center[0], box.y1])
+        if np.hypot(*(np.asarray(hand) - start)) >= 2.0 * line_width:
+            lines.append((np.stack([start, np.asarray(hand, dtype=np.float64)]), icon_line_width(box, line_width)))
+    return lines
+
+
 def _in_a_row(first_object: dict[int, list[int]], relations: list[tuple[int, str, int]]) -> list[tuple[int, str, int]]:
     """Relations that keep the copies of one thing set by the drawing side by side, one
     group of one size ("two slippers under the bed": a pair, not a large one and one left
-    over): each copy next to the one before, unless held (each held at the hand)."""
+    over; three balloons held: a bunch over the hand): each copy next to the one before."""
     kinds: dict[int, set[str]] = {}
     for a, k, b in relations:
         if b in (DRAWING, DRAWN_MAIN):
@@ -451,6 +474,8 @@ def _size_against(held: list[int], word: str, holder: str, objects: list[dict[st
 
 # Places a thing is in without being inside a drawn piece ("a bench in the park"; data/words.toml).
 SCENES = word_set("scene_words")
+# Held things that fly on a string down to the hand (data/words.toml).
+STRING_THINGS = word_set("string_things")
 # Verbs that hang a thing under another: it hangs from its bottom (data/words.toml).
 HANG_VERBS = word_set("hang_verbs")
 # Who holds what is given to "her", "him", "them" (a drawn figure): sized against a person.
@@ -463,9 +488,9 @@ HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
 # "bobcat"; no two-letter word).
 MIN_COMPOUND_END = 3
-# Relations to the drawing whose copies stand in a row (what is held, flies, or is set on or in
-# a thing spreads over it: candles over a cake's top).
-_ROW_KINDS = frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})
+# Relations to the drawing whose copies stand in a row, or a bunch in a hand (what flies, or is
+# set on or in a thing, spreads over it: candles over a cake's top).
+_ROW_KINDS = frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF, HELD_BY})
 # Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
 _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 
@@ -572,8 +597,15 @@ def estimate_line_width(mask: np.ndarray, render: np.ndarray | None = None) -> f
     return float(np.clip(2.0 * area / max(perimeter, 1.0), 1.0, 0.05 * min(ink.shape) + 1.0))
 
 
-def render_icons(arts: list[LineArt], boxes: list[Box], size: tuple[int, int], line_width: float) -> np.ndarray:
-    """Black line art of each icon fitted into its box, on white.
+def render_icons(
+    arts: list[LineArt],
+    boxes: list[Box],
+    size: tuple[int, int],
+    line_width: float,
+    lines: Sequence[tuple[np.ndarray, float]] = (),
+) -> np.ndarray:
+    """Black line art of each icon fitted into its box, on white, and straight ``lines``
+    ((2, 2) pixels, its two ends, and its width: a balloon's string down to the hand).
 
     Each icon's centre lines are scaled uniformly into its box inset by half a line, so
     its ink stays inside the box; strokes are ``line_width`` wide times the icon's own
@@ -591,7 +623,7 @@ def render_icons(arts: list[LineArt], boxes: list[Box], size: tuple[int, int], l
     fills: list[FilledShape] = []
     for art, box in zip(arts, boxes):
         base = max(art.median_width, 1e-6)
-        width = min(line_width, max(1.0, min(box.width, box.height) / 10.0))
+        width = icon_line_width(box, line_width)
         widest = max((w for _, w in art.strokes), default=base) / base * width
         x0, y0, x1, y1 = art.bbox
         inner_w = max(box.width - widest, 1.0)
@@ -603,5 +635,8 @@ def render_icons(arts: list[LineArt], boxes: list[Box], size: tuple[int, int], l
             strokes.append(Stroke(chain * scale + (ox, oy), width=w / base * width, origin="generated"))
         for shape in art.fills:
             fills.append(FilledShape(tuple(c * scale + (ox, oy) for c in shape)))
+    for (a, z), line_w in lines:  # each one cubic segment, its control points a third of the way along
+        segment = np.stack([a, a + (z - a) / 3.0, a + 2.0 * (z - a) / 3.0, z])[None]
+        strokes.append(Stroke(segment, width=line_w, origin="generated"))
     transform = CanvasTransform(0.0, 0.0, 1.0, int(size[0]), int(size[1]))
     return render_strokes(strokes, transform, fills=fills)

@@ -121,10 +121,13 @@ class LayoutItem:
 
 @dataclass
 class Layout:
-    """Where each item went (``boxes[i]`` for ``items[i]``) and what could not be honoured."""
+    """Where each item went (``boxes[i]`` for ``items[i]``) and what could not be honoured;
+    ``grips[i]``: the drawn figure's hand (x, y) pixels that holds item i (nearest its grip),
+    None for an item nobody drawn holds (empty when nothing is held)."""
 
     boxes: list[Box]
     notes: list[str] = field(default_factory=list)
+    grips: list[tuple[float, float] | None] = field(default_factory=list)
 
 
 def reference_height(drawing: Box | None, height: int, width: int) -> float:
@@ -275,7 +278,19 @@ def layout_objects(
     if drawing is not None:
         resting = frozenset(a for a, k in drawing_relations.items() if k == ON)
         _stand(boxes, items, ink, ground_y, margin, resting)
-    return Layout([b for b in boxes if b is not None], notes)
+    placed = [b for b in boxes if b is not None]
+    if not held or holder is None:
+        return Layout(placed, notes)
+    hands = envelope(main_ink, holder).hands
+    return Layout(placed, notes, [_grip(boxes[i], items[i], hands) if i in held else None for i in range(len(items))])
+
+
+def _grip(box: Box | None, item: LayoutItem, hands: tuple[tuple[float, float], ...]) -> tuple[float, float] | None:
+    """The hand nearest a held box's grip (its bottom's middle, its top's when it hangs)."""
+    if box is None or not hands:
+        return None
+    grip = (box.center[0], box.y0 if item.hangs else box.y1)
+    return min(hands, key=lambda hand: float(np.hypot(hand[0] - grip[0], hand[1] - grip[1])))
 
 
 def sky_thing(things: np.ndarray, margin: float) -> Box | None:
