@@ -734,3 +734,16 @@ def test_antlers_branch_up_from_the_head_and_a_pineapples_leaves_fan_up_from_its
     _, (_, leaves) = _shapes([fruit], "how about the spiky leaves on top of the pineapple?")
     assert leaves[0].shape == "tuft" and len(leaves[0].strokes) == 5
     assert all(s[:, 1].max() <= 121 and s[:, 1].min() < 100 for s in leaves[0].strokes)  # up from its top
+
+
+def test_a_crabs_claws_reach_up_and_out_from_both_upper_sides_of_its_body():
+    body = np.column_stack([128 + 45 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            170 + 22 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    legs = [[[85, 175], [60, 190]], [[171, 175], [196, 190]], [[10, 230], [246, 230]]]
+    _, (_, drawn) = _shapes([body, *legs], "finish the crab - draw its two big claws")
+    (part,) = drawn
+    assert part.shape == "pincers" and len(part.strokes) == 4  # an arm and a claw each side
+    claws = sorted(part.strokes[1::2], key=lambda s: s[:, 0].mean())
+    assert claws[0][:, 0].mean() < 83 and claws[1][:, 0].mean() > 173  # out past the body's sides
+    assert all(c[:, 1].mean() < 148 for c in claws)  # up, above the body's top
+    assert all(np.hypot(*(c[0] - c[-1])) > 2 for c in claws)  # open: a claw, not a ring

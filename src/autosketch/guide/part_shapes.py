@@ -38,7 +38,8 @@ plan never enter the guide.
   ``chimney``: an open box on the top outline three quarters across;
   ``royal_crown``: a band with three points on the head (the word "crown" on a drawing with
   a head, no grower's: ``_worn``); ``spout``: a tube
-  out of the lower half of the side no handle is on (``side_shapes.spout``); ``frame``
+  out of the lower half of the side no handle is on (``side_shapes.spout``); ``pincers``:
+  a crab's claws up and out from both upper sides of its body (``side_shapes``); ``frame``
   and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
   ``steam``, ``hair``, ``wings``, a ``shell``, a ``string`` and a ``trunk`` rise from the
   top or hang from the bottom (``rising_shapes``); a ``fence`` (a mark) stands on the
@@ -82,7 +83,7 @@ from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, s
 from autosketch.guide.radial_shapes import antlers, fronds, mane, petals, rays, tuft
 from autosketch.guide.rising_shapes import blades, flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
-from autosketch.guide.side_shapes import fence, free_side, spout
+from autosketch.guide.side_shapes import fence, free_side, pincers, spout
 from autosketch.guide.words import word_map, word_set
 
 # An eye moves at most this share of B's width and height to stand clear of the ink.
@@ -602,6 +603,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "windows": (_windows, frozenset({IN})),
     "chimney": (_chimney, frozenset({ON})),
     "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
+    "pincers": (lambda o, n, item: pincers(o), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "frame": (lambda o, n, item: frame(o), frozenset({IN, ON, NEXT_TO})),
     "fence": (lambda o, n, item: fence(o, _roomy_side(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "shell": (lambda o, n, item: shell(o, _tail_sign(o, item)), frozenset({ON, NEXT_TO})),

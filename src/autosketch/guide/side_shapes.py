@@ -1,11 +1,16 @@
-"""Parts that stick out of a drawing's side: which side is free, a spout, and a fence
-standing on the ground beside the drawing.
+"""Parts that stick out of a drawing's side: which side is free, a spout, a crab's pincers,
+and a fence standing on the ground beside the drawing.
 
 A drawn thing with something already sticking out of one side (a teapot's handle, a
 jug's spout) leaves the other side for the next part. Its body is the largest space its
 ink encloses (``Outline.dial``; without one, its ink's mean column is the body's middle);
 a part sticking out of one side makes the drawing's box B reach further past the body's
 middle on that side than on the other.
+
+A crab's pincers (``pincers``) reach up and out from both upper sides of its body (the
+largest space its ink encloses, else B), each an arm ``PINCER_REACH`` of the body's width
+long ending in an open claw, a ring ``PINCER_SIZE`` of that width across with a gap of
+``PINCER_GAP`` facing the way the arm reaches.
 
 Every length is a share of B's height or width, or a line width.
 """
@@ -20,6 +25,12 @@ from autosketch.guide.shape_outline import Outline, line, quadratic
 # than on the other before that side counts as taken: a handle or a spout sticks out a
 # tenth of the width or more; a hand's wobble moves neither side that far.
 SIDE_REACH = 0.1
+# A crab's pincer arm reaches this share of its body's width up and out from the body's side,
+# a third of the way down it, and ends in a claw this share of the width across, open over
+# this angle (radians) to the way the arm reaches.
+PINCER_REACH = 0.35
+PINCER_SIZE = 0.25
+PINCER_GAP = np.radians(70.0)
 # A spout leaves the body between these shares of its height from its top (its upper and
 # lower edges: the lower half of the body, where the tea is), and its tip rises to the
 # body's top (lower, the pot would spill before it pours).
@@ -95,3 +106,20 @@ def fence(o: Outline, sign: int) -> list[np.ndarray]:
                for x in xs]  # fmt: skip
     rails = [line((xs[0], ground - share * height), (xs[-1], ground - share * height)) for share in FENCE_RAILS]
     return pickets + rails
+
+
+def pincers(o: Outline) -> list[np.ndarray]:
+    body = o.dial().box
+    y = body.y0 + body.height / 3
+    reach, r = PINCER_REACH * body.width, PINCER_SIZE * body.width / 2
+    strokes = []
+    for sign in (-1, 1):
+        start = np.array([o.side_at(y, sign), y])
+        way = np.array([sign, -1.0]) / np.sqrt(2.0)  # up and out
+        end = start + way * reach
+        centre = end + way * r
+        facing = np.arctan2(way[1], way[0])
+        t = np.linspace(facing + PINCER_GAP / 2, facing + 2 * np.pi - PINCER_GAP / 2, 24)
+        claw = np.stack([centre[0] + r * np.cos(t), centre[1] + r * np.sin(t)], axis=1)
+        strokes += [line(tuple(start), tuple(end)), claw]
+    return strokes
