@@ -50,7 +50,9 @@ from make_style_practice_cases import (  # noqa: E402
     arc,
     dot,
     is_closed,
+    leaf,
     line,
+    rect,
     ring,
     smooth,
     write_set_from_argv,
@@ -148,10 +150,6 @@ def render(stroke, hand: str, rng) -> list[np.ndarray]:
 # ---------------------------------------------------------------- helpers for the drawings
 
 
-def _rect(x0, y0, x1, y1) -> np.ndarray:
-    return line((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))
-
-
 def _bow(a, b, bow: float, points: int = 8) -> np.ndarray:
     """A gently bowed line from a to b, its middle pushed ``bow`` units to its left."""
     a, b = np.asarray(a, float), np.asarray(b, float)
@@ -167,20 +165,6 @@ def _chain(*parts) -> np.ndarray:
     for p in parts[1:]:
         out.append(np.asarray(p, float)[1:])
     return np.vstack(out)
-
-
-def _leaf(base, tip, bend, width) -> np.ndarray:
-    """A closed lens-shaped leaf from ``base`` to ``tip``, its spine bowed by ``bend``."""
-    base, tip = np.asarray(base, float), np.asarray(tip, float)
-    mid = (base + tip) / 2 + np.asarray(bend, float)
-    spine = smooth(base, mid, tip, per=14)
-    d = np.gradient(spine, axis=0)
-    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
-    n = np.column_stack([-d[:, 1], d[:, 0]])
-    t = np.linspace(0, 1, len(spine))[:, None]
-    w = width * np.sin(np.pi * t) ** 0.8
-    upper, lower = spine + n * w, spine - n * w
-    return np.vstack([upper, lower[::-1][1:]])
 
 
 def _moved(strokes, scale=1.0, origin=(128.0, 128.0), shift=(0.0, 0.0), tilt=0.0) -> list[np.ndarray]:
@@ -242,7 +226,7 @@ def _deer_fox():
     neck_head = _chain(smooth((116, 129), (128, 110), (138, 92), (146, 82), (156, 82)),
                        smooth((156, 82), (166, 89), (173, 95), (175, 99)),
                        smooth((175, 99), (164, 103), (150, 106), (142, 116), (134, 136)))  # fmt: skip
-    ear = _leaf((146, 84), (130, 74), (1, -3), 3.6)
+    ear = leaf((146, 84), (130, 74), (1, -3), 3.6)
     eye = ring(157, 89, 1.8, points=10)
     nose = ring(174, 97, 1.4, points=8)
     tail = smooth((60, 140), (53, 134), (55, 128))
@@ -312,7 +296,7 @@ def _train():
     lamp = _chain(line((72, 130), (68, 122)), line((68, 122), (80, 122)), line((80, 122), (77, 130)))
     cab = line((150, 170), (150, 108), (200, 108), (200, 170))
     roof = smooth((144, 110), (172, 100), (206, 110))
-    window = _rect(160, 118, 188, 140)
+    window = rect(160, 118, 188, 140)
     frame = line((52, 170), (206, 170))
     catcher = line((66, 170), (48, 196), (70, 196))
     wheels = [ring(130, 184, 17), ring(170, 184, 17), ring(86, 192, 10), ring(108, 192, 10)]
@@ -349,8 +333,8 @@ def _hospital():
     ledge = line((100, 132), (156, 132))
     cross = line((124, 112), (132, 112), (132, 118), (138, 118), (138, 126), (132, 126), (132, 132), (124, 132),
                  (124, 126), (118, 126), (118, 118), (124, 118), (124, 112))  # fmt: skip
-    windows = [_rect(x, y, x + 18, y + 16) for x in (48, 74, 174, 198) for y in (146, 176)]
-    mid_windows = [_rect(108, 146, 124, 162), _rect(132, 146, 148, 162)]
+    windows = [rect(x, y, x + 18, y + 16) for x in (48, 74, 174, 198) for y in (146, 176)]
+    mid_windows = [rect(108, 146, 124, 162), rect(132, 146, 148, 162)]
     door = [line((112, 224), (112, 194), (144, 194), (144, 224)), line((128, 194), (128, 224))]
     canopy = line((104, 192), (152, 192), (148, 184), (108, 184), (104, 192))
     tree = [line((234, 224), (234, 196)), line((240, 224), (240, 196)),
@@ -377,16 +361,16 @@ def _dresser():
     drawers = [line((60, 160), (196, 160)), line((60, 184), (196, 184))]
     knobs = [ring(x, y, 2.6, points=12) for x in (100, 156) for y in (148, 172, 196)]
     legs = [line((66, 208), (64, 221)), line((190, 208), (192, 221))]
-    picture = [_rect(150, 40, 214, 92), _rect(156, 46, 208, 86),
+    picture = [rect(150, 40, 214, 92), rect(156, 46, 208, 86),
                line((158, 84), (174, 62), (184, 74), (192, 64), (206, 84))]  # fmt: skip
-    books = [_rect(164, 112, 198, 120), _rect(168, 104, 194, 112)]
-    pot = [_rect(70, 98, 112, 106), line((75, 106), (80, 128), (102, 128), (107, 106))]
+    books = [rect(164, 112, 198, 120), rect(168, 104, 194, 112)]
+    pot = [rect(70, 98, 112, 106), line((75, 106), (80, 128), (102, 128), (107, 106))]
     plant = [
-        _leaf((91, 98), (90, 48), (-4, 0), 6),
-        _leaf((89, 98), (62, 64), (-6, 6), 6),
-        _leaf((93, 98), (122, 62), (6, 6), 6),
-        _leaf((88, 98), (66, 88), (-2, -4), 4.5),
-        _leaf((94, 98), (118, 86), (2, -4), 4.5),
+        leaf((91, 98), (90, 48), (-4, 0), 6),
+        leaf((89, 98), (62, 64), (-6, 6), 6),
+        leaf((93, 98), (122, 62), (6, 6), 6),
+        leaf((88, 98), (66, 88), (-2, -4), 4.5),
+        leaf((94, 98), (118, 86), (2, -4), 4.5),
     ]
     return [floor, top, body, *drawers, *knobs, *legs, *picture, *books], [*pot, *plant]
 
@@ -404,7 +388,7 @@ def _cake():
     candles = []
     for x, h in ((78, 34), (108, 38), (140, 32), (168, 36)):
         y0 = 123 - (x - 58) * 4 / 138
-        candles.append(_rect(x, y0 - h, x + 10, y0))
+        candles.append(rect(x, y0 - h, x + 10, y0))
         candles.append(smooth((x + 5, y0 - h - 3), (x + 1, y0 - h - 11), (x + 5, y0 - h - 20), (x + 9, y0 - h - 11),
                               (x + 5, y0 - h - 3), per=6))  # fmt: skip
     return [plate, cake, frosting, layer, *sprinkles, *balloon], candles
@@ -442,11 +426,11 @@ def _castle():
         line((110, 220), (110, 180)), arc(128, 180, 18, 18, 180, 360, points=14), line((146, 180), (146, 220))
     )
     bars = [line((122, 164), (122, 220)), line((134, 164), (134, 220))]
-    left = _rect(44, 88, 86, 220)
-    right = _rect(170, 80, 214, 220)
+    left = rect(44, 88, 86, 220)
+    right = rect(170, 80, 214, 220)
     windows = [_chain(line((58, 124), (58, 110)), arc(64, 110, 6, 6, 180, 360, points=8), line((70, 110), (70, 124))),
                _chain(line((186, 120), (186, 104)), arc(192, 104, 6, 6, 180, 360, points=8), line((198, 104), (198, 120))),
-               _rect(60, 160, 70, 174), _rect(186, 158, 196, 172)]  # fmt: skip
+               rect(60, 160, 70, 174), rect(186, 158, 196, 172)]  # fmt: skip
     flag = [line((128, 112), (128, 84)), line((128, 84), (146, 90), (128, 96))]
     roofs = [line((38, 90), (64, 34), (92, 90), (38, 90)), line((164, 82), (193, 24), (220, 82), (164, 82))]
     return [ground, wall, gate, *bars, left, right, *windows, *flag], roofs
@@ -494,8 +478,8 @@ def _mushroom_mouse():
 def _playground():
     ground = smooth((6, 218), (128, 216), (250, 219))
     frame = [line((8, 218), (26, 96), (44, 218)), line((132, 218), (150, 94), (168, 218)), line((18, 96), (158, 94))]
-    swings = [line((52, 96), (52, 172)), line((76, 96), (76, 172)), _rect(46, 172, 82, 180),
-              line((98, 95), (98, 164)), line((122, 95), (122, 164)), _rect(92, 164, 128, 172)]  # fmt: skip
+    swings = [line((52, 96), (52, 172)), line((76, 96), (76, 172)), rect(46, 172, 82, 180),
+              line((98, 95), (98, 164)), line((122, 95), (122, 164)), rect(92, 164, 128, 172)]  # fmt: skip
     sun = [ring(40, 36, 14), line((40, 14), (40, 6)), line((62, 36), (72, 36)), line((56, 20), (64, 12)),
            line((22, 20), (16, 14)), line((18, 36), (8, 36)), line((56, 52), (64, 60))]  # fmt: skip
     slide = [line((186, 218), (186, 94)), line((202, 218), (202, 94)),

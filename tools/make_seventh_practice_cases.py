@@ -51,7 +51,9 @@ from make_style_practice_cases import (  # noqa: E402
     _unit,
     arc,
     is_closed,
+    leaf,
     line,
+    rect,
     ring,
     smooth,
     write_set_from_argv,
@@ -199,10 +201,6 @@ def render(stroke, hand: str, rng) -> list[np.ndarray]:
 # ---------------------------------------------------------------- helpers for the drawings
 
 
-def _rect(x0, y0, x1, y1) -> np.ndarray:
-    return line((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))
-
-
 def _cloud(cx, cy, w, h) -> np.ndarray:
     """A puffy cloud: bumps along the top, a flat-ish bottom."""
     return smooth((cx - w / 2, cy + h * 0.35), (cx - w * 0.45, cy - h * 0.05), (cx - w * 0.25, cy - h * 0.3),
@@ -211,27 +209,13 @@ def _cloud(cx, cy, w, h) -> np.ndarray:
                   closed=True, per=8)  # fmt: skip
 
 
-def _leaf(base, tip, bend, width) -> np.ndarray:
-    """A closed lens-shaped leaf from ``base`` to ``tip``, its spine bowed by ``bend``."""
-    base, tip = np.asarray(base, float), np.asarray(tip, float)
-    mid = (base + tip) / 2 + np.asarray(bend, float)
-    spine = smooth(base, mid, tip, per=14)
-    d = np.gradient(spine, axis=0)
-    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
-    n = np.column_stack([-d[:, 1], d[:, 0]])
-    t = np.linspace(0, 1, len(spine))[:, None]
-    w = width * np.sin(np.pi * t) ** 0.8
-    upper, lower = spine + n * w, spine - n * w
-    return np.vstack([upper, lower[::-1][1:]])
-
-
 # ---------------------------------------------------------------- the twelve cases
 
 
 def _sofa():
     back = line((66, 140), (66, 90), (190, 90), (190, 140))
     back_split = line((128, 90), (128, 140))
-    seat = _rect(66, 140, 190, 160)
+    seat = rect(66, 140, 190, 160)
     seat_split = line((128, 140), (128, 160))
     base = line((66, 160), (66, 186), (190, 186), (190, 160))
     legs = [line((74, 186), (72, 198)), line((182, 186), (184, 198))]
@@ -253,7 +237,7 @@ def _hammer():
     table = line((14, 232), (242, 232))
     nails = [line((160, 226), (204, 226), (212, 228), (204, 230), (160, 230)), line((160, 222), (160, 234)),
              line((172, 210), (206, 196), (214, 196), (208, 200), (174, 214)), line((170, 206), (175, 217))]  # fmt: skip
-    block = [_rect(22, 206, 98, 232), line((30, 214), (62, 214)), line((52, 224), (90, 224))]
+    block = [rect(22, 206, 98, 232), line((30, 214), (62, 214)), line((52, 224), (90, 224))]
     stuck = [line((76, 206), (76, 190)), line((71, 190), (81, 190))]
     head = np.vstack([line((138, 80), (138, 98), (118, 98), (118, 92), (100, 92), (100, 101), (76, 101), (76, 63),
                            (100, 63), (100, 72), (118, 72), (118, 64), (138, 64)),
@@ -273,7 +257,7 @@ def _balloon():
     mouth = line((112, 160), (116, 170), (140, 170), (144, 160), (112, 160))
     clouds = [_cloud(42, 190, 50, 24), _cloud(212, 150, 56, 26)]
     birds = [np.vstack([smooth((196, 40), (202, 34), (209, 38))[:-1], smooth((209, 38), (215, 33), (222, 37))])]
-    basket = [line((117, 170), (119, 192)), line((139, 170), (137, 192)), _rect(112, 192, 144, 216),
+    basket = [line((117, 170), (119, 192)), line((139, 170), (137, 192)), rect(112, 192, 144, 216),
               line((112, 200), (144, 200)), line((123, 192), (123, 216)), line((133, 192), (133, 216))]  # fmt: skip
     return [envelope, *gores, *bands, mouth, *clouds, *birds], basket
 
@@ -286,7 +270,7 @@ def _ladder():
     rails = [line((92, 232), (rail_x(47, -1), 47)), line((164, 232), (rail_x(47, 1), 47))]
     gutter = line((6, 38), (250, 38), (250, 46), (6, 46))
     ground = line((6, 233), (250, 233))
-    window = [_rect(186, 96, 230, 146), line((208, 96), (208, 146)), line((186, 121), (230, 121))]
+    window = [rect(186, 96, 230, 146), line((208, 96), (208, 146)), line((186, 121), (230, 121))]
     bricks = [line((18, 104), (60, 104)), line((18, 114), (60, 114)), line((18, 124), (60, 124)),
               line((30, 104), (30, 114)), line((48, 104), (48, 114)), line((22, 114), (22, 124)),
               line((39, 114), (39, 124)), line((56, 114), (56, 124)),
@@ -299,7 +283,7 @@ def _ladder():
 
 
 def _desk_laptop():
-    top = _rect(30, 118, 226, 128)
+    top = rect(30, 118, 226, 128)
     pedestal = line((40, 128), (40, 222), (102, 222), (102, 128))
     drawers = [line((40, 160), (102, 160)), line((40, 192), (102, 192))]
     pulls = [line((63, 144), (79, 144)), line((63, 176), (79, 176)), line((63, 207), (79, 207))]
@@ -321,9 +305,9 @@ def _city_plane():
               line((186, 224), (186, 154), (234, 154), (234, 224))]  # fmt: skip
     antenna = line((163, 122), (163, 100))
     floors = [line((60, y), (104, y)) for y in (120, 142, 164, 186)] + [line((186, y), (234, y)) for y in (176, 198)]
-    windows = [_rect(28, 162, 38, 174), _rect(44, 162, 54, 174), _rect(28, 190, 38, 202), _rect(44, 190, 54, 202),
-               _rect(150, 134, 160, 148), _rect(168, 134, 178, 148), _rect(150, 162, 160, 176),
-               _rect(168, 162, 178, 176)]  # fmt: skip
+    windows = [rect(28, 162, 38, 174), rect(44, 162, 54, 174), rect(28, 190, 38, 202), rect(44, 190, 54, 202),
+               rect(150, 134, 160, 148), rect(168, 134, 178, 148), rect(150, 162, 160, 176),
+               rect(168, 162, 178, 176)]  # fmt: skip
     door = line((114, 224), (114, 204), (130, 204), (130, 224))
     cloud = _cloud(50, 52, 58, 26)
     plane = [np.vstack([line((114, 46), (182, 46)), arc(182, 52, 10, 6, -90, 90, points=10)[1:],
@@ -384,9 +368,9 @@ def _palm():
     sun = ring(48, 52, 18, start=0)
     gull = np.vstack([smooth((186, 40), (192, 34), (199, 38))[:-1], smooth((199, 38), (205, 33), (212, 37))])
     crown = (155, 86)
-    fronds = [_leaf(crown, (98, 112), (-6, -20), 6.5), _leaf(crown, (108, 62), (4, -14), 6),
-              _leaf(crown, (160, 36), (-9, -5), 5), _leaf(crown, (206, 62), (-4, -16), 6),
-              _leaf(crown, (212, 112), (6, -20), 6.5)]  # fmt: skip
+    fronds = [leaf(crown, (98, 112), (-6, -20), 6.5), leaf(crown, (108, 62), (4, -14), 6),
+              leaf(crown, (160, 36), (-9, -5), 5), leaf(crown, (206, 62), (-4, -16), 6),
+              leaf(crown, (212, 112), (6, -20), 6.5)]  # fmt: skip
     return [*sea, island, *trunk, *rings_, sun, gull], fronds
 
 
@@ -436,8 +420,8 @@ def _woman_umbrella():
 def _barn_cow():
     walls = line((14, 222), (14, 130), (30, 96), (72, 76), (114, 96), (130, 130), (130, 222))
     eave = line((14, 130), (130, 130))
-    door = [_rect(46, 168, 98, 222), line((46, 168), (98, 222)), line((98, 168), (46, 222))]
-    loft = [_rect(60, 100, 84, 122), line((72, 100), (72, 122))]
+    door = [rect(46, 168, 98, 222), line((46, 168), (98, 222)), line((98, 168), (46, 222))]
+    loft = [rect(60, 100, 84, 122), line((72, 100), (72, 122))]
     boards = [line((26, 140), (26, 212)), line((118, 140), (118, 212))]
     ground = line((6, 222), (250, 222))
     grass = [line((138, 222), (135, 212)), line((143, 222), (145, 210)), line((148, 222), (151, 213))]

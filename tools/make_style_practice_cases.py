@@ -379,6 +379,25 @@ def svg(lines: list[str]) -> str:
     return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 256 256">{"".join(lines)}</svg>\n'
 
 
+def rect(x0, y0, x1, y1) -> np.ndarray:
+    """A closed rectangle's outline, corner to corner."""
+    return line((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))
+
+
+def leaf(base, tip, bend, width) -> np.ndarray:
+    """A closed lens-shaped leaf from ``base`` to ``tip``, its spine bowed by ``bend``."""
+    base, tip = np.asarray(base, float), np.asarray(tip, float)
+    mid = (base + tip) / 2 + np.asarray(bend, float)
+    spine = smooth(base, mid, tip, per=14)
+    d = np.gradient(spine, axis=0)
+    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
+    n = np.column_stack([-d[:, 1], d[:, 0]])
+    t = np.linspace(0, 1, len(spine))[:, None]
+    w = width * np.sin(np.pi * t) ** 0.8
+    upper, lower = spine + n * w, spine - n * w
+    return np.vstack([upper, lower[::-1][1:]])
+
+
 def is_closed(p: np.ndarray) -> bool:
     """Whether a stroke (P, 2) ends where it began (within a unit)."""
     return bool(np.linalg.norm(p[0] - p[-1]) < 1.0)
