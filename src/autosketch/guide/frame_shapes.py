@@ -200,11 +200,12 @@ def armrests(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 def _handle_axis(o: Outline) -> tuple[np.ndarray, np.ndarray, float]:
     """The top end of the drawing's handle or stem, its direction up it (unit (2,)) and its
-    length, pixels: the longest straight line at most ``HANDLE_LEAN`` off upright whose top
-    is in B's top third (else the longest: no table leg under a lamp's stem; its top
-    between it and a line drawn beside it, a handle's other edge); without one, the piece
-    of ink longest along its own axis (counted in full when at least ``HANDLE_ELONGATION``
-    times as long as thick, else by that share)."""
+    length, pixels. The handle is the longest straight line at most ``HANDLE_LEAN`` off
+    upright, one whose top is in B's top third first (a lamp's stem, not the table's leg
+    under it); its top end is the middle of its own and of the tops of the lines beside it
+    (within ``HANDLE_EDGES_WIDTHS`` line widths: a handle's other edge). Without such a
+    line, the piece of ink longest along its own axis (counted in full when at least
+    ``HANDLE_ELONGATION`` times as long as thick, else by that share)."""
     upright = []
     for a, z in straight_lines(o):
         dx, dy = z - a
@@ -215,7 +216,7 @@ def _handle_axis(o: Outline) -> tuple[np.ndarray, np.ndarray, float]:
         high = o.box.y0 + o.box.height / 3
         a, z = max(upright, key=lambda seg: (bool(seg[0][1] <= high), float(np.hypot(*(seg[1] - seg[0])))))
         along = (a - z) / max(float(np.hypot(*(a - z))), 1e-6)
-        beside = [b for b, y in upright if np.hypot(*(b - a)) <= HANDLE_EDGES_WIDTHS * o.line_width]
+        beside = [top for top, _ in upright if np.hypot(*(top - a)) <= HANDLE_EDGES_WIDTHS * o.line_width]
         return np.mean([a, *beside], axis=0), along, float(np.hypot(*(a - z)))
     labels, boxes = pieces(o.ink, o.join_radius)
     best: tuple[float, np.ndarray, np.ndarray, float] | None = None

@@ -185,12 +185,16 @@ def layout_objects(
     main, main_ink = (None, things) if found is None else found
     on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
     holder = main if main is not None else drawing
-    sizes = [
-        _item_size(item, main.height if main is not None and i in on_main and item.against_drawn else unit, room)
-        if not (i in held and item.against_drawn and holder is not None)
-        else _item_size(item, holder.height, room)
-        for i, item in enumerate(items)
-    ]
+
+    def reference(i: int, item: LayoutItem) -> float:
+        """The height item i is sized against: what holds it or what it is set by, else R."""
+        if item.against_drawn and i in held and holder is not None:
+            return holder.height
+        if item.against_drawn and i in on_main and main is not None:
+            return main.height
+        return unit
+
+    sizes = [_item_size(item, reference(i, item), room) for i, item in enumerate(items)]
     notes: list[str] = []
     item_relations = [(a, k, b) for a, k, b in relations if 0 <= a < len(items) and 0 <= b < len(items)]
     drawing_relations: dict[int, str] = {}

@@ -436,9 +436,7 @@ def _chimney(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     wide and a sixth tall."""
     b = o.box
     named = _named_side(item)
-    quarter = b.width / 4
-    left_top = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
-    right_top = np.mean([o.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
+    left_top, right_top = _end_tops(o)
     lower_left = left_top - right_top > b.height / 8  # rows grow downwards: the left's top is lower
     x = b.x0 + (0.28 if named == -1 or (named is None and lower_left) else 0.72) * b.width
     half, tall = b.width / 20, b.height / 6
@@ -498,11 +496,17 @@ def _tail_sign(o: Outline, item: PlanItem) -> int:
     named = _named_side(item)
     if named is not None:
         return named
+    left, right = _end_tops(o)
+    return 1 if right >= left else -1
+
+
+def _end_tops(o: Outline) -> tuple[float, float]:
+    """The mean highest ink row over the left and over the right quarter of B."""
     b = o.box
     quarter = b.width / 4
     left = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
     right = np.mean([o.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
-    return 1 if right >= left else -1
+    return float(left), float(right)
 
 
 def _nose(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -663,7 +667,7 @@ def shape_of(item: PlanItem) -> str | None:
     if item.kind != PART or item.box is None or not item.what:
         return None
     head = singular(item.what.split()[-1])
-    whole = [w for w in (item.belongs_to or "").split() if w not in STOP_WORDS]  # "the palm tree": palm tree
+    whole = _whole_words(item)
     # this whole's part drawn otherwise (a windmill's sails), by its full name first (a palm tree's leaves)
     keys = [" ".join([*whole[:-1], singular(whole[-1]), head]), f"{singular(whole[-1])} {head}"] if whole else []
     key = next((k for k in keys if k in WHOLE_PART_SHAPES), None)
@@ -672,6 +676,11 @@ def shape_of(item: PlanItem) -> str | None:
     if shape is None or item.place not in SHAPES[shape][1]:
         return None
     return shape
+
+
+def _whole_words(item: PlanItem) -> list[str]:
+    """The words of the whole a part belongs to, without its articles ("the palm tree": palm tree)."""
+    return [w for w in (item.belongs_to or "").split() if w not in STOP_WORDS]
 
 
 def count_of(item: PlanItem, box: Box) -> int:
@@ -752,7 +761,7 @@ def _worn(shape: str | None, item: PlanItem, outline: Outline) -> str | None:
     tree's crown is its leaves): the word "crown" itself, on a whole not in ``growers``."""
     if shape != "crown" or singular(item.what.split()[-1]) != "crown":
         return shape
-    whole = [w for w in (item.belongs_to or "").split() if w not in STOP_WORDS]
+    whole = _whole_words(item)
     if whole and singular(whole[-1]) in GROWERS:
         return shape
     return "royal_crown" if outline.has_head() else shape

@@ -5,9 +5,9 @@ sun's disc: ``Outline.dial``), for petals its head (the largest enclosed space n
 top: a flower's heart on its stem, ``Outline.head``), else the drawing's box; r is that
 box's smaller half side.
 
-- ``rays`` (and a lion's ``mane``, round its head's box): ``RAYS`` straight lines pointing out from the centre (or as many as the prompt
-  counts), each starting ``RAY_GAP_WIDTHS`` line widths off the rim and ``RAY_LENGTH`` r
-  long;
+- ``rays`` (and a lion's ``mane``, round its head's box): ``RAYS`` straight lines
+  pointing out from the centre (or as many as the prompt counts), each starting
+  ``RAY_GAP_WIDTHS`` line widths off the rim and ``RAY_LENGTH`` r long;
 - ``petals``: ``PETALS`` loops (or as many as counted) round the heart, each an oval
   touching its rim, ``PETAL_LENGTH`` r long and ``PETAL_WIDTH`` r wide;
 - ``fronds``: ``FRONDS`` arching leaves (or as many as counted) out of the top of the
@@ -43,6 +43,8 @@ PETAL_WIDTH = 0.9
 # level (radians) and the tips drooping this share of their reach below where they rise to.
 FRONDS = 6
 FROND_LENGTH = 0.45
+FROND_LOWEST = np.radians(15.0)
+FROND_DROOP = 0.6
 # A pineapple's crown of leaves: five, each this share of the fruit's height long and a
 # fifth as wide, fanned over this angle either side of upright (radians).
 TUFT_LEAVES = 5
@@ -51,8 +53,6 @@ TUFT_FAN = np.radians(50.0)
 # A deer's antlers rise about two thirds of its head's size (the head and the top of its
 # neck, as its ink encloses them), each with two tines.
 ANTLER_LENGTH = 0.7
-FROND_LOWEST = np.radians(15.0)
-FROND_DROOP = 0.6
 
 
 def _centre(o: Outline) -> tuple[float, float, float]:
@@ -98,12 +98,8 @@ def petals(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def fronds(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    b = o.box
-    top = int(b.y0)
-    rows = o.ink[top : top + max(int(2 * o.line_width), 1) + 1]
-    cols = np.flatnonzero(rows.any(axis=0))
-    cx = float(cols.mean()) + 0.5 if cols.size else (b.x0 + b.x1) / 2
-    length = FROND_LENGTH * b.height
+    cx, top = _top_point(o)
+    length = FROND_LENGTH * o.box.height
     count = n if item.count is not None else FRONDS
     # Directions across the upper half turn (y down: up is -pi/2), from left to right.
     angles = np.linspace(-np.pi + FROND_LOWEST, -FROND_LOWEST, max(count, 1))
@@ -112,7 +108,7 @@ def fronds(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         reach = np.array([np.cos(a), np.sin(a)]) * length
         control = (cx + reach[0], top + reach[1])
         tip = (cx + 1.3 * reach[0], top + reach[1] + FROND_DROOP * length)
-        leaves.append(quadratic((cx, float(top)), control, tip, o.step))
+        leaves.append(quadratic((cx, top), control, tip, o.step))
     return leaves
 
 
