@@ -20,6 +20,8 @@ SETS = {
     "make_sixth_practice_cases.py": "practice_cases_sixth",
     "make_seventh_practice_cases.py": "practice_cases_seventh",
     "make_eighth_practice_cases.py": "practice_cases_eighth",
+    "make_ninth_practice_cases.py": "practice_cases_ninth",
+    "make_tenth_practice_cases.py": "practice_cases_tenth",
 }
 
 
