@@ -20,7 +20,17 @@ from autosketch.guide import embedding
 from autosketch.guide.base import GuideRequest
 from autosketch.guide.clipart import NAME_SIZES, ClipartGuide, estimate_line_width, object_size
 from autosketch.guide.freespace import Box, enclosed, free_space
-from autosketch.guide.layout import DRAWN_MAIN, DRAWN_SKY, FREE, GROUND, SKY, UNDERSIDE, LayoutItem, layout_objects
+from autosketch.guide.layout import (
+    DRAWN_MAIN,
+    DRAWN_SKY,
+    FREE,
+    GROUND,
+    HELD_BY,
+    SKY,
+    UNDERSIDE,
+    LayoutItem,
+    layout_objects,
+)
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
 from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
@@ -525,3 +535,12 @@ def test_two_slippers_under_a_bed_are_a_pair_side_by_side_and_held_balloons_are_
     (ax0, ay0, ax1, ay1), (bx0, by0, bx1, by1) = sorted(boxes)
     assert abs((ax1 - ax0) - (bx1 - bx0)) < 1 and abs(ay1 - by1) < 1  # a pair: one size, side by side
     assert min(ax0, bx0) > 44 and max(ax1, bx1) < 212 and min(ay0, by0) > 154  # both under the bed
+
+
+def test_a_doodle_named_by_a_whole_phrase_beats_an_icon_named_by_its_head_and_sizes_by_it():
+    guide = ClipartGuide(semantic=False)
+    (bat,), relations, notes = guide.find_objects("he's got nothing in his hands, give him a baseball bat")
+    assert bat["match"].icon.name == "baseball bat"  # the doodle, not the bat that flies
+    assert (0, HELD_BY, DRAWING) in relations and bat["size"][0] > 0.4  # half a person's height, held
+    (lamp,), _, _ = guide.find_objects("put a street lamp between the two houses")
+    assert lamp["match"].icon.name == "streetlight"  # one lamp: "street lamp" names the category, no plural

@@ -747,3 +747,52 @@ def test_a_crabs_claws_reach_up_and_out_from_both_upper_sides_of_its_body():
     assert claws[0][:, 0].mean() < 83 and claws[1][:, 0].mean() > 173  # out past the body's sides
     assert all(c[:, 1].mean() < 148 for c in claws)  # up, above the body's top
     assert all(np.hypot(*(c[0] - c[-1])) > 2 for c in claws)  # open: a claw, not a ring
+
+
+def test_headphones_arch_over_the_head_with_a_cup_at_each_side():
+    head = np.column_stack([128 + 30 * np.cos(np.linspace(0, 2 * np.pi, 60)),
+                            90 + 30 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
+    bust = [head, [[128, 120], [128, 140]], [[60, 230], [80, 140], [176, 140], [196, 230]]]  # a neck joins them
+    _, (_, drawn) = _shapes(bust, "she's listening to music - put a pair of headphones on her")
+    (part,) = drawn  # one headset: "a pair of" headphones is one thing
+    assert part.shape == "headphones" and len(part.strokes) == 3
+    band, *cups = part.strokes
+    assert band[:, 1].min() < 60 and band[:, 1].max() <= 92  # over the top of the head
+    cups = sorted(cups, key=lambda c: c[:, 0].mean())
+    assert cups[0][:, 0].mean() < 98 and cups[1][:, 0].mean() > 158  # at its sides
+    assert all(55 < c[:, 1].mean() < 125 for c in cups)  # at ear height
+
+
+def test_an_octopus_eight_legs_line_its_whole_underside():
+    head = [np.column_stack([128 + 45 * np.cos(np.linspace(np.pi, 2 * np.pi, 40)),
+                             110 + 45 * np.sin(np.linspace(np.pi, 2 * np.pi, 40))])]  # fmt: skip
+    weed = [[[20, 240], [25, 200], [18, 180]], [[5, 245], [250, 245]]]
+    _, (_, drawn) = _shapes([*head, *weed], "give the octopus its eight legs")
+    (part,) = drawn
+    xs = sorted(s[:, 0].mean() for s in part.strokes)
+    assert part.shape == "legs" and len(xs) == 8
+    assert xs[0] > 83 and xs[-1] < 173 and xs[-1] - xs[0] > 45  # across the head's width, not in one bar
+
+
+def test_a_traffic_lights_three_lamps_stack_in_its_housing_and_a_bare_trees_limbs_rise_from_its_trunk():
+    housing = [[[110, 30], [146, 30], [146, 130], [110, 130], [110, 30]], [[128, 130], [128, 230]]]
+    _, (_, drawn) = _shapes(housing, "why does this traffic light have no lights? it needs all three")
+    (part,) = drawn
+    assert part.shape == "lights" and len(part.strokes) == 3
+    centres = sorted(s.mean(axis=0)[1] for s in part.strokes)
+    assert all(30 < y < 130 for y in centres) and centres[1] - centres[0] > 20  # stacked inside it
+    trunk = [[[118, 240], [120, 140]], [[138, 240], [136, 140]], [[20, 240], [236, 240]]]
+    _, (_, bare) = _shapes(trunk, "this tree is only a trunk. draw its bare winter branches")
+    (limbs,) = bare
+    assert limbs.shape == "branches" and len(limbs.strokes) == 12  # four limbs, two twigs each
+    assert all(s[:, 1].max() <= 142 for s in limbs.strokes)  # out of the top of the trunk
+
+
+def test_a_missing_top_bun_is_a_dome_on_the_burger():
+    patty = [[40, 150], [216, 150], [216, 180], [40, 180], [40, 150]]
+    burger = [patty, [[45, 165], [211, 165]], [[40, 180], [216, 180], [200, 200], [56, 200], [40, 180]]]
+    _, (_, drawn) = _shapes(burger, "where's the top bun?")
+    (part,) = drawn
+    assert part.shape == "dome"
+    (cap,) = part.strokes
+    assert cap[:, 1].max() < 150 and cap[:, 0].min() < 60 and cap[:, 0].max() > 196  # over the whole top

@@ -610,3 +610,34 @@ def test_a_whole_can_put_a_part_elsewhere_than_the_part_words_usual_place():
     assert part_place("handle") == part_place("handle", "cup") == NEXT_TO  # a cup's handle: beside it
     assert part_place("handle", "umbrella") == part_place("handles", "umbrellas") == BELOW
     assert part_place("teeth", "key") == BELOW and part_place("blade", "sword") == NEXT_TO
+
+
+@pytest.mark.parametrize(
+    "prompt, new, drawn",
+    [
+        ("two slices of toast popping up out of the toaster", {"toast": (2, None), "toaster": (None, None)}, set()),
+        ("can you put three tulips inside the vase?", {"tulips": (3, None)}, {"vase"}),
+        ("put a pair of headphones on her", {"headphones": (None, -1)}, set()),
+        ("it's supposed to be a zebra but it has no stripes", {"stripes": (None, 0)}, {"zebra"}),
+        ("the bridge is just floating there. give it two pillars", {"pillars": (2, -1)}, {"bridge"}),
+        ("make it a rocking chair - it needs the curved rocker", {"curved rocker": (None, -1)}, {"chair"}),
+        ("where's the top bun?", {"bun": (None, -1)}, set()),
+        ("the roof is missing", {"roof": (None, -1)}, set()),
+    ],
+)
+def test_everyday_phrasings_name_what_is_new_and_what_is_drawn(prompt, new, drawn):
+    parsed = parse_prompt(prompt)
+    got_new = {p.text: (p.count, p.part_of) for p in parsed.phrases if not p.drawn}
+    assert got_new == new and {p.text for p in parsed.phrases if p.drawn} == drawn
+
+
+def test_things_put_in_a_vessel_stand_on_its_top_and_a_fish_swims_in_its_bowl():
+    (tulips,) = parse_prompt("put three tulips in the vase").relations
+    (fish,) = parse_prompt("put three fish in the bowl").relations
+    assert tulips.kind == "on" and fish.kind == "in"
+
+
+def test_a_corner_and_a_place_after_a_comma_go_with_the_thing_before():
+    parsed = parse_prompt("put a butterfly in the top right corner, just out of reach of her net")
+    assert [p.text for p in parsed.phrases if not p.drawn] == ["butterfly"]
+    assert {(r.subject, r.kind) for r in parsed.relations} == {(0, "right_of"), (0, "next_to")}

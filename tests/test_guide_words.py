@@ -96,6 +96,10 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "have_words",
             "subject_pronouns",
             "string_things",
+            "missing_starts",
+            "partitive_words",
+            "pair_nouns",
+            "vessels",
         ),
     }
     assert set(tomllib.loads(BUNDLED_TEXT)) == read

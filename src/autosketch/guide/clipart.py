@@ -246,7 +246,7 @@ class ClipartGuide:
                     objects[h]["size"] = (object_size(objects[h]["match"].icon, objects[h]["phrase"])[0], FREE)
                 if subjects[:1] == [DRAWING]:  # held by a drawn figure: as big against it as usual
                     holder = HOLDER if rel.subject == DRAWING else phrases[rel.subject].head
-                    _size_against(held, phrases[rel.anchor].head, holder, objects, notes)
+                    _size_against(held, phrases[rel.anchor].text, holder, objects, notes)
                 continue
             if subjects == [DRAWING]:
                 if rel.kind == BETWEEN:  # "a girl (drawn) between her parents": one on each side
@@ -337,7 +337,7 @@ class ClipartGuide:
             if singular(reference.head) in BACKDROPS:  # far off: no measure of what stands or flies here
                 continue
             icon = objects[objs[0]]["match"].icon
-            ratio = relative_scale(phrases[index].head, reference.head) or relative_scale(icon.head, reference.head)
+            ratio = relative_scale(phrases[index].text, reference.text) or relative_scale(icon.head, reference.text)
             if ratio is None:
                 continue
             resting = any(r.subject == index and r.kind in (ON, IN) and r.anchor == at for r in relations)
@@ -554,6 +554,8 @@ def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:
     (what the user named: a "sun" drawn with the "bright button" icon is a sun), then by a
     word of the icon's name, then its subgroup."""
     words = phrase.split()
+    if " ".join(words) in NAME_SIZES:  # "baseball bat": no bat that flies
+        return NAME_SIZES[" ".join(words)]
     if words and (words[-1] in NAME_SIZES or singular(words[-1]) in NAME_SIZES):
         return NAME_SIZES.get(words[-1]) or NAME_SIZES[singular(words[-1])]
     for word in reversed(icon.words):

@@ -48,18 +48,32 @@ def doodle_named(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> D
     return None
 
 
+def _named_whole(phrase: Phrase, library: Mapping[str, tuple[Doodle, ...]]) -> Doodle | None:
+    """The first doodle of the category a phrase of several words names whole (its text, or
+    under its ``DOODLE_NAMES`` name: "street lamp", a streetlight), else None."""
+    if len(phrase.words) < 2:
+        return None
+    for name in (phrase.text, DOODLE_NAMES.get(phrase.text)):
+        if name is not None and library.get(name):
+            return library[name][0]
+    return None
+
+
 def doodle_match(
     phrase: Phrase, found: IconMatch | None, library: Mapping[str, tuple[Doodle, ...]]
 ) -> IconMatch | None:
-    """``found``, or a doodle's stand-in when no icon is named by the phrase and a category is."""
-    if found is not None and found.score >= NAMED_SCORE:
+    """``found``, or a doodle's stand-in when no icon is named by the phrase and a category
+    is, or when a category is named by all of a phrase of several words and the icon by its
+    head alone ("baseball bat": the doodle of one, not the bat that flies)."""
+    whole = _named_whole(phrase, library)
+    if found is not None and found.score >= NAMED_SCORE and (whole is None or found.icon.name == phrase.text):
         return found
-    doodle = doodle_named(phrase, library)
+    doodle = whole or doodle_named(phrase, library)
     if doodle is None:
         return found
     icon = Icon(f"doodle-{doodle.key_id}", doodle.category, DOODLE_MATCH, DOODLE_MATCH, (), 1 << 30, True)
     names = {doodle.category.split()[-1], *(w for w, c in DOODLE_NAMES.items() if c == doodle.category)}
-    plural = phrase.head not in names  # "benches"; not "bag", a purse's other name
+    plural = phrase.head not in names and phrase.text not in names  # "benches"; not "bag" (a purse), "street lamp"
     return IconMatch(icon, DOODLE_MATCH, NAMED_SCORE, doodle.category, plural)
 
 

@@ -16,7 +16,8 @@ plan never enter the guide.
   under the body where the drawing's ink stops short of the ground below B's top third
   (beside its drawn legs; above, a head or a neck), else hanging from the drawing's
   bottom half B's height long (splayed from one point under a narrow figure); four under
-  a body longer than tall, else two, unless the words say how many;
+  a body longer than tall, else two, unless the words say how many (more than four line
+  the whole underside of the main piece, an octopus's);
 - ``handle``: a loop on the side named, else the free side (``side_shapes.free_side``:
   a teapot's spout takes the other), else the side with more room, from the side's
   outline at a sixth of B's height down to below its middle; placed below (an
@@ -33,11 +34,13 @@ plan never enter the guide.
   ``whiskers``: three a side below it; ``hat``: a brim and a crown on the top of the
   head (the drawing's top sixth), a little wider than it; ``arms``: sticks out and up
   from the sides at the shoulders (two fifths down B), a third of B long; ``buttons``:
-  three dots down the middle; ``face``: two eyes and a smile; ``windows``: squares in
+  three dots down the middle; ``lights``: three lamps stacked in the space the drawing
+  encloses (a traffic light's housing); ``face``: two eyes and a smile; ``windows``: squares in
   B's middle band inside what the drawing encloses, clear of its ink (a door);
   ``chimney``: an open box on the top outline three quarters across;
   ``royal_crown``: a band with three points on the head (the word "crown" on a drawing with
-  a head, no grower's: ``_worn``); ``spout``: a tube
+  a head, no grower's: ``_worn``); ``headphones``: a band over the head from ear to ear
+  and a cup at each side of it; ``spout``: a tube
   out of the lower half of the side no handle is on (``side_shapes.spout``); ``pincers``:
   a crab's claws up and out from both upper sides of its body (``side_shapes``); ``frame``
   and ``handlebars``: a bicycle's, between its two drawn wheels (``bicycle_shapes``);
@@ -71,7 +74,7 @@ from skimage.filters import threshold_otsu
 
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.bicycle_shapes import frame, handlebars
-from autosketch.guide.body_shape import body, legs_under
+from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
@@ -80,8 +83,20 @@ from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
-from autosketch.guide.radial_shapes import antlers, fronds, mane, petals, rays, tuft
-from autosketch.guide.rising_shapes import blades, flame_on_top, hair, neck, scoop, shell, steam, string, trunk, wings
+from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, tuft
+from autosketch.guide.rising_shapes import (
+    blades,
+    dome,
+    flame_on_top,
+    hair,
+    neck,
+    scoop,
+    shell,
+    steam,
+    string,
+    trunk,
+    wings,
+)
 from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
 from autosketch.guide.side_shapes import fence, free_side, pincers, spout
 from autosketch.guide.words import word_map, word_set
@@ -116,6 +131,13 @@ GROUND_REACH = 0.25
 # Words that make a tail curly ("a curly tail": loops, a pig's), its loops this share of
 # B's height high (a pig's tail is a small thing against its body) and this many of them.
 CURL_WORDS = word_set("curl_words")
+# An animal's legs: more than this many (an octopus's eight) line the whole underside.
+ANIMAL_LEGS = 4
+# A lamp of a traffic light is this share of its housing's width (or of its share of the
+# height, when lower) across: about one radius of housing round each lamp.
+LIGHT_SHARE = 0.35
+# An ear cup of headphones is this share of the head's width wide (twice as tall).
+HEADPHONE_CUP = 0.25
 CURL_SIZE = 0.15
 CURL_LOOPS = 2
 # Words before a leg word that say it is one pair of a four-legged body's ("back legs").
@@ -173,6 +195,8 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    if n > ANIMAL_LEGS:  # more than an animal's four line the whole underside (an octopus's, a spider's)
+        return _many_legs(o.main_piece(), n)
     b = o.box
     xs, low = o.lowest()
     standing = low >= b.y1 - GROUND_WIDTHS * o.line_width
@@ -188,7 +212,8 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
             return [line((x, o.lowest_at(x)), (x, b.y1)) for x in spread(xs[s], xs[e - 1] + 1, n)]
     # No drawn legs: they hang from where the drawing meets its bottom, half its height long,
-    # down to its ground line when it stands on one.
+    # down to its ground line when it stands on one; more than an animal's four line the
+    # whole underside (an octopus's, a spider's), inset as a body's are (``LEG_INSET``).
     length = b.height / 2
     s, e = max(contacts, key=lambda r: r[1] - r[0])
     a, z = xs[s], xs[e - 1] + 1
@@ -198,6 +223,15 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         x = (a + z) / 2
         return [line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
     return [line((x, o.lowest_at(x)), (x, o.lowest_at(x) + length)) for x in spread(a, z, n)]
+
+
+def _many_legs(o: Outline, n: int) -> list[np.ndarray]:
+    """``n`` legs down from the bottom of the body ``o`` (its main piece), spread under it
+    inset as a body's are (``LEG_INSET``), as long as it is tall or down to its ground."""
+    b = o.box
+    inset = LEG_INSET * b.width
+    end = o.ground if o.ground is not None and o.ground > b.y1 else b.y1 + b.height
+    return [line((x, b.y1), (x, end)) for x in spread(b.x0 + inset, b.x1 - inset, n)]
 
 
 def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -542,6 +576,23 @@ def _hat(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
                   (cx + crown, brim_y))]  # fmt: skip
 
 
+def _headphones(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A band over the top of the head (``Outline.head``: the space its ink encloses, else
+    the top of the drawing) from ear to ear, and an ear cup at each side of it: an upright
+    oval ``HEADPHONE_CUP`` of the head's width wide and twice as tall, at its middle height."""
+    head = o.head().box if o.has_head() else None
+    b = o.box
+    if head is None:
+        cx, width = _head_width(o)
+        top, middle = b.y0, b.y0 + width / 2
+    else:
+        cx, width, top, middle = (head.x0 + head.x1) / 2, head.width, b.y0, (head.y0 + head.y1) / 2
+    half, cup = width / 2 + o.line_width, HEADPHONE_CUP * width
+    band = arc((cx, middle), (half, middle - top + 2 * o.line_width), np.pi, 2 * np.pi, o.step)
+    cups = [arc((cx + sign * (half + cup / 4), middle), (cup / 2, cup), 0.0, 2 * np.pi, o.step) for sign in (-1, 1)]
+    return [band, *cups]
+
+
 def _royal_crown(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, head = _head_width(o)
@@ -569,6 +620,18 @@ def _buttons(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         arc((cx, y), (r, r), 0.0, 2 * np.pi, o.step)
         for y in spread(b.y0 + 0.45 * b.height, b.y0 + 0.8 * b.height, count)
     ]
+
+
+def _lights(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Lamps (a traffic light's) stacked down the middle of the largest space the drawing
+    encloses (``Outline.dial``: its housing), three unless counted, each as wide as
+    ``LIGHT_SHARE`` of the space and clear of the next."""
+    space = o.dial().box
+    count = n if item.count is not None else 3
+    r = min(LIGHT_SHARE * space.width, LIGHT_SHARE * space.height / count)
+    cx = (space.x0 + space.x1) / 2
+    step = space.height / count
+    return [arc((cx, space.y0 + (k + 0.5) * step), (r, r), 0.0, 2 * np.pi, o.step) for k in range(count)]
 
 
 def _fins(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -618,10 +681,13 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "trunk": (trunk, frozenset({BELOW})),
     "neck": (neck, frozenset({ON})),
     "scoop": (scoop, frozenset({ON})),
+    "dome": (dome, frozenset({ON})),
+    "lights": (_lights, frozenset({IN})),
     "blades": (blades, frozenset({ON, NEXT_TO})),
     "handlebars": (lambda o, n, item: handlebars(o), frozenset({ON, NEXT_TO})),
     "hat": (_hat, frozenset({ON})),
     "royal_crown": (_royal_crown, frozenset({ON})),
+    "headphones": (_headphones, frozenset({ON})),
     "arms": (_arms, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "buttons": (_buttons, frozenset({IN})),
     "fins": (_fins, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF, ON})),
@@ -634,6 +700,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "fronds": (fronds, frozenset({ON})),
     "tuft": (tuft, frozenset({ON})),
     "antlers": (antlers, frozenset({ON})),
+    "branches": (branches, frozenset({ON})),
     "rungs": (rungs, frozenset({IN})),
     "armrests": (armrests, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "tool_head": (tool_head, frozenset({ON})),
@@ -659,7 +726,7 @@ SHAPE_SOURCE = "a drawn shape"
 
 def shape_of(item: PlanItem) -> str | None:
     """The shape that draws ``item``, None when it is no part, its word has none or its
-    place does not suit it; a mark on the ground (a ground line) is a ``ground`` line."""
+    place does not suit it (a place none knows suits a shape its whole's name gives); a mark on the ground (a ground line) is a ``ground`` line."""
     if item.kind == MARK and item.place == GROUND and item.box is not None:
         return "ground"
     if item.kind == MARK and item.box is not None and singular(item.what.split()[-1]) in MARK_SHAPES:
@@ -673,7 +740,9 @@ def shape_of(item: PlanItem) -> str | None:
     key = next((k for k in keys if k in WHOLE_PART_SHAPES), None)
     own = PART_SHAPES.get(item.what.split()[-1]) or PART_SHAPES.get(head)
     shape = (WHOLE_PART_SHAPES[key] or None) if key is not None else own
-    if shape is None or item.place not in SHAPES[shape][1]:
+    # a part the whole's name gives a shape knows its own place (a traffic light's lights)
+    placed = item.place in SHAPES[shape][1] if shape is not None else False
+    if shape is None or not (placed or (key is not None and item.place is None)):
         return None
     return shape
 

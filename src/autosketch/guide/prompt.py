@@ -90,6 +90,10 @@ _HAVE_WORDS = word_set("have_words")  # "the car to have wheels": the car needs 
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
 _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the sky"
 _DESCRIBING = word_list("describing_starts")  # "she's out in the rain": the rain is drawn
+_MISSING_STARTS = word_list("missing_starts")  # "where's the top bun?": the bun is a missing part
+_PARTITIVES = word_set("partitive_words")  # "two slices of toast": two toasts
+_PAIR_NOUNS = word_set("pair_nouns")  # "a pair of headphones": one headset
+_VESSELS = word_set("vessels")  # "tulips in the vase": standing in it, rising out of its top
 _PERSON_PRONOUNS = word_set("person_pronouns")  # "give her an umbrella": she holds it
 _SUBJECT_PRONOUNS = word_set("subject_pronouns")  # "she needs an umbrella": the drawn figure
 _SIZE_WORDS = word_heights("size_words")  # "a little mouse": 0.6 of a mouse's usual size
@@ -265,9 +269,11 @@ def singular(word: str) -> str:
 
 
 def _lookup(word: str, table: dict[str, str] | dict[str, float]) -> str | None:
-    """The key of ``table`` that ``word`` (the last word of a phrase) or its singular is."""
+    """The key of ``table`` that ``word`` (a phrase whole: "baseball bat", else its last word)
+    or its singular is."""
+    whole = " ".join(word.split())
     word = word.split()[-1] if word.split() else word
-    for form in (word, singular(word)):
+    for form in (whole, word, singular(word)):
         if form in table:
             return form
     return None
@@ -340,6 +346,7 @@ class _Parser:
         self.indefinite = False  # ... "a" or "an": a thing not yet named
         self.shown = False  # ... "this", "my": a thing the sketch shows
         self.describing = False  # the clause says what the sketch shows ("she's in the rain")
+        self.missing = False  # the clause asks where a thing is ("where's the top bun?"): a missing part
         self.scale = 1.0  # ... words of size before it ("a little mouse": ``_SIZE_WORDS``)
         self.distributive = False  # ... "each", "both": one for every place named
         self.clause_start = 0  # index into phrases where the current clause began
@@ -457,6 +464,8 @@ class _Parser:
             first, *rest = self.connecting
             self.relations.append(Relation(index, BETWEEN, first, rest[0] if rest else None))
             self.connecting = None
+        if self.missing and not self.drawn[index] and self.part_of[index] is None:
+            self.part_of[index] = DRAWING  # "where's the top bun?": the drawing's, whatever its word
         if not self.drawn[index] and self.part_of[index] is None:
             known = is_part(phrase.head)
             if self.possessed_by is not None and (known or typical_height(phrase.head) is None):
@@ -479,6 +488,8 @@ class _Parser:
             self.part_of[index] = whole
 
     def relate(self, subjects: list[int], kind: str, anchor: int) -> None:
+        if kind == IN and anchor != DRAWING and singular(self.phrases[anchor].head) in _VESSELS:
+            kind = ON  # "tulips in the vase": they stand in it and rise out of its top
         created = []
         for s in subjects:
             if kind == HOLDING and self.phrases[s].given and self.verb_kind != _COMPLETE:
@@ -549,7 +560,7 @@ class _Parser:
         """Read the token(s) at ``i``; return how many were used."""
         tokens = self.tokens
         token = tokens[i]
-        opening = self.existential(i) or self.completing(i) or self.describing_start(i)
+        opening = self.existential(i) or self.completing(i) or self.describing_start(i) or self.missing_start(i)
         if opening:
             return opening
         if self.describing and not self.words:
@@ -576,9 +587,11 @@ class _Parser:
             self.possessed_by = None
             kind, length = relational
             subjects = self.subjects()
+            if not subjects and self.verb_kind == _PLACE and self.phrases and not self.drawn[-1]:
+                subjects = [len(self.phrases) - 1]  # "put a butterfly up there, out of reach of her net"
             if token == "behind" and any(singular(self.phrases[k].head) in BACKDROPS for k in subjects):
                 kind = ON  # a backdrop behind a thing rises from its far edge
-            self.pending = (subjects, kind) if len(self.phrases) > self.clause_start else None
+            self.pending = (subjects, kind) if subjects else None
             if self.pending is not None:
                 self.clause_start = len(self.phrases)  # the anchor starts the next clause
             self.give = None
@@ -605,6 +618,17 @@ class _Parser:
         if token in _NEED_WORDS and (self.words or previous in _DRAWING_WORDS
                                      or (self.phrases and previous in ("is", "are"))):  # fmt: skip
             self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
+            return 1
+        following = self.tokens[i + 1] if i + 1 < len(self.tokens) else None
+        if (
+            token in ("is", "are")
+            and self.words
+            and self.given
+            and following not in (None, *_NEED_WORDS, *_CLAUSE_BREAKS)
+        ):
+            self.flush()  # "the bridge is just floating there": the bridge is drawn
+            self.drawn[-1], self.part_of[-1] = True, None
+            self.describing = True
             return 1
         if token in _VERBS and self.is_verb(i):
             self.start_verb(token, _VERBS[token])
@@ -649,7 +673,7 @@ class _Parser:
             self.between_open = None
             self.give = None
             self.owner = None
-            self.describing = False
+            self.describing = self.missing = False
             if token != ",":  # "give the snowman a hat, a face and arms": the list goes on
                 self.recipient = None
             if token in _SENTENCE_ENDS:
@@ -676,6 +700,13 @@ class _Parser:
         elif token in _NUMBERS or token.isdigit():
             self.flush()
             self.count = int(token) if token.isdigit() else _NUMBERS[token]
+            if (
+                token == "pair"
+                and _starts(tokens, i + 1, "of")
+                and i + 2 < len(tokens)
+                and tokens[i + 2] in _PAIR_NOUNS
+            ):
+                self.count = None  # "a pair of headphones": one headset
         elif _is_action(tokens, i, self.words):
             self.flush(action=token)
             last = self.phrases[-1] if self.phrases else None
@@ -725,6 +756,17 @@ class _Parser:
         if length:
             self.flush()
             self.describing = True
+            self.clause_start = len(self.phrases)
+        return length
+
+    def missing_start(self, i: int) -> int:
+        """Tokens used by an opening that asks where a thing is ("where's the top bun?"):
+        what the clause names is a missing part of the drawing; 0 when none starts a clause at ``i``."""
+        length = _opening(self.tokens, i, _MISSING_STARTS) if self.at_clause_start(i) else 0
+        if length:
+            self.flush()
+            self.missing = True
+            self.verb = self.verb or "need"
             self.clause_start = len(self.phrases)
         return length
 
@@ -845,7 +887,7 @@ class _Parser:
             whole = clause[0]
         # every thing named after it is the whole's ("the lighthouse needs a light")
         self.sentence_whole = self.owner = self.recipient = whole
-        self.person = False
+        self.person = self.describing = False  # "it's a zebra but it has no stripes": they are new
         self.verb = self.verb or "need"
         self.verb_kind = _PLACE
         self.clause_start = len(self.phrases)
@@ -874,6 +916,9 @@ class _Parser:
         *to* the cup", "the wheels *of* the car", "a row *of* windows"), else 0."""
         tokens = self.tokens
         token = tokens[i]
+        if token == "of" and self.words and self.words[-1] in _PARTITIVES:
+            self.words.clear()  # "two slices of toast": the toast is the thing, two of it
+            return 1
         if token == "of" and self.words and self.words[-1] in _QUANTITIES:
             self.count = _QUANTITIES[self.words[-1]]
             self.words.clear()

@@ -17,7 +17,10 @@ box's smaller half side.
   out of the top of the drawing, each a narrow loop ``TUFT_LENGTH`` of B's height long;
 - ``antlers``: a branched antler rising from each side of the head's top, its beam
   curving out and up ``ANTLER_LENGTH`` of the head's larger side long, with two tines
-  rising off it.
+  rising off it;
+- ``branches``: a bare tree's limbs out of the top of its trunk (the drawing's highest
+  ink), ``LIMBS`` of them fanned over ``LIMB_FAN`` either side of upright, each
+  ``LIMB_LENGTH`` of B's height long with a twig forking off it at each of ``TWIG_AT``.
 """
 
 from __future__ import annotations
@@ -53,6 +56,14 @@ TUFT_FAN = np.radians(50.0)
 # A deer's antlers rise about two thirds of its head's size (the head and the top of its
 # neck, as its ink encloses them), each with two tines.
 ANTLER_LENGTH = 0.7
+# A bare tree's limbs: four fanned out of its trunk's top, each about half as long as the
+# trunk is tall, a twig forking off each a third of the limb long, leaning out.
+LIMBS = 4
+LIMB_FAN = np.radians(55.0)
+LIMB_LENGTH = 0.55
+TWIG_AT = (0.5, 0.8)
+TWIG_LENGTH = 0.35
+TWIG_TURN = np.radians(30.0)
 
 
 def _centre(o: Outline) -> tuple[float, float, float]:
@@ -149,4 +160,23 @@ def antlers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         for at in (0.45, 0.75):  # tines rising off the beam, leaning out a little
             fork = beam[int(at * (len(beam) - 1))]
             strokes.append(np.array([fork, fork + [sign * 0.12 * size, -0.35 * size]]))
+    return strokes
+
+
+def branches(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    count = n if item.count is not None else LIMBS
+    x = (b.x0 + b.x1) / 2
+    base = np.array([x, o.highest_at(x)])
+    size = LIMB_LENGTH * b.height
+    strokes = []
+    for angle in np.linspace(-LIMB_FAN, LIMB_FAN, count):
+        direction = np.array([np.sin(angle), -np.cos(angle)])
+        tip = base + size * direction
+        strokes.append(np.array([base, tip]))
+        lean = np.sign(angle) if angle else 1.0
+        for at in TWIG_AT:
+            fork = base + at * size * direction
+            turn = angle + lean * TWIG_TURN
+            strokes.append(np.array([fork, fork + TWIG_LENGTH * size * np.array([np.sin(turn), -np.cos(turn)])]))
     return strokes

@@ -26,7 +26,8 @@ its head (``Outline.head``, for hair), or a number of line widths.
   drawing's top, ``FLAME_WIDTH`` of the top's width across (the columns inked in B's top
   quarter: the candle, not its holder) and ``FLAME_TALL`` times as tall as it is wide;
 - ``scoop``: a scoop of ice cream, a wavy-edged ball ``SCOOP_SPAN`` times the top's width
-  across, sitting on the middle of the drawing's top (a cone's rim);
+  across, sitting on the middle of the drawing's top (a cone's rim); a ``dome`` (a bun's
+  top, a lid): a half oval as wide as the top and ``DOME_HEIGHT`` of that tall, on it;
 - ``blades``: a windmill's sails, four (or as many as counted) long narrow blades spread
   evenly round a hub at the middle of the drawing's top, crossed like an X, each
   ``BLADE_LENGTH`` h long;
@@ -41,7 +42,7 @@ import numpy as np
 
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.prompt import singular
-from autosketch.guide.shape_outline import Outline, length_factor, quadratic, spread
+from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, spread
 from autosketch.guide.side_shapes import free_side
 from autosketch.guide.words import word_set
 
@@ -72,6 +73,8 @@ FLAME_WIDTH = 0.6
 FLAME_TALL = 1.6
 # A scoop is this many times as wide as the top it sits on (it bulges past a cone's rim).
 SCOOP_SPAN = 1.15
+# A dome (a bun's top, a lid) is as wide as the top it covers and this share of it tall.
+DOME_HEIGHT = 0.4
 # A windmill's blade is this share of the mill's height long (its sails span about its
 # height) and this share of its length wide.
 BLADE_LENGTH = 0.55
@@ -199,6 +202,14 @@ def scoop(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     t = np.linspace(0.0, 2 * np.pi, max(int(np.ceil(2 * np.pi * r / o.step)), 16) + 1)
     wave = 1.0 - 0.08 * np.abs(np.sin(3.0 * t))  # a soft, lumpy edge: ice cream, not a ring
     return [np.column_stack([middle + r * wave * np.cos(t), cy + r * wave * np.sin(t)])]
+
+
+def dome(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    middle, width = _top_span(o)
+    base = o.highest_at(middle) - o.line_width  # resting on the top, a line clear of it
+    half, tall = width / 2, DOME_HEIGHT * width
+    cap = arc((middle, base), (half, tall), np.pi, 2 * np.pi, o.step)
+    return [np.concatenate([cap, [[middle - half, base]]])]  # closed along its flat bottom
 
 
 def blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
