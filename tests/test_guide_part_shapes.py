@@ -796,3 +796,37 @@ def test_a_missing_top_bun_is_a_dome_on_the_burger():
     assert part.shape == "dome"
     (cap,) = part.strokes
     assert cap[:, 1].max() < 150 and cap[:, 0].min() < 60 and cap[:, 0].max() > 196  # over the whole top
+
+
+def test_a_brooms_bristles_fan_down_from_its_handle_and_a_rocker_runs_under_the_chairs_legs():
+    broom = [
+        [[150, 20], [135, 150]],
+        [[128, 150], [142, 150], [142, 162], [128, 162], [128, 150]],
+        [[10, 240], [246, 240]],
+    ]
+    _, (_, drawn) = _shapes(broom, "finish the broom, it has no bristles")
+    (part,) = drawn
+    assert part.shape == "bristles" and len(part.strokes) >= 4  # a binding and three bristles or more
+    assert all(s[:, 1].max() > 160 for s in part.strokes[1:])  # down from the handle's lower end
+    chair = [
+        [[80, 60], [80, 170]],
+        [[80, 130], [150, 130], [150, 170]],
+        [[80, 170], [80, 230]],
+        [[150, 170], [150, 230]],
+    ]
+    _, (_, rocking) = _shapes(
+        [*chair, [[5, 230], [250, 230]]], "make it a rocking chair - it needs the curved rocker under its legs"
+    )
+    (runner,) = rocking[0].strokes
+    assert rocking[0].shape == "rocker" and runner[:, 0].min() < 80 and runner[:, 0].max() > 150  # past both legs
+    assert runner[0, 1] < runner[len(runner) // 2, 1] > runner[-1, 1]  # curved down in the middle, up at the ends
+
+
+def test_a_fire_engines_ladder_lies_on_its_lower_roof_not_the_cab():
+    engine = [[[20, 100], [170, 100], [170, 180], [20, 180], [20, 100]],
+              [[170, 70], [230, 70], [230, 180], [170, 180]]]  # fmt: skip
+    _, (_, drawn) = _shapes(engine, "the fire engine needs its ladder on the roof")
+    (part,) = drawn
+    assert part.shape == "ladder" and len(part.strokes) > 6  # two rails, two posts, rungs
+    everything = np.concatenate(part.strokes)
+    assert everything[:, 1].max() <= 101 and everything[:, 0].max() < 175  # on the body's roof, behind the cab

@@ -19,7 +19,16 @@ ink's centre line (a probabilistic Hough transform of its skeleton, ``straight_l
   long across it and ``HEAD_DEPTH`` of it deep along it;
 - ``shade``: a lamp's shade over the top of its stem (found as a handle is), a trapezoid
   ``SHADE_DEPTH`` of the stem deep and ``SHADE_WIDTH`` of it wide at its rim (half that at its
-  top), the stem's top ``SHADE_OVER`` of its depth up inside it (the bulb in the shade).
+  top), the stem's top ``SHADE_OVER`` of its depth up inside it (the bulb in the shade);
+- ``bristles``: a broom's, up to ``BRISTLES`` lines fanned ``BRISTLE_FAN`` either side of
+  the handle (found as for a tool's head) out of its lower end, ``BRISTLE_LENGTH`` of it
+  long, their ends ``BRISTLE_GAP_WIDTHS`` line widths apart or more, bound by a line across;
+- ``rocker``: a rocking chair's runner, one curve under the main piece from
+  ``ROCKER_OVERHANG`` of its width past either side, through the bottom of its legs in the
+  middle and rising ``ROCKER_RISE`` of its width at the ends;
+- ``ladder``: a fire engine's, lying on its lower roof (from the end of the top away from
+  the cab to where the cab rises) over ``LADDER_SPAN`` of its length at most: two rails ``LADDER_HEIGHT`` of that apart,
+  rungs as far apart as the rails, on two short posts.
 """
 
 from __future__ import annotations
@@ -30,7 +39,7 @@ from skimage.transform import probabilistic_hough_line
 
 from autosketch.guide.freespace import pieces
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import Outline, arc, line
+from autosketch.guide.shape_outline import Outline, arc, line, quadratic
 
 # A rail leans at most this far off upright (radians): a ladder stood against a wall.
 RAIL_LEAN = np.radians(30.0)
@@ -60,6 +69,21 @@ SHADE_OVER = 2 / 3
 # stands at most this far off upright (radians) when drawn as a straight line, and its two
 # edges' tops lie within this many line widths of each other (a handle drawn as a bar).
 HANDLE_ELONGATION = 5.0
+# A broom's head: up to seven bristles fanned 30 degrees either side of the handle, a third
+# of its length long (a broom's head is about a third of its handle), their ends at least
+# this many line widths apart (a line and two of paper: thick lines draw fewer).
+BRISTLES = 7
+BRISTLE_FAN = np.radians(30.0)
+BRISTLE_LENGTH = 0.35
+BRISTLE_GAP_WIDTHS = 3.0
+# A rocker runs a sixth of the chair's width past each side and rises an eighth of it there.
+ROCKER_OVERHANG = 1 / 6
+ROCKER_RISE = 1 / 8
+# A fire engine's ladder covers three quarters of its length, its rails a twentieth of
+# that apart, on posts two line widths tall.
+LADDER_SPAN = 0.75
+LADDER_HEIGHT = 0.05
+LADDER_POSTS_WIDTHS = 2.0
 HANDLE_LEAN = np.radians(45.0)
 HANDLE_EDGES_WIDTHS = 12.0
 
@@ -254,3 +278,50 @@ def shade(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     corners = [bottom - across * rim, top - across * rim / 2, top + across * rim / 2, bottom + across * rim,
                bottom - across * rim]  # fmt: skip
     return [line(*[tuple(c) for c in corners])]
+
+
+def bristles(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    tip, along, length = _handle_axis(o)
+    root = tip - along * length  # the handle's lower end
+    reach = BRISTLE_LENGTH * length
+    fits = int(2 * reach * np.sin(BRISTLE_FAN) / (BRISTLE_GAP_WIDTHS * o.line_width)) + 1
+    count = n if item.count is not None else max(3, min(BRISTLES, fits))
+    ends = []
+    for angle in np.linspace(-BRISTLE_FAN, BRISTLE_FAN, count):
+        c, s = np.cos(angle), np.sin(angle)
+        down = -np.array([c * along[0] - s * along[1], s * along[0] + c * along[1]])
+        ends.append(root + reach * down)
+    across = np.array([-along[1], along[0]])
+    half = reach * np.tan(BRISTLE_FAN) / 2
+    binding = line(tuple(root - across * half - along * reach / 4), tuple(root + across * half - along * reach / 4))
+    return [binding, *[line(tuple(root), tuple(end)) for end in ends]]
+
+
+def rocker(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.main_piece().box
+    over, rise = ROCKER_OVERHANG * b.width, ROCKER_RISE * b.width
+    # a quadratic's middle lies halfway between its control point and its ends' middle
+    return [quadratic((b.x0 - over, b.y1 - rise), ((b.x0 + b.x1) / 2, b.y1 + rise), (b.x1 + over, b.y1 - rise), o.step)]
+
+
+def ladder(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    columns = np.arange(int(b.x0), int(np.ceil(b.x1)))
+    tops = np.array([o.highest_at(float(x)) for x in columns])
+    inked = tops < b.y0 + b.height / 2  # the vehicle's columns, not a ground line's beside it
+    columns, tops = columns[inked], tops[inked]
+    quarter = max(len(columns) // 4, 1)
+    if np.median(tops[-quarter:]) > np.median(tops[:quarter]):  # rows grow down: the right end's roof is lower
+        columns, tops = columns[::-1], tops[::-1]
+    eighth = max(len(columns) // 8, 1)
+    roof = float(np.median(tops[:eighth]))  # the roof's height at its lower end
+    higher = np.flatnonzero(tops[eighth:] < roof - LADDER_POSTS_WIDTHS * o.line_width)  # where the cab rises
+    roof_length = eighth + (higher[0] if higher.size else len(columns)) - 2 * o.line_width
+    span = min(LADDER_SPAN * len(columns), max(float(roof_length), 0.0))
+    start = float(columns[0]) + (2 * o.line_width if columns[-1] > columns[0] else -2 * o.line_width - span)
+    low = roof - LADDER_POSTS_WIDTHS * o.line_width
+    high = low - LADDER_HEIGHT * span
+    gap = low - high
+    rungs = [line((x, low), (x, high)) for x in np.arange(start + gap / 2, start + span, gap)]
+    posts = [line((x, roof), (x, low)) for x in (start + 0.2 * span, start + 0.8 * span)]
+    return [line((start, low), (start + span, low)), line((start, high), (start + span, high)), *rungs, *posts]

@@ -78,7 +78,7 @@ from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.fill_shapes import spots, stripes
-from autosketch.guide.frame_shapes import armrests, rungs, shade, tool_head
+from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
@@ -470,7 +470,7 @@ def _chimney(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     wide and a sixth tall."""
     b = o.box
     named = _named_side(item)
-    left_top, right_top = _end_tops(o)
+    left_top, right_top = o.end_tops()
     lower_left = left_top - right_top > b.height / 8  # rows grow downwards: the left's top is lower
     x = b.x0 + (0.28 if named == -1 or (named is None and lower_left) else 0.72) * b.width
     half, tall = b.width / 20, b.height / 6
@@ -530,17 +530,8 @@ def _tail_sign(o: Outline, item: PlanItem) -> int:
     named = _named_side(item)
     if named is not None:
         return named
-    left, right = _end_tops(o)
+    left, right = o.end_tops()
     return 1 if right >= left else -1
-
-
-def _end_tops(o: Outline) -> tuple[float, float]:
-    """The mean highest ink row over the left and over the right quarter of B."""
-    b = o.box
-    quarter = b.width / 4
-    left = np.mean([o.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
-    right = np.mean([o.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
-    return float(left), float(right)
 
 
 def _nose(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -705,6 +696,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "armrests": (armrests, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "tool_head": (tool_head, frozenset({ON})),
     "shade": (shade, frozenset({ON})),
+    "bristles": (bristles, frozenset({BELOW})),
+    "rocker": (rocker, frozenset({BELOW})),
+    "ladder": (ladder, frozenset({ON})),
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),

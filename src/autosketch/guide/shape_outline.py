@@ -69,6 +69,14 @@ class Outline:
         rows = np.flatnonzero(self.ink[:, lo:hi].any(axis=1))
         return float(rows[-1] + 1) if rows.size else self.box.y1
 
+    def end_tops(self) -> tuple[float, float]:
+        """The mean highest ink row over the left and over the right quarter of B."""
+        b = self.box
+        quarter = b.width / 4
+        left = np.mean([self.highest_at(x) for x in np.linspace(b.x0, b.x0 + quarter, 5)])
+        right = np.mean([self.highest_at(x) for x in np.linspace(b.x1 - quarter, b.x1, 5)])
+        return float(left), float(right)
+
     def head(self) -> Outline:
         """The drawing's head, where a face's parts go: the largest space its ink encloses
         whose top lies in B's top third (a snowman's top ball, a figure's head, a face's
