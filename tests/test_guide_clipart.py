@@ -544,3 +544,14 @@ def test_a_doodle_named_by_a_whole_phrase_beats_an_icon_named_by_its_head_and_si
     assert (0, HELD_BY, DRAWING) in relations and bat["size"][0] > 0.4  # half a person's height, held
     (lamp,), _, _ = guide.find_objects("put a street lamp between the two houses")
     assert lamp["match"].icon.name == "streetlight"  # one lamp: "street lamp" names the category, no plural
+
+
+def test_a_thing_in_a_corner_of_the_page_goes_into_that_corner():
+    mask = np.zeros((256, 256), dtype=bool)
+    mask[60:230, 60:200] = False
+    mask[200:230, 60:200] = True  # a low drawing across the middle
+    render = np.repeat(np.where(mask[..., None], 0.1, 1.0), 3, axis=2).astype(np.float32)
+    request = GuideRequest("put a butterfly in the top right corner", render, mask)
+    (found,) = ClipartGuide(semantic=False).generate(request).details["objects"]
+    x0, y0, x1, y1 = found["box"]
+    assert x1 > 200 and y0 < 50  # the top right corner, not beside the drawing

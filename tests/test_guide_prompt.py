@@ -437,7 +437,8 @@ def test_old_constructors_still_work():
     rel = Relation(0, LEFT_OF, DRAWING)
     assert rel.second_anchor is None and rel.anchors == (DRAWING,)
     assert Relation(0, BETWEEN, 1, 2).anchors == (1, 2)
-    assert set(RELATION_KINDS) == {LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO, ON, IN, BETWEEN, HOLDING}
+    corners = {"top_left", "top_right", "bottom_left", "bottom_right"}
+    assert set(RELATION_KINDS) == {LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO, ON, IN, BETWEEN, HOLDING, *corners}
     assert noun_phrases("a man walking a dog under a tree") == ["man", "dog", "tree"]
 
 
@@ -637,7 +638,7 @@ def test_things_put_in_a_vessel_stand_on_its_top_and_a_fish_swims_in_its_bowl():
     assert tulips.kind == "on" and fish.kind == "in"
 
 
-def test_a_corner_and_a_place_after_a_comma_go_with_the_thing_before():
+def test_a_top_corner_and_a_place_after_a_comma_go_with_the_thing_before():
     parsed = parse_prompt("put a butterfly in the top right corner, just out of reach of her net")
     assert [p.text for p in parsed.phrases if not p.drawn] == ["butterfly"]
-    assert {(r.subject, r.kind) for r in parsed.relations} == {(0, "right_of"), (0, "next_to")}
+    assert {(r.subject, r.kind) for r in parsed.relations} == {(0, "top_right"), (0, "above")}  # out of reach: up

@@ -54,7 +54,22 @@ import numpy as np
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral, pieces
 from autosketch.guide.ground_marks import bottom_line, peel_ground
-from autosketch.guide.prompt import ABOVE, BELOW, BETWEEN, DRAWING, HOLDING, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF
+from autosketch.guide.prompt import (
+    ABOVE,
+    BELOW,
+    BETWEEN,
+    BOTTOM_LEFT,
+    CORNERS,
+    DRAWING,
+    HOLDING,
+    IN,
+    LEFT_OF,
+    NEXT_TO,
+    ON,
+    RIGHT_OF,
+    TOP_LEFT,
+    TOP_RIGHT,
+)
 
 GROUND, SKY, FREE = "ground", "sky", "free"
 # Layout kinds besides the prompt's: X HELD_BY Y is Y HOLDING X (X beside Y's upper half,
@@ -733,6 +748,12 @@ def _best_position(
             rest, _ = outline.over(left, right, lowest=False)
             cost += 2.0 * np.nan_to_num(np.abs(rest - bottom), nan=0.0) / s
             cost += 1.0 - outline.support(left, bottom, gw, 2.0 * clearance)
+    elif kind in CORNERS:  # as near that corner of the page as the margin lets it
+        corner_x = 0.0 if kind in (TOP_LEFT, BOTTOM_LEFT) else float(w)
+        corner_y = 0.0 if kind in (TOP_LEFT, TOP_RIGHT) else float(h)
+        near_x = np.where(corner_x > 0, w - right, left)
+        near_y = np.where(corner_y > 0, h - bottom, top)
+        cost += 2.0 * np.hypot(near_x, near_y) / s
     elif kind == HELD_BY and outline is not None and outline.hands:  # its grip at a hand
         grip_y = top if hangs else bottom
         reach = np.min([np.hypot(cx - hx, grip_y - hy) for hx, hy in outline.hands], axis=0)
@@ -808,5 +829,7 @@ def _drawing_constraint(
         return bottom <= drawing.y0
     if kind == BELOW:
         return top >= drawing.y1
+    if kind in CORNERS:  # a corner of the page: wherever it is free (the cost pulls it into the corner)
+        return np.ones(np.shape(left), dtype=bool)
     beside = (right <= middle) | (left >= middle)
     return beside & (top < drawing.y1) & (bottom > drawing.y0)

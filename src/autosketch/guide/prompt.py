@@ -68,7 +68,10 @@ from autosketch.guide.words import phrase_kinds, word_counts, word_heights, word
 # the copies of one plural anchor); HOLDING: X holds Y (Y beside X's upper half).
 LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO = "left_of", "right_of", "above", "below", "next_to"
 ON, IN, BETWEEN, HOLDING = "on", "in", "between", "holding"
-RELATION_KINDS = (LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO, ON, IN, BETWEEN, HOLDING)
+# A corner of the canvas (X in the top right corner): only ever of the drawing, the page.
+TOP_LEFT, TOP_RIGHT, BOTTOM_LEFT, BOTTOM_RIGHT = "top_left", "top_right", "bottom_left", "bottom_right"
+CORNERS = (TOP_LEFT, TOP_RIGHT, BOTTOM_LEFT, BOTTOM_RIGHT)
+RELATION_KINDS = (LEFT_OF, RIGHT_OF, ABOVE, BELOW, NEXT_TO, ON, IN, BETWEEN, HOLDING, *CORNERS)
 # Anchor index meaning "the existing drawing" (the input strokes' bounding box).
 DRAWING = -1
 
