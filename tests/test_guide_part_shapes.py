@@ -830,3 +830,24 @@ def test_a_fire_engines_ladder_lies_on_its_lower_roof_not_the_cab():
     assert part.shape == "ladder" and len(part.strokes) > 6  # two rails, two posts, rungs
     everything = np.concatenate(part.strokes)
     assert everything[:, 1].max() <= 101 and everything[:, 0].max() < 175  # on the body's roof, behind the cab
+
+
+def test_a_rackets_strings_cross_its_head_and_a_violins_run_down_its_neck():
+    head = np.column_stack([110 + 40 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            90 + 50 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    racket = [head, [[110, 140], [110, 230]]]
+    _, (_, drawn) = _shapes(racket, "the tennis racket is missing its strings")
+    (part,) = drawn
+    upright = [s for s in part.strokes if s[0, 0] == s[-1, 0]]
+    level = [s for s in part.strokes if s[0, 1] == s[-1, 1]]
+    assert part.shape == "mesh" and len(upright) >= 3 and len(level) >= 3  # both ways
+    assert all(np.hypot((s[:, 0] - 110) / 40, (s[:, 1] - 90) / 50).max() < 1.0 for s in part.strokes)  # inside it
+    neck = [[[122, 20], [122, 110]], [[134, 20], [134, 110]]]
+    body = np.column_stack([128 + 45 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            170 + 55 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    note = [[[220, 30], [220, 60]], [[214, 60], [220, 60]]]
+    _, (_, violin) = _shapes([*neck, body, *note], "the violin has no strings. add the four strings")
+    (strings,) = violin
+    xs = sorted(s[0, 0] for s in strings.strokes)
+    assert strings.shape == "strings_along" and len(xs) == 4  # one item: the repeat is the same strings
+    assert 112 < xs[0] < xs[-1] < 144 and all(s[:, 1].min() < 70 and s[:, 1].max() > 180 for s in strings.strokes)

@@ -9,7 +9,13 @@ widths off its ink; with none enclosed, in the drawing's box.
   space, each as far from the others as the space allows (farthest-point order from the
   spot nearest its middle), ``SPOT_SHARE`` of the space's smaller side across;
 - ``stripes``: ``STRIPES`` lines (or as many as counted) across the space's long
-  direction, evenly spread along it, each spanning the space where it crosses.
+  direction, evenly spread along it, each spanning the space where it crosses;
+- ``mesh``: a racket's strings, lines both ways across the largest space it encloses (its
+  head), ``MESH_GAP_WIDTHS`` line widths apart;
+- ``strings_along``: an instrument's strings, ``STRINGS`` lines (or as many as counted)
+  down its length from below its head (its top ``STRINGS_FROM``) to above its tail piece
+  (``STRINGS_TO``), ``STRING_GAP_WIDTHS`` line widths apart round its neck (the median
+  column of the ink in B's top third: not the notes drawn beside it).
 """
 
 from __future__ import annotations
@@ -30,6 +36,14 @@ SPOT_SHARE = 0.12
 SPOT_MIN_WIDTHS = 3.0
 # Spots and stripes keep this many line widths off the drawing's ink.
 CLEAR_WIDTHS = 1.5
+# A racket's strings are four line widths apart (a line and three of paper between).
+MESH_GAP_WIDTHS = 4.0
+# An instrument's four strings run from a sixth below its top to an eighth above its
+# bottom, two and a half line widths apart (they read as strings, not one thick line).
+STRINGS = 4
+STRINGS_FROM = 1 / 6
+STRINGS_TO = 7 / 8
+STRING_GAP_WIDTHS = 2.5
 # Spots are tried on a grid at most this many places across the space.
 PLACES_PER_SIDE = 64
 
@@ -87,8 +101,36 @@ def stripes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     count = n if item.count is not None else STRIPES
     level = b.width >= b.height  # a body longer than tall: upright stripes across it
     a, z = (b.x0, b.x1) if level else (b.y0, b.y1)
+    return _chords(room, spread(a, z, count), level)
+
+
+def mesh(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    room = _clear_of_ink(_room(o), o, CLEAR_WIDTHS * o.line_width)
+    parts, count = label(room)
+    if count > 1:  # the head, not the band between a double outline
+        room = parts == int(np.argmax(np.bincount(parts.ravel())[1:])) + 1
+    b = _room_box(room, o)
+    gap = MESH_GAP_WIDTHS * o.line_width
+    across = np.arange(b.x0 + gap / 2, b.x1, gap)
+    down = np.arange(b.y0 + gap / 2, b.y1, gap)
+    return [*_chords(room, list(across), True), *_chords(room, list(down), False)]
+
+
+def strings_along(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    _, columns = np.nonzero(o.ink[int(b.y0) : int(b.y0 + b.height / 3) + 1])
+    middle = float(np.median(columns)) + 0.5 if columns.size else (b.x0 + b.x1) / 2  # the neck: most ink up there
+    count = n if item.count is not None else STRINGS
+    half = STRING_GAP_WIDTHS * o.line_width * (count - 1) / 2
+    y0, y1 = b.y0 + STRINGS_FROM * b.height, b.y0 + STRINGS_TO * b.height
+    return [np.array([[x, y0], [x, y1]]) for x in spread(middle - half, middle + half, count)]
+
+
+def _chords(room: np.ndarray, positions: list[float], level: bool) -> list[np.ndarray]:
+    """The longest run of ``room`` across each of ``positions``: an upright line at each x
+    when ``level``, else a level line at each y."""
     lines = []
-    for at in spread(a, z, count):
+    for at in positions:
         k = int(np.clip(at, 0, (room.shape[1] if level else room.shape[0]) - 1))
         cut = room[:, k] if level else room[k, :]
         spans = runs(cut)

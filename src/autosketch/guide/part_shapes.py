@@ -77,7 +77,7 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
-from autosketch.guide.fill_shapes import spots, stripes
+from autosketch.guide.fill_shapes import mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
@@ -701,6 +701,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "ladder": (ladder, frozenset({ON})),
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
+    "mesh": (mesh, frozenset({IN})),
+    "strings_along": (strings_along, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }
 # The part words and their shape (data/words.toml).

@@ -554,10 +554,25 @@ class _Parser:
             step = self.step(i)
             i += step
         self.flush()
+        self.merge_repeated_parts()
         phrases = tuple(
             replace(p, drawn=d, part_of=None if d else w) for p, d, w in zip(self.phrases, self.drawn, self.part_of)
         )
         return ParsedPrompt(phrases, tuple(self.relations), self.verb)
+
+    def merge_repeated_parts(self) -> None:
+        """A new part named again ("the violin has no strings. add the four strings") is the
+        one named first, with the count either gives; the repeat stays only as drawn words."""
+        for j, later in enumerate(self.phrases):
+            if self.drawn[j] or self.part_of[j] is None:
+                continue
+            first = next((i for i in range(j) if not self.drawn[i] and self.part_of[i] is not None
+                          and self.phrases[i].text == later.text), None)  # fmt: skip
+            if first is None:
+                continue
+            if self.phrases[first].count is None:
+                self.phrases[first] = replace(self.phrases[first], count=later.count)
+            self.drawn[j], self.part_of[j] = True, None
 
     def step(self, i: int) -> int:
         """Read the token(s) at ``i``; return how many were used."""
