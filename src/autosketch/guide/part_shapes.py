@@ -131,8 +131,10 @@ GROUND_REACH = 0.25
 # Words that make a tail curly ("a curly tail": loops, a pig's), its loops this share of
 # B's height high (a pig's tail is a small thing against its body) and this many of them.
 CURL_WORDS = word_set("curl_words")
-# An animal's legs: more than this many (an octopus's eight) line the whole underside.
+# An animal's legs: more than this many (an octopus's eight) line the whole underside, at
+# least three line widths apart (a line and two of paper between).
 ANIMAL_LEGS = 4
+LEG_GAP_WIDTHS = 3.0
 # A lamp of a traffic light is this share of its housing's width (or of its share of the
 # height, when lower) across: about one radius of housing round each lamp.
 LIGHT_SHARE = 0.35
@@ -227,11 +229,15 @@ def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 def _many_legs(o: Outline, n: int) -> list[np.ndarray]:
     """``n`` legs down from the bottom of the body ``o`` (its main piece), spread under it
-    inset as a body's are (``LEG_INSET``), as long as it is tall or down to its ground."""
+    inset as a body's are (``LEG_INSET``), as long as it is tall or down to its ground;
+    splayed wider when the body is too narrow for them to stand ``LEG_GAP_WIDTHS`` line
+    widths apart (closer, stage 2 reads them as one block)."""
     b = o.box
     inset = LEG_INSET * b.width
+    half = max(b.width / 2 - inset, (n - 1) * LEG_GAP_WIDTHS * o.line_width / 2)
+    middle = (b.x0 + b.x1) / 2
     end = o.ground if o.ground is not None and o.ground > b.y1 else b.y1 + b.height
-    return [line((x, b.y1), (x, end)) for x in spread(b.x0 + inset, b.x1 - inset, n)]
+    return [line((x, b.y1), (x, end)) for x in spread(middle - half, middle + half, n)]
 
 
 def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
