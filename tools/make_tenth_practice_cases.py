@@ -5,7 +5,8 @@
 Twelve drawings, six in each of two hands, written as bench case folders (``partial.svg``,
 ``heldout.svg``, ``full.svg``, ``meta.json``) in the same format as
 ``tools/make_style_practice_cases.py`` writes (whose drawing primitives, stroke-path helpers and
-``write_set`` writer this script imports), for ``autosketch eval OUT_DIR --no-case-guides``.
+``write_set`` writer this script imports, with the eighth set's ``_slow`` wander and ``_chain``), for
+``autosketch eval OUT_DIR --no-case-guides``.
 
 The hands:
 
@@ -47,6 +48,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+from make_eighth_practice_cases import _chain, _slow  # noqa: E402
 from make_style_practice_cases import (  # noqa: E402
     _arclen,
     _resample,
@@ -74,18 +76,6 @@ HAND_WORDS = {
 }  # fmt: skip
 
 # ---------------------------------------------------------------- the two new hands
-
-
-def _slow(q: np.ndarray, rng, amp: float, wave: tuple[float, float]) -> np.ndarray:
-    """A smooth low-frequency wander along a path: two sines per axis over its arc length."""
-    s = _arclen(q)[:, None]
-    out = np.zeros_like(q)
-    for _ in range(2):
-        lam = rng.uniform(*wave, 2)
-        phase = rng.uniform(0, 2 * np.pi, 2)
-        a = rng.uniform(0.5, 1.0, 2) * amp / 2
-        out += a * np.sin(2 * np.pi * s / lam + phase)
-    return out
 
 
 def _blot(c, r: float, rng, inward: bool = True) -> np.ndarray:
@@ -202,14 +192,6 @@ def render(stroke, hand: str, rng) -> list[np.ndarray]:
 
 
 # ---------------------------------------------------------------- helpers for the drawings
-
-
-def _chain(*parts) -> np.ndarray:
-    """Join path pieces end to start into one stroke."""
-    out = [np.asarray(parts[0], float)]
-    for p in parts[1:]:
-        out.append(np.asarray(p, float)[1:])
-    return np.vstack(out)
 
 
 def _place(strokes, origin, angle=0.0, scale=1.0, flip=False) -> list[np.ndarray]:
