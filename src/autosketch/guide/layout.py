@@ -749,11 +749,9 @@ def _best_position(
             cost += 2.0 * np.nan_to_num(np.abs(rest - bottom), nan=0.0) / s
             cost += 1.0 - outline.support(left, bottom, gw, 2.0 * clearance)
     elif kind in CORNERS:  # as near that corner of the page as the margin lets it
-        corner_x = 0.0 if kind in (TOP_LEFT, BOTTOM_LEFT) else float(w)
-        corner_y = 0.0 if kind in (TOP_LEFT, TOP_RIGHT) else float(h)
-        near_x = np.where(corner_x > 0, w - right, left)
-        near_y = np.where(corner_y > 0, h - bottom, top)
-        cost += 2.0 * np.hypot(near_x, near_y) / s
+        off_side = left if kind in (TOP_LEFT, BOTTOM_LEFT) else w - right
+        off_edge = top if kind in (TOP_LEFT, TOP_RIGHT) else h - bottom
+        cost += 2.0 * np.hypot(off_side, off_edge) / s
     elif kind == HELD_BY and outline is not None and outline.hands:  # its grip at a hand
         grip_y = top if hangs else bottom
         reach = np.min([np.hypot(cx - hx, grip_y - hy) for hx, hy in outline.hands], axis=0)

@@ -637,12 +637,12 @@ class _Parser:
                                      or (self.phrases and previous in ("is", "are"))):  # fmt: skip
             self.needs(drawing=not self.words and previous in _DRAWING_WORDS)
             return 1
-        following = self.tokens[i + 1] if i + 1 < len(self.tokens) else None
         if (
             token in ("is", "are")
             and self.words
             and self.given
-            and following not in (None, *_NEED_WORDS, *_CLAUSE_BREAKS)
+            and not self.ends_clause(i + 1)
+            and self.tokens[i + 1] not in _NEED_WORDS
         ):
             self.flush()  # "the bridge is just floating there": the bridge is drawn
             self.drawn[-1], self.part_of[-1] = True, None
