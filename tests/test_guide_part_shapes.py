@@ -851,3 +851,19 @@ def test_a_rackets_strings_cross_its_head_and_a_violins_run_down_its_neck():
     xs = sorted(s[0, 0] for s in strings.strokes)
     assert strings.shape == "strings_along" and len(xs) == 4  # one item: the repeat is the same strings
     assert 112 < xs[0] < xs[-1] < 144 and all(s[:, 1].min() < 70 and s[:, 1].max() > 180 for s in strings.strokes)
+
+
+def test_spikes_stand_in_a_zigzag_along_the_back_away_from_the_head():
+    head = np.column_stack([70 + 25 * np.cos(np.linspace(0, 2 * np.pi, 60)),
+                            120 + 25 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
+    belly = [[90, 140], [150, 156], [210, 152], [235, 128]]  # up to the rump: no ground line
+    _, (_, drawn) = _shapes([head, belly], "hedgehog needs its spikes")
+    (part,) = drawn
+    assert part.shape == "spikes" and len(part.strokes) >= 1
+    back = np.concatenate(part.strokes)
+    assert back[:, 0].min() >= 65 and back[:, 0].max() > 200  # from the head's top to the rear
+    assert back[:, 1].max() <= 152  # above the belly, never under it
+    assert np.all(np.diff(back[:, 0]) > 0)  # walked along the back, head to rear
+    rises = np.sign(np.diff(back[:, 1]))
+    assert np.count_nonzero(rises[1:] != rises[:-1]) >= 10  # a zigzag: five teeth or more
+    assert np.ptp(back[:10, 1]) > 5  # each tooth stands out of the back, not a wavy line

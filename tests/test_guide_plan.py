@@ -48,11 +48,11 @@ def test_a_part_of_no_known_place_takes_the_prompts_relation_else_lies_against_i
     assert shade.kind == PART and shade.place == "on" and shade.box[1] < Y0 < shade.box[3] < Y1
     light = _items("the lighthouse needs a light at the top")["light"]  # "at the top" of its whole: on it
     assert light.kind == PART and light.place == "on" and light.box[1] < Y0 < light.box[3] < Y1
-    spikes = _items("add spikes to the dinosaur")["spikes"]  # none at all: a quarter of its size round it
+    gills = _items("add gills to the dinosaur")["gills"]  # none at all: a quarter of its size round it
     quarter = max(X1 - X0, Y1 - Y0) / 4
-    assert spikes.place is None and spikes.box == (X0 - quarter, Y0 - quarter, X1 + quarter, Y1 + quarter)
+    assert gills.place is None and gills.box == (X0 - quarter, Y0 - quarter, X1 + quarter, Y1 + quarter)
     assert (
-        "spikes (part of the dinosaur): box" in plan_lines(make_plan("add spikes to the dinosaur", _ink()).as_dict())[0]
+        "gills (part of the dinosaur): box" in plan_lines(make_plan("add gills to the dinosaur", _ink()).as_dict())[0]
     )
 
 

@@ -31,6 +31,12 @@ its head (``Outline.head``, for hair), or a number of line widths.
 - ``blades``: a windmill's sails, four (or as many as counted) long narrow blades spread
   evenly round a hub at the middle of the drawing's top, crossed like an X, each
   ``BLADE_LENGTH`` h long;
+- ``spikes``: a zigzag of pointed teeth standing out of the drawing's back (a hedgehog's
+  spines, a dinosaur's, a cactus's): along the upper hull of its top outline (a line
+  laid over its highest ink, as a back is drawn over the legs and belly), from its
+  highest point to the other end when that point is in an outer third of B (a head: the
+  back runs away from it), else over its middle ``SPIKE_SPAN``; each tooth ``SPIKE_LENGTH`` h long and half
+  that wide at its base, and at least ``SPIKE_GAP_WIDTHS`` line widths wide;
 - ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
   middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
   long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
@@ -84,6 +90,12 @@ BLADE_WIDTH = 0.18
 NECK_WIDTH = 0.15
 NECK_LENGTH = 1.0
 NECK_HEAD = 1.6
+# Spikes: each tooth this share of B's height long (a hedgehog's spines are about a fifth
+# of its height), its base half as wide and never narrower than this many line widths (a
+# narrower tooth's two sides merge into one line); over this share of a back with no head.
+SPIKE_LENGTH = 0.18
+SPIKE_GAP_WIDTHS = 3.0
+SPIKE_SPAN = 0.8
 AIRCRAFT = word_set("aircraft")
 
 
@@ -140,6 +152,57 @@ def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         lower = quadratic(tip, root + [back * length * 0.6, -length * 0.1], root, o.step)
         leaves.append(np.concatenate([upper, lower]))
     return leaves
+
+
+def spikes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    xs, tops = _top_outline(o)
+    if xs.size < 2:
+        return []
+    hull_x, hull_y = _upper_hull(xs, tops)
+    peak = float(hull_x[np.argmin(hull_y)])
+    if min(peak - b.x0, b.x1 - peak) < b.width / 3:  # highest at one end, a head: the back runs from its top
+        a, z = (peak, b.x1) if peak - b.x0 < b.width / 2 else (b.x0, peak)
+    else:
+        margin = (1 - SPIKE_SPAN) * b.width / 2
+        a, z = b.x0 + margin, b.x1 - margin
+    length = SPIKE_LENGTH * b.height * length_factor(item.what)
+    base = max(length / 2, SPIKE_GAP_WIDTHS * o.line_width)
+    # The back as a polyline sampled finely, then walked a tooth's base at a time.
+    t = np.linspace(a, z, max(int(np.ceil((z - a) / o.step)), 2) + 1)
+    back = np.column_stack([t, np.interp(t, hull_x, hull_y)])
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(back, axis=0).T))])
+    teeth = max(int(along[-1] // base), 1) if item.count is None else max(n, 1)
+    marks = np.linspace(0.0, along[-1], 2 * teeth + 1)
+    points = np.column_stack([np.interp(marks, along, back[:, 0]), np.interp(marks, along, back[:, 1])])
+    tangent = np.gradient(points, axis=0)
+    normal = np.column_stack([tangent[:, 1], -tangent[:, 0]])  # the outward (upper) side, y down
+    normal /= np.maximum(np.hypot(normal[:, 0], normal[:, 1]), 1e-9)[:, None]
+    normal[normal[:, 1] > 0] *= -1  # always pointing up and away from the body
+    points[1::2] += normal[1::2] * length
+    return [points]
+
+
+def _top_outline(o: Outline) -> tuple[np.ndarray, np.ndarray]:
+    """(xs, ys): each of B's columns with ink and its highest ink row, (N,) each."""
+    x0, x1 = int(o.box.x0), int(np.ceil(o.box.x1))
+    columns = o.ink[:, x0:x1]
+    has = columns.any(axis=0)
+    return np.arange(x0, x1)[has].astype(float), np.argmax(columns, axis=0)[has].astype(float)
+
+
+def _upper_hull(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The upper convex hull (y down: the smallest y) of the points (xs, ys), xs sorted."""
+    hull: list[tuple[float, float]] = []
+    for p in zip(xs.tolist(), ys.tolist(), strict=True):
+        while len(hull) >= 2:
+            (ax, ay), (bx, by) = hull[-2], hull[-1]
+            if (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax) < 0:  # b lies below the line a-p
+                hull.pop()
+            else:
+                break
+        hull.append(p)
+    return np.array([h[0] for h in hull]), np.array([h[1] for h in hull])
 
 
 def shell(o: Outline, rear: int) -> list[np.ndarray]:
