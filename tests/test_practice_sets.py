@@ -22,6 +22,7 @@ SETS = {
     "make_eighth_practice_cases.py": "practice_cases_eighth",
     "make_ninth_practice_cases.py": "practice_cases_ninth",
     "make_tenth_practice_cases.py": "practice_cases_tenth",
+    "make_eleventh_practice_cases.py": "practice_cases_eleventh",
 }
 
 
