@@ -25,6 +25,7 @@ from autosketch.guide.layout import (
     DRAWN_SKY,
     FREE,
     GROUND,
+    HANGING,
     HELD_BY,
     SKY,
     UNDERSIDE,
@@ -479,6 +480,11 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
     assert hung == [(0, UNDERSIDE, DRAWN_MAIN)] and basket[0]["size"][1] == FREE  # from it, not on the ground
     _, under, _ = guide.find_objects("put a basket under the hot air balloon")
     assert under == [(0, BELOW, DRAWN_MAIN)]
+    _, line, _ = guide.find_objects("hang three socks on the washing line")  # from the line, in a row
+    assert line == [(0, HANGING, DRAWN_MAIN), (1, HANGING, DRAWN_MAIN), (2, HANGING, DRAWN_MAIN),
+                    (1, NEXT_TO, 0), (2, NEXT_TO, 1)]  # fmt: skip
+    penguin, on_ice, _ = guide.find_objects("add a penguin standing on the ice next to the igloo")
+    assert on_ice == [(0, NEXT_TO, DRAWING)] and penguin[0]["size"][1] == GROUND  # on the ground line
 
 
 def test_balloons_held_by_a_drawn_girl_hang_on_strings_from_her_hand():

@@ -57,6 +57,16 @@ def test_a_wide_thing_on_a_line_of_its_own_hardly_longer_than_it_stands_on_it():
     assert ink_bbox(without_ground_marks(mask)).y1 >= 195
 
 
+def test_a_ground_line_over_ripples_drawn_under_most_of_it_is_peeled_with_them():
+    mask = _figure_on_a_ground_line()
+    for x in range(14, 230, 36):  # ripples under the line, short dashes below it in half its columns
+        mask[222:225, x : x + 18] = True
+    ground = peel_ground(mask)[1]
+    assert ground is not None and 198 <= ground <= 204  # the line, not the ripples under it
+    box = _things_box(mask)
+    assert box is not None and 55 <= box.x0 <= 66 and 95 <= box.x1 <= 105 and box.y1 <= 204  # the figure alone
+
+
 def test_waves_under_a_boat_are_peeled_and_a_long_box_is_no_ground_line():
     mask = np.zeros((256, 256), bool)
     x = np.arange(5, 251)

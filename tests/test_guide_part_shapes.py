@@ -867,3 +867,22 @@ def test_spikes_stand_in_a_zigzag_along_the_back_away_from_the_head():
     rises = np.sign(np.diff(back[:, 1]))
     assert np.count_nonzero(rises[1:] != rises[:-1]) >= 10  # a zigzag: five teeth or more
     assert np.ptp(back[:10, 1]) > 5  # each tooth stands out of the back, not a wavy line
+
+
+def test_spokes_run_from_the_hub_to_the_rim_and_bars_from_a_cages_top_to_its_floor():
+    rim = np.column_stack([128 + 70 * np.cos(np.linspace(0, 2 * np.pi, 120)),
+                           110 + 70 * np.sin(np.linspace(0, 2 * np.pi, 120))])  # fmt: skip
+    _, (_, drawn) = _shapes([rim, [[100, 230], [128, 110], [156, 230]]], "the wheel is missing its spokes")
+    (part,) = drawn
+    assert part.shape == "spokes" and len(part.strokes) == 8
+    for spoke in part.strokes:  # out from the hub, short of the rim
+        reach = np.hypot(*(spoke - [128, 110]).T)
+        assert reach.min() < 20 and 50 < reach.max() < 70
+    dome = np.column_stack([128 + 50 * np.cos(np.linspace(np.pi, 2 * np.pi, 60)),
+                            90 + 50 * np.sin(np.linspace(np.pi, 2 * np.pi, 60))])  # fmt: skip
+    cage = [dome, [[78, 90], [178, 90]], [[70, 200], [186, 200], [180, 212], [76, 212], [70, 200]]]
+    _, (_, drawn) = _shapes(cage, "the bird cage doesn't have any bars yet")
+    (part,) = drawn
+    assert part.shape == "bars" and len(part.strokes) >= 5
+    for bar in part.strokes:  # upright, from the dome's band down to the tray
+        assert abs(bar[0, 0] - bar[-1, 0]) < 1 and 80 <= bar[0, 1] <= 95 and 195 <= bar[-1, 1] <= 206

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from autosketch.guide.freespace import Box, ink_bbox
-from autosketch.guide.layout import HELD_BY, UNDERSIDE, LayoutItem, layout_objects
+from autosketch.guide.layout import HANGING, HELD_BY, UNDERSIDE, LayoutItem, layout_objects
 from autosketch.guide.prompt import (
     ABOVE,
     BELOW,
@@ -238,10 +238,44 @@ MORE = [
     case("he needs a hat", ["hat"], parts={"hat": "drawing"}),
     case("next, a tail for the fox", ["tail"], ["fox"], parts={"tail": "fox"}),
     case("how about a hat for the snowman", ["hat"], ["snowman"], parts={"hat": "snowman"}),
+    # an -ing word that is no thing ("hovering"), "both" as two, "it" as the drawing
+    case(
+        "my flamingo is just hovering there, it needs both its legs",
+        ["legs"],
+        ["flamingo"],
+        parts={"legs": "drawing"},
+        counts={"legs": 2},
+    ),
+    # "with no": what the named thing lacks; a rhetorical question asks for nothing
+    case(
+        "frying pan with no handle, how would you even pick that up",
+        ["handle"],
+        ["frying pan"],
+        parts={"handle": "frying pan"},
+    ),
+    case("draw a cat with no tail", ["cat"]),  # drawn new, without one: no tail to draw
+    case("draw a man without a hat next to a tree", ["man", "tree"], relations=[(NEXT_TO, "man", "tree")]),
+    # a verb after asides ("can you fill them in") is no thing
+    case(
+        "the ferris wheel is missing its spokes, can you fill them in?",
+        ["spokes"],
+        ["ferris wheel"],
+        parts={"spokes": "ferris wheel"},
+    ),
+    # a relation after an anchor goes with the new thing the anchor placed; fillers are no things
+    case(
+        "pls add a penguin standing on the ice next to the igloo",
+        ["penguin"],
+        ["ice", "igloo"],
+        relations=[(ON, "penguin", "ice"), (NEXT_TO, "penguin", "igloo")],
+    ),
+    # a figure described as doing without a held thing holds it
+    case("he's fishing without a rod?? give him one", ["rod"], relations=[(HOLDING, "drawing", "rod")]),
     case(
         "both towers of the castle need pointy roofs",
         ["pointy roofs"],
         ["towers", "castle"],
+        counts={"towers": 2},  # "both": two of them
         parts={"pointy roofs": "towers"},
     ),
     case(
@@ -488,6 +522,21 @@ def test_layout_on_and_underside_the_drawing():
     assert hat.y1 <= top and hat.y1 >= top - 0.3 * 120 and 68 <= hat.center[0] <= 188
     assert leg.y0 >= bottom and leg.y0 <= bottom + 0.3 * 120 and 68 <= leg.center[0] <= 188
     assert not boxes.notes
+
+
+def test_things_hung_on_a_line_hang_from_it_side_by_side():
+    ink = np.zeros((256, 256), bool)
+    ink[40:230, 20:23] = ink[40:230, 233:236] = True  # two posts
+    line = 50 + 0.002 * (np.arange(256) - 128) ** 2 * -1 + 30  # a washing line sagging to row 80
+    for x in range(22, 234):
+        ink[int(line[x]) : int(line[x]) + 3, x] = True
+    socks = [LayoutItem("socks", 0.5, 0.15), LayoutItem("socks", 0.5, 0.15), LayoutItem("socks", 0.5, 0.15)]
+    relations = [(k, HANGING, DRAWING) for k in range(3)] + [(1, NEXT_TO, 0), (2, NEXT_TO, 1)]
+    boxes = layout_objects(socks, relations, ink, margin=4, gap=6, min_side=12).boxes
+    for box in boxes:  # each hangs from the line: its top on it, under it
+        x = int(box.center[0])
+        assert box.x0 > 22 and box.x1 < 233 and line[x] <= box.y0 <= line[x] + 6
+    assert len({round(b.height) for b in boxes}) == 1  # one row of one size
 
 
 def test_a_ground_object_stands_on_the_ground_line_not_at_the_end_of_a_path_in_front():

@@ -32,6 +32,7 @@ from autosketch.guide.layout import (
     DRAWN_SKY,
     FREE,
     GROUND,
+    HANGING,
     HELD_BY,
     OVER,
     SKY,
@@ -72,6 +73,8 @@ SUGGESTION = "give a guidance image (the image guide, path=FILE), or use the con
 # zones, by a word of the icon's name first (data/words.toml's [icon_sizes]), then by its
 # subgroup, else DEFAULT_SIZE.
 NAME_SIZES = word_sizes("icon_sizes", (GROUND, SKY, FREE))
+# Surfaces a thing set on stands on the ground line (data/words.toml ``ground_words``).
+GROUND_WORDS = word_set("ground_words")
 SUBGROUP_SIZES: dict[str, tuple[float, str]] = {
     "sky-weather": (0.35, SKY), "transport-air": (0.35, SKY), "animal-bird": (0.2, SKY),
     "plant-other": (0.35, GROUND), "plant-flower": (0.3, GROUND),
@@ -258,6 +261,10 @@ class ClipartGuide:
                 continue
             anchors = targets(rel.anchor)[:1]
             named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names
+            if named and rel.kind == ON and singular(phrases[rel.anchor].head) in GROUND_WORDS:
+                for obj in subjects:  # "a penguin on the ice": standing on the ground line, not on the igloo
+                    objects[obj]["size"] = (object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], GROUND)
+                continue
             # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.
             kind = OVER if rel.kind == ABOVE and named else rel.kind
             # Beside a drawn thing of the sky ("next to the sun"): the sky's drawn thing, not the scene.
@@ -267,6 +274,8 @@ class ClipartGuide:
                 anchors = [DRAWN_MAIN]
             elif named and _zone(phrases[rel.anchor]) == SKY:
                 anchors = [DRAWN_SKY]
+            if kind == ON and parsed.verb in HANG_VERBS:  # "hang three socks on the washing line": from it
+                kind = HANGING
             if kind == BELOW and parsed.verb in HANG_VERBS:  # "hang a basket under the balloon": from its bottom
                 kind = UNDERSIDE
                 for obj in subjects:
@@ -488,9 +497,9 @@ HANGING_THINGS = word_set("hanging_things")
 # The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
 # "bobcat"; no two-letter word).
 MIN_COMPOUND_END = 3
-# Relations to the drawing whose copies stand in a row, or a bunch in a hand (what flies, or is
+# Relations to the drawing whose copies stand or hang in a row, or a bunch in a hand (what flies, or is
 # set on or in a thing, spreads over it: candles over a cake's top).
-_ROW_KINDS = frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF, HELD_BY})
+_ROW_KINDS = frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF, HELD_BY, HANGING})
 # Relations to a drawn thing the prompt names that go by the scene's main piece, not the whole.
 _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 

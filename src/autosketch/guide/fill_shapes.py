@@ -1,5 +1,5 @@
 """Shapes that fill what the drawing encloses: spots (a ladybug's, a cookie's chips, a
-pizza's toppings) and stripes (a zebra's, a tiger's).
+pizza's toppings), stripes (a zebra's, a tiger's) and bars (a cage's).
 
 They go in the spaces the ink encloses that are at least ``HEAD_SHARE`` of the drawing's
 box (a body, a cookie, both halves of a shell; not an eye), kept ``CLEAR_WIDTHS`` line
@@ -10,6 +10,11 @@ widths off its ink; with none enclosed, in the drawing's box.
   spot nearest its middle), ``SPOT_SHARE`` of the space's smaller side across;
 - ``stripes``: ``STRIPES`` lines (or as many as counted) across the space's long
   direction, evenly spread along it, each spanning the space where it crosses;
+- ``bars``: a cage's or a window's bars, upright lines across the drawing's middle three
+  quarters (B's width, inset an eighth each side) every ``BAR_GAP_WIDTHS`` line widths at
+  most ``BARS`` apart (or as many as counted), each from the lowest ink of B's top
+  ``BAR_TOP`` (a cage's dome, a window's frame) down to the highest ink of its bottom
+  ``BAR_TOP`` (its tray, the sill), a line width into each;
 - ``mesh``: a racket's strings, lines both ways across the largest space it encloses (its
   head), ``MESH_GAP_WIDTHS`` line widths apart;
 - ``strings_along``: an instrument's strings, ``STRINGS`` lines (or as many as counted)
@@ -44,8 +49,32 @@ STRINGS = 4
 STRINGS_FROM = 1 / 6
 STRINGS_TO = 7 / 8
 STRING_GAP_WIDTHS = 2.5
+# A cage's bars: as many as fit ``BAR_GAP_WIDTHS`` line widths apart, at most ``BARS`` (a
+# quick drawing's cage shows about nine); they hang from the lowest ink in B's top
+# ``BAR_TOP`` and stand on the highest in its bottom ``BAR_TOP`` (a dome over, a tray under).
+BARS = 9
+BAR_GAP_WIDTHS = 3.0
+BAR_TOP = 0.45
 # Spots are tried on a grid at most this many places across the space.
 PLACES_PER_SIDE = 64
+
+
+def bars(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    a, z = b.x0 + b.width / 8, b.x1 - b.width / 8
+    fit = max(int((z - a) // (BAR_GAP_WIDTHS * o.line_width)), 1)
+    count = n if item.count is not None else min(BARS, fit)
+    top_rows = int(b.y0), int(b.y0 + BAR_TOP * b.height)
+    low_rows = int(np.ceil(b.y1 - BAR_TOP * b.height)), int(np.ceil(b.y1))
+    lines = []
+    for x in spread(a, z, count):
+        col = o.ink[:, int(np.clip(x, 0, o.ink.shape[1] - 1))]
+        over = np.flatnonzero(col[top_rows[0] : top_rows[1]])
+        under = np.flatnonzero(col[low_rows[0] : low_rows[1]])
+        start = top_rows[0] + over[-1] + 1 - o.line_width if over.size else b.y0
+        end = low_rows[0] + under[0] + o.line_width if under.size else b.y1
+        lines.append(np.array([[x, start], [x, end]]))
+    return lines
 
 
 def _room(o: Outline) -> np.ndarray:

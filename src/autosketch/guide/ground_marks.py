@@ -128,12 +128,45 @@ def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
     band_bottom = float(np.median(lowest[thin]))
     # The mark's runs: thin, their bottoms within the band round the median bottom.
     on_mark = thin & (np.abs(lowest - band_bottom) <= GROUND_FLATNESS * span / 2)
-    if on_mark.sum() < span:
-        return None
+    if on_mark.sum() >= span:
+        return _without_band(ink, _thin_runs(ink, columns, GROUND_FLATNESS * span), band_bottom, span)
+    # A line over marks drawn under much of it (ripples under a water line, tufts under the
+    # grass): its runs are not the lowest in many columns, so the lowest band that thin runs
+    # of any height in a column span enough columns of is the line.
+    runs = _thin_runs(ink, columns, GROUND_FLATNESS * span)
+    for bottom in np.unique(runs[:, 2])[::-1] if runs.size else ():
+        if np.unique(runs[np.abs(runs[:, 2] - bottom) <= GROUND_FLATNESS * span / 2, 0]).size >= span:
+            return _without_band(ink, runs, float(bottom), span)
+    return None
+
+
+def _thin_runs(ink: np.ndarray, columns: np.ndarray, thickness: float) -> np.ndarray:
+    """(R, 3) int (column, top, bottom) of every run of ink in ``columns`` at most
+    ``thickness`` rows tall."""
+    found = []
+    for x in columns:
+        rows = np.flatnonzero(ink[:, x])
+        breaks = np.flatnonzero(np.diff(rows) > 1)
+        for top, bottom in zip(rows[np.r_[0, breaks + 1]], rows[np.r_[breaks, rows.size - 1]], strict=True):
+            if bottom - top + 1 <= thickness:
+                found.append((int(x), int(top), int(bottom)))
+    return np.array(found, dtype=int).reshape(-1, 3)
+
+
+def _without_band(ink: np.ndarray, runs: np.ndarray, bottom: float, span: float) -> tuple[np.ndarray, float]:
+    """``ink`` without the mark whose runs' bottoms lie within ``GROUND_FLATNESS`` of the
+    span, halved, of ``bottom`` and without the pieces wholly below the mark's top (the marks
+    drawn under a line: ripples, tufts), and the mark's row (its runs' median bottom)."""
+    within = runs[np.abs(runs[:, 2] - bottom) <= GROUND_FLATNESS * span / 2]
     out = ink.copy()
-    for x, top, bottom in zip(columns[on_mark], run_top[on_mark], lowest[on_mark], strict=True):
-        out[top : bottom + 1, x] = False
-    return out, band_bottom
+    for x, top, low in within:
+        out[top : low + 1, x] = False
+    line_top = np.median(within[:, 1])
+    labels, count = label(out, structure=np.ones((3, 3), dtype=bool))
+    tops = np.full(count + 1, ink.shape[0])
+    np.minimum.at(tops, labels[out], np.nonzero(out)[0])
+    out &= tops[labels] <= line_top  # what lies wholly under the line is its marks
+    return out, float(np.median(within[:, 2]))
 
 
 # Pieces of ink this share of the canvas side apart are apart (stage 1's guide clearance):

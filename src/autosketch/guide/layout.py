@@ -75,8 +75,9 @@ GROUND, SKY, FREE = "ground", "sky", "free"
 # Layout kinds besides the prompt's: X HELD_BY Y is Y HOLDING X (X beside Y's upper half,
 # overlapping it); X UNDERSIDE Y: just below Y, under its columns (legs, wheels: parts);
 # X OVER the drawing: above what the prompt names as drawn, close over its columns ("a
-# bird above the boat"; "in the sky" is plain ABOVE: anywhere high).
-HELD_BY, UNDERSIDE, OVER = "held_by", "underside", "over"
+# bird above the boat"; "in the sky" is plain ABOVE: anywhere high); X HANGING from the
+# drawing: its top just under the drawing's highest ink over it (socks on a washing line).
+HELD_BY, UNDERSIDE, OVER, HANGING = "held_by", "underside", "over", "hanging"
 # An anchor besides the prompt's: the drawn thing in the drawing's sky ("a cloud next to the
 # drawn sun" in a scene with hills), ``sky_thing``; the whole drawing when there is none.
 DRAWN_SKY = -2
@@ -98,6 +99,7 @@ _AROUND = "around"  # the anchor of IN, placed for its subject
 _INVERSE = {
     LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, ABOVE: BELOW, BELOW: ABOVE, NEXT_TO: NEXT_TO, ON: BELOW,
     IN: _AROUND, _AROUND: IN, HOLDING: HELD_BY, HELD_BY: HOLDING, BETWEEN: NEXT_TO, UNDERSIDE: ON, OVER: BELOW,
+    HANGING: ABOVE,
 }  # fmt: skip
 _SHRINK = 0.85
 # Cost of shrinking an object to ``scale`` is SHRINK_COST × (1 - scale); for scale, a
@@ -296,7 +298,8 @@ def layout_objects(
         _settle(members, boxes, items, item_relations, blocked, ground_y, gap)
     if drawing is not None:
         resting = frozenset(a for a, k in drawing_relations.items() if k == ON)
-        _stand(boxes, items, ink, ground_y, margin, resting)
+        hanging = frozenset(a for a, k in drawing_relations.items() if k == HANGING)
+        _stand(boxes, items, ink, ground_y, margin, resting, hanging)
     placed = [b for b in boxes if b is not None]
     if not held or holder is None:
         return Layout(placed, notes)
@@ -425,18 +428,30 @@ def _stand(
     ground_y: float,
     margin: float,
     resting: frozenset[int] = frozenset(),
+    hanging: frozenset[int] = frozenset(),
 ) -> None:
     """Set each ground object that stands within the clearance of the ground line on it,
-    and each object resting on a drawn thing (``resting``) on that thing's ink.
+    each object resting on a drawn thing (``resting``) on that thing's ink, and each object
+    hanging from one (``hanging``: socks on a washing line) up against the ink over it.
 
     The free space keeps every box ``margin`` off the input's ink, so a tree placed on the
     ground line stops that much above it: floating. A ground object whose bottom lies
     within twice the margin above the ground line (placed standing, not up in the air),
     with no ink of the drawing under it before the line (the margin band around the line
     itself aside), is moved down onto the line's top row. A resting object (a laptop on a
-    desk) is moved down onto the first ink under it within twice the margin.
+    desk) is moved down onto the first ink under it within twice the margin; a hanging one
+    up to the lowest ink over its middle third within twice its height (past the clearance
+    the free space keeps and what its neighbours took), its top on that ink.
     """
     for i, box in enumerate(boxes):
+        if box is not None and i in hanging:
+            third = box.width / 3.0
+            x0, x1 = int(max(box.x0 + third, 0)), int(min(np.ceil(box.x1 - third), ink.shape[1]))
+            y0 = int(max(box.y0 - 2.0 * box.height, 0))
+            above = ink[y0 : int(box.y0), x0:x1].any(axis=1)
+            if above.any():
+                boxes[i] = box.shifted(0.0, float(y0 + np.flatnonzero(above)[-1]) - box.y0)
+            continue
         if box is not None and i in resting:
             x0, x1 = int(max(box.x0, 0)), int(min(np.ceil(box.x1), ink.shape[1]))
             below = ink[int(box.y1) : int(box.y1 + 2.0 * margin) + 1, x0:x1].any(axis=1)
@@ -559,7 +574,7 @@ def _beside(anchor: Box, size: tuple[float, float], kind: str, zone: str, taken:
     """A box of ``size`` placed ``kind`` of ``anchor`` without overlapping ``taken``."""
     w, h = size
     ax, ay = anchor.center
-    kind = {ON: ABOVE, BETWEEN: NEXT_TO, UNDERSIDE: BELOW}.get(kind, kind)
+    kind = {ON: ABOVE, BETWEEN: NEXT_TO, UNDERSIDE: BELOW, HANGING: BELOW}.get(kind, kind)
     if kind in (IN, _AROUND):  # centred on the anchor (one inside the other)
         return Box(ax - w / 2.0, ay - h / 2.0, ax + w / 2.0, ay + h / 2.0)
     if kind in (HOLDING, HELD_BY):  # overlapping the anchor: only the others must stay clear
@@ -604,7 +619,7 @@ def _beside(anchor: Box, size: tuple[float, float], kind: str, zone: str, taken:
 
 def _holds(a: Box, kind: str, b: Box, tolerance: float = 1.0) -> bool:
     """Whether box ``a`` is ``kind`` of box ``b``."""
-    kind = {ON: ABOVE, UNDERSIDE: BELOW}.get(kind, kind)
+    kind = {ON: ABOVE, UNDERSIDE: BELOW, HANGING: BELOW}.get(kind, kind)
     if kind == IN:
         ax, ay = a.center
         return b.x0 <= ax <= b.x1 and b.y0 <= ay <= b.y1
@@ -760,6 +775,9 @@ def _best_position(
         cost += 2.0 * np.abs(bottom - ground_y) / s + 0.5 * distance
         if kind == BELOW and drawing is not None:  # under it: under its middle (slippers under a bed)
             cost += 0.4 * np.abs(cx - dcx) / s
+    elif kind == HANGING and outline is not None:  # its top at the ink it hangs from
+        line, _ = outline.over(left, right, lowest=False)
+        cost += 2.0 * np.nan_to_num(np.abs(top - line), nan=float(s)) / s + 0.3 * distance
     elif kind in (OVER, UNDERSIDE) and drawing is not None:  # just over or under it, by its middle
         cost += 0.8 * distance + 0.4 * np.abs(cx - dcx) / s
     elif kind in (NEXT_TO, LEFT_OF, RIGHT_OF) and drawing is not None:  # close beside it, at its height
@@ -807,6 +825,9 @@ def _drawing_constraint(
         return clear & (inked | (kind == ABOVE))
     if kind == ON:  # resting on top: above it, over its columns, close to its top
         return (bottom <= drawing.y0) & (bottom >= drawing.y0 - reach) & columns
+    if kind == HANGING and outline is not None:  # hanging from the highest ink over it, just under it
+        line, inked = outline.over(left, right, lowest=False)
+        return inked & (top >= line) & (top <= line + reach)
     if kind == UNDERSIDE:  # hanging under it: below it, under its columns, close to its bottom
         return (top >= drawing.y1) & (top <= drawing.y1 + reach) & columns
     if kind == HELD_BY:  # beside it, at the height of its upper half (where its hands are, when known)

@@ -77,13 +77,13 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
-from autosketch.guide.fill_shapes import mesh, spots, strings_along, stripes
+from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
-from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, tuft
+from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
 from autosketch.guide.rising_shapes import (
     blades,
     dome,
@@ -710,6 +710,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "spots": (spots, frozenset({IN})),
     "stripes": (stripes, frozenset({IN})),
     "mesh": (mesh, frozenset({IN})),
+    "bars": (bars, frozenset({IN})),
+    "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }

@@ -349,6 +349,7 @@ class _Parser:
         self.indefinite = False  # ... "a" or "an": a thing not yet named
         self.shown = False  # ... "this", "my": a thing the sketch shows
         self.describing = False  # the clause says what the sketch shows ("she's in the rain")
+        self.describing_person = False  # ... of a figure ("he's fishing without a rod": he holds it)
         self.missing = False  # the clause asks where a thing is ("where's the top bun?"): a missing part
         self.scale = 1.0  # ... words of size before it ("a little mouse": ``_SIZE_WORDS``)
         self.distributive = False  # ... "each", "both": one for every place named
@@ -372,12 +373,19 @@ class _Parser:
         self.owner: int | None = None  # "a cat with": part words that follow are its parts
         self.sentence_whole: int | None = None  # the last whole named in this sentence
         self.possessed_by: int | None = None  # "its neck and headstock": the whole they are parts of
+        self.excluded = False  # "draw a cat with no tail": the next phrase is not to be drawn
 
     # ------------------------------------------------------------------ phrases
 
     def flush(self, action: str | None = None) -> None:
         """End the phrase being read: add it, or use it as the anchor or whole waited for."""
         if not self.words:
+            return
+        if self.excluded:  # "draw a man without a hat": no hat
+            self.words.clear()
+            self.count, self.excluded = None, False
+            self.definite = self.indefinite = self.shown = self.distributive = self.given = False
+            self.scale = 1.0
             return
         phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given, scale=self.scale)
         definite, indefinite, shown, spread = self.definite, self.indefinite, self.shown, self.distributive
@@ -585,6 +593,7 @@ class _Parser:
             if token in _NEED_WORDS:  # "it's missing a wheel": what the drawing needs
                 self.describing = False
                 self.needs(drawing=True)
+                self.person = self.describing_person  # "he's fishing without a rod": he holds it
                 return 1
             if token.endswith("ing") and token not in _VERBS:
                 return 1  # "she's walking her dog": what she does, no thing
@@ -607,6 +616,7 @@ class _Parser:
             subjects = self.subjects()
             if not subjects and self.verb_kind == _PLACE and self.phrases and not self.drawn[-1]:
                 subjects = [len(self.phrases) - 1]  # "put a butterfly up there, out of reach of her net"
+            subjects = self.chained(subjects)
             if token == "behind" and any(singular(self.phrases[k].head) in BACKDROPS for k in subjects):
                 kind = ON  # a backdrop behind a thing rises from its far edge
             self.pending = (subjects, kind) if subjects else None
@@ -625,7 +635,12 @@ class _Parser:
         previous = self.tokens[i - 1] if i > 0 else None
         if token == "without" and self.verb_kind == _CREATE:  # "draw a man without a hat": no need
             self.flush()
+            self.excluded = True
             return 1
+        if token == "with" and self.verb_kind == _CREATE and i + 1 < len(tokens) and tokens[i + 1] == "no":
+            self.flush()
+            self.excluded = True  # "draw a cat with no tail": nor a tail
+            return 2
         if token in _NEED_WORDS and not self.words and previous in _SUBJECT_PRONOUNS:
             self.needs(drawing=True)  # "she needs an umbrella": the drawn figure holds it
             self.person = True
@@ -691,13 +706,16 @@ class _Parser:
             self.between_open = None
             self.give = None
             self.owner = None
-            self.describing = self.missing = False
+            self.describing = self.describing_person = self.missing = False
             if token != ",":  # "give the snowman a hat, a face and arms": the list goes on
                 self.recipient = None
             if token in _SENTENCE_ENDS:
                 self.verb_kind = None
                 self.sentence_whole = None
                 self.connecting = None
+        elif token == "with" and self.lacking(i):
+            self.needs()  # "frying pan with no handle": the pan is drawn, the handle its new part
+            return 2
         elif token in _CONJUNCTIONS:
             self.flush()
             if token in ("and", "&") and self.between_open is not None:
@@ -709,7 +727,7 @@ class _Parser:
                 self.with_word()
         elif token in _HAVE_WORDS and self.known_before():
             self.needs()  # "make the house have a chimney": as "the house needs a chimney"
-        elif token in _OWNER_WORDS and i + 1 < len(tokens) and tokens[i + 1] == "no" and (self.words or self.phrases):
+        elif token in _OWNER_WORDS and self.lacking(i):
             self.needs()  # "this ladder has no rungs": what it lacks is its own, as after "needs"
             return 2
         elif token in _OWNER_WORDS:
@@ -718,6 +736,7 @@ class _Parser:
         elif token in _NUMBERS or token.isdigit():
             self.flush()
             self.count = int(token) if token.isdigit() else _NUMBERS[token]
+            self.distributive = self.distributive or token in _DISTRIBUTIVE  # "on both sides": a place
             if (
                 token == "pair"
                 and _starts(tokens, i + 1, "of")
@@ -730,7 +749,7 @@ class _Parser:
             last = self.phrases[-1] if self.phrases else None
             if last is not None and last.action is None and last.words:
                 self.phrases[-1] = replace(last, action=token)
-        elif token in _STOP_WORDS or len(token) < 2:
+        elif token in _STOP_WORDS or len(token) < 2 or self.participle(i):
             self.flush()
             if token in _POSSESSIVES:
                 self.possessed_by = self.possessive_whole()
@@ -774,6 +793,7 @@ class _Parser:
         if length:
             self.flush()
             self.describing = True
+            self.describing_person = self.tokens[i].split("'")[0] in _SUBJECT_PRONOUNS
             self.clause_start = len(self.phrases)
         return length
 
@@ -830,11 +850,23 @@ class _Parser:
         """Whether the token at ``i`` is an imperative verb the verb table lacks: the first
         word of a clause, no stop word, before a word that starts an object ("a", "the")."""
         tokens = self.tokens
-        if not self.at_clause_start(i):
+        if not (self.at_clause_start(i) or self.after_asides(i)):
             return False
         if tokens[i] in _STOP_WORDS or tokens[i] in _VERBS or tokens[i] in _NUMBERS or i + 1 >= len(tokens):
             return False
         return tokens[i + 1] in _OBJECT_STARTS and not tokens[i].endswith("'s")
+
+    def after_asides(self, i: int) -> bool:
+        """Whether only stop words come before ``i`` in its clause ("how would you even *pick*
+        that up", "can you *fill* them in"): no phrase is read or named in it yet."""
+        if self.words or len(self.phrases) > self.clause_start:
+            return False
+        k = i - 1
+        while k >= 0 and self.tokens[k] not in _CLAUSE_BREAKS and self.tokens[k] not in _CONJUNCTIONS:
+            if self.tokens[k] not in _STOP_WORDS:
+                return False
+            k -= 1
+        return k < i - 1
 
     def hold_given(self) -> bool:
         """ "give the girl three balloons *to hold*": the last thing given is held by whom it
@@ -861,6 +893,59 @@ class _Parser:
             self.relations.append(Relation(self.recipient, HOLDING, index))
         else:
             self.set_part(index, self.recipient)
+
+    def chained(self, subjects: list[int]) -> list[int]:
+        """The subjects of a relation that follows another's anchor ("a penguin on the ice
+        *next to* the igloo"): when they are only that drawn anchor, the new things the
+        anchor placed (the penguin is next to the igloo; where the ice is says nothing)."""
+        if not (self.last_was_anchor and subjects and all(self.drawn[k] for k in subjects)):
+            return subjects
+        placed = [r.subject for r in self.relations if r.anchor in subjects and r.subject >= 0
+                  and not self.drawn[r.subject]]  # fmt: skip
+        return sorted(set(placed)) or subjects
+
+    def participle(self, i: int) -> bool:
+        """Whether an "-ing" word at ``i`` says what something does, not what it is ("my
+        flamingo is just *hovering* there"): no phrase is being read, no article, number or
+        other determiner comes right before it, no noun right after it (a *frying* pan, a
+        *washing* line), and no word table knows it as a thing (a string, a building)."""
+        token = self.tokens[i]
+        previous = self.tokens[i - 1] if i > 0 else None
+        return (
+            token.endswith("ing")
+            and len(token) > 4
+            and not self.words
+            and previous not in _OBJECT_STARTS
+            and previous not in _NUMBERS
+            and not self.names_next(i + 1)
+            and not is_part(token)
+            and typical_height(token) is None
+            and not named_in(token, _HELD_THINGS)
+        )
+
+    def names_next(self, i: int) -> bool:
+        """Whether the token at ``i`` may be a noun: not the end, a clause break, a
+        conjunction, a stop word or a spatial phrase."""
+        tokens = self.tokens
+        return not (
+            i >= len(tokens)
+            or tokens[i] in _STOP_WORDS
+            or tokens[i] in _CLAUSE_BREAKS
+            or tokens[i] in _CONJUNCTIONS
+            or _match(tokens, i, _RELATIONAL) is not None
+        )
+
+    def lacking(self, i: int) -> bool:
+        """Whether an owner word at ``i`` says what a named thing lacks ("this ladder has *no*
+        rungs", "a frying pan with no handle"): "no" follows it, a thing was named before it,
+        and no "draw" makes that thing new without it ("draw a cat with no tail")."""
+        tokens = self.tokens
+        return (
+            i + 1 < len(tokens)
+            and tokens[i + 1] == "no"
+            and bool(self.words or self.phrases)
+            and not (tokens[i] == "with" and self.verb_kind == _CREATE)
+        )
 
     def ends_clause(self, i: int) -> bool:
         """Whether the clause ends at token ``i`` (the prompt's end or a clause break)."""

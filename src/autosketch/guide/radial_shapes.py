@@ -18,6 +18,9 @@ box's smaller half side.
 - ``antlers``: a branched antler rising from each side of the head's top, its beam
   curving out and up ``ANTLER_LENGTH`` of the head's larger side long, with two tines
   rising off it;
+- ``spokes``: ``SPOKES`` straight lines (or as many as counted) from the hub of a wheel
+  (the middle of the largest space its ink encloses: ``Outline.dial``) out to its rim, each
+  stopping ``RAY_GAP_WIDTHS`` line widths short of the rim and of the hub's own ring;
 - ``branches``: a bare tree's limbs out of the top of its trunk (the drawing's highest
   ink), ``LIMBS`` of them fanned over ``LIMB_FAN`` either side of upright, each
   ``LIMB_LENGTH`` of B's height long with a twig forking off it at each of ``TWIG_AT``.
@@ -30,8 +33,9 @@ import numpy as np
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.shape_outline import Outline, arc, quadratic
 
-# The rays and petals a quick drawing carries, unless the prompt counts them.
+# The rays, spokes and petals a quick drawing carries, unless the prompt counts them.
 RAYS = 8
+SPOKES = 8
 PETALS = 6
 # A ray starts this many line widths off the disc's rim (a sun's rays stand clear of it)
 # and is this share of the disc's radius long.
@@ -94,6 +98,17 @@ def _rays_round(centre: tuple[float, float, float], o: Outline, n: int, item: Pl
                   [cx + (start + RAY_LENGTH * r) * np.cos(a), cy + (start + RAY_LENGTH * r) * np.sin(a)]])
         for a in _angles(count)
     ]  # fmt: skip
+
+
+def spokes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    cx, cy, r = _centre(o.dial())
+    gap = RAY_GAP_WIDTHS * o.line_width
+    count = n if item.count is not None else SPOKES
+    inner, outer = gap, max(r - gap, gap + o.line_width)
+    return [
+        np.array([[cx + inner * np.cos(a), cy + inner * np.sin(a)], [cx + outer * np.cos(a), cy + outer * np.sin(a)]])
+        for a in _angles(count)
+    ]
 
 
 def petals(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
