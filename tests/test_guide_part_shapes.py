@@ -886,3 +886,17 @@ def test_spokes_run_from_the_hub_to_the_rim_and_bars_from_a_cages_top_to_its_flo
     assert part.shape == "bars" and len(part.strokes) >= 5
     for bar in part.strokes:  # upright, from the dome's band down to the tray
         assert abs(bar[0, 0] - bar[-1, 0]) < 1 and 80 <= bar[0, 1] <= 95 and 195 <= bar[-1, 1] <= 206
+
+
+def test_a_roof_on_a_pointed_front_lies_over_its_gable_with_eaves_past_the_walls():
+    house = [[100, 100], [128, 70], [156, 100], [156, 160], [100, 160], [100, 100]]  # a birdhouse's front
+    pole = [[126, 160], [126, 230]]
+    flower = [[200, 230], [200, 200]]  # beside it, no part of the house
+    _, (_, drawn) = _shapes([house, pole, flower], "roof for the birdhouse?")
+    (part,) = drawn
+    assert part.shape == "roof"
+    roof = np.concatenate(part.strokes)
+    top = roof[np.argmin(roof[:, 1])]
+    assert 120 <= top[0] <= 136 and 55 <= top[1] < 70  # just over the gable's point
+    assert roof[:, 0].min() < 100 and 156 < roof[:, 0].max() < 175  # eaves past the walls, not to the flower
+    assert roof[:, 1].max() <= 110  # along the gable, not down the walls

@@ -98,7 +98,17 @@ from autosketch.guide.rising_shapes import (
     trunk,
     wings,
 )
-from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, length_factor, line, quadratic, runs, spread
+from autosketch.guide.shape_outline import (
+    OPENING_WIDTHS,
+    Outline,
+    arc,
+    length_factor,
+    line,
+    quadratic,
+    runs,
+    spread,
+    upper_hull,
+)
 from autosketch.guide.side_shapes import fence, free_side, pincers, spout
 from autosketch.guide.words import word_map, word_set
 
@@ -113,6 +123,13 @@ PLACES_PER_SIDE = 128
 ARCH_CLEARANCE_WIDTHS = 2.0
 # A tower's pointed roof rises this share of the tower's width above its top.
 TOWER_ROOF = 0.9
+# A drawing whose top rises to a point at least this share of its width above the ends of
+# its top (a birdhouse's pentagon front: a gable) takes its roof over that point, this many
+# line widths above its edges (one clear line between); a flat top takes a triangle.
+GABLE_PITCH = 0.15
+GABLE_LIFT_WIDTHS = 1.5
+# A gable's edge is no steeper than 60 degrees (tan 60 = 1.73): steeper, it is the wall below.
+GABLE_STEEPEST = float(np.tan(np.radians(60.0)))
 # A leafy crown spans half again the larger side of the trunk and branches that hold it:
 # drawn trees carry a crown wider than the trunk is tall.
 CROWN_SPAN = 1.5
@@ -384,8 +401,41 @@ def _roof(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     if towers:  # a pointed roof on each tower, as tall as the tower is wide
         return [line((x0 - (x1 - x0) / 10, y), ((x0 + x1) / 2, y - TOWER_ROOF * (x1 - x0)), (x1 + (x1 - x0) / 10, y))
                 for x0, x1, y in towers]  # fmt: skip
+    piece = o.main_piece()  # the house, not the flower beside it
+    b = piece.box
     eave = b.width / 10
+    xs, tops = piece.highest()
+    upper = tops <= b.y0 + b.height / 2  # the top's outline, not a tuft at the foot of its pole
+    xs, tops = xs[upper], tops[upper]
+    if xs.size >= 2:
+        hull_x, hull_y = upper_hull(xs, tops)
+        apex = int(np.argmin(hull_y))
+        left, right = _eave(hull_x, hull_y, apex, -1), _eave(hull_x, hull_y, apex, 1)
+        ends = (hull_y[left], hull_y[right])
+        if left < apex < right and min(ends) - hull_y[apex] >= GABLE_PITCH * b.width:
+            # A gable drawn already (a pointed front): the roof lies over it, a line width and
+            # a half above its two edges, running on past them by the eaves.
+            lift = GABLE_LIFT_WIDTHS * o.line_width
+            top = np.array([hull_x[apex], hull_y[apex] - lift])
+            corners = []
+            for x, y in ((hull_x[left], ends[0]), (hull_x[right], ends[1])):
+                edge = np.array([x, y - lift]) - top
+                corners.append(top + edge * (1 + eave / max(float(np.hypot(*edge)), 1e-9)))
+            return [np.array([corners[0], top, corners[1]])]
     return [line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
+
+
+def _eave(xs: np.ndarray, ys: np.ndarray, apex: int, step: int) -> int:
+    """The index of the gable's eave on the side ``step`` (-1 left, +1 right) of the hull
+    point ``apex``: the last hull point the edge from the apex reaches before it turns
+    steeper than ``GABLE_STEEPEST`` (a wall, not the roof's slope)."""
+    k = apex
+    while 0 <= k + step < len(xs):
+        dx, dy = abs(xs[k + step] - xs[k]), ys[k + step] - ys[k]
+        if dy > GABLE_STEEPEST * max(dx, 1e-9):
+            break
+        k += step
+    return k
 
 
 def _towers(o: Outline, n: int) -> list[tuple[float, float, float]]:

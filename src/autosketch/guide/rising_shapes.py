@@ -48,7 +48,7 @@ import numpy as np
 
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.prompt import singular
-from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, spread
+from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, spread, upper_hull
 from autosketch.guide.side_shapes import free_side
 from autosketch.guide.words import word_set
 
@@ -156,10 +156,10 @@ def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 def spikes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
-    xs, tops = _top_outline(o)
+    xs, tops = o.highest()
     if xs.size < 2:
         return []
-    hull_x, hull_y = _upper_hull(xs, tops)
+    hull_x, hull_y = upper_hull(xs, tops)
     peak = float(hull_x[np.argmin(hull_y)])
     if min(peak - b.x0, b.x1 - peak) < b.width / 3:  # highest at one end, a head: the back runs from its top
         a, z = (peak, b.x1) if peak - b.x0 < b.width / 2 else (b.x0, peak)
@@ -181,28 +181,6 @@ def spikes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     normal[normal[:, 1] > 0] *= -1  # always pointing up and away from the body
     points[1::2] += normal[1::2] * length
     return [points]
-
-
-def _top_outline(o: Outline) -> tuple[np.ndarray, np.ndarray]:
-    """(xs, ys): each of B's columns with ink and its highest ink row, (N,) each."""
-    x0, x1 = int(o.box.x0), int(np.ceil(o.box.x1))
-    columns = o.ink[:, x0:x1]
-    has = columns.any(axis=0)
-    return np.arange(x0, x1)[has].astype(float), np.argmax(columns, axis=0)[has].astype(float)
-
-
-def _upper_hull(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The upper convex hull (y down: the smallest y) of the points (xs, ys), xs sorted."""
-    hull: list[tuple[float, float]] = []
-    for p in zip(xs.tolist(), ys.tolist(), strict=True):
-        while len(hull) >= 2:
-            (ax, ay), (bx, by) = hull[-2], hull[-1]
-            if (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax) < 0:  # b lies below the line a-p
-                hull.pop()
-            else:
-                break
-        hull.append(p)
-    return np.array([h[0] for h in hull]), np.array([h[1] for h in hull])
 
 
 def shell(o: Outline, rear: int) -> list[np.ndarray]:

@@ -57,6 +57,13 @@ class Outline:
         low = self.ink.shape[0] - 1 - np.argmax(columns[::-1], axis=0)
         return np.arange(x0, x1)[has].astype(float), low[has].astype(float)
 
+    def highest(self) -> tuple[np.ndarray, np.ndarray]:
+        """(xs, ys): each of B's columns with ink and its highest ink row, (N,) each."""
+        x0, x1 = int(self.box.x0), int(np.ceil(self.box.x1))
+        columns = self.ink[:, x0:x1]
+        has = columns.any(axis=0)
+        return np.arange(x0, x1)[has].astype(float), np.argmax(columns, axis=0)[has].astype(float)
+
     def highest_at(self, x: float) -> float:
         """The highest ink row within a line width of column ``x``, B's top when none."""
         lo, hi = int(max(x - self.line_width, 0)), int(min(x + self.line_width + 1, self.ink.shape[1]))
@@ -151,6 +158,21 @@ class Outline:
         if not cols.size:
             return self.box.x1 if sign > 0 else self.box.x0
         return float(cols[-1] + 1) if sign > 0 else float(cols[0])
+
+
+def upper_hull(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The upper convex hull (y down: the smallest y) of the points (xs, ys), xs sorted:
+    the line a back or a roof is laid over the highest ink with."""
+    hull: list[tuple[float, float]] = []
+    for p in zip(xs.tolist(), ys.tolist(), strict=True):
+        while len(hull) >= 2:
+            (ax, ay), (bx, by) = hull[-2], hull[-1]
+            if (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax) < 0:  # b lies below the line a-p
+                hull.pop()
+            else:
+                break
+        hull.append(p)
+    return np.array([h[0] for h in hull]), np.array([h[1] for h in hull])
 
 
 def length_factor(what: str) -> float:
