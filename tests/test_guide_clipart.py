@@ -34,7 +34,7 @@ from autosketch.guide.layout import (
 )
 from autosketch.guide.matching import IconMatcher, singular_forms
 from autosketch.guide.openmoji import OPENMOJI_CREDIT, IconLibrary
-from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, Phrase, noun_phrases, parse_prompt
+from autosketch.guide.prompt import ABOVE, BELOW, DRAWING, LEFT_OF, NEXT_TO, ON, Phrase, noun_phrases, parse_prompt
 
 # ---------------------------------------------------------------------------- helpers
 
@@ -483,6 +483,8 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
     _, line, _ = guide.find_objects("hang three socks on the washing line")  # from the line, in a row
     assert line == [(0, HANGING, DRAWN_MAIN), (1, HANGING, DRAWN_MAIN), (2, HANGING, DRAWN_MAIN),
                     (1, NEXT_TO, 0), (2, NEXT_TO, 1)]  # fmt: skip
+    _, pad, _ = guide.find_objects("could you put a frog sitting on the lily pad on the left?")
+    assert pad == [(0, ON, DRAWN_MAIN), (DRAWN_MAIN, LEFT_OF, DRAWING)]  # the pad on the left
     penguin, on_ice, _ = guide.find_objects("add a penguin standing on the ice next to the igloo")
     assert on_ice == [(0, NEXT_TO, DRAWING)] and penguin[0]["size"][1] == GROUND  # on the ground line
 

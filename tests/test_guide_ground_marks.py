@@ -17,7 +17,7 @@ from autosketch.guide.layout import (
     main_thing,
     sky_thing,
 )
-from autosketch.guide.prompt import ABOVE, DRAWING, NEXT_TO
+from autosketch.guide.prompt import ABOVE, DRAWING, LEFT_OF, NEXT_TO, ON, RIGHT_OF
 
 
 def _things_box(mask: np.ndarray) -> Box | None:
@@ -167,3 +167,19 @@ def test_what_is_drawn_apart_in_the_sky_is_no_part_of_the_thing():
     assert (without_sky(bird) == bird).all()
     sun = without_sky(ink & (yy < 60))  # a sun and a bird: the sun (the most drawn) is the thing
     assert sun[:, :100].sum() == (ink & (yy < 60))[:, :100].sum() and not sun[:, 150:].any()
+
+
+def test_on_the_drawn_thing_on_the_left_is_on_the_largest_piece_on_that_side():
+    mask = np.zeros((256, 256), bool)
+    yy, xx = np.mgrid[:256, :256]
+    for cx, cy, rx, ry in ((60, 190, 50, 14), (190, 170, 40, 12), (150, 120, 25, 8)):  # three lily pads
+        mask |= np.abs(np.hypot((xx - cx) / rx, (yy - cy) / ry) - 1.0) < 0.08
+    mask[70:73, 5:251] = True  # the far shore, with a reed standing on it
+    mask[40:71, 60:62] = True
+    frog = [LayoutItem("frog", 0.4, 0.15)]
+    (box,) = layout_objects(frog, [(0, ON, DRAWN_MAIN), (DRAWN_MAIN, LEFT_OF, DRAWING)], mask, margin=4, gap=6,
+                            min_side=12).boxes  # fmt: skip
+    assert box.x0 >= 10 and box.x1 <= 110 and 150 <= box.y1 <= 192  # on the left pad
+    (box,) = layout_objects(frog, [(0, ON, DRAWN_MAIN), (DRAWN_MAIN, RIGHT_OF, DRAWING)], mask, margin=4, gap=6,
+                            min_side=12).boxes  # fmt: skip
+    assert box.x0 >= 150 and 130 <= box.y1 <= 172  # on the right one

@@ -252,6 +252,13 @@ class ClipartGuide:
                     _size_against(held, phrases[rel.anchor].text, holder, objects, notes)
                 continue
             if subjects == [DRAWING]:
+                if (
+                    rel.kind in (LEFT_OF, RIGHT_OF)
+                    and rel.subject >= 0
+                    and rel.anchor == DRAWING
+                    and any(r.anchor == rel.subject for r in parsed.relations)
+                ):  # "on the lily pad on the left": the drawn thing others go on is the one on that side
+                    relations.append((DRAWN_MAIN, rel.kind, DRAWING))
                 if rel.kind == BETWEEN:  # "a girl (drawn) between her parents": one on each side
                     sides = [o for a in rel.anchors for o in targets(a) if o != DRAWING][:2]
                     relations.extend(zip(sides, (LEFT_OF, RIGHT_OF), (DRAWING, DRAWING)))

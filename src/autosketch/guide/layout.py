@@ -198,7 +198,9 @@ def layout_objects(
     unit = ref if drawing is not None or not items else ref / max(max(i.relative_height for i in items), 1e-3)
     # A drawn figure holding things is the scene's main piece (not the rain around her).
     held = {a for a, k, b in relations if k == HELD_BY and b == DRAWING}
-    found = main_piece(things, margin) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
+    # "the lily pad on the left": the main piece is the one on that side (DRAWN_MAIN, side, DRAWING)
+    side = next((k for a, k, b in relations if a == DRAWN_MAIN and b == DRAWING), None)
+    found = main_piece(things, margin, side) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
     main, main_ink = (None, things) if found is None else found
     on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
     holder = main if main is not None else drawing
@@ -405,18 +407,22 @@ def main_thing(things: np.ndarray, margin: float) -> Box | None:
     return None if found is None else found[0]
 
 
-def main_piece(things: np.ndarray, margin: float) -> tuple[Box, np.ndarray] | None:
+def main_piece(things: np.ndarray, margin: float, side: str | None = None) -> tuple[Box, np.ndarray] | None:
     """The drawn thing others rest on, in or under, and its own ink ((H, W) bool): of the
     pieces of ``things`` ((H, W) bool, the ink without its ground marks; pieces joined within
     ``margin``) less the lines across the scene (``SCENE_LINE_SHARE``), the largest box (not
-    the tuft of grass under a mushroom's cap, inside that box); None when the drawing is one
-    piece and no such line."""
+    the tuft of grass under a mushroom's cap, inside that box), of those whose middle is in
+    the canvas's ``side`` half when one is named (LEFT_OF, RIGHT_OF: "the lily pad on the
+    left") and any is; None when the drawing is one piece and no such line."""
     labels, boxes = pieces(things, round(margin))
     width = things.shape[1]
     kept = [k for k, b in enumerate(boxes)
             if not (b.width >= SCENE_LINE_SHARE * width and b.height <= SCENE_LINE_FLATNESS * b.width)]  # fmt: skip
     if not kept or (len(kept) == len(boxes) and len(kept) < 2):
         return None
+    halves = {LEFT_OF: lambda b: b.center[0] < width / 2, RIGHT_OF: lambda b: b.center[0] > width / 2}
+    if side in halves:
+        kept = [k for k in kept if halves[side](boxes[k])] or kept
     k = max(kept, key=lambda j: boxes[j].width * boxes[j].height)
     return boxes[k], things & (labels == k + 1)
 
