@@ -900,3 +900,16 @@ def test_a_roof_on_a_pointed_front_lies_over_its_gable_with_eaves_past_the_walls
     assert 120 <= top[0] <= 136 and 55 <= top[1] < 70  # just over the gable's point
     assert roof[:, 0].min() < 100 and 156 < roof[:, 0].max() < 175  # eaves past the walls, not to the flower
     assert roof[:, 1].max() <= 110  # along the gable, not down the walls
+
+
+def test_wings_of_a_long_body_seen_from_above_spread_from_both_its_sides():
+    thorax = np.column_stack([128 + 10 * np.cos(np.linspace(0, 2 * np.pi, 40)),
+                              80 + 12 * np.sin(np.linspace(0, 2 * np.pi, 40))])  # fmt: skip
+    body = [thorax, [[124, 92], [124, 190], [132, 190], [132, 92]], [[10, 200], [40, 150]]]  # and a reed
+    _, (_, drawn) = _shapes(body, "draw the dragonfly's 4 wings")
+    (part,) = drawn
+    assert part.shape == "wings" and len(part.strokes) == 4
+    sides = sorted(np.sign(s[:, 0].mean() - 128) for s in part.strokes)
+    assert sides == [-1, -1, 1, 1]  # two out of each side
+    for wing in part.strokes:  # rooted at the body's side, reaching well out, level-ish
+        assert np.abs(wing[:, 0] - 128).max() > 40 and 60 <= wing[:, 1].mean() <= 120

@@ -11,8 +11,9 @@ its head (``Outline.head``, for hair), or a number of line widths.
 - ``hair``: short strokes standing out of the head's top outline, one every
   ``HAIR_SPACING_WIDTHS`` line widths over its middle ``HAIR_SPAN``, each ``HAIR_LENGTH``
   of the head's height long;
-- ``wings``: leaves rising from the top of the body's middle (the largest space the ink
-  encloses), swept back (to the free side, ``side_shapes.free_side``: away from the
+- ``wings``: on a body seen from above (the main piece ``UPRIGHT_BODY`` times as tall as
+  wide: a dragonfly), leaves spread from both its sides; else leaves rising from the top of
+  the body's middle (the largest space the ink encloses), swept back (to the free side, ``side_shapes.free_side``: away from the
   head), each ``WING_LENGTH`` of the body's longer side long; an aircraft's
   (``aircraft`` in data/words.toml) is one wing swept down and back across its middle;
 - ``shell``: a spiral sitting on the body's back, ``SHELL_SPAN`` of B's width across,
@@ -64,6 +65,14 @@ HAIR_SPAN = 0.7
 HAIR_LENGTH = 0.25
 # A wing is this share of the body's longer side long and half that wide.
 WING_LENGTH = 0.5
+# A body at least this many times as tall as wide is seen from above, head up (a
+# dragonfly's, a butterfly's): its wings spread from both sides, rooted this share of its
+# height down (the thorax, behind the head), each this share of its height long (a
+# dragonfly's span is about its length), a pair a side fanned this far either side of level.
+UPRIGHT_BODY = 1.5
+WING_ROOT = 0.3
+SPREAD_WING = 0.5
+WING_FAN = np.radians(20.0)
 # A shell is this share of the body's length across and winds in this many turns.
 SHELL_SPAN = 0.45
 SHELL_TURNS = 2.0
@@ -131,6 +140,9 @@ def hair(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    piece = o.main_piece()
+    if piece.box.height >= UPRIGHT_BODY * piece.box.width:  # seen from above, head up: out to both sides
+        return _spread_wings(piece, max(n, 2) if item.count is not None else 2)
     body = o.dial()  # the largest space the ink encloses: a bird's body, not its head
     b = body.box
     length = WING_LENGTH * max(b.width, b.height)
@@ -152,6 +164,27 @@ def wings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         lower = quadratic(tip, root + [back * length * 0.6, -length * 0.1], root, o.step)
         leaves.append(np.concatenate([upper, lower]))
     return leaves
+
+
+def _spread_wings(piece: Outline, count: int) -> list[np.ndarray]:
+    """Wings spread out of both sides of a long body seen from above (a dragonfly's, a
+    butterfly's): half of ``count`` a side (the extra one on the right), rooted at the
+    body's sides ``WING_ROOT`` of its height down (behind the head), each a leaf
+    ``SPREAD_WING`` of the body's height long, fanned from a little forward to back."""
+    b = piece.box
+    length = SPREAD_WING * b.height
+    y = b.y0 + WING_ROOT * b.height
+    strokes = []
+    for sign, many in ((-1, count // 2), (1, count - count // 2)):
+        root = np.array([piece.side_at(y, sign), y])
+        for angle in np.linspace(-WING_FAN, WING_FAN, many) if many > 1 else [0.0]:
+            along = np.array([sign * np.cos(angle), np.sin(angle)])  # out, and forward (up) or back
+            across = np.array([-along[1], along[0]]) * length / 8
+            tip = root + along * length
+            upper = quadratic(root, root + along * length / 2 + across, tip, piece.step)
+            lower = quadratic(tip, root + along * length / 2 - across, root, piece.step)
+            strokes.append(np.concatenate([upper, lower]))
+    return strokes
 
 
 def spikes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
