@@ -913,3 +913,27 @@ def test_wings_of_a_long_body_seen_from_above_spread_from_both_its_sides():
     assert sides == [-1, -1, 1, 1]  # two out of each side
     for wing in part.strokes:  # rooted at the body's side, reaching well out, level-ish
         assert np.abs(wing[:, 0] - 128).max() > 40 and 60 <= wing[:, 1].mean() <= 120
+
+
+def test_glasses_eyebrows_a_moustache_and_a_beard_go_on_the_face_and_a_beak_on_its_front():
+    face = np.column_stack([128 + 40 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            100 + 40 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    man = [face, [[128, 140], [128, 220]], [[128, 220], [105, 250]], [[128, 220], [151, 250]]]
+    shapes = {}
+    for prompt in ("give the man glasses", "give him some eyebrows", "he needs a moustache", "add a beard"):
+        _, (_, drawn) = _shapes(man, prompt)
+        (part,) = drawn
+        shapes[part.shape] = np.concatenate(part.strokes)
+    assert set(shapes) == {"glasses", "eyebrows", "moustache", "beard"}
+    inside = {k: bool(np.all(np.hypot(v[:, 0] - 128, v[:, 1] - 100) < 40)) for k, v in shapes.items()}
+    assert inside == {"glasses": True, "eyebrows": True, "moustache": True, "beard": False}
+    assert shapes["eyebrows"][:, 1].max() < shapes["glasses"][:, 1].mean() < shapes["moustache"][:, 1].min()
+    assert shapes["beard"][:, 1].max() > 145 and np.ptp(shapes["beard"][:, 0]) > 60  # round under the chin
+    head = np.column_stack([190 + 18 * np.cos(np.linspace(0, 2 * np.pi, 50)),
+                            90 + 18 * np.sin(np.linspace(0, 2 * np.pi, 50))])  # fmt: skip
+    bird = [head, [[175, 100], [100, 110], [70, 140], [120, 160], [185, 120]], [[110, 160], [110, 190]]]
+    _, (_, drawn) = _shapes(bird, "the bird needs its beak")
+    (part,) = drawn
+    assert part.shape == "beak"
+    tip = part.strokes[0][1]
+    assert tip[0] > 208 and 80 <= tip[1] <= 110  # out of the head's front, away from the body

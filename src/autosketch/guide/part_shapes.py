@@ -77,6 +77,7 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
+from autosketch.guide.face_shapes import beak, beard, eyebrows, glasses, moustache
 from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
@@ -139,7 +140,8 @@ HUNG_FROM_BODY = frozenset({"legs", "tail"})
 ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
-HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane"})
+HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane", "glasses", "eyebrows",
+                         "moustache", "beard", "beak"})  # fmt: skip
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
@@ -761,6 +763,11 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "stripes": (stripes, frozenset({IN})),
     "mesh": (mesh, frozenset({IN})),
     "bars": (bars, frozenset({IN})),
+    "glasses": (glasses, frozenset({ON, IN})),
+    "eyebrows": (eyebrows, frozenset({IN, ON})),
+    "moustache": (moustache, frozenset({IN})),
+    "beard": (beard, frozenset({BELOW, ON, IN})),
+    "beak": (beak, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),

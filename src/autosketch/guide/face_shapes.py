@@ -1,0 +1,92 @@
+"""What people add to a drawn face or head: glasses, eyebrows, a moustache, a beard, a beak.
+
+Each is laid out on the head's box H (w x h: ``Outline.head``, the largest space the ink
+encloses near the top of the drawing) where a face's features are drawn: the eyes at
+``EYE_ROW`` of h down and ``EYE_OFFSET`` of w either side of the middle (as the shape
+drawer's eyes are), the nose below them.
+
+- ``glasses``: a ring round each eye, ``LENS`` of w across, and a bridge between them;
+- ``eyebrows``: a short arch over each eye, ``BROW_ROW`` of h down, ``BROW_SPAN`` of w long;
+- ``moustache``: two curls out from under the nose, ``MOUSTACHE_ROW`` of h down, each
+  ``MOUSTACHE_SPAN`` of w long, drooping at its tip;
+- ``beard``: a U from both sides of the head at ``BEARD_TOP`` of h down round under the
+  chin, ``BEARD_DROP`` of h below it;
+- ``beak``: a pointed triangle out of the head's front, the side of the head away from the
+  rest of the drawing (a bird's body), ``BEAK_LENGTH`` of w long and ``BEAK_DEPTH`` of h
+  deep at its base, at the eyes' height.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.freespace import ink_bbox
+from autosketch.guide.plan import PlanItem
+from autosketch.guide.shape_outline import Outline, arc, quadratic
+
+# The eyes of a drawn face: two fifths down, a fifth of its width either side of the middle.
+EYE_ROW = 0.4
+EYE_OFFSET = 0.2
+# A lens is a quarter of the face across (two of them and a bridge span most of it).
+LENS = 0.26
+# Eyebrows: a quarter down, each a sixth of the face long, arching a third of that.
+BROW_ROW = 0.26
+BROW_SPAN = 0.18
+# A moustache under the nose (three fifths down), each half a fifth of the face long.
+MOUSTACHE_ROW = 0.63
+MOUSTACHE_SPAN = 0.2
+# A beard from the cheeks (three fifths down) round a quarter of the face under the chin.
+BEARD_TOP = 0.6
+BEARD_DROP = 0.25
+# A beak a third of the head long, a quarter of it deep where it leaves the head.
+BEAK_LENGTH = 0.35
+BEAK_DEPTH = 0.25
+
+
+def _eye_centres(o: Outline) -> tuple[tuple[float, float], tuple[float, float]]:
+    b = o.box
+    cx, y = (b.x0 + b.x1) / 2, b.y0 + EYE_ROW * b.height
+    return (cx - EYE_OFFSET * b.width, y), (cx + EYE_OFFSET * b.width, y)
+
+
+def glasses(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    r = max(LENS * o.box.width / 2, 2 * o.line_width)
+    (lx, y), (rx, _) = _eye_centres(o)
+    lenses = [arc((x, y), (r, r), 0.0, 2 * np.pi, o.step) for x in (lx, rx)]
+    if rx - lx > 2 * r:  # the bridge between them
+        lenses.append(np.array([[lx + r, y], [rx - r, y]]))
+    return lenses
+
+
+def eyebrows(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    half = BROW_SPAN * b.width / 2
+    y = b.y0 + BROW_ROW * b.height
+    return [quadratic((x - half, y), (x, y - half * 2 / 3), (x + half, y), o.step) for x, _ in _eye_centres(o)]
+
+
+def moustache(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    cx, y, span = (b.x0 + b.x1) / 2, b.y0 + MOUSTACHE_ROW * b.height, MOUSTACHE_SPAN * b.width
+    return [
+        quadratic((cx, y), (cx + sign * span * 0.6, y - span / 4), (cx + sign * span, y + span / 3), o.step)
+        for sign in (-1, 1)
+    ]
+
+
+def beard(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    top, half = b.y0 + BEARD_TOP * b.height, b.width / 2
+    depth = b.y1 - top + BEARD_DROP * b.height
+    return [arc(((b.x0 + b.x1) / 2, top), (half, depth), 0.0, np.pi, o.step)]
+
+
+def beak(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    whole = ink_bbox(o.ink) or b
+    # The front: away from the rest of the drawing (the body behind the head).
+    sign = 1 if (b.x0 + b.x1) / 2 >= (whole.x0 + whole.x1) / 2 else -1
+    y = b.y0 + EYE_ROW * b.height + BEAK_DEPTH * b.height / 2
+    root = o.side_at(y, sign)
+    depth, length = BEAK_DEPTH * b.height, BEAK_LENGTH * b.width
+    return [np.array([[root, y - depth / 2], [root + sign * length, y], [root, y + depth / 2]])]
