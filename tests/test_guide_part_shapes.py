@@ -937,3 +937,21 @@ def test_glasses_eyebrows_a_moustache_and_a_beard_go_on_the_face_and_a_beak_on_i
     assert part.shape == "beak"
     tip = part.strokes[0][1]
     assert tip[0] > 208 and 80 <= tip[1] <= 110  # out of the head's front, away from the body
+
+
+def test_a_flowers_stem_hangs_to_the_ground_a_fruits_stalk_rises_and_a_mast_stands_on_the_hull():
+    head = np.column_stack([128 + 20 * np.cos(np.linspace(0, 2 * np.pi, 50)),
+                            80 + 20 * np.sin(np.linspace(0, 2 * np.pi, 50))])  # fmt: skip
+    _, (_, drawn) = _shapes([head, [[10, 230], [246, 230]]], "the flower needs a stem")
+    (part,) = drawn
+    stem = np.concatenate(part.strokes)
+    assert part.shape == "stem" and stem[:, 1].min() <= 102 and stem[:, 1].max() >= 225  # head to the ground
+    assert np.abs(stem[:, 0] - 128).max() < 12
+    _, (_, drawn) = _shapes([head], "give the apple a stem")
+    (part,) = drawn
+    assert part.shape == "stalk" and np.concatenate(part.strokes)[:, 1].max() <= 62  # on its top, short
+    hull = [[60, 150], [196, 150], [176, 180], [80, 180], [60, 150]]
+    _, (_, drawn) = _shapes([hull], "the boat needs a mast")
+    (part,) = drawn
+    mast = np.concatenate(part.strokes)
+    assert part.shape == "mast" and mast[:, 1].min() < 110 and abs(mast[:, 0].mean() - 128) < 10

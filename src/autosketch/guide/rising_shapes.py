@@ -38,6 +38,11 @@ its head (``Outline.head``, for hair), or a number of line widths.
   highest point to the other end when that point is in an outer third of B (a head: the
   back runs away from it), else over its middle ``SPIKE_SPAN``; each tooth ``SPIKE_LENGTH`` h long and half
   that wide at its base, and at least ``SPIKE_GAP_WIDTHS`` line widths wide;
+- ``stem``: a flower's stem, a line down from the lowest ink under the middle of the head
+  to the ground line (else ``STEM_LENGTH`` h long), bowing a line width and a half; a
+  fruit's ``stalk``: a short curve rising out of the middle of its top, ``STALK_LENGTH`` h
+  long and leaning to the right; a boat's ``mast``: a line up from the middle of its top,
+  ``MAST_HEIGHT`` h tall;
 - ``neck``: an instrument's neck (a guitar's, a violin's), a long box rising from the
   middle of the body's top, ``NECK_WIDTH`` of B's width across and ``NECK_LENGTH`` h
   long (the part's box allowing), with a head ``NECK_HEAD`` times as wide at its end.
@@ -105,6 +110,12 @@ NECK_HEAD = 1.6
 SPIKE_LENGTH = 0.18
 SPIKE_GAP_WIDTHS = 3.0
 SPIKE_SPAN = 0.8
+# A stem hangs this share of the flower's height below it when there is no ground to reach
+# (a flower's stem is longer than its head); a fruit's stalk rises this share of it; a mast
+# stands this share of the hull's height above it (sails are taller than the hull).
+STEM_LENGTH = 1.5
+STALK_LENGTH = 0.2
+MAST_HEIGHT = 1.5
 AIRCRAFT = word_set("aircraft")
 
 
@@ -302,6 +313,30 @@ def blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         strokes.append(np.stack([near, near + across * half, tip + across * half, tip - across * half,
                                  near - across * half, near]))  # fmt: skip
     return strokes
+
+
+def stem(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    x = (b.x0 + b.x1) / 2
+    top = o.lowest_at(x)
+    end = o.ground if o.ground is not None and o.ground > top else top + STEM_LENGTH * b.height
+    end = min(end, o.ink.shape[0] - o.line_width)
+    bow = 1.5 * o.line_width
+    return [quadratic((x, top), (x + bow, (top + end) / 2), (x, end), o.step)]
+
+
+def stalk(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    middle, _ = _top_span(o)
+    base = o.highest_at(middle)
+    length = STALK_LENGTH * o.box.height
+    return [quadratic((middle, base), (middle, base - length * 0.7), (middle + length / 3, base - length), o.step)]
+
+
+def mast(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    middle, _ = _top_span(o)
+    base = o.highest_at(middle)
+    ceiling = max(item.box[1] if item.box is not None else 0.0, 0.0) + o.line_width  # the part's box, the canvas
+    return [np.array([[middle, base], [middle, max(base - MAST_HEIGHT * o.box.height, ceiling)]])]
 
 
 def neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
