@@ -59,8 +59,8 @@ def test_a_wide_thing_on_a_line_of_its_own_hardly_longer_than_it_stands_on_it():
 
 def test_a_ground_line_over_ripples_drawn_under_most_of_it_is_peeled_with_them():
     mask = _figure_on_a_ground_line()
-    for x in range(14, 230, 36):  # ripples under the line, short dashes below it in half its columns
-        mask[222:225, x : x + 18] = True
+    for x in range(14, 230, 48):  # ripples under the line in two rows, neither a line of its own
+        mask[212:215, x : x + 16] = mask[228:231, x + 24 : x + 40] = True
     ground = peel_ground(mask)[1]
     assert ground is not None and 198 <= ground <= 204  # the line, not the ripples under it
     box = _things_box(mask)

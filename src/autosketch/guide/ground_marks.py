@@ -129,15 +129,24 @@ def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
     # The mark's runs: thin, their bottoms within the band round the median bottom.
     on_mark = thin & (np.abs(lowest - band_bottom) <= GROUND_FLATNESS * span / 2)
     if on_mark.sum() >= span:
-        return _without_band(ink, _thin_runs(ink, columns, GROUND_FLATNESS * span), band_bottom, span)
+        out = ink.copy()
+        for x, top, bottom in zip(columns[on_mark], run_top[on_mark], lowest[on_mark], strict=True):
+            out[top : bottom + 1, x] = False
+        return out, band_bottom
     # A line over marks drawn under much of it (ripples under a water line, tufts under the
-    # grass): its runs are not the lowest in many columns, so the lowest band that thin runs
-    # of any height in a column span enough columns of is the line.
+    # grass): its runs are not the lowest in many columns, so the band whose thin runs (of
+    # any height in a column) span the most columns, at least the span, is the line (the
+    # lowest of equals; the marks under it are shorter), when all under it is thin marks.
     runs = _thin_runs(ink, columns, GROUND_FLATNESS * span)
-    for bottom in np.unique(runs[:, 2])[::-1] if runs.size else ():
-        if np.unique(runs[np.abs(runs[:, 2] - bottom) <= GROUND_FLATNESS * span / 2, 0]).size >= span:
-            return _without_band(ink, runs, float(bottom), span)
-    return None
+    if not runs.size:
+        return None
+    bottoms = np.unique(runs[:, 2])[::-1]
+    spans = [np.unique(runs[np.abs(runs[:, 2] - b) <= GROUND_FLATNESS * span / 2, 0]).size for b in bottoms]
+    best = int(np.argmax(spans))
+    if spans[best] < span:
+        return None
+    out, under = _without_band(ink, runs, float(bottoms[best]), span)
+    return (out & ~under, float(bottoms[best])) if _all_thin(under, span) else None
 
 
 def _thin_runs(ink: np.ndarray, columns: np.ndarray, thickness: float) -> np.ndarray:
@@ -153,10 +162,10 @@ def _thin_runs(ink: np.ndarray, columns: np.ndarray, thickness: float) -> np.nda
     return np.array(found, dtype=int).reshape(-1, 3)
 
 
-def _without_band(ink: np.ndarray, runs: np.ndarray, bottom: float, span: float) -> tuple[np.ndarray, float]:
+def _without_band(ink: np.ndarray, runs: np.ndarray, bottom: float, span: float) -> tuple[np.ndarray, np.ndarray]:
     """``ink`` without the mark whose runs' bottoms lie within ``GROUND_FLATNESS`` of the
-    span, halved, of ``bottom`` and without the pieces wholly below the mark's top (the marks
-    drawn under a line: ripples, tufts), and the mark's row (its runs' median bottom)."""
+    span, halved, of ``bottom``, and what is left wholly below the mark's top (the marks
+    drawn under a line: ripples, tufts; or a thing's lower half), (H, W) bool each."""
     within = runs[np.abs(runs[:, 2] - bottom) <= GROUND_FLATNESS * span / 2]
     out = ink.copy()
     for x, top, low in within:
@@ -165,8 +174,18 @@ def _without_band(ink: np.ndarray, runs: np.ndarray, bottom: float, span: float)
     labels, count = label(out, structure=np.ones((3, 3), dtype=bool))
     tops = np.full(count + 1, ink.shape[0])
     np.minimum.at(tops, labels[out], np.nonzero(out)[0])
-    out &= tops[labels] <= line_top  # what lies wholly under the line is its marks
-    return out, float(np.median(within[:, 2]))
+    return out, out & (tops[labels] > line_top)
+
+
+def _all_thin(under: np.ndarray, span: float) -> bool:
+    """Whether every piece of ``under`` is a mark no taller than ``GROUND_FLATNESS`` of the
+    span (ripples, tufts), not a thing (a plane's wing under its fuselage's edge)."""
+    labels, count = label(under, structure=np.ones((3, 3), dtype=bool))
+    for k in range(1, count + 1):
+        rows = np.flatnonzero((labels == k).any(axis=1))
+        if rows[-1] + 1 - rows[0] > GROUND_FLATNESS * span:
+            return False
+    return True
 
 
 # Pieces of ink this share of the canvas side apart are apart (stage 1's guide clearance):
