@@ -931,7 +931,7 @@ def test_glasses_eyebrows_a_moustache_and_a_beard_go_on_the_face_and_a_beak_on_i
     assert shapes["beard"][:, 1].max() > 145 and np.ptp(shapes["beard"][:, 0]) > 60  # round under the chin
     head = np.column_stack([190 + 18 * np.cos(np.linspace(0, 2 * np.pi, 50)),
                             90 + 18 * np.sin(np.linspace(0, 2 * np.pi, 50))])  # fmt: skip
-    bird = [head, [[175, 100], [100, 110], [70, 140], [120, 160], [185, 120]], [[110, 160], [110, 190]]]
+    bird = [head, [[176, 118], [100, 125], [70, 150], [120, 170], [185, 130]], [[110, 170], [110, 200]]]
     _, (_, drawn) = _shapes(bird, "the bird needs its beak")
     (part,) = drawn
     assert part.shape == "beak"
@@ -955,3 +955,16 @@ def test_a_flowers_stem_hangs_to_the_ground_a_fruits_stalk_rises_and_a_mast_stan
     (part,) = drawn
     mast = np.concatenate(part.strokes)
     assert part.shape == "mast" and mast[:, 1].min() < 110 and abs(mast[:, 0].mean() - 128) < 10
+
+
+def test_a_scarf_goes_round_the_neck_where_the_figure_is_narrowest():
+    head = np.column_stack([128 + 22 * np.cos(np.linspace(0, 2 * np.pi, 50)),
+                            80 + 22 * np.sin(np.linspace(0, 2 * np.pi, 50))])  # fmt: skip
+    body = np.column_stack([128 + 40 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            142 + 40 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    _, (_, drawn) = _shapes([head, body], "give the snowman a scarf")
+    (part,) = drawn
+    assert part.shape == "scarf" and len(part.strokes) == 2
+    band, end = part.strokes
+    assert 92 <= band[:, 1].mean() <= 112  # where the two balls meet
+    assert np.ptp(band[:, 0]) < 60 and end[:, 1].max() > band[:, 1].max() + 15  # round the neck, its end hanging

@@ -1,4 +1,5 @@
-"""What people add to a drawn face or head: glasses, eyebrows, a moustache, a beard, a beak.
+"""What people add to a drawn face or head: glasses, eyebrows, a moustache, a beard, a beak,
+and a scarf round the neck.
 
 Each is laid out on the head's box H (w x h: ``Outline.head``, the largest space the ink
 encloses near the top of the drawing) where a face's features are drawn: the eyes at
@@ -13,7 +14,11 @@ drawer's eyes are), the nose below them.
   chin, ``BEARD_DROP`` of h below it;
 - ``beak``: a pointed triangle out of the head's front, the side of the head away from the
   rest of the drawing (a bird's body), ``BEAK_LENGTH`` of w long and ``BEAK_DEPTH`` of h
-  deep at its base, at the eyes' height.
+  deep at its base, at the eyes' height;
+- ``scarf``: a band round the neck of an upright figure (a snowman, a person: the
+  narrowest row of its main piece between ``NECK_ROWS`` of its height down), a line
+  width wider than the neck each side and ``SCARF_BAND`` of its height deep, with an end
+  hanging ``SCARF_END`` of its height down from its right side.
 """
 
 from __future__ import annotations
@@ -41,6 +46,14 @@ BEARD_DROP = 0.25
 # A beak a third of the head long, a quarter of it deep where it leaves the head.
 BEAK_LENGTH = 0.35
 BEAK_DEPTH = 0.25
+
+
+# The neck is the narrowest row of an upright figure between these shares of its height
+# down (below a head, above the waist); a scarf round it is this share of the height deep,
+# its end hanging this share of it.
+NECK_ROWS = (0.15, 0.6)
+SCARF_BAND = 0.07
+SCARF_END = 0.2
 
 
 def _eye_centres(o: Outline) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -90,3 +103,23 @@ def beak(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     root = o.side_at(y, sign)
     depth, length = BEAK_DEPTH * b.height, BEAK_LENGTH * b.width
     return [np.array([[root, y - depth / 2], [root + sign * length, y], [root, y + depth / 2]])]
+
+
+def scarf(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    piece = o.main_piece()
+    b = piece.box
+    rows = np.arange(int(b.y0 + NECK_ROWS[0] * b.height), int(b.y0 + NECK_ROWS[1] * b.height) + 1)
+    cols = piece.ink[rows, int(b.x0) : int(np.ceil(b.x1))]
+    inked = cols.any(axis=1)
+    if not inked.any():
+        return []
+    widths = np.where(inked, cols.shape[1] - np.argmax(cols[:, ::-1], axis=1) - np.argmax(cols, axis=1), np.inf)
+    y = float(rows[int(np.argmin(widths))])
+    left, right = piece.side_at(y, -1) - o.line_width, piece.side_at(y, 1) + o.line_width
+    depth = SCARF_BAND * b.height
+    top, low = y - depth / 2, y + depth / 2
+    band = np.array([[left, top], [right, top], [right, low], [left, low], [left, top]])
+    end = right - 2 * o.line_width
+    tail = np.array([[end, low], [end + o.line_width, low + SCARF_END * b.height],
+                     [end + 3 * o.line_width, low + SCARF_END * b.height], [end + 2 * o.line_width, low]])  # fmt: skip
+    return [band, tail]

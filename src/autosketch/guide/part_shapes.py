@@ -77,7 +77,7 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
-from autosketch.guide.face_shapes import beak, beard, eyebrows, glasses, moustache
+from autosketch.guide.face_shapes import beak, beard, eyebrows, glasses, moustache, scarf
 from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
@@ -774,6 +774,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "moustache": (moustache, frozenset({IN})),
     "beard": (beard, frozenset({BELOW, ON, IN})),
     "beak": (beak, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
+    "scarf": (scarf, frozenset({IN, ON})),
     "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
