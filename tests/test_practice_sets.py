@@ -23,6 +23,7 @@ SETS = {
     "make_ninth_practice_cases.py": "practice_cases_ninth",
     "make_tenth_practice_cases.py": "practice_cases_tenth",
     "make_eleventh_practice_cases.py": "practice_cases_eleventh",
+    "make_twelfth_practice_cases.py": "practice_cases_twelfth",
 }
 
 
