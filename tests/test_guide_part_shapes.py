@@ -579,7 +579,7 @@ def test_a_drawn_wheel_with_a_hub_is_the_rim_and_the_new_one_goes_at_the_forks_e
         ("give the pig a snout", "nose"),
         ("put a helmet on the knight", "hat"),
         ("give the king a crown", "royal_crown"),  # a king's crown is worn, no tree's
-        ("add portholes to the ship", "windows"),
+        ("add portholes to the ship", "portholes"),  # round windows
         ("add a smokestack to the ship", "chimney"),
         ("give the lion a mane", "mane"),
     ],
@@ -968,3 +968,40 @@ def test_a_scarf_goes_round_the_neck_where_the_figure_is_narrowest():
     band, end = part.strokes
     assert 92 <= band[:, 1].mean() <= 112  # where the two balls meet
     assert np.ptp(band[:, 0]) < 60 and end[:, 1].max() > band[:, 1].max() + 15  # round the neck, its end hanging
+
+
+def test_portholes_are_round_a_comb_stands_on_the_head_and_a_rug_lies_under_the_chair():
+    hull = np.column_stack([128 + 90 * np.cos(np.linspace(0, 2 * np.pi, 120)),
+                            130 + 35 * np.sin(np.linspace(0, 2 * np.pi, 120))])  # fmt: skip
+    _, (_, drawn) = _shapes([hull], "draw the submarine's portholes, all three of them")
+    (part,) = drawn
+    assert part.shape == "portholes" and len(part.strokes) == 3
+    for ring in part.strokes:  # round: every point as far from its middle
+        reach = np.hypot(*(ring - (ring.min(axis=0) + ring.max(axis=0)) / 2).T)
+        assert np.ptp(reach) < 0.1 * reach.mean() and abs(ring[:, 1].mean() - 130) < 20
+    head = np.column_stack([128 + 30 * np.cos(np.linspace(0, 2 * np.pi, 60)),
+                            120 + 30 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
+    _, (_, drawn) = _shapes([head, [[128, 150], [128, 220]]], "rooster's missing the comb on his head")
+    (part,) = drawn
+    comb = np.concatenate(part.strokes)
+    assert part.shape == "comb" and comb[:, 1].min() < 80 and comb[:, 1].max() <= 95  # standing on its top
+    chair = [[80, 120], [80, 200], [176, 200], [176, 120], [80, 120]]
+    legs = [[[85, 200], [85, 215]], [[171, 200], [171, 215]]]
+    _, (_, drawn) = _shapes([chair, *legs, [[10, 215], [246, 215]]], "can you put a rug under the armchair?")
+    (part,) = drawn
+    rug = np.concatenate(part.strokes)
+    assert part.shape == "rug" and np.ptp(rug[:, 0]) > 96 and np.ptp(rug[:, 1]) < 30  # wide, flat
+    assert abs(rug[:, 1].mean() - 215) < 6  # on the floor under it
+
+
+def test_a_lid_rests_on_the_rim_under_a_handle_arching_over_it():
+    rim = [[95, 100], [160, 100]]
+    body = [[95, 100], [80, 200], [175, 200], [160, 100]]
+    handle = np.column_stack([128 + 22 * np.cos(np.linspace(np.pi, 2 * np.pi, 30)),
+                              100 + 40 * np.sin(np.linspace(np.pi, 2 * np.pi, 30))])  # fmt: skip
+    spout = [[170, 150], [215, 105]]
+    _, (_, drawn) = _shapes([rim, body, handle, spout], "the kettle needs its lid")
+    (part,) = drawn
+    lid = np.concatenate(part.strokes)
+    assert part.shape == "dome" and 90 <= lid[:, 1].max() <= 100 and lid[:, 1].min() > 60  # on the rim, under the arch
+    assert lid[:, 0].min() >= 90 and lid[:, 0].max() <= 165  # as wide as the rim, not out to the spout

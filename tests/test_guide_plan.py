@@ -168,8 +168,8 @@ def test_the_clipart_guide_lays_out_each_copy_and_drops_what_has_no_icon():
     assert [(i.what, i.copy, i.count) for i in birds.plan.items] == [("birds", 1, 2), ("birds", 2, 2)]
     assert all(i.box is not None and i.box[3] < Y0 for i in birds.plan.items)  # both in the sky
     assert np.allclose([o["box"] for o in birds.details["objects"]], [i.box for i in birds.plan.items], atol=0.1)
-    mat = guide.generate(
-        GuideRequest("a cat sitting on a mat", render, _ink(), plan=make_plan("a cat sitting on a mat", _ink()))
+    futon = guide.generate(
+        GuideRequest("a cat sitting on a futon", render, _ink(), plan=make_plan("a cat sitting on a futon", _ink()))
     )
-    assert [(d.what, d.why) for d in mat.plan.dropped] == [("mat", "no clip-art icon matches it")]
-    assert "mat" not in [i.what for i in mat.plan.items]
+    assert [(d.what, d.why) for d in futon.plan.dropped] == [("futon", "no clip-art icon matches it")]
+    assert "futon" not in [i.what for i in futon.plan.items]

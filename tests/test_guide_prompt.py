@@ -219,7 +219,9 @@ MORE = [
     case("it is missing its tail", ["tail"], parts={"tail": "drawing"}),
     case("he is fishing, give him a fishing rod", ["fishing rod"], relations=[(HOLDING, "drawing", "fishing rod")]),
     case("it's a sunny day, add a sun", ["sun"], ["sunny day"]),
-    case("what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}),
+    case(
+        "what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}, counts={"mane": 1}
+    ),
     # the speaker's own words, and "to have" / "get" as "needs"
     case("I'd like the car to have wheels", ["wheels"], ["car"], parts={"wheels": "car"}),
     case("make the house have a chimney", ["chimney"], ["house"], parts={"chimney": "house"}),
@@ -270,7 +272,55 @@ MORE = [
         relations=[(ON, "penguin", "ice"), (NEXT_TO, "penguin", "igloo")],
     ),
     # a figure described as doing without a held thing holds it
-    case("he's fishing without a rod?? give him one", ["rod"], relations=[(HOLDING, "drawing", "rod")]),
+    case(
+        "he's fishing without a rod?? give him one",
+        ["rod"],
+        relations=[(HOLDING, "drawing", "rod")],
+        counts={"rod": 1},  # "one": of it
+    ),
+    # a number after a pronoun counts the thing named before; after a noun it is a label
+    case(
+        "my robot has no arms lol. can you give him two?",
+        ["arms"],
+        ["robot"],
+        parts={"arms": "robot"},
+        counts={"arms": 2},
+    ),
+    case(
+        "draw the submarine's portholes, all three of them",
+        ["portholes"],
+        ["submarine"],
+        parts={"portholes": "submarine"},
+        counts={"portholes": 3},
+    ),
+    # a place on the whole a pronoun means is that whole ("on his head", "along its back")
+    case(
+        "rooster's missing the comb on his head",
+        ["comb"],
+        ["rooster"],
+        relations=[(ON, "comb", "rooster")],
+        parts={"comb": "rooster"},
+    ),
+    case(
+        "what's a stegosaurus without the plates along its back?",
+        ["plates"],
+        ["stegosaurus"],
+        parts={"plates": "stegosaurus"},
+    ),
+    # "fill X with Y": Y in X; a parenthetical aside is no thing; "top shelf is empty": drawn
+    case(
+        "fill the wheelbarrow up with logs (firewood)",
+        ["logs"],
+        ["wheelbarrow"],
+        relations=[(ON, "logs", "wheelbarrow")],
+    ),
+    case(
+        "top shelf is empty, put 3 jars on it",
+        ["jars"],
+        ["shelf"],
+        relations=[(ON, "jars", "drawing")],
+        counts={"jars": 3},
+    ),
     case(
         "both towers of the castle need pointy roofs",
         ["pointy roofs"],

@@ -53,7 +53,15 @@ def test_the_modules_use_the_bundled_tables() -> None:
 def test_the_file_holds_the_tables_the_modules_read() -> None:
     read = {
         *("relational", "absolute", "verbs", "numbers", "quantities", "part_places", "irregular_plurals"),
-        *("typical_heights", "whole_always", "whole_after_verb", "connect_verbs", "owner_words", "definite"),
+        *(
+            "typical_heights",
+            "whole_always",
+            "whole_after_verb",
+            "connect_verbs",
+            "fill_verbs",
+            "owner_words",
+            "definite",
+        ),
         *("give_pronouns", "drawing_words", "style_start", "clause_breaks", "sentence_ends", "conjunctions"),
         *(
             "stop_words",

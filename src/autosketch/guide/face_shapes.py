@@ -1,5 +1,5 @@
 """What people add to a drawn face or head: glasses, eyebrows, a moustache, a beard, a beak,
-and a scarf round the neck.
+a rooster's comb, and a scarf round the neck.
 
 Each is laid out on the head's box H (w x h: ``Outline.head``, the largest space the ink
 encloses near the top of the drawing) where a face's features are drawn: the eyes at
@@ -15,6 +15,8 @@ drawer's eyes are), the nose below them.
 - ``beak``: a pointed triangle out of the head's front, the side of the head away from the
   rest of the drawing (a bird's body), ``BEAK_LENGTH`` of w long and ``BEAK_DEPTH`` of h
   deep at its base, at the eyes' height;
+- ``comb``: a rooster's, ``COMB_BUMPS`` rounded bumps standing in a row on the head's top
+  outline over ``COMB_SPAN`` of its width, each as tall as it is wide;
 - ``scarf``: a band round the neck of an upright figure (a snowman, a person: the
   narrowest row of its main piece between ``NECK_ROWS`` of its height down), a line
   width wider than the neck each side and ``SCARF_BAND`` of its height deep, with an end
@@ -48,6 +50,9 @@ BEAK_LENGTH = 0.35
 BEAK_DEPTH = 0.25
 
 
+# A rooster's comb: three bumps over the middle two thirds of its head.
+COMB_BUMPS = 3
+COMB_SPAN = 0.66
 # The neck is the narrowest row of an upright figure between these shares of its height
 # down (below a head, above the waist); a scarf round it is this share of the height deep,
 # its end hanging this share of it.
@@ -123,3 +128,16 @@ def scarf(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     tail = np.array([[end, low], [end + o.line_width, low + SCARF_END * b.height],
                      [end + 3 * o.line_width, low + SCARF_END * b.height], [end + 2 * o.line_width, low]])  # fmt: skip
     return [band, tail]
+
+
+def comb(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    span = COMB_SPAN * b.width
+    r = span / (2 * COMB_BUMPS)
+    left = (b.x0 + b.x1) / 2 - span / 2
+    bumps = []
+    for k in range(COMB_BUMPS):
+        x = left + r * (2 * k + 1)
+        base = min(o.highest_at(x - r), o.highest_at(x + r))
+        bumps.append(arc((x, base), (r, 2 * r), np.pi, 2 * np.pi, o.step))
+    return [np.concatenate(bumps)]

@@ -77,7 +77,7 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
 from autosketch.guide.dial_numbers import numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
-from autosketch.guide.face_shapes import beak, beard, eyebrows, glasses, moustache, scarf
+from autosketch.guide.face_shapes import beak, beard, comb, eyebrows, glasses, moustache, scarf
 from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
@@ -144,7 +144,7 @@ ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
 HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane", "glasses", "eyebrows",
-                         "moustache", "beard", "beak"})  # fmt: skip
+                         "moustache", "beard", "beak", "comb"})  # fmt: skip
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0
@@ -158,6 +158,10 @@ CURL_WORDS = word_set("curl_words")
 # least three line widths apart (a line and two of paper between).
 ANIMAL_LEGS = 4
 LEG_GAP_WIDTHS = 3.0
+# A rug is half again as wide as what stands on it and a twelfth of that deep (seen at a
+# low angle), within the ground band.
+RUG_SPAN = 1.5
+RUG_DEPTH = 1 / 12
 # A lamp of a traffic light is this share of its housing's width (or of its share of the
 # height, when lower) across: about one radius of housing round each lamp.
 LIGHT_SHARE = 0.35
@@ -476,11 +480,16 @@ def _door(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [line((cx - half, b.y1), (cx - half, top), (cx + half, top), (cx + half, b.y1))]
 
 
-def _windows(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    """Squares in B's middle band, inside what the drawing encloses when it encloses
-    anything (a house's walls, a fuselage), each clear of the ink (a door, a wall) and
-    nearest its even share of a row across B's middle four fifths: a sixth of B's smaller
-    side, halved while none fits, down to the smallest legible ring."""
+def _portholes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Round windows (a ship's, a submarine's), placed as ``_windows`` places squares."""
+    return _windows(o, n, item, round_=True)
+
+
+def _windows(o: Outline, n: int, item: PlanItem, round_: bool = False) -> list[np.ndarray]:
+    """Squares (rings, ``round_``) in B's middle band, inside what the drawing encloses when
+    it encloses anything (a house's walls, a fuselage), each clear of the ink (a door, a
+    wall) and nearest its even share of a row across B's middle four fifths: a sixth of B's
+    smaller side, halved while none fits, down to the smallest legible ring."""
     b = o.box
     room = ~dilate(o.ink, max(int(np.ceil(o.line_width)), 1))
     enclosed = binary_fill_holes(o.ink) & ~o.ink
@@ -489,6 +498,8 @@ def _windows(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     side = min(b.width, b.height) / 6
     while side >= OPENING_WIDTHS * o.line_width:
         squares = _row_of_squares(o, room, side, n)
+        if squares and round_:
+            return [arc(tuple(sq[:4].mean(axis=0)), (side / 2, side / 2), 0.0, 2 * np.pi, o.step) for sq in squares]
         if squares:
             return squares
         side /= 2
@@ -703,6 +714,15 @@ def _ground(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [line((max(b.x0 - reach, 0.0), b.y1), (min(b.x1 + reach, float(o.ink.shape[1])), b.y1))]
 
 
+def _rug(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A rug, a mat: a flat oval on the floor under the drawing, centred on it, half again
+    its width across and at most a tenth of its height deep each way (the ground band)."""
+    b = o.box
+    floor = o.ground if o.ground is not None else b.y1
+    rx, ry = RUG_SPAN * b.width / 2, max(min(RUG_DEPTH * b.width, b.height / 10 - o.line_width), o.line_width)
+    return [arc(((b.x0 + b.x1) / 2, floor), (rx, ry), 0.0, 2 * np.pi, o.step)]
+
+
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
@@ -721,6 +741,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "whiskers": (_whiskers, frozenset({IN})),
     "face": (_face, frozenset({IN})),
     "windows": (_windows, frozenset({IN})),
+    "portholes": (_portholes, frozenset({IN})),
     "chimney": (_chimney, frozenset({ON})),
     "spout": (lambda o, n, item: spout(o, _side_sign(o, item)), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),
     "pincers": (lambda o, n, item: pincers(o), frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
@@ -751,6 +772,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "flame": (_flame, frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "numbers": (numbers, frozenset({IN})),
     "ground": (_ground, frozenset({GROUND})),
+    "rug": (_rug, frozenset({GROUND})),
     "rays": (rays, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "mane": (mane, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
     "petals": (petals, frozenset({NEXT_TO, ON, LEFT_OF, RIGHT_OF})),
@@ -775,6 +797,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "beard": (beard, frozenset({BELOW, ON, IN})),
     "beak": (beak, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "scarf": (scarf, frozenset({IN, ON})),
+    "comb": (comb, frozenset({ON})),
     "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
@@ -797,10 +820,10 @@ SHAPE_SOURCE = "a drawn shape"
 def shape_of(item: PlanItem) -> str | None:
     """The shape that draws ``item``, None when it is no part, its word has none or its
     place does not suit it (a place none knows suits a shape its whole's name gives); a mark on the ground (a ground line) is a ``ground`` line."""
-    if item.kind == MARK and item.place == GROUND and item.box is not None:
-        return "ground"
     if item.kind == MARK and item.box is not None and singular(item.what.split()[-1]) in MARK_SHAPES:
         return MARK_SHAPES[singular(item.what.split()[-1])]
+    if item.kind == MARK and item.place == GROUND and item.box is not None:
+        return "ground"
     if item.kind != PART or item.box is None or not item.what:
         return None
     head = singular(item.what.split()[-1])

@@ -88,6 +88,7 @@ _WHOLE_AFTER_VERB = word_list("whole_after_verb")
 _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
 _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
+_FILL_VERBS = word_set("fill_verbs")  # "fill the wheelbarrow with logs": the logs go in it
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _HAVE_WORDS = word_set("have_words")  # "the car to have wheels": the car needs them
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
@@ -124,6 +125,7 @@ _CLAUSE_BREAKS = word_set("clause_breaks")
 _SENTENCE_ENDS = word_set("sentence_ends")
 _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
+_ASIDE = re.compile(r"\([^()]*\)")  # "(firewood)": a parenthetical aside, no thing to draw
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
 _DASHES = re.compile(r"[-–—]+")
 # A relation seen from its anchor ("the mug on a table": the table below the mug).
@@ -247,10 +249,9 @@ class ParsedPrompt:
 
 def tokenize(prompt: str) -> list[str]:
     """Lower-case words (with inner apostrophes/hyphens) and clause punctuation, a dash
-    standing alone as "-"."""
-    return [
-        _DASHES.sub("-", t) if _DASHES.fullmatch(t) else t for t in _TOKEN.findall(prompt.lower().replace("’", "'"))
-    ]
+    standing alone as "-"; a parenthetical aside ("(firewood)") is left out."""
+    text = _ASIDE.sub(" ", prompt.lower().replace("’", "'"))
+    return [_DASHES.sub("-", t) if _DASHES.fullmatch(t) else t for t in _TOKEN.findall(text)]
 
 
 def noun_phrases(prompt: str) -> list[str]:
@@ -374,6 +375,8 @@ class _Parser:
         self.sentence_whole: int | None = None  # the last whole named in this sentence
         self.possessed_by: int | None = None  # "its neck and headstock": the whole they are parts of
         self.excluded = False  # "draw a cat with no tail": the next phrase is not to be drawn
+        self.filling: int | None = None  # "fill the wheelbarrow with logs": the wheelbarrow
+        self.labelled = False  # the count read follows no stop word ("the numbers 3, 6 and 9")
 
     # ------------------------------------------------------------------ phrases
 
@@ -417,6 +420,17 @@ class _Parser:
             return
         if spread and singular(phrase.head) in _LOCATION_NOUNS and len(phrase.words) == 1:
             return  # "one at each end", "on both sides": where, not a thing
+        owner = self.possessed_by
+        waiting = self.pending is not None or self.whole_pending is not None
+        if owner is not None and waiting and len(phrase.words) == 1 and phrase.head in _LOCATION_NOUNS:
+            # "the comb on his head", "plates along its back": a place on the whole the pronoun means
+            if self.pending is not None:
+                self.relate(self.pending[0], self.pending[1], owner)
+                self.pending = None
+            if self.whole_pending is not None:
+                self.set_whole(owner)
+            self.last_was_anchor = True
+            return
         index = self.add(phrase)
         self.last_was_anchor = False
         if shown:  # "this ladder", "my palm tree": the one drawn
@@ -471,6 +485,9 @@ class _Parser:
             self.give_to_recipient(index, phrase)
         elif self.recipient is not None:
             self.give_to_recipient(index, phrase)
+        if self.filling is not None and not self.drawn[index] and index != self.filling:
+            self.relate([index], IN, self.filling)  # "fill the wheelbarrow with logs": in it
+            self.filling = None
         if self.connecting is not None and not self.drawn[index] and self.connecting:
             first, *rest = self.connecting
             self.relations.append(Relation(index, BETWEEN, first, rest[0] if rest else None))
@@ -562,6 +579,7 @@ class _Parser:
             step = self.step(i)
             i += step
         self.flush()
+        self.trailing_count()
         self.merge_repeated_parts()
         phrases = tuple(
             replace(p, drawn=d, part_of=None if d else w) for p, d, w in zip(self.phrases, self.drawn, self.part_of)
@@ -655,7 +673,7 @@ class _Parser:
         if (
             token in ("is", "are")
             and self.words
-            and self.given
+            and (self.given or self.bare_start(i))
             and not self.ends_clause(i + 1)
             and self.tokens[i + 1] not in _NEED_WORDS
         ):
@@ -699,6 +717,7 @@ class _Parser:
             self.last_was_anchor = True
         elif token in _CLAUSE_BREAKS:
             self.flush()
+            self.trailing_count()
             self.possessed_by = None
             self.pending = None
             self.count = None
@@ -723,7 +742,10 @@ class _Parser:
                 return 1
             if self.last_was_anchor:
                 self.clause_start = len(self.phrases)
-            if token == "with":
+            if token == "with" and self.verb in _FILL_VERBS and len(self.phrases) > self.clause_start:
+                self.filling = len(self.phrases) - 1  # what is filled is drawn; what fills it is new
+                self.drawn[self.filling], self.part_of[self.filling] = True, None
+            elif token == "with":
                 self.with_word()
         elif token in _HAVE_WORDS and self.known_before():
             self.needs()  # "make the house have a chimney": as "the house needs a chimney"
@@ -734,6 +756,8 @@ class _Parser:
             self.flush()
             self.with_word()
         elif token in _NUMBERS or token.isdigit():
+            # "the numbers 3, 6 and 9": labels, no count; "give him two": after a pronoun, a count
+            self.labelled = i == 0 or self.tokens[i - 1] not in _STOP_WORDS or self.tokens[i - 1] in _CONJUNCTIONS
             self.flush()
             self.count = int(token) if token.isdigit() else _NUMBERS[token]
             self.distributive = self.distributive or token in _DISTRIBUTIVE  # "on both sides": a place
@@ -894,6 +918,19 @@ class _Parser:
         else:
             self.set_part(index, self.recipient)
 
+    def trailing_count(self) -> None:
+        """A number with no thing after it counts the last new thing named ("give him two",
+        "draw the portholes, all three of them"), when that has no count of its own and the
+        number follows a stop word ("him", "all"; after a noun, a comma or "and" it is a label:
+        "the numbers 3, 6 and 9")."""
+        if self.count is None or self.words or self.labelled:
+            self.labelled = False
+            return
+        last = next((k for k in range(len(self.phrases) - 1, -1, -1) if not self.drawn[k]), None)
+        if last is not None and self.phrases[last].count is None:
+            self.phrases[last] = replace(self.phrases[last], count=self.count)
+        self.count = None
+
     def chained(self, subjects: list[int]) -> list[int]:
         """The subjects of a relation that follows another's anchor ("a penguin on the ice
         *next to* the igloo"): when they are only that drawn anchor, the new things the
@@ -921,6 +958,17 @@ class _Parser:
             and not is_part(token)
             and typical_height(token) is None
             and not named_in(token, _HELD_THINGS)
+        )
+
+    def bare_start(self, i: int) -> bool:
+        """Whether the phrase read before ``i`` opens its clause with no determiner ("top
+        shelf is empty"): a thing named as known, as "the" would."""
+        k = i - len(self.words) - 1
+        while k >= 0 and self.tokens[k] in _STOP_WORDS and self.tokens[k] not in _OBJECT_STARTS:
+            k -= 1  # "top shelf": a word of place before it, no determiner
+        previous = self.tokens[k] if k >= 0 else None
+        return not (self.definite or self.indefinite or self.shown or self.count is not None) and (
+            previous is None or previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS
         )
 
     def names_next(self, i: int) -> bool:

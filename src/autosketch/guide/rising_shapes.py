@@ -28,7 +28,8 @@ its head (``Outline.head``, for hair), or a number of line widths.
   quarter: the candle, not its holder) and ``FLAME_TALL`` times as tall as it is wide;
 - ``scoop``: a scoop of ice cream, a wavy-edged ball ``SCOOP_SPAN`` times the top's width
   across, sitting on the middle of the drawing's top (a cone's rim); a ``dome`` (a bun's
-  top, a lid): a half oval as wide as the top and ``DOME_HEIGHT`` of that tall, on it;
+  top, a lid): a half oval as wide as the rim (its highest unbroken line of ink
+  ``RIM_SHARE`` of B long: under a kettle's handle) and ``DOME_HEIGHT`` of that tall, on it;
 - ``blades``: a windmill's sails, four (or as many as counted) long narrow blades spread
   evenly round a hub at the middle of the drawing's top, crossed like an X, each
   ``BLADE_LENGTH`` h long;
@@ -54,7 +55,7 @@ import numpy as np
 
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.prompt import singular
-from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, spread, upper_hull
+from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, runs, spread, upper_hull
 from autosketch.guide.side_shapes import free_side
 from autosketch.guide.words import word_set
 
@@ -93,8 +94,11 @@ FLAME_WIDTH = 0.6
 FLAME_TALL = 1.6
 # A scoop is this many times as wide as the top it sits on (it bulges past a cone's rim).
 SCOOP_SPAN = 1.15
-# A dome (a bun's top, a lid) is as wide as the top it covers and this share of it tall.
+# A dome (a bun's top, a lid) is as wide as the top it covers and this share of it tall; it
+# rests on the rim, the highest unbroken line of ink a third of the drawing's width long or
+# more (a kettle's handle arching over its top is narrower, its spout apart).
 DOME_HEIGHT = 0.4
+RIM_SHARE = 1 / 3
 # A windmill's blade is this share of the mill's height long (its sails span about its
 # height) and this share of its length wide.
 BLADE_LENGTH = 0.55
@@ -267,6 +271,29 @@ def _top_span(o: Outline) -> tuple[float, float]:
     return b.x0 + (top[0] + top[-1] + 1) / 2, float(top[-1] + 1 - top[0])
 
 
+def _rim(o: Outline) -> tuple[float, float, float]:
+    """(middle, width, row) of the drawing's rim: its highest row holding one unbroken line
+    of ink (gaps of a line width aside) at least ``RIM_SHARE`` of B's width long, and that
+    line's middle and length (a pot's top, under a kettle's handle arching over it)."""
+    b = o.box
+    band = o.ink[int(b.y0) : int(np.ceil(b.y1)), int(b.x0) : int(np.ceil(b.x1))]
+    gap = max(int(np.ceil(o.line_width)), 1)
+    for k, row in enumerate(band):
+        # the row's runs of ink, joined across gaps of a line width (a pen's wobble)
+        joined = [(s, e) for s, e in runs(row) if e > s]
+        merged: list[list[int]] = []
+        for s, e in joined:
+            if merged and s - merged[-1][1] <= gap:
+                merged[-1][1] = e
+            else:
+                merged.append([s, e])
+        widest = max(merged, key=lambda r: r[1] - r[0], default=None)
+        if widest is not None and widest[1] - widest[0] >= RIM_SHARE * b.width:
+            return b.x0 + (widest[0] + widest[1]) / 2, float(widest[1] - widest[0]), b.y0 + k
+    middle, width = _top_span(o)
+    return middle, width, o.highest_at(middle)
+
+
 def flame_on_top(o: Outline) -> list[np.ndarray]:
     middle, width = _top_span(o)
     half = max(FLAME_WIDTH * width / 2, o.line_width)
@@ -290,8 +317,8 @@ def scoop(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def dome(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    middle, width = _top_span(o)
-    base = o.highest_at(middle) - o.line_width  # resting on the top, a line clear of it
+    middle, width, rim = _rim(o)
+    base = rim - o.line_width  # resting on the top, a line clear of it
     half, tall = width / 2, DOME_HEIGHT * width
     cap = arc((middle, base), (half, tall), np.pi, 2 * np.pi, o.step)
     return [np.concatenate([cap, [[middle - half, base]]])]  # closed along its flat bottom
