@@ -856,7 +856,7 @@ def test_a_rackets_strings_cross_its_head_and_a_violins_run_down_its_neck():
 def test_spikes_stand_in_a_zigzag_along_the_back_away_from_the_head():
     head = np.column_stack([70 + 25 * np.cos(np.linspace(0, 2 * np.pi, 60)),
                             120 + 25 * np.sin(np.linspace(0, 2 * np.pi, 60))])  # fmt: skip
-    belly = [[90, 140], [150, 156], [210, 152], [235, 128]]  # up to the rump: no ground line
+    belly = [[88, 138], [150, 160], [200, 150], [235, 110]]  # from the head up to the rump: no ground line
     _, (_, drawn) = _shapes([head, belly], "hedgehog needs its spikes")
     (part,) = drawn
     assert part.shape == "spikes" and len(part.strokes) >= 1
@@ -1005,3 +1005,17 @@ def test_a_lid_rests_on_the_rim_under_a_handle_arching_over_it():
     lid = np.concatenate(part.strokes)
     assert part.shape == "dome" and 90 <= lid[:, 1].max() <= 100 and lid[:, 1].min() > 60  # on the rim, under the arch
     assert lid[:, 0].min() >= 90 and lid[:, 0].max() <= 165  # as wide as the rim, not out to the spout
+
+
+def test_a_horses_mane_runs_down_its_neck_not_its_whole_back():
+    body = np.column_stack([110 + 50 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            150 + 25 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    neck = [[150, 135], [175, 80], [200, 80], [205, 95], [180, 100], [165, 140]]  # up to the head, right
+    legs = [[[80, 172], [80, 215]], [[140, 172], [140, 215]]]
+    trough = [[215, 190], [250, 190], [250, 215], [215, 215], [215, 190]]
+    _, (_, drawn) = _shapes([body, neck, *legs, trough], "the horse by the water trough needs a mane")
+    (part,) = drawn
+    mane = np.concatenate(part.strokes)
+    assert part.shape == "neck_mane"
+    assert mane[:, 0].min() > 120 and mane[:, 0].max() < 210  # on the neck, not over the back or the trough
+    assert mane[:, 1].max() < 140  # above the body

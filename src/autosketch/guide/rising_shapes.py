@@ -33,12 +33,14 @@ its head (``Outline.head``, for hair), or a number of line widths.
 - ``blades``: a windmill's sails, four (or as many as counted) long narrow blades spread
   evenly round a hub at the middle of the drawing's top, crossed like an X, each
   ``BLADE_LENGTH`` h long;
-- ``spikes``: a zigzag of pointed teeth standing out of the drawing's back (a hedgehog's
-  spines, a dinosaur's, a cactus's): along the upper hull of its top outline (a line
+- ``spikes``: a zigzag of pointed teeth standing out of the back of the drawing's main
+  piece (a hedgehog's spines, a dinosaur's, a cactus's): along the upper hull of its top outline (a line
   laid over its highest ink, as a back is drawn over the legs and belly), from its
   highest point to the other end when that point is in an outer third of B (a head: the
   back runs away from it), else over its middle ``SPIKE_SPAN``; each tooth ``SPIKE_LENGTH`` h long and half
-  that wide at its base, and at least ``SPIKE_GAP_WIDTHS`` line widths wide;
+  that wide at its base, and at least ``SPIKE_GAP_WIDTHS`` line widths wide; a horse's
+  ``neck_mane``: the same down the ``NECK_SHARE`` of the back nearest the head, on its
+  top outline itself (not bridging the neck's hollow);
 - ``stem``: a flower's stem, a line down from the lowest ink under the middle of the head
   to the ground line (else ``STEM_LENGTH`` h long), bowing a line width and a half; a
   fruit's ``stalk``: a short curve rising out of the middle of its top, ``STALK_LENGTH`` h
@@ -114,6 +116,10 @@ NECK_HEAD = 1.6
 SPIKE_LENGTH = 0.18
 SPIKE_GAP_WIDTHS = 3.0
 SPIKE_SPAN = 0.8
+# A horse's mane runs down its neck: the third of the back nearest the head, along its
+# outline smoothed over this many line widths.
+NECK_SHARE = 0.35
+SPIKE_SMOOTH_WIDTHS = 4.0
 # A stem hangs this share of the flower's height below it when there is no ground to reach
 # (a flower's stem is longer than its head); a fruit's stalk rises this share of it; a mast
 # stands this share of the hull's height above it (sails are taller than the hull).
@@ -202,15 +208,29 @@ def _spread_wings(piece: Outline, count: int) -> list[np.ndarray]:
     return strokes
 
 
-def spikes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+def neck_mane(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A horse's mane: spikes down the neck only, the ``NECK_SHARE`` of the back nearest
+    the head, on the neck's own outline (its hollow is where the mane grows)."""
+    return spikes(o, n, item, NECK_SHARE, over_hollows=False)
+
+
+def spikes(o: Outline, n: int, item: PlanItem, share: float = 1.0, over_hollows: bool = True) -> list[np.ndarray]:
+    o = o.main_piece()  # the animal, not the trough beside it
     b = o.box
     xs, tops = o.highest()
     if xs.size < 2:
         return []
-    hull_x, hull_y = upper_hull(xs, tops)
+    if over_hollows:
+        hull_x, hull_y = upper_hull(xs, tops)
+    else:  # the outline itself, smoothed over a few line widths (a hand's wobble is no tooth)
+        window = max(int(round(SPIKE_SMOOTH_WIDTHS * o.line_width)), 1)
+        padded = np.pad(tops, window // 2, mode="edge")
+        hull_x, hull_y = xs, np.convolve(padded, np.ones(window) / window, mode="valid")[: len(xs)]
     peak = float(hull_x[np.argmin(hull_y)])
     if min(peak - b.x0, b.x1 - peak) < b.width / 3:  # highest at one end, a head: the back runs from its top
-        a, z = (peak, b.x1) if peak - b.x0 < b.width / 2 else (b.x0, peak)
+        a, z = (
+            (peak, peak + share * (b.x1 - peak)) if peak - b.x0 < b.width / 2 else (peak - share * (peak - b.x0), peak)
+        )
     else:
         margin = (1 - SPIKE_SPAN) * b.width / 2
         a, z = b.x0 + margin, b.x1 - margin
