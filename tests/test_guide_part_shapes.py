@@ -1019,3 +1019,14 @@ def test_a_horses_mane_runs_down_its_neck_not_its_whole_back():
     assert part.shape == "neck_mane"
     assert mane[:, 0].min() > 120 and mane[:, 0].max() < 210  # on the neck, not over the back or the trough
     assert mane[:, 1].max() < 140  # above the body
+
+
+def test_a_roosters_comb_stands_on_its_small_head_not_on_its_big_body():
+    head = np.column_stack([80 + 10 * np.cos(np.linspace(0, 2 * np.pi, 40)),
+                            70 + 10 * np.sin(np.linspace(0, 2 * np.pi, 40))])  # fmt: skip
+    body = np.column_stack([130 + 50 * np.cos(np.linspace(0, 2 * np.pi, 80)),
+                            140 + 40 * np.sin(np.linspace(0, 2 * np.pi, 80))])  # fmt: skip
+    neck = [[85, 79], [95, 110]]
+    _, (_, drawn) = _shapes([head, body, neck, [[120, 180], [120, 220]]], "rooster's missing the comb on his head")
+    comb = np.concatenate(drawn[0].strokes)
+    assert comb[:, 0].min() >= 68 and comb[:, 0].max() <= 92 and comb[:, 1].max() <= 62  # on the head's top

@@ -16,7 +16,8 @@ drawer's eyes are), the nose below them.
   rest of the drawing (a bird's body), ``BEAK_LENGTH`` of w long and ``BEAK_DEPTH`` of h
   deep at its base, at the eyes' height;
 - ``comb``: a rooster's, ``COMB_BUMPS`` rounded bumps standing in a row on the head's top
-  outline over ``COMB_SPAN`` of its width, each as tall as it is wide;
+  outline over ``COMB_SPAN`` of its width, each as tall as it is wide; its head is the
+  highest space the ink encloses (``Outline.top_space``: a rooster's head is small);
 - ``scarf``: a band round the neck of an upright figure (a snowman, a person: the
   narrowest row of its main piece between ``NECK_ROWS`` of its height down), a line
   width wider than the neck each side and ``SCARF_BAND`` of its height deep, with an end
@@ -131,6 +132,7 @@ def scarf(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 
 
 def comb(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    o = o.top_space()  # the head: the highest space the ink encloses, however small
     b = o.box
     span = COMB_SPAN * b.width
     r = span / (2 * COMB_BUMPS)

@@ -145,7 +145,7 @@ ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
 HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane", "glasses", "eyebrows",
-                         "moustache", "beard", "beak", "comb"})  # fmt: skip
+                         "moustache", "beard", "beak"})  # fmt: skip
 # A column whose lowest ink is within this many line widths of the lowest row stands on
 # the ground (a drawn leg, or a body resting on it).
 GROUND_WIDTHS = 2.0

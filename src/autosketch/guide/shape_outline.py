@@ -92,6 +92,22 @@ class Outline:
         when it encloses none, its main piece (``main_piece``)."""
         return self._largest_space(self.box.y0 + self.box.height / 3) or self.main_piece()
 
+    def top_space(self) -> Outline:
+        """The space the ink encloses whose top is highest (a rooster's small head above its
+        body), at least ``OPENING_WIDTHS`` line widths across each way, grown to its outline;
+        its main piece when it encloses none."""
+        holes, count = label(binary_fill_holes(self.ink) & ~self.ink)
+        least = OPENING_WIDTHS * self.line_width
+        best: Box | None = None
+        for k in range(1, count + 1):
+            found = ink_bbox(holes == k)
+            if found is not None and min(found.width, found.height) >= least and (best is None or found.y0 < best.y0):
+                best = found
+        if best is None:
+            return self.main_piece()
+        grow = self.line_width
+        return replace(self, box=Box(best.x0 - grow, best.y0 - grow, best.x1 + grow, best.y1 + grow))
+
     def has_head(self) -> bool:
         """Whether the drawing encloses a head (``head``): a figure's, not a tree's trunk."""
         return self._largest_space(self.box.y0 + self.box.height / 3) is not None
