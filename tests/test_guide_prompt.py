@@ -220,8 +220,8 @@ MORE = [
     case("he is fishing, give him a fishing rod", ["fishing rod"], relations=[(HOLDING, "drawing", "fishing rod")]),
     case("it's a sunny day, add a sun", ["sun"], ["sunny day"]),
     case(
-        "what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}, counts={"mane": 1}
-    ),
+        "what's a lion without a mane? please add one", ["mane"], ["lion"], parts={"mane": "lion"}
+    ),  # "one": the mane itself, not one of its rays
     # the speaker's own words, and "to have" / "get" as "needs"
     case("I'd like the car to have wheels", ["wheels"], ["car"], parts={"wheels": "car"}),
     case("make the house have a chimney", ["chimney"], ["house"], parts={"chimney": "house"}),
@@ -275,8 +275,7 @@ MORE = [
     case(
         "he's fishing without a rod?? give him one",
         ["rod"],
-        relations=[(HOLDING, "drawing", "rod")],
-        counts={"rod": 1},  # "one": of it
+        relations=[(HOLDING, "drawing", "rod")],  # "one": a rod, no count
     ),
     # a number after a pronoun counts the thing named before; after a noun it is a label
     case(

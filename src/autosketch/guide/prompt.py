@@ -920,11 +920,12 @@ class _Parser:
 
     def trailing_count(self) -> None:
         """A number with no thing after it counts the last new thing named ("give him two",
-        "draw the portholes, all three of them"), when that has no count of its own and the
+        "draw the portholes, all three of them"; "one" is the thing itself, a lion's one mane
+        of many rays), when that has no count of its own and the
         number follows a stop word ("him", "all"; after a noun, a comma or "and" it is a label:
         "the numbers 3, 6 and 9")."""
-        if self.count is None or self.words or self.labelled:
-            self.labelled = False
+        if self.count is None or self.words or self.labelled or self.count == 1:
+            self.labelled = False  # "please add one": the thing itself, no count of its parts
             return
         last = next((k for k in range(len(self.phrases) - 1, -1, -1) if not self.drawn[k]), None)
         if last is not None and self.phrases[last].count is None:
