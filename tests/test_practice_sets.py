@@ -24,6 +24,7 @@ SETS = {
     "make_tenth_practice_cases.py": "practice_cases_tenth",
     "make_eleventh_practice_cases.py": "practice_cases_eleventh",
     "make_twelfth_practice_cases.py": "practice_cases_twelfth",
+    "make_thirteenth_practice_cases.py": "practice_cases_thirteenth",
 }
 
 
