@@ -292,6 +292,15 @@ MORE = [
         parts={"portholes": "submarine"},
         counts={"portholes": 3},
     ),
+    # a time is no count; a count after a comma counts; "the side of the bus": the bus is drawn
+    case("the clock has no hands. can you set it to ten past ten?", ["hands"], ["clock"], parts={"hands": "clock"}),
+    case(
+        "add the windows down the side of the bus, four of them",
+        ["windows"],
+        ["bus"],
+        parts={"windows": "bus"},
+        counts={"windows": 4},
+    ),
     # a place on the whole a pronoun means is that whole ("on his head", "along its back")
     case(
         "rooster's missing the comb on his head",

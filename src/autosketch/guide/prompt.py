@@ -757,7 +757,7 @@ class _Parser:
             self.with_word()
         elif token in _NUMBERS or token.isdigit():
             # "the numbers 3, 6 and 9": labels, no count; "give him two": after a pronoun, a count
-            self.labelled = i == 0 or self.tokens[i - 1] not in _STOP_WORDS or self.tokens[i - 1] in _CONJUNCTIONS
+            self.labelled = self.label_at(i)
             self.flush()
             self.count = int(token) if token.isdigit() else _NUMBERS[token]
             self.distributive = self.distributive or token in _DISTRIBUTIVE  # "on both sides": a place
@@ -918,6 +918,24 @@ class _Parser:
         else:
             self.set_part(index, self.recipient)
 
+    def label_at(self, i: int) -> bool:
+        """Whether the number at ``i`` labels rather than counts: right after a noun ("the
+        numbers 3"), after another number in its clause ("ten past ten"), or after a comma or
+        "and" that follows another number ("3, 6 and 9"); after a stop word or a comma it
+        counts ("give him two", "the windows, four of them")."""
+        previous = self.tokens[i - 1] if i > 0 else None
+        if previous is None:
+            return True
+        k = i - 1
+        while k >= 0 and self.tokens[k] not in _CLAUSE_BREAKS:  # "ten past ten": a time, no count
+            if self.tokens[k] in _NUMBERS or self.tokens[k].isdigit():
+                return True
+            k -= 1
+        if previous in _CLAUSE_BREAKS or previous in _CONJUNCTIONS:
+            before = self.tokens[i - 2] if i > 1 else ""
+            return before in _NUMBERS or before.isdigit()
+        return previous not in _STOP_WORDS
+
     def trailing_count(self) -> None:
         """A number with no thing after it counts the last new thing named ("give him two",
         "draw the portholes, all three of them"; "one" is the thing itself, a lion's one mane
@@ -1076,6 +1094,19 @@ class _Parser:
             self.words.clear()
             self.definite = self.given = False
             return 1
+        if (
+            token == "of"
+            and not self.words
+            and i >= 2
+            and tokens[i - 1] in _LOCATION_NOUNS
+            and tokens[i - 2] in _DEFINITE
+        ):
+            # "the windows down the side of the bus": the bus is the drawn whole of the new parts
+            parts = [k for k in self.subjects() if not self.drawn[k] and is_part(self.phrases[k].head)]
+            if parts and _anchor_follows(tokens, i + 1):
+                self.whole_pending, self.whole_drawn = (parts, True), True
+                self.clause_start = len(self.phrases)
+                return 1
         length = 0
         override = True
         for text in _WHOLE_ALWAYS:
