@@ -485,6 +485,8 @@ def test_a_thing_given_to_her_is_held_at_her_size_and_a_hung_thing_hangs_from_th
                     (1, NEXT_TO, 0), (2, NEXT_TO, 1)]  # fmt: skip
     _, pad, _ = guide.find_objects("could you put a frog sitting on the lily pad on the left?")
     assert pad == [(0, ON, DRAWN_MAIN), (DRAWN_MAIN, LEFT_OF, DRAWING)]  # the pad on the left
+    _, wall, _ = guide.find_objects("hang a framed picture on the wall above the fireplace")
+    assert wall == [(0, "over", DRAWN_MAIN)]  # over the fireplace: the wall places nothing
     penguin, on_ice, _ = guide.find_objects("add a penguin standing on the ice next to the igloo")
     assert on_ice == [(0, NEXT_TO, DRAWING)] and penguin[0]["size"][1] == GROUND  # on the ground line
 

@@ -301,6 +301,19 @@ MORE = [
         parts={"windows": "bus"},
         counts={"windows": 4},
     ),
+    # a likeness is no thing to draw; "a framed picture" is a thing, not the drawing
+    case(
+        "a unicorn without its horn is just a horse lol, add the horn",
+        ["horn"],
+        ["unicorn", "horn"],
+        parts={"horn": "unicorn"},
+    ),
+    case(
+        "hang a framed picture on the wall above the fireplace",
+        ["framed picture"],
+        ["wall", "fireplace"],
+        relations=[(ON, "framed picture", "wall"), (ABOVE, "framed picture", "fireplace")],
+    ),
     # a place on the whole a pronoun means is that whole ("on his head", "along its back")
     case(
         "rooster's missing the comb on his head",

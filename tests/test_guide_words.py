@@ -59,6 +59,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "whole_after_verb",
             "connect_verbs",
             "fill_verbs",
+            "wall_words",
             "owner_words",
             "definite",
         ),

@@ -75,6 +75,8 @@ SUGGESTION = "give a guidance image (the image guide, path=FILE), or use the con
 NAME_SIZES = word_sizes("icon_sizes", (GROUND, SKY, FREE))
 # Surfaces a thing set on stands on the ground line (data/words.toml ``ground_words``).
 GROUND_WORDS = word_set("ground_words")
+# Surfaces that place nothing (data/words.toml ``wall_words``).
+WALL_WORDS = word_set("wall_words")
 SUBGROUP_SIZES: dict[str, tuple[float, str]] = {
     "sky-weather": (0.35, SKY), "transport-air": (0.35, SKY), "animal-bird": (0.2, SKY),
     "plant-other": (0.35, GROUND), "plant-flower": (0.3, GROUND),
@@ -268,6 +270,8 @@ class ClipartGuide:
                 continue
             anchors = targets(rel.anchor)[:1]
             named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names
+            if named and rel.kind == ON and singular(phrases[rel.anchor].head) in WALL_WORDS:
+                continue  # "a picture on the wall above the fireplace": the wall is everywhere behind
             if named and rel.kind == ON and singular(phrases[rel.anchor].head) in GROUND_WORDS:
                 for obj in subjects:  # "a penguin on the ice": standing on the ground line, not on the igloo
                     objects[obj]["size"] = (object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], GROUND)

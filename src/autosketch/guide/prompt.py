@@ -88,7 +88,11 @@ _WHOLE_AFTER_VERB = word_list("whole_after_verb")
 _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
 _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
-_FILL_VERBS = word_set("fill_verbs")  # "fill the wheelbarrow with logs": the logs go in it
+_FILL_VERBS = word_set("fill_verbs")
+# "X is just a Y", "is like a Y": a likeness, no Y to draw
+_LIKENING = frozenset(
+    {"just", "only", "like", "basically", "simply", "merely"}
+)  # "fill the wheelbarrow with logs": the logs go in it
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _HAVE_WORDS = word_set("have_words")  # "the car to have wheels": the car needs them
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
@@ -773,6 +777,17 @@ class _Parser:
             last = self.phrases[-1] if self.phrases else None
             if last is not None and last.action is None and last.words:
                 self.phrases[-1] = replace(last, action=token)
+        elif token in _DRAWING_WORDS and self.words and token not in _SUBJECT_PRONOUNS | _GIVE_PRONOUNS:
+            self.words.append(token)  # "a framed picture": a thing, not the drawing
+        elif (
+            token in ("is", "are")
+            and i + 2 < len(tokens)
+            and tokens[i + 1] in _LIKENING
+            and tokens[i + 2] in ("a", "an")
+        ):
+            self.flush()  # "a unicorn without its horn is just a horse": no horse to draw
+            self.excluded = True
+            return 3
         elif token in _STOP_WORDS or len(token) < 2 or self.participle(i):
             self.flush()
             if token in _POSSESSIVES:
