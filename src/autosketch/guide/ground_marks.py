@@ -18,9 +18,10 @@ thing, not a second wave, and stops the peeling.
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import label
+from scipy.ndimage import find_objects, label
 
 from autosketch.guide.freespace import Box, ink_bbox, pieces
+from autosketch.guide.shape_outline import runs
 
 # A mark spans at least this share of the drawing's width: a ground line runs under the
 # whole scene; a thing's own level edge (a table top, a hull) is part of the thing.
@@ -152,13 +153,7 @@ def _peel(ink: np.ndarray, whole: Box) -> tuple[np.ndarray, float] | None:
 def _thin_runs(ink: np.ndarray, columns: np.ndarray, thickness: float) -> np.ndarray:
     """(R, 3) int (column, top, bottom) of every run of ink in ``columns`` at most
     ``thickness`` rows tall."""
-    found = []
-    for x in columns:
-        rows = np.flatnonzero(ink[:, x])
-        breaks = np.flatnonzero(np.diff(rows) > 1)
-        for top, bottom in zip(rows[np.r_[0, breaks + 1]], rows[np.r_[breaks, rows.size - 1]], strict=True):
-            if bottom - top + 1 <= thickness:
-                found.append((int(x), int(top), int(bottom)))
+    found = [(int(x), top, stop - 1) for x in columns for top, stop in runs(ink[:, x]) if stop - top <= thickness]
     return np.array(found, dtype=int).reshape(-1, 3)
 
 
@@ -180,12 +175,8 @@ def _without_band(ink: np.ndarray, runs: np.ndarray, bottom: float, span: float)
 def _all_thin(under: np.ndarray, span: float) -> bool:
     """Whether every piece of ``under`` is a mark no taller than ``GROUND_FLATNESS`` of the
     span (ripples, tufts), not a thing (a plane's wing under its fuselage's edge)."""
-    labels, count = label(under, structure=np.ones((3, 3), dtype=bool))
-    for k in range(1, count + 1):
-        rows = np.flatnonzero((labels == k).any(axis=1))
-        if rows[-1] + 1 - rows[0] > GROUND_FLATNESS * span:
-            return False
-    return True
+    labels, _ = label(under, structure=np.ones((3, 3), dtype=bool))
+    return all(rows.stop - rows.start <= GROUND_FLATNESS * span for rows, _ in find_objects(labels))
 
 
 # Pieces of ink this share of the canvas side apart are apart (stage 1's guide clearance):

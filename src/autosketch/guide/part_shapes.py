@@ -498,22 +498,23 @@ def _windows(o: Outline, n: int, item: PlanItem, round_: bool = False) -> list[n
         room &= enclosed
     side = min(b.width, b.height) / 6
     while side >= OPENING_WIDTHS * o.line_width:
-        squares = _row_of_squares(o, room, side, n)
-        if squares and round_:
-            return [arc(tuple(sq[:4].mean(axis=0)), (side / 2, side / 2), 0.0, 2 * np.pi, o.step) for sq in squares]
-        if squares:
-            return squares
+        centres = _row_of_squares(o, room, side, n)
+        if centres:
+            h = side / 2
+            if round_:
+                return [arc((x, y), (h, h), 0.0, 2 * np.pi, o.step) for x, y in centres]
+            return [line((x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h), (x - h, y - h))
+                    for x, y in centres]  # fmt: skip
         side /= 2
     return []
 
 
-def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[np.ndarray]:
-    """Up to ``n`` squares of ``side`` wholly in ``room`` ((H, W) bool), a side and a half
-    apart, each nearest its share of the row across B's middle (``_windows``)."""
+def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[tuple[float, float]]:
+    """The centres of up to ``n`` squares of ``side`` wholly in ``room`` ((H, W) bool), a side
+    and a half apart, each nearest its share of the row across B's middle (``_windows``)."""
     b = o.box
     step = max(o.step, max(b.width, b.height) / PLACES_PER_SIDE)
     taken: list[tuple[float, float]] = []
-    squares = []
     for want in spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
         spots = [(abs(x - want) + abs(y - (b.y0 + 0.55 * b.height)), x, y)
                  for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, step)
@@ -524,9 +525,7 @@ def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[n
             continue
         _, x, y = min(spots)
         taken.append((x, y))
-        h = side / 2
-        squares.append(line((x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h), (x - h, y - h)))
-    return squares
+    return taken
 
 
 def _fits(room: np.ndarray, x: float, y: float, side: float) -> bool:

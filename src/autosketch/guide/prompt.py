@@ -88,11 +88,9 @@ _WHOLE_AFTER_VERB = word_list("whole_after_verb")
 _PLACE, _CREATE, _COMPLETE = "place", "create", "complete"
 _VERBS = word_map("verbs", (_PLACE, _CREATE, _COMPLETE))
 _CONNECT_VERBS = word_set("connect_verbs")
-_FILL_VERBS = word_set("fill_verbs")
+_FILL_VERBS = word_set("fill_verbs")  # "fill the wheelbarrow with logs": the logs go in it
 # "X is just a Y", "is like a Y": a likeness, no Y to draw
-_LIKENING = frozenset(
-    {"just", "only", "like", "basically", "simply", "merely"}
-)  # "fill the wheelbarrow with logs": the logs go in it
+_LIKENING = frozenset({"just", "only", "like", "basically", "simply", "merely"})
 _OWNER_WORDS = word_set("owner_words")  # "a cat with four legs"
 _HAVE_WORDS = word_set("have_words")  # "the car to have wheels": the car needs them
 _NEED_WORDS = word_set("need_words")  # "the table needs its legs"
@@ -388,12 +386,6 @@ class _Parser:
         """End the phrase being read: add it, or use it as the anchor or whole waited for."""
         if not self.words:
             return
-        if self.excluded:  # "draw a man without a hat": no hat
-            self.words.clear()
-            self.count, self.excluded = None, False
-            self.definite = self.indefinite = self.shown = self.distributive = self.given = False
-            self.scale = 1.0
-            return
         phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given, scale=self.scale)
         definite, indefinite, shown, spread = self.definite, self.indefinite, self.shown, self.distributive
         self.words.clear()
@@ -401,6 +393,9 @@ class _Parser:
         self.definite = self.indefinite = self.shown = self.distributive = False
         self.given = False
         self.scale = 1.0
+        if self.excluded:  # "draw a man without a hat": no hat
+            self.excluded = False
+            return
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
             index = DRAWING if on_drawing else self.add(phrase)

@@ -92,23 +92,21 @@ def mane(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 def _rays_round(centre: tuple[float, float, float], o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, cy, r = centre
     start = r + RAY_GAP_WIDTHS * o.line_width
-    count = n if item.count is not None else RAYS
-    return [
-        np.array([[cx + start * np.cos(a), cy + start * np.sin(a)],
-                  [cx + (start + RAY_LENGTH * r) * np.cos(a), cy + (start + RAY_LENGTH * r) * np.sin(a)]])
-        for a in _angles(count)
-    ]  # fmt: skip
+    return _radial_lines((cx, cy), start, start + RAY_LENGTH * r, n if item.count is not None else RAYS)
+
+
+def _radial_lines(centre: tuple[float, float], inner: float, outer: float, count: int) -> list[np.ndarray]:
+    """``count`` straight lines pointing out from ``centre`` (``_angles``), each from
+    ``inner`` to ``outer`` off it, (2, 2) each."""
+    cx, cy = centre
+    return [np.array([[cx + inner * np.cos(a), cy + inner * np.sin(a)], [cx + outer * np.cos(a), cy + outer * np.sin(a)]])
+            for a in _angles(count)]  # fmt: skip
 
 
 def spokes(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cx, cy, r = _centre(o.dial())
     gap = RAY_GAP_WIDTHS * o.line_width
-    count = n if item.count is not None else SPOKES
-    inner, outer = gap, max(r - gap, gap + o.line_width)
-    return [
-        np.array([[cx + inner * np.cos(a), cy + inner * np.sin(a)], [cx + outer * np.cos(a), cy + outer * np.sin(a)]])
-        for a in _angles(count)
-    ]
+    return _radial_lines((cx, cy), gap, max(r - gap, gap + o.line_width), n if item.count is not None else SPOKES)
 
 
 def petals(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:

@@ -300,9 +300,8 @@ def _rim(o: Outline) -> tuple[float, float, float]:
     gap = max(int(np.ceil(o.line_width)), 1)
     for k, row in enumerate(band):
         # the row's runs of ink, joined across gaps of a line width (a pen's wobble)
-        joined = [(s, e) for s, e in runs(row) if e > s]
         merged: list[list[int]] = []
-        for s, e in joined:
+        for s, e in runs(row):
             if merged and s - merged[-1][1] <= gap:
                 merged[-1][1] = e
             else:
