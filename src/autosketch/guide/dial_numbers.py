@@ -1,19 +1,22 @@
-"""A clock's numbers: digits drawn as pen strokes round the dial, each at its hour.
+"""A clock's numbers and hands: digits drawn as pen strokes round the dial, each at its
+hour, and two hands out from its centre at the prompt's time.
 
 The dial is the largest space the drawing's ink encloses (``Outline.dial``), else the
 drawing's box; an hour h sits at ``NUMBER_RING`` of the dial's radius from its centre,
 h * 30 degrees clockwise from the top, ``DIGIT_HEIGHT`` of the radius tall. Unless the
 prompt counts them ("twelve numbers"), the numbers are the four a quick drawing carries:
 12, 3, 6 and 9. An hour whose spot on the dial holds ink is drawn already (a drawn "12")
-and is left out.
+and is left out. The hands show the time the prompt names (``PlanItem.time``, read by
+``guide/clock_time.py``), else the display time 10:10.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from autosketch.guide.clock_time import DISPLAY_TIME, hand_angles
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import Outline
+from autosketch.guide.shape_outline import Outline, line
 
 # A digit's strokes in a unit box (x right, y down, 0 to 1), as a pen draws them.
 DIGITS: dict[str, tuple[tuple[tuple[float, float], ...], ...]] = {
@@ -73,6 +76,21 @@ DIGIT_ASPECT = 0.55
 NUMBER_RING = 0.75
 # The hours a quick drawing of a clock numbers.
 QUARTERS = (12, 3, 6, 9)
+# The hands' lengths as shares of the dial's radius: the minute hand stops a quarter of a
+# digit short of the numbers' inner edge (NUMBER_RING less half a digit's height), the hour
+# hand two thirds as long, as clocks draw them.
+MINUTE_HAND = NUMBER_RING - DIGIT_HEIGHT * 0.75
+HOUR_HAND = MINUTE_HAND * 2 / 3
+
+
+def hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A clock's two hands out from its dial's centre (``Outline.dial``) at the time the
+    prompt names (``item.time``), else at 10:10."""
+    b = o.dial().box
+    cx, cy, radius = (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, min(b.width, b.height) / 2
+    hour, minute = hand_angles(item.time or DISPLAY_TIME)
+    return [line((cx, cy), (cx + length * radius * np.sin(angle), cy - length * radius * np.cos(angle)))
+            for angle, length in ((hour, HOUR_HAND), (minute, MINUTE_HAND))]  # fmt: skip
 
 
 def numbers(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:

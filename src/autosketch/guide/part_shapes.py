@@ -75,7 +75,7 @@ from skimage.filters import threshold_otsu
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import LEG_INSET, body, legs_under
-from autosketch.guide.dial_numbers import numbers
+from autosketch.guide.dial_numbers import hands, numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.face_shapes import beak, beard, comb, eyebrows, glasses, moustache, scarf
 from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
@@ -469,12 +469,6 @@ def _towers(o: Outline, n: int) -> list[tuple[float, float, float]]:
     return [(float(x0 + s), float(x0 + e), float(top[s:e].min())) for s, e in chosen]
 
 
-def _hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    b = o.box
-    cx, cy = (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2
-    return [line((cx, cy), (cx, cy - 0.3 * b.height)), line((cx, cy), (cx + 0.2 * b.width, cy))]
-
-
 def _door(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.box
     cx, half, top = (b.x0 + b.x1) / 2, b.width / 10, b.y1 - 0.35 * b.height
@@ -733,7 +727,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "eyes": (_eyes, frozenset({IN})),
     "ears": (_ears, frozenset({ON})),
     "roof": (_roof, frozenset({ON})),
-    "hands": (_hands, frozenset({IN})),
+    "hands": (hands, frozenset({IN})),
     "door": (_door, frozenset({IN})),
     "antennae": (_antennae, frozenset({ON})),
     "tail": (_tail, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF})),

@@ -39,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from autosketch.guide.clock_time import clock_time
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.ground_marks import without_sky
 from autosketch.guide.prompt import (
@@ -56,7 +57,7 @@ from autosketch.guide.prompt import (
     part_place,
     singular,
 )
-from autosketch.guide.words import word_set
+from autosketch.guide.words import word_map, word_set
 
 # The kinds of thing an item is.
 PART, OBJECT, MARK, REST = "part", "object", "mark", "rest"
@@ -76,6 +77,9 @@ KEEP_SHARE = 0.5
 _SIDE_WORDS = {"left": LEFT_OF, "right": RIGHT_OF}
 # Words that mark the ground in a mark's phrase ("the ground line").
 _GROUND_WORDS = word_set("ground_words")  # "the ground line", "a road": on the ground
+# The part words drawn as a clock's hands ([part_shapes]), which show the time the prompt names.
+_PART_SHAPES = word_map("part_shapes")
+CLOCK_HANDS = "hands"
 
 
 @dataclass(frozen=True)
@@ -98,6 +102,8 @@ class PlanItem:
         sibling: the prompt says the drawing holds one like it (a paired part with "the
             other", "the missing", "left"/"right"...: ``paired_parts`` and ``sibling_cues``
             in data/words.toml), so it can be drawn from the user's own strokes.
+        time: the clock time (hour, minute) the prompt names for a part ("set it to ten
+            past ten": (10, 10)), which a clock's hands show; None when it names none.
     """
 
     what: str
@@ -110,6 +116,7 @@ class PlanItem:
     source: str = "plan"
     copy: int = 1
     sibling: bool = False
+    time: tuple[int, int] | None = None
 
 
 @dataclass(frozen=True)
@@ -212,7 +219,7 @@ class Plan:
         return {
             "items": [{"what": i.what, "kind": i.kind, "belongs_to": i.belongs_to, "place": i.place,
                        "count": i.count, "copy": i.copy, "box": box(i.box), "scale": i.scale, "source": i.source,
-                       "sibling": i.sibling}
+                       "sibling": i.sibling, "time": None if i.time is None else "{}:{:02d}".format(*i.time)}
                       for i in self.items],  # fmt: skip
             "dropped": [{"what": d.what, "why": d.why} for d in self.dropped],
             "drawing": box(self.drawing),
@@ -248,7 +255,8 @@ def plan_lines(plan: dict[str, Any]) -> list[str]:
             where += f"; {item['copy']} of {item['count']}"
         box = "no box" if item["box"] is None else "box {:g},{:g}-{:g},{:g}".format(*item["box"])
         about = "" if item["kind"] == REST else f" ({owner}{where})"
-        lines.append(f"{count}{item['what']}{about}: {box}")
+        at = f" at {item['time']}" if item.get("time") else ""
+        lines.append(f"{count}{item['what']}{about}{at}: {box}")
     return lines + [f"{d['what']}: not drawn ({d['why']})" for d in plan["dropped"]]
 
 
@@ -315,7 +323,9 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
     sibling = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words))
-    return PlanItem(what, PART, owner, place, phrase.count, box, _scale(Box(*box), Box(*whole)), sibling=sibling)
+    scale = _scale(Box(*box), Box(*whole))
+    time = clock_time(prompt) if _PART_SHAPES.get(phrase.head) == CLOCK_HANDS else None
+    return PlanItem(what, PART, owner, place, phrase.count, box, scale, sibling=sibling, time=time)
 
 
 # The prompt's relations that say where a part goes on its whole.
