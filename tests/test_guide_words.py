@@ -66,6 +66,8 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "clock_cues",
             "clock_minutes",
             "clock_hours",
+            "sprawlers",
+            "leg_counts",
             "owner_words",
             "definite",
         ),

@@ -15,9 +15,10 @@ plan never enter the guide.
 - ``legs``: lines from the underside down to the ground (the lowest ink row), spread
   under the body where the drawing's ink stops short of the ground below B's top third
   (beside its drawn legs; above, a head or a neck), else hanging from the drawing's
-  bottom half B's height long (splayed from one point under a narrow figure); four under
-  a body longer than tall, else two, unless the words say how many (more than four line
-  the whole underside of the main piece, an octopus's);
+  bottom half B's height long (splayed from one point under a narrow figure); a spider's
+  or an insect's bent out of its sides (guide/leg_shapes.py); as many as the words say,
+  else as the whole has (``leg_counts``), else four under a body longer than tall, else
+  two (more than four line the whole underside of the main piece, an octopus's);
 - ``handle``: a loop on the side named, else the free side (``side_shapes.free_side``:
   a teapot's spout takes the other), else the side with more room, from the side's
   outline at a sixth of B's height down to below its middle; placed below (an
@@ -74,7 +75,7 @@ from skimage.filters import threshold_otsu
 
 from autosketch.guide.axis_shapes import fins, flame
 from autosketch.guide.bicycle_shapes import frame, handlebars
-from autosketch.guide.body_shape import LEG_INSET, body, legs_under
+from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import hands, numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
 from autosketch.guide.face_shapes import beak, beard, comb, eyebrows, glasses, moustache, scarf
@@ -82,6 +83,7 @@ from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, strip
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
+from autosketch.guide.leg_shapes import LEG_COUNTS, legs
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
@@ -146,19 +148,12 @@ ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
 HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane", "glasses", "eyebrows",
                          "moustache", "beard", "beak"})  # fmt: skip
-# A column whose lowest ink is within this many line widths of the lowest row stands on
-# the ground (a drawn leg, or a body resting on it).
-GROUND_WIDTHS = 2.0
 # A ground line runs this share of the drawing's width past it on each side: the ground
 # things stand on is wider than they are.
 GROUND_REACH = 0.25
 # Words that make a tail curly ("a curly tail": loops, a pig's), its loops this share of
 # B's height high (a pig's tail is a small thing against its body) and this many of them.
 CURL_WORDS = word_set("curl_words")
-# An animal's legs: more than this many (an octopus's eight) line the whole underside, at
-# least three line widths apart (a line and two of paper between).
-ANIMAL_LEGS = 4
-LEG_GAP_WIDTHS = 3.0
 # A rug is half again as wide as what stands on it and a twelfth of that deep (seen at a
 # low angle), within the ground band.
 RUG_SPAN = 1.5
@@ -222,50 +217,6 @@ def _wheels(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     else:  # spread along B, each a quarter of its length as one of a pair
         wheels = [(x, min(b.width / (2 * max(n, 2)), b.height)) for x in spread(b.x0, b.x1, n)]
     return [arc((x, b.y1), (d / 2, d / 2), 0.0, 2 * np.pi, o.step) for x, d in wheels]
-
-
-def _legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    if n > ANIMAL_LEGS:  # more than an animal's four line the whole underside (an octopus's, a spider's)
-        return _many_legs(o.main_piece(), n)
-    b = o.box
-    xs, low = o.lowest()
-    standing = low >= b.y1 - GROUND_WIDTHS * o.line_width
-    contacts = runs(standing)
-    # Drawn legs meet the ground in narrow contacts (a body resting on it, in a wide one);
-    # the missing legs go under the body above the ground: its underside below B's top
-    # third (above it, a head or a neck), short of the ground by an eighth of B or more.
-    legged = any(xs[e - 1] + 1 - xs[s] < b.width / 4 for s, e in contacts)
-    body = ~standing & (low > b.y0 + b.height / 3)
-    bodies = [(s, e) for s, e in runs(body) if xs[e - 1] + 1 - xs[s] >= OPENING_WIDTHS * o.line_width]
-    if legged and bodies:
-        s, e = max(bodies, key=lambda r: r[1] - r[0])
-        if float(np.mean(b.y1 - low[s:e])) >= b.height / 8:
-            return [line((x, o.lowest_at(x)), (x, b.y1)) for x in spread(xs[s], xs[e - 1] + 1, n)]
-    # No drawn legs: they hang from where the drawing meets its bottom, half its height long,
-    # down to its ground line when it stands on one; more than an animal's four line the
-    # whole underside (an octopus's, a spider's), inset as a body's are (``LEG_INSET``).
-    length = b.height / 2
-    s, e = max(contacts, key=lambda r: r[1] - r[0])
-    a, z = xs[s], xs[e - 1] + 1
-    if o.ground is not None and o.ground > b.y1:
-        return [line((x, o.lowest_at(x)), (x, o.ground)) for x in spread(a, z, n)]
-    if z - a < b.width / 4:  # one point (a figure's torso): splayed from it
-        x = (a + z) / 2
-        return [line((x, b.y1), (x + length / 3 * (2 * k + 1 - n) / max(n - 1, 1), b.y1 + length)) for k in range(n)]
-    return [line((x, o.lowest_at(x)), (x, o.lowest_at(x) + length)) for x in spread(a, z, n)]
-
-
-def _many_legs(o: Outline, n: int) -> list[np.ndarray]:
-    """``n`` legs down from the bottom of the body ``o`` (its main piece), spread under it
-    inset as a body's are (``LEG_INSET``), as long as it is tall or down to its ground;
-    splayed wider when the body is too narrow for them to stand ``LEG_GAP_WIDTHS`` line
-    widths apart (closer, stage 2 reads them as one block)."""
-    b = o.box
-    inset = LEG_INSET * b.width
-    half = max(b.width / 2 - inset, (n - 1) * LEG_GAP_WIDTHS * o.line_width / 2)
-    middle = (b.x0 + b.x1) / 2
-    end = o.ground if o.ground is not None and o.ground > b.y1 else b.y1 + b.height
-    return [line((x, b.y1), (x, end)) for x in spread(middle - half, middle + half, n)]
 
 
 def _handle(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -720,7 +671,7 @@ def _rug(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
 # What each shape draws and the places it suits (the part's place on its whole).
 SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], frozenset[str]]] = {
     "wheel": (_wheels, frozenset({BELOW})),
-    "legs": (_legs, frozenset({BELOW})),
+    "legs": (legs, frozenset({BELOW, NEXT_TO})),
     "handle": (_handle, frozenset({NEXT_TO, BELOW, LEFT_OF, RIGHT_OF})),
     "crown": (_crown, frozenset({ON})),
     "mouth": (_mouth, frozenset({IN})),
@@ -841,17 +792,21 @@ def _whole_words(item: PlanItem) -> list[str]:
 
 
 def count_of(item: PlanItem, box: Box) -> int:
-    """How many of the part: the item's count, else by its word (a pair for a plural, four
-    legs under a body longer than tall unless one pair is named, "back legs")."""
+    """How many of the part: the item's count, else by its word (a pair for a plural; legs:
+    as many as the whole has (``leg_counts``: a spider's eight), else four under a body
+    longer than tall, unless one pair is named, "back legs")."""
     if item.count is not None:
         return max(int(item.count), 1)
     words = item.what.split()
     plural = singular(words[-1]) != words[-1]
     if not plural:
         return 1
-    if PART_SHAPES.get(singular(words[-1])) == "legs" and box.width > box.height and not _PAIR_WORDS & set(words):
-        return 4
-    return 2
+    if PART_SHAPES.get(singular(words[-1])) != "legs" or _PAIR_WORDS & set(words):
+        return 2
+    counted = [LEG_COUNTS[singular(w)] for w in _whole_words(item) if singular(w) in LEG_COUNTS]
+    if counted:
+        return counted[-1]
+    return 4 if box.width > box.height else 2
 
 
 def room_for(o: Outline, shape: str = "") -> int:

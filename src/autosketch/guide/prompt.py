@@ -138,6 +138,8 @@ _INVERSE = {ON: BELOW, ABOVE: BELOW, BELOW: ABOVE, LEFT_OF: RIGHT_OF, RIGHT_OF: 
 PART_PLACES: dict[str, str] = word_map("part_places", RELATION_KINDS)
 # ... and where one kind of whole puts a part when that differs ("umbrella handle": below).
 WHOLE_PART_PLACES: dict[str, str] = word_map("whole_part_places", RELATION_KINDS)
+# Creatures whose legs splay out of their sides, not under them (a spider, an insect).
+SPRAWLERS = word_set("sprawlers")
 # Irregular plurals of the words in the tables here.
 _IRREGULAR = word_map("irregular_plurals")
 # Usual heights of things in metres (standing, as drawn): ``relative_scale`` divides two.
@@ -289,12 +291,16 @@ def part_place(word: str, whole: str | None = None) -> str | None:
     """Where the part ``word`` usually goes on its whole (``PART_PLACES``), None if it is not
     a known part ("legs" → below, "hat" → on, "door" → in, "tail" → next_to); on the whole
     ``whole`` (a phrase's last word), where that whole puts it when it differs
-    (``WHOLE_PART_PLACES``: an umbrella's handle below, a cup's beside)."""
+    (``WHOLE_PART_PLACES``: an umbrella's handle below, a cup's beside; a sprawler's legs
+    beside it, ``SPRAWLERS``)."""
     key = _lookup(word, PART_PLACES)
     if key is not None and whole:
-        place = WHOLE_PART_PLACES.get(f"{singular(whole.split()[-1])} {key}")
+        whole_word = singular(whole.split()[-1])
+        place = WHOLE_PART_PLACES.get(f"{whole_word} {key}")
         if place is not None:
             return place
+        if whole_word in SPRAWLERS and PART_PLACES[key] == BELOW:
+            return NEXT_TO  # a spider's legs leave its sides
     return None if key is None else PART_PLACES[key]
 
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.ndimage import binary_fill_holes, label
+from scipy.ndimage import binary_fill_holes, binary_opening, label
 
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.words import word_heights
@@ -163,6 +163,21 @@ class Outline:
             return self
         sizes = np.bincount(pieces[self.ink], minlength=count + 1)
         found = ink_bbox(self.ink & (pieces == int(np.argmax(sizes[1:])) + 1))
+        return self if found is None else replace(self, box=found)
+
+    def body(self) -> Outline:
+        """The drawing seen from the box of its solid body: its ink filled in and opened by
+        a disk ``OPENING_WIDTHS`` line widths across, so that lines (a thread it hangs from,
+        a stalk, drawn legs) fall away, the largest piece left and those within
+        ``join_radius`` of it (a spider's head and abdomen); itself when nothing is left."""
+        radius = max(int(round(OPENING_WIDTHS * self.line_width / 2)), 1)
+        disk = np.hypot(*np.mgrid[-radius : radius + 1, -radius : radius + 1]) <= radius
+        solid = binary_opening(binary_fill_holes(self.ink), structure=disk)
+        pieces, count = label(dilate(solid, self.join_radius))
+        if count == 0:
+            return self
+        sizes = np.bincount(pieces[solid], minlength=count + 1)
+        found = ink_bbox(solid & (pieces == int(np.argmax(sizes[1:])) + 1))
         return self if found is None else replace(self, box=found)
 
     def side_at(self, y: float, sign: int) -> float:
