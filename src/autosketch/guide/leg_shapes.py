@@ -108,9 +108,9 @@ def splayed_legs(o: Outline, n: int) -> list[np.ndarray]:
         middle, half, reach = (b.x0 + b.x1) / 2, ROOTS_UNDER * b.width / 2, SIDE_REACH * b.height
         for x, lean in zip(spread(middle - half, middle + half, n), spread(-1.0, 1.0, n), strict=True):
             y = body.lowest_at(x)
-            foot = y + reach if o.ground is None or o.ground <= y else min(y + reach, o.ground)
+            low = y + reach if o.ground is None or o.ground <= y else min(y + reach, o.ground)
             knee = (x + np.sign(lean) * KNEE_OUT * reach + lean * reach / 4, y - KNEE_RISE * reach / 4)
-            strokes.append(line((x, y), knee, (x + lean * reach / 2, foot)))
+            strokes.append(line((x, y), knee, (x + lean * reach / 2, low)))
         return strokes
     reach = SPRAWL_REACH * max(b.width, b.height)
     for sign, count in ((-1, (n + 1) // 2), (1, n // 2)):
