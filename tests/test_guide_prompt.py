@@ -491,6 +491,19 @@ MORE = [
     # "put" a named thing by one not yet named: the named one is drawn, the new one by it.
     case("put the mug on a table", ["table"], ["mug"], relations=[(BELOW, "table", "mug")]),
     case("put the cat next to a dog", ["dog"], ["cat"], relations=[(NEXT_TO, "dog", "cat")]),
+    # A closed container "of" what it holds is one thing, labelled by it.
+    case("put a carton of milk in the fridge", ["milk carton"], ["fridge"], relations=[(IN, "milk carton", "fridge")]),
+    case("add two bottles of water", ["water bottles"], counts={"water bottles": 2}),
+    # Casual spellings read as the usual ones; "by the" puts a thing beside its anchor; a thing
+    # described by where it is owns what the statement says it lacks.
+    case(
+        "the toothbrush next to the toothpaste doesnt have any bristles",
+        ["bristles"],
+        ["toothbrush", "toothpaste"],
+        relations=[(NEXT_TO, "toothbrush", "toothpaste")],
+        parts={"bristles": "toothbrush"},
+    ),  # fmt: skip
+    case("put a bench by the tree", ["bench"], ["tree"], relations=[(NEXT_TO, "bench", "tree")]),
 ]
 
 TABLE = BENCH + ISSUE + MORE

@@ -43,6 +43,7 @@ from autosketch.guide.layout import (
 )
 from autosketch.guide.matching import IconMatch, IconMatcher
 from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconLibrary, LineArt, openmoji_available
+from autosketch.guide.plain_shapes import PLAIN_MATCH, plain_line_art, plain_match
 from autosketch.guide.plan import Dropped, Plan
 from autosketch.guide.prompt import (
     ABOVE,
@@ -197,8 +198,8 @@ class ClipartGuide:
             match = matcher.match(phrase)
             if phrase.part_of is not None and match is not None and match.score < PART_ICON_SCORE:
                 match = None  # a part's icon must be named by it: a tag or a likeness draws a wrong thing
-            if phrase.part_of is None:  # a new whole thing: a doodle of it, when no icon is named so
-                match = doodle_match(phrase, match, load_library())
+            if phrase.part_of is None:  # a new whole thing: a doodle of it, when no icon is named so,
+                match = plain_match(phrase, doodle_match(phrase, match, load_library()))  # else a plain shape
             if match is None and phrase.part_of is None:
                 match = self._compound_match(phrase, notes)
             if match is None:
@@ -213,8 +214,9 @@ class ClipartGuide:
             and len(found) > 1
             and phrases[subject].part_of is None
         ):
-            drawn.add(subject)
-            del found[subject]
+            for shown in parsed.shown_with(subject):
+                drawn.add(shown)
+                found.pop(shown, None)
         notes[:0] = [
             f"'{phrases[i].text}' is taken to be the existing drawing (not drawn again)" for i in sorted(drawn)
         ]
@@ -320,10 +322,10 @@ class ClipartGuide:
 
     def _compound_match(self, phrase: Phrase, notes: list[str]) -> IconMatch | None:
         """What a compound word names by its end ("doghouse": a house, "armchair": a chair),
-        the longest end of at least ``MIN_COMPOUND_END`` letters that names an icon or a
-        doodle exactly; None when none does."""
+        the longest end of at least ``MIN_COMPOUND_END`` letters, after as many, that names
+        an icon or a doodle exactly; None when none does."""
         head = phrase.head
-        for start in range(1, len(head) - MIN_COMPOUND_END + 1):
+        for start in range(MIN_COMPOUND_END, len(head) - MIN_COMPOUND_END + 1):
             end = head[start:]
             part = Phrase(end, (end,), phrase.count)
             match = doodle_match(part, self.matcher.exact(part), load_library())
@@ -505,8 +507,8 @@ HOLDER = "person"
 PART_ICON_SCORE = 0.9
 # Held things that hang from the hand, their top at it (data/words.toml).
 HANGING_THINGS = word_set("hanging_things")
-# The shortest end of a compound word that may name what it is ("doghouse": house; "cat" in
-# "bobcat"; no two-letter word).
+# The shortest end, and start, of a compound word that may name what it is ("doghouse":
+# house; "cat" in "bobcat"; no two-letter word, and "cones" is no c + ones).
 MIN_COMPOUND_END = 3
 # Relations to the drawing whose copies stand or hang in a row, or a bunch in a hand (what flies, or is
 # set on or in a thing, spreads over it: candles over a cake's top).
@@ -516,7 +518,10 @@ _ON_THINGS = frozenset({ON, IN, BELOW, OVER})
 
 
 def _line_art(match: IconMatch, library: IconLibrary) -> LineArt:
-    """The line art of a match: the icon's, or the doodle's that stands in for one (``doodle_art``)."""
+    """The line art of a match: the icon's, or the doodle's or plain shape's that stands in
+    for one (``doodle_art``, ``plain_shapes``)."""
+    if match.match == PLAIN_MATCH:
+        return plain_line_art(match)
     if match.match != DOODLE_MATCH:
         return library.line_art(match.icon.hexcode)
     key = match.icon.hexcode.removeprefix("doodle-")
@@ -529,7 +534,7 @@ def _planned(plan: Plan | None, objects: list[dict[str, Any]], boxes: list[Box],
     if plan is None:
         return None
     for obj, box in zip(objects, boxes):
-        kind = "doodle" if obj["match"].match == DOODLE_MATCH else "clip-art icon"
+        kind = {DOODLE_MATCH: "doodle", PLAIN_MATCH: PLAIN_MATCH}.get(obj["match"].match, "clip-art icon")
         plan = plan.placed(obj["phrase"], box, f"{kind} ({obj['match'].icon.name})")
     missing = [note.split("'")[1] for note in notes if note.startswith("no icon for '")]
     return plan.with_dropped([Dropped(what, "no clip-art icon matches it") for what in missing])
@@ -581,7 +586,7 @@ def object_size(icon: Icon, phrase: str = "") -> tuple[float, str]:
     for word in reversed(icon.words):
         if word in NAME_SIZES:
             return NAME_SIZES[word]
-    if icon.subgroup == DOODLE_MATCH:  # a doodle has no subgroup: it stands (what flies is named in icon_sizes)
+    if icon.subgroup in (DOODLE_MATCH, PLAIN_MATCH):  # no subgroup: it stands (what flies is named in icon_sizes)
         return (DEFAULT_SIZE[0], GROUND)
     return SUBGROUP_SIZES.get(icon.subgroup, DEFAULT_SIZE)
 

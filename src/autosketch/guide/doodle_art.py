@@ -11,7 +11,7 @@ laid out, sized and placed like any icon (``clipart.ClipartGuide``).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -78,14 +78,20 @@ def doodle_match(
 
 
 def doodle_line_art(doodle: Doodle) -> LineArt:
-    """A doodle as line art: each stroke's segments as straight cubics (S, 4, 2), on its grid."""
+    """A doodle as line art (``polyline_line_art``), on its grid."""
+    return polyline_line_art(doodle.strokes, DOODLE_WIDTH)
+
+
+def polyline_line_art(polylines: Sequence[np.ndarray], width: float) -> LineArt:
+    """Polylines ((P, 2) each) as line art ``width`` wide: each one's segments as straight
+    cubics (S, 4, 2); its box that of all their points."""
     strokes = []
-    for points in doodle.strokes:
+    for points in polylines:
         if len(points) < 2:
             continue
         a, b = points[:-1], points[1:]
         chain = np.stack([a, a + (b - a) / 3.0, a + 2.0 * (b - a) / 3.0, b], axis=1)
-        strokes.append((chain, DOODLE_WIDTH))
-    points = np.concatenate(doodle.strokes)
+        strokes.append((chain, width))
+    points = np.concatenate(list(polylines))
     low, high = points.min(axis=0), points.max(axis=0)
     return LineArt(tuple(strokes), (), (float(low[0]), float(low[1]), float(high[0]), float(high[1])))

@@ -98,6 +98,7 @@ _EXISTENTIAL = word_list("existential_starts")  # "there should be a sun in the 
 _DESCRIBING = word_list("describing_starts")  # "she's out in the rain": the rain is drawn
 _MISSING_STARTS = word_list("missing_starts")  # "where's the top bun?": the bun is a missing part
 _PARTITIVES = word_set("partitive_words")  # "two slices of toast": two toasts
+_CONTAINERS = word_set("container_words")  # "a carton of milk": a milk carton
 _PAIR_NOUNS = word_set("pair_nouns")  # "a pair of headphones": one headset
 _VESSELS = word_set("vessels")  # "tulips in the vase": standing in it, rising out of its top
 _PERSON_PRONOUNS = word_set("person_pronouns")  # "give her an umbrella": she holds it
@@ -127,6 +128,7 @@ _CLAUSE_BREAKS = word_set("clause_breaks")
 _SENTENCE_ENDS = word_set("sentence_ends")
 _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
+_CASUAL = word_map("casual_spellings")  # "doesnt": doesn't
 _ASIDE = re.compile(r"\([^()]*\)")  # "(firewood)": a parenthetical aside, no thing to draw
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
 _DASHES = re.compile(r"[-–—]+")
@@ -237,25 +239,35 @@ class ParsedPrompt:
                 return anchor
         return 0
 
+    def shown_with(self, subject: int) -> set[int]:
+        """The phrase ``subject`` the sketch shows and the known things (``given``) it is
+        related to ("cones by the hole in the road": the hole and the road)."""
+        return {subject} | {
+            r.anchor for r in self.relations if r.subject == subject and r.anchor >= 0 and self.phrases[r.anchor].given
+        }
+
     def with_subject_drawn(self) -> ParsedPrompt:
         """The scene reading of a verbless prompt: its ``scene_subject`` is what the sketch
-        shows. Unchanged when the prompt has a verb, marks something drawn, or that phrase
+        shows, with the known things it is related to. Unchanged when the prompt has a verb, marks something drawn, or that phrase
         is a part."""
         if self.verb is not None or self.drawn or not self.phrases:
             return self
         at = self.scene_subject
         if self.phrases[at].part_of is not None:
             return self
+        known = self.shown_with(at)
         return replace(
-            self, phrases=tuple(replace(p, drawn=True) if k == at else p for k, p in enumerate(self.phrases))
+            self, phrases=tuple(replace(p, drawn=True) if k in known else p for k, p in enumerate(self.phrases))
         )
 
 
 def tokenize(prompt: str) -> list[str]:
     """Lower-case words (with inner apostrophes/hyphens) and clause punctuation, a dash
-    standing alone as "-"; a parenthetical aside ("(firewood)") is left out."""
+    standing alone as "-", casual spellings in their usual form ("doesnt": doesn't,
+    ``casual_spellings``); a parenthetical aside ("(firewood)") is left out."""
     text = _ASIDE.sub(" ", prompt.lower().replace("’", "'"))
-    return [_DASHES.sub("-", t) if _DASHES.fullmatch(t) else t for t in _TOKEN.findall(text)]
+    tokens = [_DASHES.sub("-", t) if _DASHES.fullmatch(t) else t for t in _TOKEN.findall(text)]
+    return [_CASUAL.get(t, t) for t in tokens]
 
 
 def noun_phrases(prompt: str) -> list[str]:
@@ -385,11 +397,15 @@ class _Parser:
         self.excluded = False  # "draw a cat with no tail": the next phrase is not to be drawn
         self.filling: int | None = None  # "fill the wheelbarrow with logs": the wheelbarrow
         self.labelled = False  # the count read follows no stop word ("the numbers 3, 6 and 9")
+        self.container: list[str] = []  # "a carton of": the words of the phrase after "of" go before it
 
     # ------------------------------------------------------------------ phrases
 
     def flush(self, action: str | None = None) -> None:
         """End the phrase being read: add it, or use it as the anchor or whole waited for."""
+        if self.container:
+            self.words.extend(self.container)  # "a carton of milk": a milk carton
+            self.container = []
         if not self.words:
             return
         phrase = Phrase(" ".join(self.words), tuple(self.words), self.count, action, given=self.given, scale=self.scale)
@@ -1070,7 +1086,7 @@ class _Parser:
             clause = range(min(self.clause_start, len(self.phrases) - 1), len(self.phrases))
             for k in clause:
                 self.drawn[k], self.part_of[k] = True, None
-            whole = clause[0]
+            whole = self.described_subject(clause[0])
         # every thing named after it is the whole's ("the lighthouse needs a light")
         self.sentence_whole = self.owner = self.recipient = whole
         self.person = self.describing = False  # "it's a zebra but it has no stripes": they are new
@@ -1078,6 +1094,20 @@ class _Parser:
         self.verb_kind = _PLACE
         self.clause_start = len(self.phrases)
         self.pending = None
+
+    def described_subject(self, first: int) -> int:
+        """The thing a statement describes by where it is, when the clause's ``first`` phrase
+        is the anchor of its relation to a known thing named before it and no verb asks for
+        that thing ("the toothbrush next to the toothpaste has no bristles": the toothbrush,
+        drawn); else ``first``."""
+        if self.verb is not None:
+            return first
+        for relation in self.relations:
+            subject = relation.subject
+            if relation.anchor == first and 0 <= subject < first and self.phrases[subject].given:
+                self.drawn[subject], self.part_of[subject] = True, None
+                return subject
+        return first
 
     def possessive_whole(self) -> int | None:
         """The drawn whole a possessive pronoun refers to: the one the sentence names (given
@@ -1102,6 +1132,10 @@ class _Parser:
         *to* the cup", "the wheels *of* the car", "a row *of* windows"), else 0."""
         tokens = self.tokens
         token = tokens[i]
+        if token == "of" and self.words and singular(self.words[-1]) in _CONTAINERS:
+            self.container = list(self.words)  # "a carton of milk": the thing is a milk carton
+            self.words.clear()
+            return 1
         if token == "of" and self.words and self.words[-1] in _PARTITIVES:
             self.words.clear()  # "two slices of toast": the toast is the thing, two of it
             return 1
