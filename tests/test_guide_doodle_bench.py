@@ -27,9 +27,9 @@ TOOL = Path(__file__).resolve().parents[1] / "tools" / "doodle_guide_eval.py"
 
 # The guide's modes when the mirror and the shape drawer draw every planned part.
 DRAWER_MODES = (
-    "mirrors your own strokes",
+    "copies your own strokes",
     "draws the parts' shapes",
-    "mirrors your own strokes and draws the parts' shapes",
+    "copies your own strokes and draws the parts' shapes",
 )
 
 

@@ -52,7 +52,7 @@ def test_the_doodle_guide_mirrors_a_sibling_and_fits_no_doodle_for_it(tmp_path):
     guide = far_doodle_guide(tmp_path, "butterfly")
     request = scene_request(BUTTERFLY, "add the right wing of the butterfly")
     result = guide.generate(request)
-    assert result.details["mode"] == "mirrors your own strokes"
+    assert result.details["mode"] == "copies your own strokes"
     (sibling,) = result.details["siblings"]
     assert sibling["what"] == "right wing" and abs(sibling["axis_px"] - BODY_X) <= 2 * NEAR_WIDTHS
     assert result.plan.items[0].source.startswith(OWN_STROKES)

@@ -71,6 +71,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "casual_spellings",
             "container_words",
             "plain_shapes",
+            "repeat_cues",
             "owner_words",
             "definite",
         ),

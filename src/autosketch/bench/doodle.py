@@ -24,7 +24,7 @@ from autosketch.errors import InputError
 from autosketch.guide.doodle import REFINED_DOODLES
 from autosketch.guide.doodle_fit import Ink, fit_doodles, pack
 from autosketch.guide.doodles import GRID, Doodle, cached_doodles, load_library
-from autosketch.raster.preview import render_sketch
+from autosketch.raster.preview import ink_mask, render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
 
 # The stand-in's copies: scaled by up to this factor either way, turned up to this angle
@@ -105,4 +105,4 @@ def _partial_mask(doodle: Doodle, size: int) -> np.ndarray:
     kept = doodle.strokes[: max(1, round(PARTIAL_SHARE * len(doodle.strokes)))]
     lines = tuple(Stroke.from_polyline(s, width=3.0) for s in kept if len(s) >= 2)
     render = render_sketch(Sketch(ViewBox(-8, -8, GRID + 16, GRID + 16), lines), size)
-    return (1.0 - render.mean(axis=-1)) > 0.25
+    return ink_mask(render)

@@ -27,8 +27,7 @@ from autosketch.guide.base import GuideRequest
 from autosketch.guide.config import DEFAULT_SKETCHRNN_SAMPLES, DEFAULT_SKETCHRNN_TEMPERATURE, SketchRNNGuideConfig
 from autosketch.guide.doodles import load_library
 from autosketch.guide.plan import make_plan
-from autosketch.pipeline import INPUT_MASK_THRESHOLD
-from autosketch.raster.preview import render_sketch
+from autosketch.raster.preview import ink_mask, render_sketch
 from autosketch.sketch import Sketch, Stroke, ViewBox
 
 # The published "large" decoders' LSTM size, and sketch-rnn's default longest drawing
@@ -56,7 +55,7 @@ def bench_sketchrnn(
     keep = max(1, round(PARTIAL_SHARE * len(strokes)))
     sketch = Sketch(VIEWBOX, tuple(Stroke.from_polyline(s, width=LINE_WIDTH) for s in strokes[:keep] if len(s) >= 2))
     render = render_sketch(sketch, size)
-    mask = (1.0 - render.mean(axis=-1)) > INPUT_MASK_THRESHOLD
+    mask = ink_mask(render)
     prompt = f"finish the {category}"
     request = GuideRequest(prompt, render, mask, plan=make_plan(prompt, mask), sketch=sketch.on_canvas())
     with tempfile.TemporaryDirectory() as scratch:

@@ -189,7 +189,7 @@ class DoodleGuide:
         if not any(i.box is not None and i.kind != OBJECT for i in rest):
             image = np.minimum(request.input_render, layer).astype(np.float32)
             mode = " and ".join(
-                m for m, done in (("mirrors your own strokes", siblings), ("draws the parts' shapes", shaped)) if done
+                m for m, done in (("copies your own strokes", siblings), ("draws the parts' shapes", shaped)) if done
             )
             details = {"backend": "doodle", "mode": mode, **own,
                        "seconds": round(time.perf_counter() - started, 3)}  # fmt: skip

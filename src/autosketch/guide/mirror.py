@@ -27,7 +27,9 @@ from scipy.ndimage import label
 
 from autosketch.guide.doodle_fit import HIT_FRAC
 from autosketch.guide.freespace import dilate
-from autosketch.guide.plan import KEEP_SHARE, Plan
+from autosketch.guide.plan import KEEP_SHARE, PAIRED_PARTS, Plan
+from autosketch.guide.prompt import singular
+from autosketch.guide.repeat import repeat_part
 
 # What a mirrored sibling must add, as a share of the drawing's ink: a part smaller than a
 # twentieth of what is drawn (an eye of a face is about that) is a detail, not a sibling.
@@ -147,22 +149,35 @@ OWN_STROKES = "your own strokes"
 
 
 def draw_siblings(plan: Plan, render: np.ndarray, ink: np.ndarray, line_width: float):
-    """Each sibling item of ``plan`` that a mirror of the drawing adds (``mirror_sibling``).
+    """Each sibling item of ``plan`` that a mirror of the drawing adds (``mirror_sibling``:
+    a paired part), else that copies of a part the drawing repeats add (``repeat.repeat_part``:
+    "three more windows").
 
     Returns:
         (plan, layer, report): the plan with those items' ``source`` saying so, their added
         ink on white ((H, W, 3) float32, None when none was drawn), and per item drawn
-        its ``what``, mirror line and share on the user's ink.
+        its ``what`` and its mirror line and share on the user's ink, or where its copies went.
     """
     items, layers, report = [], [], []
     for item in plan.items:
-        done = None if not item.sibling or item.box is None else mirror_sibling(render, ink, item.box, line_width)
-        if done is None:
+        if not item.sibling or item.box is None:
             items.append(item)
             continue
-        source = f"{OWN_STROKES}, mirrored about x = {done.axis:g} px"
-        items.append(replace(item, source=source))
-        layers.append(done.image)
-        report.append({"what": item.what, "axis_px": done.axis, "on_own": done.on_own, "pixels": int(done.added.sum())})
+        paired = singular(item.what.split()[-1]) in PAIRED_PARTS
+        done = mirror_sibling(render, ink, item.box, line_width) if paired else None
+        if done is not None:
+            items.append(replace(item, source=f"{OWN_STROKES}, mirrored about x = {done.axis:g} px"))
+            layers.append(done.image)
+            report.append({"what": item.what, "axis_px": done.axis, "on_own": done.on_own,
+                           "pixels": int(done.added.sum())})  # fmt: skip
+            continue
+        copies = repeat_part(render, ink, item.box, item.count or 1, line_width)
+        if copies is None:
+            items.append(item)
+            continue
+        items.append(replace(item, source=f"{OWN_STROKES}, repeated {len(copies.slots)} ×"))
+        layers.append(copies.image)
+        report.append({"what": item.what, "copies_at_px": [[round(x, 1), round(y, 1)] for x, y in copies.slots],
+                       "pixels": int(copies.added.sum())})  # fmt: skip
     layer = np.minimum.reduce(layers) if layers else None
     return replace(plan, items=tuple(items)), layer, report

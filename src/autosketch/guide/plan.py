@@ -70,6 +70,9 @@ MARKS = word_set("marks")
 # Parts that come in mirror pairs, and words that say a sibling is drawn (data/words.toml).
 PAIRED_PARTS = word_set("paired_parts")
 SIBLING_CUES = word_set("sibling_cues")
+# Words that ask for more of a part the drawing repeats ("three more windows", "an extra
+# step"): copies of the user's own (guide/repeat.py).
+REPEAT_CUES = word_set("repeat_cues")
 # A stroke enters the guide when at least this share of its length lies in an item's
 # box: a majority (a stroke crossing a box's edge belongs to the side most of it is on).
 KEEP_SHARE = 0.5
@@ -322,7 +325,8 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
     box = _part_box(whole, place, prompt, phrase.words, size)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
-    sibling = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words))
+    paired = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words, SIBLING_CUES))
+    sibling = paired or _cued(prompt, phrase.words, REPEAT_CUES)
     scale = _scale(Box(*box), Box(*whole))
     time = clock_time(prompt) if _PART_SHAPES.get(phrase.head) == CLOCK_HANDS else None
     return PlanItem(what, PART, owner, place, phrase.count, box, scale, sibling=sibling, time=time)
@@ -339,10 +343,10 @@ def _relation_place(index: int, parsed: ParsedPrompt) -> str | None:
     return ON if kind == ABOVE else kind  # a part "at the top" of its whole is on it
 
 
-def _cued(prompt: str, words: Sequence[str]) -> bool:
-    """Whether a ``SIBLING_CUES`` word stands up to two words before the part's head word
-    ("the other arm", "the missing front wheel")."""
-    cues = "|".join(map(re.escape, sorted(SIBLING_CUES)))
+def _cued(prompt: str, words: Sequence[str], cues_from: frozenset[str]) -> bool:
+    """Whether one of ``cues_from`` stands up to two words before the part's head word
+    ("the other arm", "the missing front wheel", "three more windows")."""
+    cues = "|".join(map(re.escape, sorted(cues_from)))
     head = re.escape(words[-1]) if words else "$^"
     return re.search(rf"\b({cues})\b(?:[ -]+[a-z]+){{0,2}}[ -]+{head}\b", prompt.lower()) is not None
 

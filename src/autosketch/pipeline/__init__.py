@@ -15,14 +15,13 @@ from autosketch.pipeline.config import CONFIG_KNOBS, PRESETS, CompletionConfig, 
 from autosketch.pipeline.engine import Engine, forget_shared_engines, shared_engine
 from autosketch.pipeline.events import Candidate, CompletionResult, ProgressEvent
 from autosketch.pipeline.flow import SketchPipeline
-from autosketch.pipeline.steps import AUGMENTATION_JOIN, FIXED_AUGMENTATION, INPUT_MASK_THRESHOLD
+from autosketch.pipeline.steps import AUGMENTATION_JOIN, FIXED_AUGMENTATION
 from autosketch.pipeline.style_stage import blank_style_stage, guard_summary
 
 __all__ = [
     "AUGMENTATION_JOIN",
     "CONFIG_KNOBS",
     "FIXED_AUGMENTATION",
-    "INPUT_MASK_THRESHOLD",
     "MIN_VISIBLE_WIDTH_PX",
     "PRESETS",
     "Candidate",

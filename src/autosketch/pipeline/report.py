@@ -14,8 +14,8 @@ from autosketch import __version__
 from autosketch.adjust.api import with_unclipped_input
 from autosketch.optimize.stage1 import candidate_seed
 from autosketch.pipeline.events import Candidate, CompletionResult
-from autosketch.pipeline.steps import INPUT_MASK_THRESHOLD, Run
-from autosketch.raster.preview import render_sketch
+from autosketch.pipeline.steps import Run
+from autosketch.raster.preview import ink_mask, render_sketch
 from autosketch.run_report import CompletionReport
 from autosketch.sketch import Sketch
 
@@ -98,6 +98,6 @@ def _inside_share(sketch: Sketch, before: Sketch, inside: np.ndarray) -> float |
     if not new_only.strokes:
         return None
     height, width = inside.shape
-    ink = (1.0 - render_sketch(new_only, max(height, width)).mean(axis=-1)) > INPUT_MASK_THRESHOLD
+    ink = ink_mask(render_sketch(new_only, max(height, width)))
     ink = ink[:height, :width]
     return round(float((ink & inside).sum() / max(int(ink.sum()), 1)), 4)

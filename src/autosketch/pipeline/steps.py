@@ -29,13 +29,11 @@ from autosketch.pipeline.config import CompletionConfig
 from autosketch.pipeline.events import ProgressEvent
 from autosketch.pipeline.style_stage import StyleCritics, Styled, style_candidate
 from autosketch.raster.canvas import CanvasTransform
-from autosketch.raster.preview import encode_png, render_sketch
+from autosketch.raster.preview import encode_png, ink_mask, render_sketch
 from autosketch.region import Region
 from autosketch.sketch import Sketch
 from autosketch.style.spec import StyleSpec
 
-# A pixel counts as input ink in the guide request's mask above this darkness.
-INPUT_MASK_THRESHOLD = 0.25
 # Spacing (px) of the points along existing strokes that the overlap penalty keeps off.
 CENTERLINE_STEP_PX = 0.5
 # The fixed prompt augmentation of earlier SDS methods (the paper's ablation).
@@ -90,7 +88,7 @@ def prepare_canvas(run: Run) -> None:
     run.canvas = CanvasTransform.fit(run.sketch.viewbox, config.canvas_size)
     run.line = _input_style(run.sketch, run.canvas) if run.blank is None else _spec_style(run.blank, run.canvas)
     run.input_render = render_sketch(run.sketch, config.canvas_size)
-    run.mask = (1.0 - run.input_render.mean(axis=-1)) > INPUT_MASK_THRESHOLD
+    run.mask = ink_mask(run.input_render)
     if run.area is not None:
         run.inside = _region_pixels(run.area, run.canvas, run.mask, run.line["width_px"])
 

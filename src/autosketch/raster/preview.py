@@ -140,3 +140,20 @@ def encode_png(image: np.ndarray) -> bytes:
     rgba[..., :3] = levels
     image_ = skia.Image.fromarray(np.ascontiguousarray(rgba), colorType=skia.kRGBA_8888_ColorType)
     return bytes(image_.encodeToData(skia.kPNG, 100))
+
+
+# A pixel is ink when this dark (a line at full strength is near 1), or, in a pale drawing
+# (light grey, thin lines), when half as dark as its lines are (their darkness's 90th
+# percentile over the pixels they touch, ``FAINT`` and up): its own lines, not the paper.
+INK_DARKNESS = 0.25
+LINE_PERCENTILE = 90
+FAINT = 0.02
+
+
+def ink_mask(render: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the ink of ``render`` ((H, W, 3) float in [0, 1], on white)."""
+    darkness = 1.0 - np.asarray(render, dtype=np.float32).mean(axis=-1)
+    touched = darkness[darkness > FAINT]
+    if not touched.size:
+        return np.zeros(darkness.shape, dtype=bool)
+    return darkness > min(INK_DARKNESS, float(np.percentile(touched, LINE_PERCENTILE)) / 2)
