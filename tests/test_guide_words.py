@@ -72,6 +72,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
             "container_words",
             "plain_shapes",
             "repeat_cues",
+            "generic_part_words",
             "owner_words",
             "definite",
         ),

@@ -21,13 +21,16 @@ The report's ``guide`` says which (``backend``) and why (``why``).
 from __future__ import annotations
 
 import importlib.util
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from autosketch.errors import NothingToDrawError, one_line
 from autosketch.guide.base import Guide, GuideRequest, GuideResult
 from autosketch.guide.matching import DEFAULT_THRESHOLD
-from autosketch.guide.plan import MARKS, REST, Plan
+from autosketch.guide.plan import MARKS, PART, REST, Plan
 from autosketch.guide.prompt import parse_prompt
 
 # What to try when no offline guide can draw the prompt.
@@ -135,7 +138,12 @@ class AutoGuide:
         return self._offline(request, *self.choose_offline(request.prompt, plan=request.plan))
 
     def _offline(self, request: GuideRequest, name: str, why: str) -> GuideResult:
-        """``name``'s result, the doodle guide's when clip-art finds no icon for a doodle category."""
+        """``name``'s result, the doodle guide's when clip-art finds no icon for a doodle category.
+        Before the clip-art layout places the new objects, the parts the plan adds are drawn
+        from the user's own strokes or as their shape (``doodle.draw_own``) where they can be."""
+        own: dict[str, Any] = {}
+        if name == "clipart" and request.plan is not None and request.input_mask.any():
+            request, own = _parts_drawn(request)
         try:
             result = self._guide(name).generate(request)
         except NothingToDrawError as exc:
@@ -150,7 +158,7 @@ class AutoGuide:
                 f"no offline guide can draw {request.prompt!r}: it names no doodle category and no clip-art "
                 f"icon; {NO_OFFLINE_GUIDE}"
             ) from exc
-        return GuideResult(result.image, {**result.details, "why": why}, result.plan)
+        return GuideResult(result.image, {**result.details, **own, "why": why}, result.plan)
 
     def _decoder_for(self, prompt: str, plan: Plan | None) -> str | None:
         """The category of a cached SketchRNN decoder the prompt finishes, when the plan is
@@ -189,3 +197,30 @@ class AutoGuide:
                 parts = dict(zip(("controlnet", "doodle", "clipart"), self.settings.parts(), strict=True))
                 self._guides[name] = parts[name].build()
         return self._guides[name]
+
+
+def _parts_drawn(request: GuideRequest) -> tuple[GuideRequest, dict[str, Any]]:
+    """``request`` with the plan's parts that ``doodle.draw_own`` draws drawn into its input
+    (render and mask) and its plan, and the report's ``siblings`` and ``shapes`` (empty when
+    it draws none)."""
+    from autosketch.guide.clipart import estimate_line_width
+    from autosketch.guide.doodle import draw_own
+
+    assert request.plan is not None
+    parts = replace(request.plan, items=tuple(i for i in request.plan.items if i.kind == PART))
+    if not parts.items:
+        return request, {}
+    line_width = estimate_line_width(request.input_mask, request.input_render)
+    drawn, layer, details = draw_own(parts, request.input_render, request.input_mask, line_width)
+    if layer is None:
+        return request, {}
+    by_what = {i.what: i for i in drawn.items}
+    plan = replace(
+        request.plan, items=tuple(by_what.get(i.what, i) if i.kind == PART else i for i in request.plan.items)
+    )
+    render = np.minimum(request.input_render, layer).astype(np.float32)
+    mask = request.input_mask | (layer.mean(axis=-1) < 1.0)
+    return replace(request, input_render=render, input_mask=mask, plan=plan), {
+        "siblings": details["siblings"],
+        "shapes": details["shapes"],
+    }

@@ -44,7 +44,7 @@ from autosketch.guide.layout import (
 from autosketch.guide.matching import IconMatch, IconMatcher
 from autosketch.guide.openmoji import INSTALL_HINT, OPENMOJI_CREDIT, Icon, IconLibrary, LineArt, openmoji_available
 from autosketch.guide.plain_shapes import PLAIN_MATCH, plain_line_art, plain_match
-from autosketch.guide.plan import Dropped, Plan
+from autosketch.guide.plan import PART, Dropped, Plan
 from autosketch.guide.prompt import (
     ABOVE,
     BACKDROPS,
@@ -165,8 +165,11 @@ class ClipartGuide:
 
     # ------------------------------------------------------------------ generation
 
-    def find_objects(self, prompt: str) -> tuple[list[dict[str, Any]], list[tuple[int, str, int]], list[str]]:
-        """The objects to draw for ``prompt``.
+    def find_objects(
+        self, prompt: str, drawn_parts: frozenset[str] = frozenset()
+    ) -> tuple[list[dict[str, Any]], list[tuple[int, str, int]], list[str]]:
+        """The objects to draw for ``prompt``; ``drawn_parts`` are the parts another drawer
+        drew (their phrases' text), which get no icon.
 
         What the prompt marks as drawn ("add a tree left of *the house*", "give *the cat*
         four legs") gets no icon, and relations to it become relations to the drawing; in
@@ -193,7 +196,7 @@ class ClipartGuide:
         drawn = set(parsed.drawn)
         found: dict[int, IconMatch] = {}
         for index, phrase in enumerate(phrases):
-            if index in drawn:
+            if index in drawn or (phrase.part_of is not None and phrase.text in drawn_parts):
                 continue
             match = matcher.match(phrase)
             if phrase.part_of is not None and match is not None and match.score < PART_ICON_SCORE:
@@ -301,7 +304,7 @@ class ClipartGuide:
             if whole is None:
                 continue
             owner = phrases[index].part_of
-            place = part_place(phrases[index].head, phrases[owner].head if owner is not None and owner >= 0 else None)
+            place = part_place(phrases[index].text, phrases[owner].head if owner is not None and owner >= 0 else None)
             place = place or NEXT_TO
             place = UNDERSIDE if place == BELOW else place
             for obj in first_object[index]:
@@ -385,7 +388,13 @@ class ClipartGuide:
         started = time.perf_counter()
         height, width = request.size
         ink = np.asarray(request.input_mask, dtype=bool)
-        objects, relations, notes = self.find_objects(request.prompt)
+        # parts a drawer before this one drew (their shape, the user's own strokes): no icon
+        drawn_parts = frozenset(
+            i.what
+            for i in (request.plan.items if request.plan is not None else ())
+            if i.kind == PART and i.source != "plan"
+        )
+        objects, relations, notes = self.find_objects(request.prompt, drawn_parts)
         settings = self.settings
         library = self.matcher.library
         line_width = settings.line_width_px or estimate_line_width(ink, request.input_render)

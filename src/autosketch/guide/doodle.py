@@ -171,21 +171,11 @@ class DoodleGuide:
         line_width = estimate_line_width(request.input_mask, request.input_render)
         if request.plan is None or not request.input_mask.any():
             return self._fitted(request, line_width, started)
-        plan, layer, siblings = draw_siblings(request.plan, request.input_render, request.input_mask, line_width)
-        whole = request.input_mask if layer is None else request.input_mask | (layer.mean(axis=-1) < 1.0)
-        plan, shaped = draw_shapes(plan, whole, line_width)
-        if shaped:
-            white = np.ones_like(request.input_render, dtype=np.float32)
-            drawn = _draw(white, [s for part in shaped for s in part.strokes], line_width)
-            layer = drawn if layer is None else np.minimum(layer, drawn)
+        plan, layer, own = draw_own(request.plan, request.input_render, request.input_mask, line_width)
         if layer is None:
             return self._fitted(request, line_width, started)
-        own = {
-            "siblings": siblings,
-            "shapes": [{"what": p.item.what, "shape": p.shape, "strokes": len(p.strokes)} for p in shaped],
-            "line_width_px": round(float(line_width), 3),
-        }
-        rest = tuple(i for i in plan.items if not _drawn_here(i))
+        siblings, shaped = own["siblings"], own["shapes"]
+        rest = tuple(i for i in plan.items if not drawn_here(i))
         if not any(i.box is not None and i.kind != OBJECT for i in rest):
             image = np.minimum(request.input_render, layer).astype(np.float32)
             mode = " and ".join(
@@ -194,7 +184,7 @@ class DoodleGuide:
             details = {"backend": "doodle", "mode": mode, **own,
                        "seconds": round(time.perf_counter() - started, 3)}  # fmt: skip
             return GuideResult(image, details, plan)
-        taken = tuple(i.box for i in plan.items if i.box is not None and _drawn_here(i))
+        taken = tuple(i.box for i in plan.items if i.box is not None and drawn_here(i))
         covered = dilate(layer.mean(axis=-1) < 1.0, near_radius(layer.shape, line_width))
         fitted = self._fitted(
             replace(request, plan=replace(plan, items=rest, covered=covered, taken=taken)), line_width, started
@@ -202,7 +192,7 @@ class DoodleGuide:
         drawn_by_fit = {i.what: i for i in (fitted.plan.items if fitted.plan is not None else rest)}
         plan = replace(plan, items=tuple(drawn_by_fit.get(i.what, i) for i in plan.items))
         image = np.minimum(fitted.image, layer).astype(np.float32)
-        return GuideResult(image, {**fitted.details, "siblings": siblings, "shapes": own["shapes"]}, plan)
+        return GuideResult(image, {**fitted.details, "siblings": siblings, "shapes": shaped}, plan)
 
     def _fitted(self, request: GuideRequest, line_width: float, started: float) -> GuideResult:
         """The guide of a fitted doodle (the module docstring), its strokes kept to the plan."""
@@ -326,7 +316,34 @@ class DoodleGuide:
         return [at + scale * s for s in strokes]
 
 
-def _drawn_here(item: PlanItem) -> bool:
+def draw_own(
+    plan: Plan, render: np.ndarray, ink: np.ndarray, line_width: float
+) -> tuple[Plan, np.ndarray | None, dict[str, Any]]:
+    """The plan's parts drawn before any doodle is fitted: siblings from the user's own ink
+    (``mirror.draw_siblings``), then the parts with a shape on the outline of the drawing
+    and those siblings (``part_shapes.draw_shapes``).
+
+    Returns:
+        (plan, layer, details): the plan with those items' ``source`` saying so, their ink
+        on white ((H, W, 3) float32, None when nothing was drawn), and the report's
+        ``siblings``, ``shapes`` and ``line_width_px``.
+    """
+    plan, layer, siblings = draw_siblings(plan, render, ink, line_width)
+    whole = ink if layer is None else ink | (layer.mean(axis=-1) < 1.0)
+    plan, shaped = draw_shapes(plan, whole, line_width)
+    if shaped:
+        white = np.ones_like(render, dtype=np.float32)
+        drawn = _draw(white, [s for part in shaped for s in part.strokes], line_width)
+        layer = drawn if layer is None else np.minimum(layer, drawn)
+    details = {
+        "siblings": siblings,
+        "shapes": [{"what": p.item.what, "shape": p.shape, "strokes": len(p.strokes)} for p in shaped],
+        "line_width_px": round(float(line_width), 3),
+    }
+    return plan, layer, details
+
+
+def drawn_here(item: PlanItem) -> bool:
     """Whether the item was drawn before the doodle fit: mirrored from the user's own
     strokes or drawn as its part's shape."""
     return item.source.startswith((OWN_STROKES, SHAPE_SOURCE))

@@ -84,6 +84,7 @@ from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, ru
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.leg_shapes import LEG_COUNTS, legs
+from autosketch.guide.object_shapes import arch, finger_rings, pips, screw_base
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
@@ -746,6 +747,10 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "comb": (comb, frozenset({ON})),
     "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
+    "pips": (pips, frozenset({IN, ON})),
+    "arch": (arch, frozenset({ON})),
+    "finger_rings": (finger_rings, frozenset({NEXT_TO, IN, LEFT_OF, RIGHT_OF})),
+    "screw_base": (screw_base, frozenset({BELOW})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }
 # The part words and their shape (data/words.toml).
@@ -757,6 +762,7 @@ WHOLE_PART_SHAPES = word_map("whole_part_shapes", (*SHAPES, ""))
 MARK_SHAPES = word_map("mark_shapes", tuple(SHAPES))
 # Words before a whole's name that are no part of it ("the palm tree"; data/words.toml).
 STOP_WORDS = word_set("stop_words")
+GENERIC_PART_WORDS = word_set("generic_part_words")
 # Things whose crown is their leaves, not a hat (data/words.toml).
 GROWERS = word_set("growers")
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
@@ -772,12 +778,16 @@ def shape_of(item: PlanItem) -> str | None:
         return "ground"
     if item.kind != PART or item.box is None or not item.what:
         return None
-    head = singular(item.what.split()[-1])
+    words = item.what.split()
+    if len(words) > 1 and singular(words[-1]) in GENERIC_PART_WORDS:
+        words = words[:-1]  # "the screw part": a screw
+    head = singular(words[-1])
     whole = _whole_words(item)
     # this whole's part drawn otherwise (a windmill's sails), by its full name first (a palm tree's leaves)
     keys = [" ".join([*whole[:-1], singular(whole[-1]), head]), f"{singular(whole[-1])} {head}"] if whole else []
     key = next((k for k in keys if k in WHOLE_PART_SHAPES), None)
-    own = PART_SHAPES.get(item.what.split()[-1]) or PART_SHAPES.get(head)
+    named = " ".join([*words[:-1], head])  # "finger holes": a finger hole
+    own = PART_SHAPES.get(named) or PART_SHAPES.get(words[-1]) or PART_SHAPES.get(head)
     shape = (WHOLE_PART_SHAPES[key] or None) if key is not None else own
     # a part the whole's name gives a shape knows its own place (a traffic light's lights)
     placed = item.place in SHAPES[shape][1] if shape is not None else False
@@ -848,6 +858,10 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         shape = _worn(shape_of(item) if item in pending else None, item, outline)
         if shape is None or (reshaped and item.place != IN):
             items.append(item)
+            continue
+        if any(d.shape == shape and d.item.box == item.box for d in drawn):
+            # "the padlock has no shackle, add the loop on top": one part named twice, drawn once
+            items.append(replace(item, source=f"{SHAPE_SOURCE} ({shape})"))
             continue
         on, asked = outline.head() if shape in HEAD_SHAPES else outline, item
         if trunk is not None and shape in HUNG_FROM_BODY and item.belongs_to == trunk.item.belongs_to:

@@ -318,10 +318,10 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
         return PlanItem(phrase.text, OBJECT, None, relation, phrase.count)
     if owner != "the drawing" and not _owner_drawn(phrase, parsed):
         # A part of a new object is drawn with it: the object's item covers it.
-        return PlanItem(phrase.text, PART, owner, part_place(phrase.head, _whole_word(phrase, parsed)), phrase.count)
+        return PlanItem(phrase.text, PART, owner, part_place(phrase.text, _whole_word(phrase, parsed)), phrase.count)
     if whole is None:
         return Dropped(phrase.text, f"it is a part of {owner}, and nothing is drawn")
-    place = part_place(phrase.head, _whole_word(phrase, parsed)) or _relation_place(index, parsed)
+    place = part_place(phrase.text, _whole_word(phrase, parsed)) or _relation_place(index, parsed)
     box = _part_box(whole, place, prompt, phrase.words, size)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"

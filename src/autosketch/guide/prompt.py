@@ -289,11 +289,12 @@ def singular(word: str) -> str:
 
 
 def _lookup(word: str, table: dict[str, str] | dict[str, float]) -> str | None:
-    """The key of ``table`` that ``word`` (a phrase whole: "baseball bat", else its last word)
-    or its singular is."""
-    whole = " ".join(word.split())
-    word = word.split()[-1] if word.split() else word
-    for form in (whole, word, singular(word)):
+    """The key of ``table`` that ``word`` (a phrase whole: "baseball bat", "finger holes" as
+    singular, else its last word) or its singular is."""
+    words = word.split()
+    whole = " ".join(words)
+    word = words[-1] if words else word
+    for form in (whole, " ".join([*words[:-1], singular(word)]), word, singular(word)):
         if form in table:
             return form
     return None
@@ -516,7 +517,7 @@ class _Parser:
         if self.missing and not self.drawn[index] and self.part_of[index] is None:
             self.part_of[index] = DRAWING  # "where's the top bun?": the drawing's, whatever its word
         if not self.drawn[index] and self.part_of[index] is None:
-            known = is_part(phrase.head)
+            known = is_part(phrase.text)  # "the finger holes": a part by its whole name
             if self.possessed_by is not None and (known or typical_height(phrase.head) is None):
                 self.set_part(index, self.possessed_by)  # "its flame": the whole the pronoun means
             elif known:
@@ -1077,7 +1078,9 @@ class _Parser:
         drawing, after "it"/"this": ``drawing``), and the part words after it are its new parts."""
         self.flush()
         if drawing:
-            whole = DRAWING
+            # "finish the light bulb, it needs its base": "it" is the bulb the sentence names
+            named = self.sentence_whole
+            whole = named if named is not None and named != DRAWING and self.drawn[named] else DRAWING
         elif not self.phrases:
             return
         else:
@@ -1135,6 +1138,15 @@ class _Parser:
         if token == "of" and self.words and singular(self.words[-1]) in _CONTAINERS:
             self.container = list(self.words)  # "a carton of milk": the thing is a milk carton
             self.words.clear()
+            return 1
+        if (
+            token == "of"
+            and len(self.words) == 1
+            and self.words[0] in _LOCATION_NOUNS
+            and not is_part(self.words[0])
+            and tokens[i - 2] in _DEFINITE
+        ):
+            self.words.clear()  # "the front of the dice should have dots": a place on the dice, no thing
             return 1
         if token == "of" and self.words and self.words[-1] in _PARTITIVES:
             self.words.clear()  # "two slices of toast": the toast is the thing, two of it

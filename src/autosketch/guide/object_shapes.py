@@ -1,0 +1,106 @@
+"""Parts of everyday objects, drawn on the outline as people draw them.
+
+- ``pips``: a die's dots on its largest face (the largest space its ink encloses,
+  ``Outline.dial``), in the die's own layout for one to six (a five: four corners and the
+  middle), rows of three past six; each a small ring ``PIP_SHARE`` of the face across.
+- ``arch``: a padlock's shackle, a bag's handle: an upturned U standing on the top of the
+  main piece, ``ARCH_WIDTH`` of its width across and ``ARCH_HEIGHT`` of its height tall.
+- ``finger_rings``: scissors' handles: two rings past the drawing's thinner end (where the
+  blades cross, not where they open), one either side of its middle.
+- ``screw_base``: a light bulb's: a short banded cylinder under the drawing's bottom as
+  wide as the ink there (the neck), slanted threads across it, a tapered cap and a tip.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from autosketch.guide.plan import PlanItem
+from autosketch.guide.shape_outline import Outline, arc, line
+
+# A die's pip spots on a 3 x 3 grid of its face (column, row: 0 to 2), for one to six.
+PIP_LAYOUTS = {
+    1: ((1, 1),),
+    2: ((0, 0), (2, 2)),
+    3: ((0, 0), (1, 1), (2, 2)),
+    4: ((0, 0), (2, 0), (0, 2), (2, 2)),
+    5: ((0, 0), (2, 0), (1, 1), (0, 2), (2, 2)),
+    6: ((0, 0), (2, 0), (0, 1), (2, 1), (0, 2), (2, 2)),
+}
+# The grid's lines lie at these shares of the face (a pip's spacing, as dice are made); a
+# pip is this share of the face's smaller side across.
+PIP_GRID = (0.22, 0.5, 0.78)
+PIP_SHARE = 0.12
+# A shackle is this share of its lock's width across and of its height tall.
+ARCH_WIDTH = 0.55
+ARCH_HEIGHT = 0.6
+# Scissors' rings: each this share of the drawing's length across, two thirds as tall.
+RING_SHARE = 0.28
+# A screw base is this share of its bulb's height tall, its threads this many, its cap
+# tapering to this share of its width.
+SCREW_HEIGHT = 0.25
+SCREW_THREADS = 3
+CAP_SHARE = 0.5
+
+
+def pips(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """``n`` pips on the die's largest face (see the module docstring), the ground line it
+    stands on (peeled off the outline) closing its bottom face again."""
+    if o.ground is not None:
+        ink = o.ink.copy()
+        rows = slice(max(int(o.ground - 2 * o.line_width), 0), int(np.ceil(o.ground)) + 1)
+        ink[rows, int(o.box.x0) : int(np.ceil(o.box.x1))] = True
+        o = replace(o, ink=ink)
+    b = o.dial().box
+    radius = PIP_SHARE * min(b.width, b.height) / 2
+    spots = PIP_LAYOUTS.get(n) or tuple((k % 3, k // 3) for k in range(min(n, 9)))
+    return [
+        arc((b.x0 + PIP_GRID[c] * b.width, b.y0 + PIP_GRID[r] * b.height), (radius, radius), 0.0, 2 * np.pi, o.step)
+        for c, r in spots
+    ]
+
+
+def arch(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """An upturned U on top of the main piece (see the module docstring)."""
+    piece = o.main_piece()
+    b = piece.box
+    cx, half = (b.x0 + b.x1) / 2, ARCH_WIDTH * b.width / 2
+    left, right = piece.highest_at(cx - half), piece.highest_at(cx + half)
+    crown = min(left, right) - ARCH_HEIGHT * b.height + half
+    top = arc((cx, crown), (half, half), np.pi, 2 * np.pi, o.step)
+    return [np.concatenate([line((cx - half, left)), top, line((cx + half, right))])]
+
+
+def finger_rings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Two rings past the thinner end of the drawing (see the module docstring)."""
+    b = o.main_piece().box
+    quarter = max(int(b.width / 4), 1)
+    span = []
+    for x0, x1 in ((int(b.x0), int(b.x0) + quarter), (int(b.x1) - quarter, int(b.x1))):
+        ink_rows = np.flatnonzero(o.ink[:, x0:x1].any(axis=1))
+        span.append(float(ink_rows[-1] - ink_rows[0]) if ink_rows.size else 0.0)
+    sign = -1 if span[0] <= span[1] else 1  # -1: the left end is the thinner
+    end = b.x0 if sign < 0 else b.x1
+    cy = (b.y0 + b.y1) / 2
+    rx = RING_SHARE * b.width / 2
+    ry = rx * 2 / 3
+    cx = end + sign * rx
+    return [arc((cx, cy + side * ry * 1.1), (rx, ry), 0.0, 2 * np.pi, o.step) for side in (-1, 1)]
+
+
+def screw_base(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A light bulb's screw base under the drawing (see the module docstring)."""
+    b = o.box
+    band = max(int(np.ceil(2 * o.line_width)), 1)
+    cols = np.flatnonzero(o.ink[max(int(b.y1) - band, 0) : int(b.y1)].any(axis=0))
+    a, z = (float(cols[0]), float(cols[-1] + 1)) if cols.size else (b.x0 + b.width / 3, b.x1 - b.width / 3)
+    top, tall = b.y1, SCREW_HEIGHT * b.height
+    bottom = top + tall
+    pitch = tall / (SCREW_THREADS + 1)
+    threads = [line((a, top + pitch * (k + 0.5)), (z, top + pitch * (k + 1))) for k in range(SCREW_THREADS)]
+    inset = (z - a) * (1 - CAP_SHARE) / 2
+    cap = line((a, bottom), (a + inset, bottom + pitch), (z - inset, bottom + pitch), (z, bottom))
+    tip = line(((a + z) / 2, bottom + pitch), ((a + z) / 2, bottom + 1.6 * pitch))
+    return [line((a, top), (a, bottom), (z, bottom), (z, top)), *threads, cap, tip]

@@ -1,0 +1,82 @@
+"""Parts of everyday objects (``guide/object_shapes.py``): a die's pips, a padlock's shackle,
+scissors' finger rings, a light bulb's screw base; and the auto guide drawing such a part
+before the clip-art layout places the prompt's new objects."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autosketch.guide.auto import AutoGuide
+from autosketch.guide.config import AutoGuideConfig
+from guide_scenes import scene_request
+from test_guide_part_shapes import _shapes
+
+
+def _ring(cx: float, cy: float, r: float) -> np.ndarray:
+    t = np.linspace(0, 2 * np.pi, 60)
+    return np.column_stack([cx + r * np.cos(t), cy + r * np.sin(t)])
+
+
+# A die standing on a ground line (its front face x 70-170, y 100-200), its top and side faces.
+DIE = [
+    [[70, 200], [70, 100], [170, 100], [170, 200]],
+    [[70, 100], [100, 70], [200, 70], [170, 100]],
+    [[200, 70], [200, 170], [170, 200]],
+    [[10, 200], [246, 200]],
+]
+
+
+def test_five_pips_go_on_the_dies_front_face_as_a_five():
+    _, (_, drawn) = _shapes(DIE, "the front of the dice should have 5 dots on it")
+    (part,) = drawn
+    assert part.shape == "pips" and len(part.strokes) == 5
+    centres = sorted((round(float(x)), round(float(y))) for x, y in (s.mean(axis=0) for s in part.strokes))
+    assert all(70 < x < 170 and 100 < y < 200 for x, y in centres)  # the front face, not the top
+    assert any(abs(x - 120) <= 6 and abs(y - 150) <= 6 for x, y in centres)  # one in the middle
+    assert len({x for x, _ in centres}) == 3 and len({y for _, y in centres}) == 3  # and four corners
+
+
+LOCK = [[[70, 120], [186, 120], [186, 220], [70, 220], [70, 120]], _ring(128, 160, 8)]
+
+
+def test_a_padlocks_shackle_is_an_arch_on_its_top_drawn_once_when_named_twice():
+    _, (_, drawn) = _shapes(LOCK, "the padlock has no shackle, can u add the loop on top")
+    (part,) = drawn
+    (arch,) = part.strokes
+    assert part.shape == "arch"
+    assert arch[:, 1].max() <= 122 and arch[:, 1].min() < 70  # standing on its top, rising
+    assert abs(arch[0, 0] - arch[-1, 0]) > 40 and abs(arch[:, 0].mean() - 128) < 5  # two legs, centred
+
+
+def test_scissors_rings_go_past_the_end_where_the_blades_cross():
+    blades = [[[110, 130], [240, 90]], [[110, 140], [240, 180]], [[100, 128], [120, 142]]]
+    _, (_, drawn) = _shapes(blades, "scissors with no handles?? add the finger holes")
+    (part,) = drawn
+    assert part.shape == "finger_rings" and len(part.strokes) == 2
+    ys = sorted(s[:, 1].mean() for s in part.strokes)
+    assert all(s[:, 0].max() < 115 for s in part.strokes)  # left of the crossing, not at the open tips
+    assert ys[0] < 135 < ys[1]  # one either side of the middle
+
+
+def test_a_bulbs_screw_base_hangs_under_its_neck_as_wide_as_it():
+    t = np.linspace(0.25 * np.pi, 2.75 * np.pi, 80)
+    glass = np.column_stack([128 + 50 * np.cos(t), 100 + 50 * np.sin(t)])  # open at the bottom
+    neck = [[[110, 140], [110, 170]], [[146, 140], [146, 170]]]
+    _, (plan, drawn) = _shapes([glass, *neck], "finish the light bulb, it needs the screw part at the botom")
+    (part,) = drawn
+    assert part.shape == "screw_base" and plan.items[0].belongs_to == "the light bulb"
+    points = np.concatenate(part.strokes)
+    assert points[:, 1].min() >= 168 and points[:, 1].max() < 230  # under the neck
+    assert abs(points[:, 0].min() - 109) <= 3 and abs(points[:, 0].max() - 147) <= 3  # as wide as it
+
+
+def test_the_auto_guide_draws_a_shaped_part_and_lays_out_a_new_object():
+    request = scene_request(LOCK, "give the padlock its shackle and put a key next to it")
+    result = AutoGuide(AutoGuideConfig()).generate(request)
+    assert result.details["backend"] == "clipart"
+    assert [s["shape"] for s in result.details["shapes"]] == ["arch"]
+    assert [o["phrase"] for o in result.details["objects"]] == ["key"]  # no icon for the shackle
+    sources = {i.what: i.source for i in result.plan.items}
+    assert sources["shackle"].startswith("a drawn shape") and sources["key"].startswith("clip-art icon")
+    new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
+    assert new_ink[:118, 90:166].sum() > 50  # the shackle over the lock
