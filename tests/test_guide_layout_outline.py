@@ -6,7 +6,18 @@ from __future__ import annotations
 import numpy as np
 
 from autosketch.guide.freespace import Box
-from autosketch.guide.layout import DRAWN_MAIN, FREE, GROUND, HELD_BY, OVER, SKY, LayoutItem, envelope, layout_objects
+from autosketch.guide.layout import (
+    DRAWN_MAIN,
+    FREE,
+    GROUND,
+    HELD_BY,
+    OVER,
+    SKY,
+    LayoutItem,
+    envelope,
+    figure_in,
+    layout_objects,
+)
 from autosketch.guide.prompt import BELOW, DRAWING, IN, ON
 
 SIZE = 256
@@ -76,6 +87,36 @@ def _stick_figure() -> np.ndarray:
 def test_a_figures_hands_are_its_reach_sideways_below_the_head():
     hands = envelope(_stick_figure(), Box(0, 0, SIZE, SIZE)).hands
     assert [(x, y) for x, y in hands] == [(90.0, 129.0), (166.0, 130.0)]  # the arms' tips
+
+
+def _raising(ink: np.ndarray) -> np.ndarray:
+    """The stick figure with its right arm raised beside its head, to (178, 40)."""
+    ink = ink.copy()
+    ink[100:131, 128:167] = False
+    for t in np.linspace(0.0, 1.0, 200):
+        ink[int(100 - 60 * t), int(128 + 50 * t)] = True
+    return ink
+
+
+def test_a_figure_with_a_hand_raised_beside_its_head_holds_things_up_in_it():
+    hands = envelope(_raising(_stick_figure()), Box(0, 0, SIZE, SIZE)).hands
+    assert [(x, y) for x, y in hands] == [(178.0, 40.0)]
+
+
+def test_a_figure_drawn_on_a_mountain_top_is_the_holder_not_the_mountain():
+    yy, xx = np.mgrid[:SIZE, :SIZE]
+    ink = np.abs(np.hypot(xx - 128, yy - 80) - 10) < 1.5  # a small head (radius 10) at (128, 80)
+    ink[90:130, 127:129] = True  # its body
+    for t in np.linspace(0.0, 1.0, 200):  # arms and legs
+        for x1, y1, x2, y2 in ((128, 100, 110, 115), (128, 100, 146, 115), (128, 130, 118, 170), (128, 130, 138, 170)):
+            ink[int(y1 + t * (y2 - y1)), int(x1 + t * (x2 - x1))] = True
+    for t in np.linspace(0.0, 1.0, 400):  # the slopes from the feet (y 170) to the canvas's foot
+        ink[int(170 + 80 * t), int(128 - 120 * t)] = ink[int(170 + 80 * t), int(128 + 120 * t)] = True
+    figure = figure_in(ink, Box(8, 70, 249, 251))
+    assert 70 <= figure.x0 and figure.x1 <= 186 and figure.y1 < 240  # around the figure, not the slopes
+    flag = [LayoutItem("flag", 0.6, 0.3, FREE, against_drawn=True)]
+    (box,) = layout_objects(flag, [(0, HELD_BY, DRAWING)], ink, margin=4, gap=6, min_side=12).boxes
+    assert box.y1 < 160 and 60 < box.center[0] < 196  # at the figure's hands, not down a slope
 
 
 def test_a_held_thing_rises_from_the_hand_and_a_bag_hangs_from_it():

@@ -50,6 +50,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.ndimage import binary_fill_holes, label
 
 from autosketch.errors import InputError
 from autosketch.guide.freespace import Box, box_sums, fill_box, free_space, ink_bbox, integral, pieces
@@ -92,6 +93,16 @@ SCENE_LINE_FLATNESS = 0.1
 # height from its top: below a head (the top fifth, a head a figure's fifth to seventh) and
 # above its legs and a skirt's hem (from two thirds down).
 HAND_ROWS = (0.2, 0.65)
+# A figure drawn into a scene (a climber on a mountain): its head is a space its ink
+# encloses, round (no more than this much wider than tall, or taller than wide) and under
+# this share of the scene's height; the figure spans this many head heights above the head
+# (a raised hand), to each side (its arms) and below it (a body and legs, a head's seven).
+HEAD_ROUNDNESS = 1.6
+FIGURE_SHARE = 0.25
+FIGURE_HEADS = (2.0, 3.0, 7.0)
+# Beside a figure's head, ink reaching this many times as far to one side as to the other
+# is a raised hand (a head or a hat is about as wide each way, within a line or two).
+RAISED_REACH = 1.5
 # How much a held thing's grip (its bottom, or top if it hangs) away from the nearest hand
 # costs, per canvas side: more than a ground object's standing off the ground line (2.0).
 HAND_COST = 3.0
@@ -202,6 +213,9 @@ def layout_objects(
     side = next((k for a, k, b in relations if a == DRAWN_MAIN and b == DRAWING), None)
     found = main_piece(things, margin, side) if any(b == DRAWN_MAIN for _, _, b in relations) or held else None
     main, main_ink = (None, things) if found is None else found
+    scene = main if main is not None else drawing
+    if held and scene is not None:
+        main = figure_in(main_ink, scene)  # a climber on his mountain holds it, not the mountain
     on_main = {a for a, _, b in relations if b == DRAWN_MAIN and main is not None}
     holder = main if main is not None else drawing
 
@@ -335,7 +349,9 @@ class Envelope:
     """A drawn thing's outline seen from above and below: per canvas column, the row of its
     highest (``top``) and lowest (``low``) ink; NaN in columns it has no ink in. (W,) float64.
     ``hands``: where a figure drawn so holds things, (x, y) pixels: its ink's furthest reach
-    to the left and to the right in the rows of ``HAND_ROWS`` of its height (an arm's tip)."""
+    to the left and to the right in the rows of ``HAND_ROWS`` of its height (an arm's tip),
+    or, when it raises one beside its head (``RAISED_REACH``), that hand alone: a figure
+    drawn with a hand up holds a thing up in it."""
 
     top: np.ndarray
     low: np.ndarray
@@ -368,6 +384,39 @@ class Envelope:
         return near.mean(axis=-1)
 
 
+def figure_in(things: np.ndarray, box: Box) -> Box:
+    """The box of the figure drawn into the scene in ``box`` (a climber on a mountain top):
+    around its head, the highest space the ink encloses that is round (``HEAD_ROUNDNESS``)
+    and small against the scene (under ``FIGURE_SHARE`` of its height), from
+    ``FIGURE_HEADS`` head heights above the head (a raised hand) to as many below it (the
+    legs) and as many to each side (its arms); ``box`` itself when no head is so small."""
+    x0, y0, x1, y1 = int(box.x0), int(box.y0), int(np.ceil(box.x1)), int(np.ceil(box.y1))
+    inside = np.zeros_like(things)
+    inside[y0:y1, x0:x1] = things[y0:y1, x0:x1]
+    holes, count = label(binary_fill_holes(inside) & ~inside)
+    heads = []
+    for k in range(1, count + 1):
+        found = ink_bbox(holes == k)
+        if found is None or found.height > FIGURE_SHARE * box.height:
+            continue
+        if (
+            found.width * found.height >= 4
+            and 1 / HEAD_ROUNDNESS <= found.width / max(found.height, 1.0) <= HEAD_ROUNDNESS
+        ):
+            heads.append(found)
+    if not heads:
+        return box
+    head = min(heads, key=lambda b: b.y0)
+    size = max(head.height, head.width)
+    cx = head.center[0]
+    return Box(
+        max(box.x0, cx - FIGURE_HEADS[1] * size),
+        max(box.y0, head.y0 - FIGURE_HEADS[0] * size),
+        min(box.x1, cx + FIGURE_HEADS[1] * size),
+        min(box.y1, head.y1 + FIGURE_HEADS[2] * size),
+    )
+
+
 def envelope(things: np.ndarray, box: Box) -> Envelope:
     """The ``Envelope`` of the ink of ``things`` ((H, W) bool) inside ``box``."""
     h, w = things.shape
@@ -388,7 +437,27 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
         if xs.size:
             for pick in (np.argmin(xs), np.argmax(xs)):
                 hands.append((float(xs[pick]), float(ys[pick])))
+        raised = _raised_hand(inside, rows[0], a)
+        if raised is not None:
+            hands = [raised]
     return Envelope(top, low, tuple(hands))
+
+
+def _raised_hand(inside: np.ndarray, top: int, neck: float) -> tuple[float, float] | None:
+    """A hand raised beside the head: in the rows from the top to the ``neck``, the ink on
+    one side of the body's middle column (the median of the ink below the neck) reaches
+    ``RAISED_REACH`` times as far as on the other (a head, a hat, is about even); its
+    furthest point then. None when there is none."""
+    ys, xs = np.nonzero(inside[top : int(np.ceil(neck)) + 1])
+    below = np.nonzero(inside[int(np.ceil(neck)) + 1 :])[1]
+    if not xs.size or not below.size:
+        return None
+    middle = float(np.median(below))
+    left, right = middle - xs.min(), xs.max() - middle
+    if max(left, right) < RAISED_REACH * max(min(left, right), 1.0):
+        return None
+    k = int(np.argmin(xs)) if left > right else int(np.argmax(xs))
+    return float(xs[k]), float(ys[k] + top)
 
 
 def _outlined(ink: np.ndarray, members: list[int], drawing_relations: dict[int, str], unpeeled: bool) -> np.ndarray:
