@@ -113,7 +113,7 @@ def test_a_figure_drawn_on_a_mountain_top_is_the_holder_not_the_mountain():
     for t in np.linspace(0.0, 1.0, 400):  # the slopes from the feet (y 170) to the canvas's foot
         ink[int(170 + 80 * t), int(128 - 120 * t)] = ink[int(170 + 80 * t), int(128 + 120 * t)] = True
     figure = figure_in(ink, Box(8, 70, 249, 251))
-    assert 70 <= figure.x0 and figure.x1 <= 186 and figure.y1 < 240  # around the figure, not the slopes
+    assert figure.x0 >= 70 and figure.x1 <= 186 and figure.y1 < 240  # around the figure, not the slopes
     flag = [LayoutItem("flag", 0.6, 0.3, FREE, against_drawn=True)]
     (box,) = layout_objects(flag, [(0, HELD_BY, DRAWING)], ink, margin=4, gap=6, min_side=12).boxes
     assert box.y1 < 160 and 60 < box.center[0] < 196  # at the figure's hands, not down a slope
