@@ -304,6 +304,13 @@ def test_its_program_keeps_a_round_new_stroke_round_beside_an_angular_input():
                            np.c_[158 + 8 * np.cos(bend), 160 + 8 * np.sin(bend)]])  # fmt: skip
     _, kept = _run_program(open_angular.with_generated([hook]))
     assert kept.summary()["cornerness"] < 0.1
+    # So does a shackle's crown, the half of it between its two straight legs.
+    crown = np.linspace(np.pi, 2 * np.pi, 80)
+    shackle = _polyline(np.r_[np.c_[np.full(30, 120.0), np.linspace(160.0, 130.0, 30)],
+                              np.c_[145 + 25 * np.cos(crown), 130 + 25 * np.sin(crown)],
+                              np.c_[np.full(30, 170.0), np.linspace(130.0, 160.0, 30)]])  # fmt: skip
+    _, kept = _run_program(open_angular.with_generated([shackle]))
+    assert kept.summary()["cornerness"] < 0.1
     # A ring that is not one circle (a rounded square) is sharpened as before.
     rounded = _polyline(np.c_[160 + 20 * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** 0.3,
                               150 + 20 * np.sign(np.sin(t)) * np.abs(np.sin(t)) ** 0.3])  # fmt: skip

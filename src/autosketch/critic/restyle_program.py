@@ -61,7 +61,8 @@ ARC_SAMPLES = 48  # points along a stroke where its fit to one circle is read (a
 ARC_SWEEP = 1.5707963  # radians: a stroke that runs along one circle for a quarter turn or more is drawn
 # round (a wheel, a handle, a smile; a bent straight line sweeps less): it has no bend for the corners step
 # to sharpen, and simplifying it would draw a polygon ...
-ARC_PIECES = 4  # ... or a stretch of this share of it does (a hook's bend under its straight shaft) ...
+ARC_PIECES = (4, 2)  # ... or a stretch of a quarter or a half of it does (a hook's bend under its
+# straight shaft; a shackle's or an arch's crown between its two legs) ...
 ARC_PIECE_WOBBLE = 0.5  # ... within this many line widths of one circle (inside the line; a rounded square's
 # corner strays 0.65 widths off its circle, a smoothed hook's bend 0.27)
 ARC_WOBBLE = 0.12  # ... along one circle: within half a line width of it, or this share of its radius (an
@@ -127,15 +128,19 @@ def adjust_sketch(sketch):
         return targets
 
     def round_arc(stroke):
-        # Whether the stroke, or a stretch of a quarter of it (a hook's bend below a
-        # straight shaft), runs along one circle sweeping at least ARC_SWEEP.
+        # Whether the stroke, or a stretch of a quarter or a half of it (a hook's bend below
+        # a straight shaft, an arch's crown between its legs), runs along one circle
+        # sweeping at least ARC_SWEEP.
         points = stroke.samples(ARC_SAMPLES)
         if along_circle(points, stroke.length, False):
             return True
-        size = ARC_SAMPLES // ARC_PIECES + 1
-        starts = list(range(0, ARC_SAMPLES - size + 1, max(1, size // 2))) + [ARC_SAMPLES - size]  # to its end
-        stretch = stroke.length * (size - 1) / (ARC_SAMPLES - 1)
-        return any(along_circle(points[start : start + size], stretch, True) for start in starts)
+        for pieces in ARC_PIECES:
+            size = ARC_SAMPLES // pieces + 1
+            starts = list(range(0, ARC_SAMPLES - size + 1, max(1, size // 2))) + [ARC_SAMPLES - size]  # to its end
+            stretch = stroke.length * (size - 1) / (ARC_SAMPLES - 1)
+            if any(along_circle(points[start : start + size], stretch, True) for start in starts):
+                return True
+        return False
 
     def along_circle(points, length, piece):
         # Whether points [(x, y), ...] along a line ``length`` long lie on one circle (an
