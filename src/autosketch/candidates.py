@@ -30,7 +30,7 @@ import numpy as np
 from scipy import ndimage
 
 from autosketch.measure.stats import style_distance, style_stats
-from autosketch.optimize.maps import INK_THRESHOLD, CompletionMaps, darkness
+from autosketch.optimize.maps import CompletionMaps, darkness
 from autosketch.raster.canvas import CanvasTransform
 from autosketch.raster.preview import render_strokes
 from autosketch.sketch import Sketch
@@ -75,8 +75,8 @@ def score_candidate(completed: Sketch, base: Sketch, maps: CompletionMaps, canva
     if not new:
         return CandidateScore(guide_f1=0.0, redraw=0.0, style_distance=0.0)
     shape = maps.new_ink.shape
-    ink = darkness(render_strokes(new, canvas))[: shape[0], : shape[1]] > INK_THRESHOLD
-    guide = maps.new_ink > INK_THRESHOLD
+    ink = darkness(render_strokes(new, canvas))[: shape[0], : shape[1]] > maps.ink_threshold
+    guide = maps.new_ink > maps.ink_threshold
     hit = GUIDE_HIT_FRAC * float(np.hypot(*shape))
     if not (guide.any() and ink.any()):
         precision = recall = 0.0

@@ -45,6 +45,7 @@ class CompletionMaps:
             inside it; None without a region.
         input_tangent: (H, W, 2) unit tangent (x, y) of the input line nearest each pixel;
             None without the input's centre lines and their tangents.
+        ink_threshold: the darkness above which these maps count a pixel as ink.
     """
 
     guide_ink: np.ndarray
@@ -56,6 +57,7 @@ class CompletionMaps:
     target: np.ndarray
     distance_outside_region: np.ndarray | None = None
     input_tangent: np.ndarray | None = None
+    ink_threshold: float = INK_THRESHOLD
 
 
 def completion_maps(
@@ -125,7 +127,16 @@ def completion_maps(
     target = np.maximum(new_ink, input_ink).astype(np.float32) if input_aware else guide_ink
     outside = None if region is None else _distance_to(region, guide_ink.shape)
     return CompletionMaps(
-        guide_ink, input_ink, input_mask, distance_to_input, distance_to_guide, new_ink, target, outside, tangent
+        guide_ink,
+        input_ink,
+        input_mask,
+        distance_to_input,
+        distance_to_guide,
+        new_ink,
+        target,
+        outside,
+        tangent,
+        ink_threshold,
     )
 
 

@@ -29,7 +29,7 @@ from autosketch.pipeline.config import CompletionConfig
 from autosketch.pipeline.events import ProgressEvent
 from autosketch.pipeline.style_stage import StyleCritics, Styled, style_candidate
 from autosketch.raster.canvas import CanvasTransform
-from autosketch.raster.preview import encode_png, ink_mask, render_sketch
+from autosketch.raster.preview import encode_png, ink_mask, ink_threshold, render_sketch
 from autosketch.region import Region
 from autosketch.sketch import Sketch
 from autosketch.style.spec import StyleSpec
@@ -141,6 +141,7 @@ def fit_strokes(run: Run, fit_loss: Callable[..., Any] | None) -> None:
         clearance_px=config.stage1.guide_clearance_frac * config.canvas_size,
         line_width_px=line["width_px"] if config.stage1.thin_guide else None,
         region=run.inside,
+        ink_threshold=ink_threshold(run.input_render),  # a pale hand's lines, and the guide's copies of them
     )
     background = torch.from_numpy(np.ascontiguousarray(run.input_render.transpose(2, 0, 1)))
     loss_fn = fit_loss(run.maps, run.guide_result.image) if fit_loss else None

@@ -150,10 +150,16 @@ LINE_PERCENTILE = 90
 FAINT = 0.02
 
 
-def ink_mask(render: np.ndarray) -> np.ndarray:
-    """(H, W) bool: the ink of ``render`` ((H, W, 3) float in [0, 1], on white)."""
+def ink_threshold(render: np.ndarray) -> float:
+    """The darkness above which a pixel of ``render`` ((H, W, 3) float in [0, 1], on white)
+    is ink: ``INK_DARKNESS``, or half its lines' darkness in a pale drawing."""
     darkness = 1.0 - np.asarray(render, dtype=np.float32).mean(axis=-1)
     touched = darkness[darkness > FAINT]
     if not touched.size:
-        return np.zeros(darkness.shape, dtype=bool)
-    return darkness > min(INK_DARKNESS, float(np.percentile(touched, LINE_PERCENTILE)) / 2)
+        return INK_DARKNESS
+    return min(INK_DARKNESS, float(np.percentile(touched, LINE_PERCENTILE)) / 2)
+
+
+def ink_mask(render: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the ink of ``render`` ((H, W, 3) float in [0, 1], on white)."""
+    return (1.0 - np.asarray(render, dtype=np.float32).mean(axis=-1)) > ink_threshold(render)
