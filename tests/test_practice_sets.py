@@ -25,6 +25,7 @@ SETS = {
     "make_eleventh_practice_cases.py": "practice_cases_eleventh",
     "make_twelfth_practice_cases.py": "practice_cases_twelfth",
     "make_thirteenth_practice_cases.py": "practice_cases_thirteenth",
+    "make_fourteenth_practice_cases.py": "practice_cases_fourteenth",
 }
 
 
