@@ -80,3 +80,14 @@ def test_the_auto_guide_draws_a_shaped_part_and_lays_out_a_new_object():
     assert sources["shackle"].startswith("a drawn shape") and sources["key"].startswith("clip-art icon")
     new_ink = (result.image.mean(axis=-1) < 0.5) & ~request.input_mask
     assert new_ink[:118, 90:166].sum() > 50  # the shackle over the lock
+
+
+def test_a_keys_teeth_hang_under_its_shaft_away_from_its_bow():
+    key = [_ring(60, 128, 28), [[88, 122], [220, 122], [220, 134], [88, 134]]]
+    _, (_, drawn) = _shapes(key, "this key has no teeth, it won't open anything")
+    (part,) = drawn
+    (bit,) = part.strokes
+    assert part.shape == "key_teeth"
+    assert bit[:, 0].min() > 140 and bit[:, 0].max() < 220  # at the shaft's far end, short of its tip
+    assert bit[:, 1].min() >= 132 and 140 < bit[:, 1].max() < 160  # hanging under it
+    assert len({round(float(y)) for y in bit[:, 1]}) >= 3  # notched: teeth of two lengths

@@ -9,6 +9,8 @@
   blades cross, not where they open), one either side of its middle.
 - ``screw_base``: a light bulb's: a short banded cylinder under the drawing's bottom as
   wide as the ink there (the neck), slanted threads across it, a tapered cap and a tip.
+- ``key_teeth``: a key's bit: teeth of two lengths cut into an edge hanging under the
+  shaft at its thinner end (away from the bow).
 """
 
 from __future__ import annotations
@@ -38,6 +40,13 @@ ARCH_WIDTH = 0.55
 ARCH_HEIGHT = 0.6
 # Scissors' rings: each this share of the drawing's length across, two thirds as tall.
 RING_SHARE = 0.28
+# A key's bit runs under this share of its length at the shaft's thinner end, stopping this
+# share short of the tip; its teeth (this many unless counted) hang this share of the
+# key's height below the shaft.
+BIT_SHARE = 0.4
+TIP_SHARE = 0.04
+KEY_TEETH = 3
+BIT_DEPTH = 0.35
 # A screw base is this share of its bulb's height tall, its threads this many, its cap
 # tapering to this share of its width.
 SCREW_HEIGHT = 0.25
@@ -73,15 +82,23 @@ def arch(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     return [np.concatenate([line((cx - half, left)), top, line((cx + half, right))])]
 
 
-def finger_rings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
-    """Two rings past the thinner end of the drawing (see the module docstring)."""
-    b = o.main_piece().box
+def _thinner_end(o: Outline) -> int:
+    """-1 when the left quarter of the box holds ink over fewer rows than the right one
+    (the thinner end is on the left), else +1."""
+    b = o.box
     quarter = max(int(b.width / 4), 1)
     span = []
     for x0, x1 in ((int(b.x0), int(b.x0) + quarter), (int(b.x1) - quarter, int(b.x1))):
         ink_rows = np.flatnonzero(o.ink[:, x0:x1].any(axis=1))
         span.append(float(ink_rows[-1] - ink_rows[0]) if ink_rows.size else 0.0)
-    sign = -1 if span[0] <= span[1] else 1  # -1: the left end is the thinner
+    return -1 if span[0] <= span[1] else 1
+
+
+def finger_rings(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Two rings past the thinner end of the drawing (see the module docstring)."""
+    piece = o.main_piece()
+    b = piece.box
+    sign = _thinner_end(piece)
     end = b.x0 if sign < 0 else b.x1
     cy = (b.y0 + b.y1) / 2
     rx = RING_SHARE * b.width / 2
@@ -104,3 +121,22 @@ def screw_base(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     cap = line((a, bottom), (a + inset, bottom + pitch), (z - inset, bottom + pitch), (z, bottom))
     tip = line(((a + z) / 2, bottom + pitch), ((a + z) / 2, bottom + 1.6 * pitch))
     return [line((a, top), (a, bottom), (z, bottom), (z, top)), *threads, cap, tip]
+
+
+def key_teeth(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A key's bit: a notched edge under the shaft's thinner end (see the module docstring)."""
+    piece = o.main_piece()
+    b = piece.box
+    sign = _thinner_end(piece)
+    far, near = (b.x0, b.x0 + BIT_SHARE * b.width) if sign < 0 else (b.x1, b.x1 - BIT_SHARE * b.width)
+    a, z = sorted((far - sign * TIP_SHARE * b.width, near))
+    y = piece.lowest_at((a + z) / 2)
+    deep, count = BIT_DEPTH * b.height, max(n, KEY_TEETH)
+    step = (z - a) / (2 * count)
+    points = [(a, y)]
+    for k in range(count):
+        x = a + 2 * k * step
+        depth = deep if k % 2 == 0 else deep / 2  # teeth of two lengths, as a key is cut
+        points += [(x, y + depth), (x + step, y + depth), (x + step, y + deep / 4), (x + 2 * step, y + deep / 4)]
+    points.append((z, y))
+    return [line(*points)]

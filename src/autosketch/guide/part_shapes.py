@@ -84,7 +84,7 @@ from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, ru
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.leg_shapes import LEG_COUNTS, legs
-from autosketch.guide.object_shapes import arch, finger_rings, pips, screw_base
+from autosketch.guide.object_shapes import arch, finger_rings, key_teeth, pips, screw_base
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
@@ -751,6 +751,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "arch": (arch, frozenset({ON})),
     "finger_rings": (finger_rings, frozenset({NEXT_TO, IN, LEFT_OF, RIGHT_OF})),
     "screw_base": (screw_base, frozenset({BELOW})),
+    "key_teeth": (key_teeth, frozenset({BELOW})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }
 # The part words and their shape (data/words.toml).
