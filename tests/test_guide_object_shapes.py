@@ -91,3 +91,16 @@ def test_a_keys_teeth_hang_under_its_shaft_away_from_its_bow():
     assert bit[:, 0].min() > 140 and bit[:, 0].max() < 220  # at the shaft's far end, short of its tip
     assert bit[:, 1].min() >= 132 and 140 < bit[:, 1].max() < 160  # hanging under it
     assert len({round(float(y)) for y in bit[:, 1]}) >= 3  # notched: teeth of two lengths
+
+
+def test_a_unicorns_horn_is_one_cone_leaning_forward_from_the_top_of_its_head():
+    head = _ring(190, 70, 25)
+    body = [[60, 120], [170, 120], [170, 160], [60, 160], [60, 120]]
+    neck = [[150, 120], [175, 90]]
+    _, (_, drawn) = _shapes([head, body, neck], "a unicorn without its horn is just a horse lol, add the horn")
+    (part,) = drawn
+    cone, *bands = part.strokes
+    assert part.shape == "horn" and len(bands) == 3
+    root, tip = (cone[0] + cone[-1]) / 2, cone[len(cone) // 2]
+    assert abs(root[1] - 45) < 6 and root[0] > 190  # on the head's top, in front of its middle
+    assert tip[1] < root[1] - 15 and tip[0] > root[0]  # rising, leaning forward (away from the body)

@@ -15,6 +15,8 @@ drawer's eyes are), the nose below them.
 - ``beak``: a pointed triangle out of the head's front, the side of the head away from the
   rest of the drawing (a bird's body), ``BEAK_LENGTH`` of w long and ``BEAK_DEPTH`` of h
   deep at its base, at the eyes' height;
+- ``horn``: a unicorn's, one long narrow cone rising from the front of the head's top,
+  ``HORN_LENGTH`` of h long, leaning ``HORN_LEAN`` forward, banded by its spiral;
 - ``comb``: a rooster's, ``COMB_BUMPS`` rounded bumps standing in a row on the head's top
   outline over ``COMB_SPAN`` of its width, each as tall as it is wide; its head is the
   highest space the ink encloses (``Outline.top_space``: a rooster's head is small);
@@ -52,6 +54,14 @@ BEAK_DEPTH = 0.25
 
 
 # A rooster's comb: three bumps over the middle two thirds of its head.
+# A unicorn's horn is this share of the head's height long, its base this share of the
+# head's width, rooted this share of the width in front of the top's middle, leaning this
+# many degrees forward, with this many turns of its spiral drawn across it.
+HORN_LENGTH = 0.55
+HORN_BASE = 0.16
+HORN_ROOT = 0.2
+HORN_LEAN = 25.0
+HORN_TURNS = 3
 COMB_BUMPS = 3
 COMB_SPAN = 0.66
 # The neck is the narrowest row of an upright figure between these shares of its height
@@ -143,3 +153,24 @@ def comb(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         base = min(o.highest_at(x - r), o.highest_at(x + r))
         bumps.append(arc((x, base), (r, 2 * r), np.pi, 2 * np.pi, o.step))
     return [np.concatenate(bumps)]
+
+
+def horn(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    b = o.box
+    whole = ink_bbox(o.ink) or b
+    sign = 1 if (b.x0 + b.x1) / 2 >= (whole.x0 + whole.x1) / 2 else -1  # the front, as the beak's
+    x = (b.x0 + b.x1) / 2 + sign * HORN_ROOT * b.width
+    half = HORN_BASE * b.width / 2
+    lean = np.deg2rad(HORN_LEAN)
+    axis = np.array([sign * np.sin(lean), -np.cos(lean)])
+    across = np.array([-axis[1], axis[0]])
+    root = np.array([x, o.highest_at(x)])
+    tip = root + HORN_LENGTH * b.height * axis
+    cone = np.array([root - half * across, tip, root + half * across])
+    bands = [
+        np.array([base - width * across, base + width * across + 0.4 * width * axis])
+        for base, width in (
+            (root + (tip - root) * t, half * (1 - t)) for t in np.arange(1, HORN_TURNS + 1) / (HORN_TURNS + 1)
+        )
+    ]
+    return [cone, *bands]

@@ -78,7 +78,7 @@ from autosketch.guide.bicycle_shapes import frame, handlebars
 from autosketch.guide.body_shape import body, legs_under
 from autosketch.guide.dial_numbers import hands, numbers
 from autosketch.guide.drawn_wheels import drawn_wheels
-from autosketch.guide.face_shapes import beak, beard, comb, eyebrows, glasses, moustache, scarf
+from autosketch.guide.face_shapes import beak, beard, comb, eyebrows, glasses, horn, moustache, scarf
 from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, stripes
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
@@ -148,7 +148,7 @@ ROUND_SHAPES = frozenset({"rays", "petals", "mane"})
 # Shapes drawn on the drawing's head (``Outline.head``), not on its whole box: a face's
 # parts, and the ears on top of it (a rabbit's, not across its wider body).
 HEAD_SHAPES = frozenset({"mouth", "eyes", "nose", "whiskers", "face", "ears", "antlers", "mane", "glasses", "eyebrows",
-                         "moustache", "beard", "beak"})  # fmt: skip
+                         "moustache", "beard", "beak", "horn"})  # fmt: skip
 # A ground line runs this share of the drawing's width past it on each side: the ground
 # things stand on is wider than they are.
 GROUND_REACH = 0.25
@@ -745,6 +745,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "beak": (beak, frozenset({NEXT_TO, LEFT_OF, RIGHT_OF, ON})),
     "scarf": (scarf, frozenset({IN, ON})),
     "comb": (comb, frozenset({ON})),
+    "horn": (horn, frozenset({ON})),
     "spokes": (spokes, frozenset({IN})),
     "strings_along": (strings_along, frozenset({IN})),
     "pips": (pips, frozenset({IN, ON})),
