@@ -2,7 +2,8 @@
 
 - ``pips``: a die's dots on its largest face (the largest space its ink encloses,
   ``Outline.dial``), in the die's own layout for one to six (a five: four corners and the
-  middle), rows of three past six; each a small ring ``PIP_SHARE`` of the face across.
+  middle), rows of three past six; each a filled dot ``PIP_SHARE`` of the face across,
+  drawn as a pen fills one: a spiral in to its centre.
 - ``arch``: a padlock's shackle, a bag's handle: an upturned U standing on the top of the
   main piece, ``ARCH_WIDTH`` of its width across and ``ARCH_HEIGHT`` of its height tall.
 - ``finger_rings``: scissors' handles: two rings past the drawing's thinner end (where the
@@ -65,10 +66,15 @@ def pips(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     b = o.dial().box
     radius = PIP_SHARE * min(b.width, b.height) / 2
     spots = PIP_LAYOUTS.get(n) or tuple((k % 3, k // 3) for k in range(min(n, 9)))
-    return [
-        arc((b.x0 + PIP_GRID[c] * b.width, b.y0 + PIP_GRID[r] * b.height), (radius, radius), 0.0, 2 * np.pi, o.step)
-        for c, r in spots
-    ]
+    return [_dot((b.x0 + PIP_GRID[c] * b.width, b.y0 + PIP_GRID[r] * b.height), radius, o) for c, r in spots]
+
+
+def _dot(centre: tuple[float, float], radius: float, o: Outline) -> np.ndarray:
+    """A filled dot as a pen fills one: a spiral in to its centre, a turn per line width."""
+    turns = max(int(np.ceil(radius / max(o.line_width, 1.0))), 1)
+    t = np.linspace(0.0, 2 * np.pi * turns, max(int(np.ceil(2 * np.pi * radius * turns / o.step)), 8) + 1)
+    r = radius * (1.0 - t / t[-1])
+    return np.column_stack([centre[0] + r * np.cos(t), centre[1] + r * np.sin(t)])
 
 
 def arch(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
