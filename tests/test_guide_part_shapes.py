@@ -383,6 +383,8 @@ def test_windows_go_in_the_walls_clear_of_the_door_and_a_chimney_on_the_roof():
         x1, y1 = square.max(axis=0)
         assert 60 < x0 < x1 < 196 and 120 < y0 < y1 < 220  # in the walls
         assert not (x1 > 112 and x0 < 144 and y1 > 170)  # not over the door
+    left, right = (square[:, 1].mean() for square in shapes["windows"])
+    assert abs(left - right) < 2  # level: one row
     (chimney,) = shapes["chimney"]
     assert chimney[:, 0].mean() > 128 and chimney[:, 1].min() < 80  # on the right slope, rising
 

@@ -166,6 +166,8 @@ LIGHT_SHARE = 0.35
 HEADPHONE_CUP = 0.25
 CURL_SIZE = 0.15
 CURL_LOOPS = 2
+# A window off its row costs this many times its way along it: windows stand level.
+ROW_WEIGHT = 3.0
 # Words before a leg word that say it is one pair of a four-legged body's ("back legs").
 _PAIR_WORDS = frozenset({"back", "front", "hind", "rear", "fore"})
 
@@ -457,12 +459,14 @@ def _windows(o: Outline, n: int, item: PlanItem, round_: bool = False) -> list[n
 
 def _row_of_squares(o: Outline, room: np.ndarray, side: float, n: int) -> list[tuple[float, float]]:
     """The centres of up to ``n`` squares of ``side`` wholly in ``room`` ((H, W) bool), a side
-    and a half apart, each nearest its share of the row across B's middle (``_windows``)."""
+    and a half apart, each nearest its share of the row across B's middle, level with the
+    first placed (``_windows``)."""
     b = o.box
     step = max(o.step, max(b.width, b.height) / PLACES_PER_SIDE)
     taken: list[tuple[float, float]] = []
     for want in spread(b.x0 + b.width / 10, b.x1 - b.width / 10, n):
-        spots = [(abs(x - want) + abs(y - (b.y0 + 0.55 * b.height)), x, y)
+        row = taken[0][1] if taken else b.y0 + 0.55 * b.height  # one row: level with the first
+        spots = [(abs(x - want) + ROW_WEIGHT * abs(y - row), x, y)
                  for y in np.arange(b.y0 + 0.3 * b.height, b.y0 + 0.8 * b.height, step)
                  for x in np.arange(b.x0 + side / 2, b.x1 - side / 2, step)
                  if _fits(room, x, y, side) and all(abs(x - tx) > side * 1.5 or abs(y - ty) > side * 1.5
