@@ -26,9 +26,9 @@ _DAY_HALVES = frozenset({"am", "pm"})
 _DAY_HALF = re.compile(r"(am|pm)$")
 # A clock's dial: twelve hours of sixty minutes; a 24-hour "15:30" is 3:30 on it.
 HOURS_ON_DIAL, MINUTES_IN_HOUR, HOURS_IN_DAY = 12, 60, 24
-# The time a clock is drawn at when the prompt names none: 10:10, the watchmakers' display
-# time, the hands apart and clear of the 12 and the 6.
-DISPLAY_TIME = (10, 10)
+# The time a clock is drawn at when the prompt names none: three o'clock, its hands along
+# the dial's two axes (up to the 12, across to the 3), the simplest a quick sketch draws.
+DISPLAY_TIME = (3, 0)
 
 
 def clock_time(prompt: str) -> tuple[int, int] | None:

@@ -7,7 +7,7 @@ h * 30 degrees clockwise from the top, ``DIGIT_HEIGHT`` of the radius tall. Unle
 prompt counts them ("twelve numbers"), the numbers are the four a quick drawing carries:
 12, 3, 6 and 9. An hour whose spot on the dial holds ink is drawn already (a drawn "12")
 and is left out. The hands show the time the prompt names (``PlanItem.time``, read by
-``guide/clock_time.py``), else the display time 10:10.
+``guide/clock_time.py``), else three o'clock (``clock_time.DISPLAY_TIME``).
 """
 
 from __future__ import annotations
@@ -85,7 +85,7 @@ HOUR_HAND = MINUTE_HAND * 2 / 3
 
 def hands(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     """A clock's two hands out from its dial's centre (``Outline.dial``) at the time the
-    prompt names (``item.time``), else at 10:10."""
+    prompt names (``item.time``), else at ``DISPLAY_TIME``."""
     b = o.dial().box
     cx, cy, radius = (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, min(b.width, b.height) / 2
     hour, minute = hand_angles(item.time or DISPLAY_TIME)

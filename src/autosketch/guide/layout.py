@@ -99,7 +99,13 @@ HAND_ROWS = (0.2, 0.65)
 # (a raised hand), to each side (its arms) and below it (a body and legs, a head's seven).
 HEAD_ROUNDNESS = 1.6
 FIGURE_SHARE = 0.25
+# ... and at least this share of the scene's area (a thirtieth of its side each way): the
+# slit between a cap's peak and an eye is no head.
+MIN_HEAD_SHARE = 0.001
 FIGURE_HEADS = (2.0, 3.0, 7.0)
+# ... and is drawn into the scene when that box is under this share of the scene's: a figure
+# that fills its drawing (a batter, a man in the dark) is the drawing itself.
+FIGURE_AREA = 0.5
 # Beside a figure's head, ink reaching this many times as far to one side as to the other
 # is a raised hand (a head or a hat is about as wide each way, within a line or two).
 RAISED_REACH = 1.5
@@ -387,7 +393,8 @@ class Envelope:
 def figure_in(things: np.ndarray, box: Box) -> Box:
     """The box of the figure drawn into the scene in ``box`` (a climber on a mountain top):
     around its head, the highest space the ink encloses that is round (``HEAD_ROUNDNESS``)
-    and small against the scene (under ``FIGURE_SHARE`` of its height), from
+    and small against the scene (under ``FIGURE_SHARE`` of its height, over
+    ``MIN_HEAD_SHARE`` of its area), from
     ``FIGURE_HEADS`` head heights above the head (a raised hand) to as many below it (the
     legs) and as many to each side (its arms); ``box`` itself when no head is so small."""
     x0, y0, x1, y1 = int(box.x0), int(box.y0), int(np.ceil(box.x1)), int(np.ceil(box.y1))
@@ -399,22 +406,22 @@ def figure_in(things: np.ndarray, box: Box) -> Box:
         found = ink_bbox(holes == k)
         if found is None or found.height > FIGURE_SHARE * box.height:
             continue
-        if (
-            found.width * found.height >= 4
-            and 1 / HEAD_ROUNDNESS <= found.width / max(found.height, 1.0) <= HEAD_ROUNDNESS
-        ):
+        big_enough = found.width * found.height >= MIN_HEAD_SHARE * box.width * box.height
+        if big_enough and 1 / HEAD_ROUNDNESS <= found.width / max(found.height, 1.0) <= HEAD_ROUNDNESS:
             heads.append(found)
     if not heads:
         return box
     head = min(heads, key=lambda b: b.y0)
     size = max(head.height, head.width)
     cx = head.center[0]
-    return Box(
+    figure = Box(
         max(box.x0, cx - FIGURE_HEADS[1] * size),
         max(box.y0, head.y0 - FIGURE_HEADS[0] * size),
         min(box.x1, cx + FIGURE_HEADS[1] * size),
         min(box.y1, head.y1 + FIGURE_HEADS[2] * size),
     )
+    # a figure drawn into a scene is a small part of it; one that fills it is the drawing
+    return figure if figure.width * figure.height < FIGURE_AREA * box.width * box.height else box
 
 
 def envelope(things: np.ndarray, box: Box) -> Envelope:
@@ -444,10 +451,15 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
 
 
 def _raised_hand(inside: np.ndarray, top: int, neck: float) -> tuple[float, float] | None:
-    """A hand raised beside the head: in the rows from the top to the ``neck``, the ink on
-    one side of the body's middle column (the median of the ink below the neck) reaches
-    ``RAISED_REACH`` times as far as on the other (a head, a hat, is about even); its
-    furthest point then. None when there is none."""
+    """A hand raised beside the head: in the rows from the top to the ``neck``, the ink of
+    the figure (the largest piece, not a star beside it) on one side of the body's middle
+    column (the median of the ink below the neck) reaches ``RAISED_REACH`` times as far as
+    on the other (a head, a hat, is about even); its furthest point then. None when there
+    is none."""
+    pieces, count = label(inside, structure=np.ones((3, 3), bool))
+    if count > 1:
+        sizes = np.bincount(pieces.ravel())[1:]
+        inside = pieces == int(np.argmax(sizes)) + 1
     ys, xs = np.nonzero(inside[top : int(np.ceil(neck)) + 1])
     below = np.nonzero(inside[int(np.ceil(neck)) + 1 :])[1]
     if not xs.size or not below.size:
