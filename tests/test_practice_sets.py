@@ -26,6 +26,7 @@ SETS = {
     "make_twelfth_practice_cases.py": "practice_cases_twelfth",
     "make_thirteenth_practice_cases.py": "practice_cases_thirteenth",
     "make_fourteenth_practice_cases.py": "practice_cases_fourteenth",
+    "make_fifteenth_practice_cases.py": "practice_cases_fifteenth",
 }
 
 
