@@ -104,3 +104,22 @@ def test_a_unicorns_horn_is_one_cone_leaning_forward_from_the_top_of_its_head():
     root, tip = (cone[0] + cone[-1]) / 2, cone[len(cone) // 2]
     assert abs(root[1] - 45) < 6 and root[0] > 190  # on the head's top, in front of its middle
     assert tip[1] < root[1] - 15 and tip[0] > root[0]  # rising, leaning forward (away from the body)
+
+
+def test_a_camels_humps_stand_on_its_level_back_and_a_steeple_on_the_tower():
+    body = [[60, 120], [180, 120], [180, 160], [60, 160], [60, 120]]
+    neck_head = [[180, 120], [200, 70], [225, 70], [225, 85], [205, 85], [188, 130]]
+    legs = [[[70, 160], [70, 220]], [[170, 160], [170, 220]]]
+    _, (_, drawn) = _shapes([body, neck_head, *legs], "camel with no humps is just a weird horse. give it its 2 humps")
+    (part,) = drawn
+    (domes,) = part.strokes
+    assert part.shape == "humps"
+    assert domes[:, 0].min() >= 60 and domes[:, 0].max() <= 180  # on the back, not the neck
+    assert domes[:, 1].max() <= 122 and domes[:, 1].min() < 105  # rising from it
+    tower, nave = [[60, 90], [100, 90], [100, 220], [60, 220], [60, 90]], [[100, 140], [220, 140], [220, 220]]
+    _, (_, drawn) = _shapes([tower, nave], "finish the church, the tower needs its steeple with a cross on top")
+    spire, cross = (d for d in drawn)
+    assert (spire.shape, cross.shape) == ("spire", "cross")
+    (roof,) = spire.strokes
+    assert roof[:, 0].min() >= 55 and roof[:, 0].max() <= 105 and roof[:, 1].min() < 60  # on the tower alone
+    assert min(s[:, 1].min() for s in cross.strokes) < roof[:, 1].min() - 5  # the cross over its tip

@@ -58,3 +58,9 @@ def test_the_known_things_a_scene_subject_is_related_to_are_drawn():
     guide = ClipartGuide(semantic=False)
     objects, _, notes = guide.find_objects("two traffic cones by the hole in the road")
     assert [o["phrase"] for o in objects] == ["traffic cones", "traffic cones"]  # no second road, no "one thirty"
+
+
+def test_wellies_are_boots_standing_under_the_coat_rack():
+    guide = ClipartGuide(semantic=False)
+    objects, relations, _ = guide.find_objects("put a pair of wellies under the coat rack")
+    assert [o["match"].icon.name for o in objects] == ["woman s boot", "woman s boot"]  # a pair: two

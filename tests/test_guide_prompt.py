@@ -504,6 +504,12 @@ MORE = [
         parts={"bristles": "toothbrush"},
     ),  # fmt: skip
     case("put a bench by the tree", ["bench"], ["tree"], relations=[(NEXT_TO, "bench", "tree")]),
+    case(
+        "draw a motorbike parked next to the petrol pump",
+        ["motorbike"],
+        ["petrol pump"],
+        relations=[(NEXT_TO, "motorbike", "petrol pump")],
+    ),  # "parked" is what it does, no thing  # fmt: skip
 ]
 
 TABLE = BENCH + ISSUE + MORE

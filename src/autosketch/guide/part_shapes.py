@@ -93,6 +93,7 @@ from autosketch.guide.rising_shapes import (
     dome,
     flame_on_top,
     hair,
+    humps,
     mast,
     neck,
     neck_mane,
@@ -166,6 +167,15 @@ LIGHT_SHARE = 0.35
 HEADPHONE_CUP = 0.25
 CURL_SIZE = 0.15
 CURL_LOOPS = 2
+# A steeple is this many times as tall as the top it stands on is wide (the ink in this top
+# share of the drawing's height: a tower's); a cross on top is this share of the drawing's
+# height tall.
+SPIRE_HEIGHT = 1.6
+SPIRE_BAND = 0.08
+SPIRE_ROOM = 0.6  # at most this share of the room above the top, the rest a cross's
+CROSS_SHARE = 0.12
+# Shapes that stand on what the plan drew before them (a cross on a steeple just drawn).
+ON_DRAWN = frozenset({"cross"})
 # A window off its row costs this many times its way along it: windows stand level.
 ROW_WEIGHT = 3.0
 # Words before a leg word that say it is one pair of a four-legged body's ("back legs").
@@ -387,6 +397,32 @@ def _roof(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
                 corners.append(top + edge * (1 + eave / max(float(np.hypot(*edge)), 1e-9)))
             return [np.array([corners[0], top, corners[1]])]
     return [line((b.x0 - eave, b.y0), ((b.x0 + b.x1) / 2, b.y0 - 0.4 * b.width), (b.x1 + eave, b.y0))]
+
+
+def _spire(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A steeple: a tall pointed roof, ``SPIRE_HEIGHT`` times as tall as it is wide (at most
+    ``SPIRE_ROOM`` of the canvas above it), on the top of the drawing's highest part (the
+    ink in the top ``SPIRE_BAND`` of it: a church's tower, not its nave)."""
+    piece = o.main_piece()
+    b = piece.box
+    band = piece.ink[int(b.y0) : int(b.y0 + max(SPIRE_BAND * b.height, 2 * o.line_width)) + 1]
+    cols = np.flatnonzero(band.any(axis=0))
+    x0, x1 = (float(cols[0]), float(cols[-1] + 1)) if cols.size else (b.x0, b.x1)
+    top = b.y0
+    tall = min(SPIRE_HEIGHT * (x1 - x0), SPIRE_ROOM * top)  # and room above it for a cross
+    return [line((x0, top), ((x0 + x1) / 2, top - tall), (x1, top))]
+
+
+def _cross(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A cross standing on the drawing's highest point (a steeple's tip, drawn first when the
+    plan asks for one), ``CROSS_SHARE`` of its height tall, its bar a third of the way down."""
+    piece = o.main_piece()
+    b = piece.box
+    xs, tops = piece.highest()
+    x = float(xs[int(np.argmin(tops))]) if xs.size else (b.x0 + b.x1) / 2
+    tall = CROSS_SHARE * b.height
+    arm = tall / 3
+    return [line((x, b.y0), (x, b.y0 - tall)), line((x - arm, b.y0 - 2 * tall / 3), (x + arm, b.y0 - 2 * tall / 3))]
 
 
 def _eave(xs: np.ndarray, ys: np.ndarray, apex: int, step: int) -> int:
@@ -701,6 +737,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "steam": (steam, frozenset({ON, NEXT_TO})),
     "hair": (hair, frozenset({ON})),
     "spikes": (spikes, frozenset({ON})),
+    "humps": (humps, frozenset({ON})),
+    "spire": (_spire, frozenset({ON})),
+    "cross": (_cross, frozenset({ON})),
     "neck_mane": (neck_mane, frozenset({ON, NEXT_TO})),
     "stem": (stem, frozenset({BELOW})),
     "stalk": (stalk, frozenset({ON})),
@@ -870,6 +909,9 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
             items.append(replace(item, source=f"{SHAPE_SOURCE} ({shape})"))
             continue
         on, asked = outline.head() if shape in HEAD_SHAPES else outline, item
+        if shape in ON_DRAWN and drawn:
+            on = replace(outline, ink=ink | _stroke_ink([s for d in drawn for s in d.strokes], ink.shape, line_width))
+            on = replace(on, box=ink_bbox(on.ink) or on.box)
         if trunk is not None and shape in HUNG_FROM_BODY and item.belongs_to == trunk.item.belongs_to:
             # Legs and a tail hang from the body just drawn: on its outline, the tail at its
             # rear (the end away from the head).
@@ -949,6 +991,16 @@ def _raster(strokes: list[np.ndarray], size: tuple[int, ...], line_width: float)
         rows = np.clip(points[:, 1].astype(int), 0, size[0] - 1)
         mask[rows, cols] = True
     return dilate(mask, int(np.ceil(line_width / 2)))
+
+
+def _stroke_ink(strokes: list[np.ndarray], shape: tuple[int, ...], line_width: float) -> np.ndarray:
+    """(H, W) bool: the pixels the strokes (dense polylines) cover, a line width wide."""
+    ink = np.zeros(shape[:2], dtype=bool)
+    for stroke in strokes:
+        cells = np.round(_dense(stroke, 0.5)).astype(int)
+        inside = (cells[:, 0] >= 0) & (cells[:, 0] < shape[1]) & (cells[:, 1] >= 0) & (cells[:, 1] < shape[0])
+        ink[cells[inside, 1], cells[inside, 0]] = True
+    return dilate(ink, max(int(np.ceil(line_width / 2)), 1))
 
 
 def _dense(stroke: np.ndarray, step: float) -> np.ndarray:

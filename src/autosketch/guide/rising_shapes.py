@@ -116,6 +116,11 @@ NECK_HEAD = 1.6
 SPIKE_LENGTH = 0.18
 SPIKE_GAP_WIDTHS = 3.0
 SPIKE_SPAN = 0.8
+# A camel's humps stand on its back, the longest level stretch of its top (its height
+# within this many line widths), over this share of it, as tall as this share of that.
+LEVEL_WIDTHS = 2.0
+HUMP_SPAN = 0.7
+HUMP_HEIGHT = 0.3
 # A horse's mane runs down its neck: the third of the back nearest the head, along its
 # outline smoothed over this many line widths.
 NECK_SHARE = 0.35
@@ -249,6 +254,37 @@ def spikes(o: Outline, n: int, item: PlanItem, share: float = 1.0, over_hollows:
     normal[normal[:, 1] > 0] *= -1  # always pointing up and away from the body
     points[1::2] += normal[1::2] * length
     return [points]
+
+
+def humps(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """``n`` humps (a camel's) standing on the back: the longest level stretch of the main
+    piece's top outline (its highest ink per column within ``LEVEL_WIDTHS`` line widths of
+    the stretch's start), domes side by side over ``HUMP_SPAN`` of it, centred, each
+    ``HUMP_HEIGHT`` of its length tall over all of them, their feet on the back's ink."""
+    piece = o.main_piece()
+    xs, tops = piece.highest()
+    if xs.size < 2:
+        return []
+    best = (0, 0)
+    start = 0
+    for k in range(1, len(xs) + 1):
+        if k == len(xs) or abs(tops[k] - tops[start]) > LEVEL_WIDTHS * o.line_width or xs[k] - xs[k - 1] > 1:
+            if k - start > best[1] - best[0]:
+                best = (start, k)
+            start = k
+    a, z = float(xs[best[0]]), float(xs[best[1] - 1] + 1)
+    span = HUMP_SPAN * (z - a)
+    width = span / max(n, 1)
+    left = (a + z) / 2 - span / 2
+    domes = []
+    for k in range(max(n, 1)):
+        x0 = left + k * width
+        feet = [piece.highest_at(x) for x in (x0, x0 + width)]
+        tall = HUMP_HEIGHT * span
+        dome = arc((x0 + width / 2, (feet[0] + feet[1]) / 2), (width / 2, tall), np.pi, 2 * np.pi, o.step)
+        dome[0, 1], dome[-1, 1] = feet  # standing on the back at both feet
+        domes.append(dome)
+    return [np.concatenate(domes)]
 
 
 def shell(o: Outline, rear: int) -> list[np.ndarray]:
