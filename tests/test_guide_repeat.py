@@ -59,6 +59,10 @@ def test_another_window_fills_the_gap_in_a_row_first():
 def test_nothing_is_repeated_when_the_drawing_repeats_no_part():
     request, width = _request("add three more windows", [_rect(40, 40, 216, 240)])
     assert repeat_part(request.input_render, request.input_mask, request.plan.items[0].box, 3, width) is None
+    blank = np.zeros_like(request.input_mask)
+    assert repeat_part(np.ones_like(request.input_render), blank, (0, 0, 256, 256), 3, width) is None
+    flats, width = _request("add three more windows")
+    assert repeat_part(flats.input_render, flats.input_mask, (0, 0, 256, 256), 0, width) is None  # none asked
 
 
 def test_the_doodle_guide_copies_the_windows_and_fits_no_doodle_for_them(tmp_path):

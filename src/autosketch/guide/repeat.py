@@ -69,6 +69,8 @@ def repeat_part(
         line_width: the input's line width, pixels.
     """
     ink = np.asarray(ink, dtype=bool)
+    if count < 1 or not ink.any():
+        return None
     group = _repeated_pieces(ink, line_width)
     if group is None:
         return None
@@ -78,7 +80,7 @@ def repeat_part(
     slots = _free_slots(ink, centres, size, box, line_width)
     if not slots:
         return None
-    chosen = slots[: max(count, 1)]
+    chosen = slots[:count]
     grey = np.ones_like(np.asarray(render, dtype=np.float32))
     added = np.zeros_like(ink)
     for x, y in chosen:
