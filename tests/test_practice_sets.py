@@ -27,6 +27,7 @@ SETS = {
     "make_thirteenth_practice_cases.py": "practice_cases_thirteenth",
     "make_fourteenth_practice_cases.py": "practice_cases_fourteenth",
     "make_fifteenth_practice_cases.py": "practice_cases_fifteenth",
+    "make_sixteenth_practice_cases.py": "practice_cases_sixteenth",
 }
 
 
