@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.ndimage import binary_fill_holes, label
 
-from autosketch.guide.freespace import dilate
+from autosketch.guide.freespace import Box, dilate, ink_bbox
 
 # Two pieces are copies of one part when their widths and heights agree within this share
 # (a hand draws the same window within about a tenth; a fifth leaves room for a sill).
@@ -75,8 +75,8 @@ def repeat_part(
     if group is None:
         return None
     members, boxes = group
-    centres = np.array([((b[0] + b[2]) / 2, (b[1] + b[3]) / 2) for b in boxes])
-    size = np.median([(b[2] - b[0], b[3] - b[1]) for b in boxes], axis=0)
+    centres = np.array([b.center for b in boxes])
+    size = np.median([(b.width, b.height) for b in boxes], axis=0)
     slots = _free_slots(ink, centres, size, box, line_width)
     if not slots:
         return None
@@ -94,18 +94,20 @@ def repeat_part(
     return Repeated(tuple((float(x), float(y)) for x, y in chosen), added, grey)
 
 
-def _repeated_pieces(ink: np.ndarray, line_width: float) -> tuple[list[np.ndarray], list[tuple]] | None:
+def _repeated_pieces(ink: np.ndarray, line_width: float) -> tuple[list[np.ndarray], list[Box]] | None:
     """The largest group (two or more) of the drawing's small parts of one size: their
-    masks ((H, W) bool each) and boxes (x0, y0, x1, y1); None when there is none. A part is
+    masks ((H, W) bool each) and boxes; None when there is none. A part is
     a piece of ink apart from the rest, or a closed shape drawn into it (a window in a
     wall): the spaces the ink encloses within ``PANE_GAP_WIDTHS`` line widths of each other
     (a window's panes), with the ink round them."""
-    rows, cols = np.nonzero(ink)
-    drawing = (cols.max() + 1 - cols.min()) * (rows.max() + 1 - rows.min())
+    whole = ink_bbox(ink)
+    assert whole is not None  # repeat_part asks only of a drawing with ink
+    drawing = whole.width * whole.height
     grow = max(int(np.ceil(line_width)), 1)
-    best: tuple[list[np.ndarray], list[tuple]] = ([], [])
+    best: tuple[list[np.ndarray], list[Box]] = ([], [])
     for masks in (_apart(ink, grow), _closed(ink, grow, line_width, drawing)):
-        small = [(m, b) for m, b in ((m, _box(m)) for m in masks) if _small(b, drawing, line_width)]
+        boxed = ((m, ink_bbox(m)) for m in masks)
+        small = [(m, b) for m, b in boxed if b is not None and _small(b, drawing, line_width)]
         for _, a in small:
             alike = [(m, b) for m, b in small if _same_size(a, b)]
             if len(alike) > len(best[0]):
@@ -127,35 +129,28 @@ def _closed(ink: np.ndarray, grow: int, line_width: float, drawing: float) -> li
     closed = dilate(ink, join)
     holes, count = label(binary_fill_holes(closed) & ~closed)
     spaces = [holes == k for k in range(1, count + 1)]
-    boxes = [_box(space) for space in spaces]
-    centres = [((b[0] + b[2]) / 2, (b[1] + b[3]) / 2) for b in boxes]
+    boxes = [ink_bbox(space) for space in spaces]  # each space holds a pixel: none is None
+    centres = [b.center for b in boxes if b is not None]
     small = np.zeros_like(ink)
-    for space, (x0, y0, x1, y1) in zip(spaces, boxes, strict=True):
-        if any(x0 < x < x1 and y0 < y < y1 for x, y in centres if (x, y) != ((x0 + x1) / 2, (y0 + y1) / 2)):
+    for space, b in zip(spaces, boxes, strict=True):
+        if b is None or any(b.x0 < x < b.x1 and b.y0 < y < b.y1 for x, y in centres if (x, y) != b.center):
             continue  # it holds other spaces: a floor round its windows, not a pane
         hole = dilate(space, join) & ~ink
-        if _small(_box(hole), drawing, line_width):
+        grown = ink_bbox(hole)
+        if grown is not None and _small(grown, drawing, line_width):
             small |= hole
     units, count = label(dilate(small, max(int(np.ceil(PANE_GAP_WIDTHS * line_width / 2)), 1)))
     return [ink & dilate(small & (units == k), 2 * grow) for k in range(1, count + 1)]
 
 
-def _box(mask: np.ndarray) -> tuple[float, float, float, float]:
-    ys, xs = np.nonzero(mask)
-    if not len(xs):
-        return (0.0, 0.0, 0.0, 0.0)
-    return (float(xs.min()), float(ys.min()), float(xs.max() + 1), float(ys.max() + 1))
-
-
-def _small(b: tuple[float, float, float, float], drawing: float, line_width: float) -> bool:
+def _small(b: Box, drawing: float, line_width: float) -> bool:
     """A part's size: under ``MAX_PIECE_SHARE`` of the drawing, more than two line widths across."""
-    w, h = b[2] - b[0], b[3] - b[1]
-    return w * h < MAX_PIECE_SHARE * drawing and min(w, h) > 2 * line_width
+    return b.width * b.height < MAX_PIECE_SHARE * drawing and min(b.width, b.height) > 2 * line_width
 
 
-def _same_size(a: tuple, b: tuple) -> bool:
-    wa, ha, wb, hb = a[2] - a[0], a[3] - a[1], b[2] - b[0], b[3] - b[1]
-    return abs(wa - wb) <= SIZE_TOLERANCE * max(wa, wb) and abs(ha - hb) <= SIZE_TOLERANCE * max(ha, hb)
+def _same_size(a: Box, b: Box) -> bool:
+    return (abs(a.width - b.width) <= SIZE_TOLERANCE * max(a.width, b.width)
+            and abs(a.height - b.height) <= SIZE_TOLERANCE * max(a.height, b.height))  # fmt: skip
 
 
 def _lines(values: np.ndarray, tolerance: float) -> np.ndarray:
