@@ -28,6 +28,7 @@ SETS = {
     "make_fourteenth_practice_cases.py": "practice_cases_fourteenth",
     "make_fifteenth_practice_cases.py": "practice_cases_fifteenth",
     "make_sixteenth_practice_cases.py": "practice_cases_sixteenth",
+    "make_seventeenth_practice_cases.py": "practice_cases_seventeenth",
 }
 
 
