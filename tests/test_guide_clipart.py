@@ -462,8 +462,8 @@ def test_above_a_named_drawn_thing_is_over_it_and_in_the_sky_is_anywhere_high():
     assert [o["phrase"] for o in hat] == ["hat", "tree"]
     arms, _, _ = guide.find_objects("the sofa needs two armrests and add a tree")  # none by a tag
     assert [o["phrase"] for o in arms] == ["tree"]
-    doghouse, _, notes = guide.find_objects("draw a doghouse")  # a compound by its end
-    assert doghouse[0]["match"].icon.name == "house" and "the end of its name" in notes[-1]
+    farmhouse, _, notes = guide.find_objects("draw a farmhouse")  # a compound by its end
+    assert farmhouse[0]["match"].icon.name == "house" and "the end of its name" in notes[-1]
     bag, held, _ = guide.find_objects("give the man a bag to carry")  # one bag, by his hand
     assert len(bag) == 1 and held == [(0, "held_by", DRAWING)]
     _, by_sun, _ = guide.find_objects("add a cloud next to the sun")

@@ -49,3 +49,15 @@ def test_an_ants_legs_leave_its_underside_when_it_is_seen_from_the_side():
 
 def test_a_sprawlers_legs_go_beside_it():
     assert part_place("legs", "the spider") == NEXT_TO and part_place("legs", "the table") != NEXT_TO
+
+
+def test_tentacles_hang_wavy_from_the_bodys_bottom_short_of_its_ground():
+    t = np.linspace(np.pi, 2 * np.pi, 40)
+    bell = [np.column_stack([128 + 50 * np.cos(t), 110 + 40 * np.sin(t)]), [[78, 110], [178, 110]]]
+    floor = [[5, 240], [250, 240]]
+    _, (_, drawn) = _shapes([*bell, floor], "my jellyfish needs 5 wiggly tentacles hanging down")
+    (part,) = drawn
+    assert part.shape == "tentacles" and len(part.strokes) == 5
+    for tentacle in part.strokes:
+        assert tentacle[0, 1] >= 105 and tentacle[:, 1].max() < 238  # from the bell, short of the floor
+        assert np.ptp(tentacle[:, 0]) > 2  # it sways

@@ -123,3 +123,25 @@ def test_a_camels_humps_stand_on_its_level_back_and_a_steeple_on_the_tower():
     (roof,) = spire.strokes
     assert roof[:, 0].min() >= 55 and roof[:, 0].max() <= 105 and roof[:, 1].min() < 60  # on the tower alone
     assert min(s[:, 1].min() for s in cross.strokes) < roof[:, 1].min() - 5  # the cross over its tip
+
+
+def test_a_hook_hangs_from_the_free_end_of_the_line_the_drawing_hangs():
+    jib = [[20, 40], [236, 40]]
+    tower = [[50, 40], [50, 230]]
+    cable = [[180, 40], [180, 120]]  # hangs from the jib, its end free
+    _, (plan, drawn) = _shapes([jib, tower, cable, [[10, 230], [246, 230]]], "the crane needs a hook on its cable")
+    (part,) = drawn
+    assert part.shape == "hook"
+    (j,) = part.strokes
+    assert np.hypot(*(j[0] - (180, 120))) < 4  # from the cable's end
+    assert j[:, 1].max() > 125 and j[:, 0].min() < 176  # down, and curled round to one side
+
+
+def test_a_tap_stands_on_the_middle_of_the_basins_rim_and_bends_over_it():
+    basin = [[60, 120], [196, 120], [180, 170], [76, 170], [60, 120]]
+    _, (_, drawn) = _shapes([basin], "the sink needs a tap")
+    (part,) = drawn
+    assert part.shape == "tap"
+    pipe = part.strokes[0]
+    assert abs(pipe[0, 0] - 128) < 4 and abs(pipe[0, 1] - 120) < 4  # from the rim's middle
+    assert pipe[:, 1].min() < 100 and pipe[-1, 0] > 135  # up, then over toward its spout

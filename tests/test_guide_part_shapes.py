@@ -14,6 +14,7 @@ from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.part_shapes import (
     EYES_APART_WIDTHS,
     PART_SHAPES,
+    ROOM_WIDTHS,
     SHAPE_SOURCE,
     SHAPES,
     count_of,
@@ -324,7 +325,7 @@ def test_an_absurd_count_draws_as_many_as_the_outline_holds(count):
     request, (plan, drawn) = _shapes([body], f"give the cow {count} legs")
     assert plan.items[0].count == int(count)  # the plan says what was asked
     width = estimate_line_width(request.input_mask, request.input_render)
-    assert 1 <= len(drawn[0].strokes) <= 162 / (4 * width) + 1  # one a legible ring apart
+    assert 1 <= len(drawn[0].strokes) <= 162 / (ROOM_WIDTHS * width) + 1  # a line and two widths of paper apart
 
 
 def test_a_crown_sits_on_the_trunk_inside_its_box():

@@ -23,7 +23,7 @@ def test_every_plain_shape_is_named_and_fits_its_unit_box(shape):
 
 
 @pytest.mark.parametrize("text, shape", [("traffic cones", "cone"), ("haystack", "mound"), ("surfboard", "board"),
-                                         ("milk carton", "carton")])  # fmt: skip
+                                         ("milk carton", "carton"), ("dog kennel", "hut"), ("hammock", "hammock")])  # fmt: skip
 def test_a_thing_no_icon_names_is_drawn_as_its_plain_shape(text, shape):
     match = plain_match(Phrase(text, tuple(text.split())), None)
     assert match is not None and match.match == PLAIN_MATCH and match.icon.hexcode == f"shape-{shape}"
@@ -64,3 +64,19 @@ def test_wellies_are_boots_standing_under_the_coat_rack():
     guide = ClipartGuide(semantic=False)
     objects, relations, _ = guide.find_objects("put a pair of wellies under the coat rack")
     assert [o["match"].icon.name for o in objects] == ["woman s boot", "woman s boot"]  # a pair: two
+
+
+def test_a_hammock_hung_between_two_drawn_trees_is_slung_between_them_off_the_ground():
+    ink = np.zeros((256, 256), bool)
+    for x in (40, 200):
+        yy, xx = np.mgrid[:256, :256]
+        ink |= np.abs(np.hypot(xx - x, yy - 70) - 30) < 1.5  # a round crown
+        ink[100:230, x - 6 : x - 4] = ink[100:230, x + 4 : x + 6] = True  # its trunk
+    ink[230:232, 5:251] = True  # the ground
+    render = np.repeat(np.where(ink, 0.0, 1.0)[..., None], 3, axis=-1).astype(np.float32)
+    result = ClipartGuide(semantic=False).generate(GuideRequest("hang a hammock between the two trees", render, ink))
+    (obj,) = result.details["objects"]
+    assert obj["match"] == PLAIN_MATCH and obj["name"] == "hammock"
+    x0, y0, x1, y1 = obj["box"]
+    assert x0 > 46 and x1 < 194  # between the trunks
+    assert y1 < 228  # up off the ground, not standing on it

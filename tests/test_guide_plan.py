@@ -173,3 +173,39 @@ def test_the_clipart_guide_lays_out_each_copy_and_drops_what_has_no_icon():
     )
     assert [(d.what, d.why) for d in futon.plan.dropped] == [("futon", "no clip-art icon matches it")]
     assert "futon" not in [i.what for i in futon.plan.items]
+
+
+def _scene(*boxes: tuple[int, int, int, int], line: int | None = None) -> np.ndarray:
+    """Outlined boxes (x0, y0, x1, y1) and, when ``line`` is given, a level line across the
+    canvas at that row (a floor the things stand on)."""
+    ink = np.zeros((SIZE, SIZE), bool)
+    for x0, y0, x1, y1 in boxes:
+        ink[y0:y1, x0 : x0 + 2] = ink[y0:y1, x1 - 2 : x1] = True
+        ink[y0 : y0 + 2, x0:x1] = ink[y1 - 2 : y1, x0:x1] = True
+    if line is not None:
+        ink[line : line + 2, 4:252] = True
+    return ink
+
+
+def test_a_part_goes_on_the_one_drawn_thing_not_on_the_scene_round_it():
+    # a TV on its legs on a floor, pictures on the wall over the rest of the floor
+    tv = (90, 90, 170, 150)
+    ink = _scene(tv, (6, 20, 84, 60), (176, 20, 250, 60), line=200)
+    ink[150:200, 100:102] = ink[150:200, 158:160] = True  # its legs stand on the floor
+    antenna = make_plan("add an antenna on top of the tv", ink).items[0]
+    assert antenna.whole is not None and antenna.whole[0] >= 88 and antenna.whole[2] <= 172  # the TV's box
+    assert antenna.whole[3] <= 204  # down to its feet, not round the floor and the pictures
+    # "the sink under the mirror": of two things drawn as much, the one below the other
+    ink = _scene((100, 20, 160, 70), (90, 110, 170, 170))
+    tap = make_plan("the sink under the mirror has no tap", ink).items[0]
+    assert tap.whole is not None and tap.whole[1] >= 108
+    # two wheels and no frame: both wheels are the bicycle
+    ink = _scene((30, 120, 90, 180), (166, 120, 226, 180))
+    frame = make_plan("add the frame of the bicycle", ink).items[0]
+    assert frame.whole is not None and frame.whole[0] <= 30 and frame.whole[2] >= 226
+
+
+def test_a_part_below_reaches_down_to_the_ground_it_stands_on():
+    ink = _scene((100, 40, 150, 80), line=230)  # a flower's head over its ground line
+    stem = make_plan("the flower needs a stem", ink).items[0]
+    assert stem.place == "below" and stem.box[3] >= 230

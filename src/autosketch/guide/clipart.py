@@ -272,6 +272,13 @@ class ClipartGuide:
                 continue
             if rel.kind == BETWEEN:
                 relations.extend(r for s in subjects for r in _between(s, [targets(a) for a in rel.anchors]))
+                if parsed.verb in HANG_VERBS:  # "hang a hammock between the trees": slung up, not standing
+                    for obj in subjects:
+                        if obj != DRAWING:
+                            objects[obj]["size"] = (
+                                object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0],
+                                FREE,
+                            )
                 continue
             anchors = targets(rel.anchor)[:1]
             named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names

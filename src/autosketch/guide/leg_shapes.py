@@ -9,9 +9,14 @@
   body's upper part, each bent at a knee raised above the line from its root to its foot,
   the front legs reaching forward and up, the back ones back and down; a body lying long
   (seen from the side) has them all out of its underside, leaning forward and back.
+- Tentacles (a jellyfish's, a squid's): wavy lines hanging from the body's bottom, spread
+  under it as an octopus's legs are, as long as the body is tall (short of its ground),
+  each swaying ``TENTACLE_WAVES`` times from side to side.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -47,6 +52,10 @@ SIDE_VIEW = 1.6
 KNEE_OUT = 0.4
 ROOTS_UNDER = 0.5
 SIDE_REACH = 1.2
+# A tentacle sways this many times from side to side down its length, by this share of its
+# length (at least a line width and a half: a wave the pen shows, not a tremor).
+TENTACLE_WAVES = 2.0
+TENTACLE_SWAY = 0.06
 
 
 def legs(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -94,6 +103,22 @@ def _many_legs(o: Outline, n: int) -> list[np.ndarray]:
     middle = (b.x0 + b.x1) / 2
     end = o.ground if o.ground is not None and o.ground > b.y1 else b.y1 + b.height
     return [line((x, b.y1), (x, end)) for x in spread(middle - half, middle + half, n)]
+
+
+def tentacles(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """``n`` tentacles hanging from the bottom of the body ``o`` (see the module docstring)."""
+    body = o.main_piece()
+    b = body.box
+    end = b.y1 + b.height if body.ground is None else min(b.y1 + b.height, body.ground - body.line_width)
+    strokes = []
+    for k, straight in enumerate(_many_legs(replace(body, ground=None), n)):
+        top, x = float(straight[0, 1]), float(straight[0, 0])
+        length = max(end - top, body.line_width)
+        t = np.linspace(0.0, 1.0, max(int(np.ceil(length / body.step)), 8) + 1)
+        sway = max(TENTACLE_SWAY * length, 1.5 * body.line_width) * np.sin(2 * np.pi * TENTACLE_WAVES * t)
+        side = 1 if k % 2 == 0 else -1  # neighbours sway against each other, as they hang in water
+        strokes.append(np.column_stack([x + side * sway * t, top + length * t]))
+    return strokes
 
 
 def splayed_legs(o: Outline, n: int) -> list[np.ndarray]:

@@ -12,6 +12,11 @@
   wide as the ink there (the neck), slanted threads across it, a tapered cap and a tip.
 - ``key_teeth``: a key's bit: teeth of two lengths cut into an edge hanging under the
   shaft at its thinner end (away from the bow).
+- ``hook``: a J at the free lower end of a line the drawing hangs (a crane's cable, a
+  fishing line): the lowest end of its ink with nothing under it whose ink above runs
+  straight down; ``HOOK_SHARE`` of the drawing's larger side tall.
+- ``tap``: a basin's tap: a stem up from the middle of its top rim, bent over in a
+  gooseneck to a spout, a lever on the stem; ``TAP_SHARE`` of the basin's width tall.
 """
 
 from __future__ import annotations
@@ -19,9 +24,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+from scipy.ndimage import convolve
+from skimage.morphology import skeletonize
 
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import Outline, arc, line
+from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line
 
 # A die's pip spots on a 3 x 3 grid of its face (column, row: 0 to 2), for one to six.
 PIP_LAYOUTS = {
@@ -53,6 +60,16 @@ BIT_DEPTH = 0.35
 SCREW_HEIGHT = 0.25
 SCREW_THREADS = 3
 CAP_SHARE = 0.5
+# A hook is this share of its drawing's larger side tall (a crane's is a small thing at the
+# end of a long cable), at least ``OPENING_WIDTHS`` line widths (a legible curl); a line's
+# end hangs when its ink above runs down within this many line widths either side (a
+# cable, not a corner) over that height and nothing is drawn under it.
+HOOK_SHARE = 0.08
+HANG_WIDTHS = 1.5
+# A tap is this share of its basin's width tall, its spout reaching this share of that
+# forward of the stem; its lever sits halfway up.
+TAP_SHARE = 0.25
+SPOUT_REACH = 0.6
 
 
 def pips(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
@@ -146,3 +163,54 @@ def key_teeth(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         points += [(x, y + depth), (x + step, y + depth), (x + step, y + deep / 4), (x + 2 * step, y + deep / 4)]
     points.append((z, y))
     return [line(*points)]
+
+
+def hook(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A J hook at the lowest hanging line end (see the module docstring); none when no
+    line of the drawing hangs free."""
+    b = o.box
+    size = max(HOOK_SHARE * max(b.width, b.height), OPENING_WIDTHS * o.line_width)
+    end = _hanging_end(o, size)
+    if end is None:
+        return []
+    x, y = end
+    r = size / 3
+    shank = line((x, y), (x, y + size - 2 * r))
+    bend = arc((x - r, y + size - 2 * r), (r, r), 0.0, np.pi, o.step)  # round under, up the far side
+    barb = line(tuple(bend[-1]), (x - 2 * r + r / 3, y + size - 3 * r))
+    return [np.concatenate([shank, bend[1:], barb[1:]])]
+
+
+def _hanging_end(o: Outline, size: float) -> tuple[float, float] | None:
+    """(x, y) of the lowest end of a line of ``o``'s ink (an end of its skeleton) with no
+    ink under it and, over ``size`` above it, ink only within ``HANG_WIDTHS`` line widths
+    of its column all the way up: the free end of a hanging line; None when there is none."""
+    ink, reach = o.ink, max(int(np.ceil(HANG_WIDTHS * o.line_width)), 1)
+    height, width = ink.shape
+    skeleton = skeletonize(ink)
+    neighbours = convolve(skeleton.astype(np.int8), np.ones((3, 3), dtype=np.int8), mode="constant") - skeleton
+    ys, xs = np.nonzero(skeleton & (neighbours == 1))
+    for k in np.argsort(-ys, kind="stable"):
+        x, y = int(xs[k]), int(ys[k])
+        top = max(int(y - size), 0)
+        around = ink[top : y + 1, max(x - 3 * reach, 0) : min(x + 3 * reach + 1, width)]
+        near = ink[top : y + 1, max(x - reach, 0) : min(x + reach + 1, width)]
+        below = ink[y + reach + 1 : min(int(y + size), height), max(x - reach, 0) : min(x + reach + 1, width)]
+        if not below.any() and around.sum() == near.sum() and near.any(axis=1).all():
+            return float(x), float(y)
+    return None
+
+
+def tap(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A tap on the middle of the basin's top rim (see the module docstring)."""
+    piece = o.main_piece()
+    b = piece.box
+    cx = (b.x0 + b.x1) / 2
+    rim = piece.highest_at(cx)
+    tall = TAP_SHARE * b.width
+    reach = SPOUT_REACH * tall
+    stem = line((cx, rim), (cx, rim - tall))
+    neck = arc((cx + reach / 2, rim - tall), (reach / 2, reach / 2), np.pi, 2 * np.pi, o.step)
+    nozzle = line(tuple(neck[-1]), (cx + reach, rim - tall + reach / 3))
+    lever = line((cx, rim - tall / 2), (cx - reach / 2, rim - tall / 2 - reach / 4))
+    return [np.concatenate([stem, neck[1:], nozzle[1:]]), lever]

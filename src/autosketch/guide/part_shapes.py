@@ -83,8 +83,8 @@ from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, strip
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
-from autosketch.guide.leg_shapes import LEG_COUNTS, legs
-from autosketch.guide.object_shapes import arch, finger_rings, key_teeth, pips, screw_base
+from autosketch.guide.leg_shapes import LEG_COUNTS, legs, tentacles
+from autosketch.guide.object_shapes import arch, finger_rings, hook, key_teeth, pips, screw_base, tap
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
@@ -796,6 +796,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "finger_rings": (finger_rings, frozenset({NEXT_TO, IN, LEFT_OF, RIGHT_OF})),
     "screw_base": (screw_base, frozenset({BELOW})),
     "key_teeth": (key_teeth, frozenset({BELOW})),
+    "tentacles": (tentacles, frozenset({BELOW})),
+    "hook": (hook, frozenset({IN, BELOW, ON})),
+    "tap": (tap, frozenset({ON})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
 }
 # The part words and their shape (data/words.toml).
@@ -810,6 +813,9 @@ STOP_WORDS = word_set("stop_words")
 GENERIC_PART_WORDS = word_set("generic_part_words")
 # Things whose crown is their leaves, not a hat (data/words.toml).
 GROWERS = word_set("growers")
+# Parts side by side (legs, rays) are at least this many line widths apart: a line and two
+# widths of paper between neighbours, the least gap stage 1's strokes keep apart.
+ROOM_WIDTHS = 3.0
 # The source a plan item drawn by this drawer is given (``PlanItem.source``).
 SHAPE_SOURCE = "a drawn shape"
 
@@ -865,11 +871,11 @@ def count_of(item: PlanItem, box: Box) -> int:
 
 
 def room_for(o: Outline, shape: str = "") -> int:
-    """The most parts the outline holds side by side: one per ``OPENING_WIDTHS`` line widths
+    """The most parts the outline holds side by side: one per ``ROOM_WIDTHS`` line widths
     of its box's longer side, or of the ring round it for parts set round it (rays,
     petals); closer, they overlap into a blot. "A million legs" draws that many."""
     span = np.pi * (o.box.width + o.box.height) / 2 if shape in ROUND_SHAPES else max(o.box.width, o.box.height)
-    return max(1, int(span // (OPENING_WIDTHS * o.line_width)))
+    return max(1, int(span // (ROOM_WIDTHS * o.line_width)))
 
 
 def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, list[Shaped]]:
@@ -908,9 +914,10 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
             # "the padlock has no shackle, add the loop on top": one part named twice, drawn once
             items.append(replace(item, source=f"{SHAPE_SOURCE} ({shape})"))
             continue
-        on, asked = outline.head() if shape in HEAD_SHAPES else outline, item
+        own = _owner_outline(outline, item)
+        on, asked = own.head() if shape in HEAD_SHAPES else own, item
         if shape in ON_DRAWN and drawn:
-            on = replace(outline, ink=ink | _stroke_ink([s for d in drawn for s in d.strokes], ink.shape, line_width))
+            on = replace(own, ink=own.ink | _stroke_ink([s for d in drawn for s in d.strokes], ink.shape, line_width))
             on = replace(on, box=ink_bbox(on.ink) or on.box)
         if trunk is not None and shape in HUNG_FROM_BODY and item.belongs_to == trunk.item.belongs_to:
             # Legs and a tail hang from the body just drawn: on its outline, the tail at its
@@ -918,7 +925,7 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
             on = trunk.outline
             asked = replace(item, what=f"{'left' if trunk.rear < 0 else 'right'} {item.what}")
         count = min(count_of(item, on.box), room_for(on, shape))
-        under_body = on is not outline and shape == "legs"
+        under_body = trunk is not None and on is trunk.outline and shape == "legs"
         laid = legs_under(on, count) if under_body else SHAPES[shape][0](on, count, asked)
         strokes = _cut([_dense(s, outline.step) for s in laid], item.box, ink.shape)
         if not strokes:
@@ -928,6 +935,21 @@ def draw_shapes(plan: Plan, ink: np.ndarray, line_width: float) -> tuple[Plan, l
         items.append(item)
         drawn.append(Shaped(item, shape, tuple(strokes)))
     return replace(plan, items=tuple(items)), drawn
+
+
+def _owner_outline(outline: Outline, item: PlanItem) -> Outline:
+    """``outline`` seen from the drawn thing ``item`` goes on (``PlanItem.whole``: the sink
+    under a mirror, a jellyfish among bubbles): its ink within that box, grown by the
+    outline's ``join_radius`` (a pen's gaps at its edge), and the box of that ink; the
+    whole ``outline`` when the item has no such box or it holds no ink."""
+    if item.whole is None:
+        return outline
+    grow = outline.join_radius
+    x0, y0, x1, y1 = item.whole
+    rows, cols = np.mgrid[: outline.ink.shape[0], : outline.ink.shape[1]]
+    near = (cols >= x0 - grow) & (cols < x1 + grow) & (rows >= y0 - grow) & (rows < y1 + grow)
+    box = ink_bbox(outline.ink & near)
+    return outline if box is None else replace(outline, ink=outline.ink & near, box=box)
 
 
 def _worn(shape: str | None, item: PlanItem, outline: Outline) -> str | None:

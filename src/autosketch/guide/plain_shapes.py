@@ -1,9 +1,11 @@
 """Plain shapes for things that no icon or doodle names: a traffic cone, a haystack, a
-surfboard, a milk carton.
+surfboard, a milk carton, a kennel, a hammock.
 
 A person draws such a thing with a few lines: a cone as a tall trapezium on a flat base,
 banded; a haystack as a dome on the ground with a few straws; a surfboard as a long
-pointed lens with its centre line; a carton as a box under a gable. ``plain_shapes`` in
+pointed lens with its centre line; a carton as a box under a gable; a kennel as a hut
+under a pitched roof with an arched doorway; a hammock as a sagging bed slung from two
+ropes (its box's top corners, where it is tied). ``plain_shapes`` in
 data/words.toml names each thing's shape; a shape is polylines in a box one unit tall and
 as wide as the thing is (x right, y down), which the clip-art layout sizes and places as it does
 an icon (``clipart.ClipartGuide``): it stands in for an icon only when none is named by
@@ -71,8 +73,31 @@ def _carton() -> list[np.ndarray]:
     return [box, gable, np.array([[0.3, 0.08], [0.3, 0.0]])]
 
 
+def _hut() -> list[np.ndarray]:
+    """A kennel, a hut: walls under a pitched roof that overhangs them, an arched doorway."""
+    walls = np.array([[0.1, 0.45], [0.1, 1.0], [1.1, 1.0], [1.1, 0.45]])
+    roof = np.array([[0.0, 0.5], [0.6, 0.0], [1.2, 0.5]])
+    t = np.linspace(np.pi, 2 * np.pi, CURVE_POINTS)
+    arch = np.column_stack([0.6 + 0.22 * np.cos(t), 0.68 + 0.22 * np.sin(t)])
+    door = np.concatenate([[[0.38, 1.0]], arch, [[0.82, 1.0]]])
+    return [walls, roof, door]
+
+
+def _hammock() -> list[np.ndarray]:
+    """A hammock: two ropes from its box's top corners to a bed that sags between them,
+    its near and far edges."""
+    t = np.linspace(0.0, 1.0, CURVE_POINTS)
+    x = 0.4 + 2.2 * t
+    near = np.column_stack([x, 0.55 + 0.4 * np.sin(np.pi * t)])
+    far = np.column_stack([x, 0.5 + 0.25 * np.sin(np.pi * t)])
+    ropes = [np.array([[0.0, 0.0], [0.4, 0.52]]), np.array([[3.0, 0.0], [2.6, 0.52]])]
+    return [near, far, *ropes]
+
+
 # Each shape's polylines ((P, 2) each) in its box.
-SHAPES: dict[str, Callable[[], list[np.ndarray]]] = {"cone": _cone, "mound": _mound, "board": _board, "carton": _carton}
+SHAPES: dict[str, Callable[[], list[np.ndarray]]] = {
+    "cone": _cone, "mound": _mound, "board": _board, "carton": _carton, "hut": _hut, "hammock": _hammock,
+}  # fmt: skip
 # What each thing is drawn as (data/words.toml).
 PLAIN_SHAPES = word_map("plain_shapes", tuple(SHAPES))
 

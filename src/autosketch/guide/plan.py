@@ -6,13 +6,15 @@
 will not be drawn, with the reason. A guide fills each item inside its box and nothing
 else (``Plan.keep``); the run report and the CLI's summary show the plan.
 
-Where a part goes, on the box B of what it belongs to (w × h, its larger side s):
-a part lies against its whole, so its box is B grown by at most one whole-size toward
-the side the part goes (``prompt.PART_PLACES``: legs below, a hat on top, a door in,
-a tail beside):
+Where a part goes, on the box B of what it belongs to (w × h, its larger side s): B is
+the one drawn thing the part goes on (``owner_box``: the most drawn piece of ink and what
+is drawn on it, not the ground line, the sun or the mirror over the sink; a relation picks
+between two: "the sink under the mirror"), the item's ``whole``. A part lies against its
+whole, so its box is B grown by at most one whole-size toward the side the part goes
+(``prompt.PART_PLACES``: legs below, a hat on top, a door in, a tail beside):
 
 - ``below`` (legs, wheels, a body under a head): B's columns widened by s/2 on each
-  side, from B's middle down to s below it;
+  side, from B's middle down to s below it, or to the ground it stands on when lower;
 - ``on`` (a hat, a roof, ears, a crown): the same widths, from s above B down to its
   middle;
 - ``in`` (a door, eyes, a mouth): B itself;
@@ -40,8 +42,9 @@ from typing import Any
 import numpy as np
 
 from autosketch.guide.clock_time import clock_time
-from autosketch.guide.freespace import Box, ink_bbox
-from autosketch.guide.ground_marks import without_sky
+from autosketch.guide.freespace import Box, ink_bbox, pieces
+from autosketch.guide.ground_marks import SKY_JOIN_SHARE, bottom_line, peel_ground, without_sky
+from autosketch.guide.layout import SCENE_LINE_SHARE
 from autosketch.guide.prompt import (
     ABOVE,
     BELOW,
@@ -107,6 +110,9 @@ class PlanItem:
             in data/words.toml), so it can be drawn from the user's own strokes.
         time: the clock time (hour, minute) the prompt names for a part ("set it to ten
             past ten": (10, 10)), which a clock's hands show; None when it names none.
+        whole: a part's: the box (x0, y0, x1, y1) of the drawn thing it goes on
+            (``owner_box``: the sink, not the mirror over it), whose outline its drawer
+            lays it out on; None for other items.
     """
 
     what: str
@@ -120,6 +126,7 @@ class PlanItem:
     copy: int = 1
     sibling: bool = False
     time: tuple[int, int] | None = None
+    whole: tuple[float, float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -271,16 +278,20 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
     parsed = parse_prompt(prompt)
     if drawing is not None:
         parsed = parsed.with_subject_drawn()
-    # Parts go on the drawn thing, not on a sun or a bird drawn apart in its sky.
-    subject = None if drawing is None else ink_bbox(without_sky(np.asarray(ink, dtype=bool)))
+    # Marks and a drawing's rest go on the drawn scene, not on a sun or a bird in its sky;
+    # parts on the one drawn thing they belong to (``owner_box``).
+    ink = np.asarray(ink, dtype=bool)
+    subject = None if drawing is None else ink_bbox(without_sky(ink))
     whole = None if subject is None else (subject.x0, subject.y0, subject.x1, subject.y1)
     ground = None if drawing is None else float(drawing.y1)
+    stand = None if drawing is None else ground_row(ink)
     items: list[PlanItem] = []
     dropped: list[Dropped] = []
     for index, phrase in enumerate(parsed.phrases):
         if phrase.drawn:
             continue
-        item = _item(index, phrase, parsed, prompt, whole, size)
+        on = whole if phrase.head in MARKS or drawing is None else owner_box(ink, _owner_side(phrase, parsed))
+        item = _item(index, phrase, parsed, prompt, on, size, stand)
         if isinstance(item, Dropped):
             dropped.append(item)
         else:
@@ -298,12 +309,82 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
     return Plan(tuple(items), tuple(dropped), scene, ground, size, notes)
 
 
+def owner_box(ink: np.ndarray, placed: str | None = None) -> tuple[float, float, float, float] | None:
+    """The box of the drawn thing a part goes on, of ``ink`` ((H, W) bool): of its ink less
+    the ground marks (``peel_ground``: a ground line is no thing), what is drawn apart in
+    its sky (``without_sky``) and a floor line under it that only its feet touch (``_floor``):
+    the most drawn piece (pieces joined as ``without_sky`` joins them) and every piece whose
+    box overlaps its box (a door drawn inside a house, a face on a head), with the pieces
+    drawn at least ``HALF_SHARE`` as much and what overlaps them: a jellyfish's tentacles go
+    under the jellyfish, not round the seaweed and the bubbles beside it. ``placed`` (BELOW,
+    ABOVE, LEFT_OF, RIGHT_OF: "the sink under the mirror") picks, of the two most drawn
+    pieces, the one on that side of the other, alone. None when ``ink`` is empty."""
+    things = _floor(without_sky(peel_ground(ink)[0], peeled=True))[0]
+    labels, boxes = pieces(things, round(SKY_JOIN_SHARE * min(ink.shape)))
+    if not boxes:
+        box = ink_bbox(ink)
+        return None if box is None else (box.x0, box.y0, box.x1, box.y1)
+    drawn = np.bincount(labels[things], minlength=len(boxes) + 1)[1:]
+    order = np.argsort(-drawn, kind="stable")
+    main = int(order[0])
+    if placed in _OWNER_SIDES and len(order) > 1:
+        axis, sign = _OWNER_SIDES[placed]
+        main = max(order[:2].tolist(), key=lambda k: sign * boxes[k].center[axis])
+        halves = [main]
+    else:  # a piece drawn as much as half as the main one may be its other half: a bicycle's wheel
+        halves = [k for k in range(len(boxes)) if drawn[k] >= HALF_SHARE * drawn[main]]
+    on_it = [b for b in boxes if any(b.overlaps(boxes[k]) for k in halves)]
+    return (min(b.x0 for b in on_it), min(b.y0 for b in on_it), max(b.x1 for b in on_it), max(b.y1 for b in on_it))
+
+
+# A piece of ink with at least this share of the most drawn piece's ink may be the same
+# thing's other half (two wheels with no frame yet): half, an even split of the ink.
+HALF_SHARE = 0.5
+# The side a relation puts its subject on: (axis of Box.center, +1 toward larger values).
+_OWNER_SIDES = {BELOW: (1, 1), ABOVE: (1, -1), ON: (1, -1), LEFT_OF: (0, -1), RIGHT_OF: (0, 1)}
+
+
+def _owner_side(phrase: Phrase, parsed: ParsedPrompt) -> str | None:
+    """The side the prompt puts the drawn whole the part belongs to on ("the sink under the
+    mirror": below; "the dog on the left"), None when it puts it on none."""
+    at = phrase.part_of
+    if at is None or at < 0:
+        return None
+    return next((r.kind for r in parsed.relations if r.subject == at and r.kind in _OWNER_SIDES), None)
+
+
+def _floor(things: np.ndarray) -> tuple[np.ndarray, float | None]:
+    """``things`` without its lowest level line, and that line's row, when the line is what
+    makes its widest piece a line across the scene (``SCENE_LINE_SHARE`` of the canvas): a
+    floor a TV's legs stand on, which ``peel_ground`` keeps when a picture on the wall is
+    over its free ends. A crocodile's long belly line stays: its back spans the scene
+    without it. ``things`` and None when there is no such line."""
+    rest, row = bottom_line(things)
+    if row is None:
+        return things, None
+    reach = round(SKY_JOIN_SHARE * min(things.shape))
+    across = SCENE_LINE_SHARE * things.shape[1]
+    spans = max((b.width for b in pieces(things, reach)[1]), default=0.0)
+    left = max((b.width for b in pieces(rest, reach)[1]), default=0.0)
+    return (rest, row) if spans >= across > left else (things, None)
+
+
+def ground_row(ink: np.ndarray) -> float | None:
+    """The row the drawing's things stand on ((H, W) bool ``ink``): its ground line's
+    (``peel_ground``), else a floor line's (``_floor``), None when it has neither."""
+    peeled, row = peel_ground(ink)
+    return row if row is not None else _floor(without_sky(peeled, peeled=True))[1]
+
+
 # Verbs that complete what is drawn ("finish the cat"): a plan of no new thing is its rest.
 _COMPLETING_VERBS = frozenset({"complete", "completing", "finish", "finishing", "extend"})
 
 
-def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, size) -> PlanItem | Dropped:
-    """The plan item of the new phrase ``index`` (a part, a mark or a new object)."""
+def _item(
+    index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, size, stand: float | None = None
+) -> PlanItem | Dropped:
+    """The plan item of the new phrase ``index`` (a part, a mark or a new object) on the box
+    ``whole`` of what it goes on; ``stand``: the row the drawing stands on, or None."""
     if phrase.head in MARKS:
         if whole is None:
             return Dropped(phrase.text, "a mark needs a drawing to go on")
@@ -322,14 +403,14 @@ def _item(index: int, phrase: Phrase, parsed: ParsedPrompt, prompt: str, whole, 
     if whole is None:
         return Dropped(phrase.text, f"it is a part of {owner}, and nothing is drawn")
     place = part_place(phrase.text, _whole_word(phrase, parsed)) or _relation_place(index, parsed)
-    box = _part_box(whole, place, prompt, phrase.words, size)
+    box = _part_box(whole, place, prompt, phrase.words, size, stand)
     side = _side(prompt, phrase.words)
     what = phrase.text if side is None else f"{side.split('_')[0]} {phrase.text}"
     paired = singular(phrase.head) in PAIRED_PARTS and (side is not None or _cued(prompt, phrase.words, SIBLING_CUES))
     sibling = paired or _cued(prompt, phrase.words, REPEAT_CUES)
     scale = _scale(Box(*box), Box(*whole))
     time = clock_time(prompt) if _PART_SHAPES.get(phrase.head) == CLOCK_HANDS else None
-    return PlanItem(what, PART, owner, place, phrase.count, box, scale, sibling=sibling, time=time)
+    return PlanItem(what, PART, owner, place, phrase.count, box, scale, sibling=sibling, time=time, whole=tuple(whole))
 
 
 # The prompt's relations that say where a part goes on its whole.
@@ -400,17 +481,21 @@ def replanned(item: PlanItem, whole: Box, size: tuple[int, int]) -> PlanItem:
     """``item`` planned again on the whole ``whole`` (the drawing's box once another part
     changed it: legs under a body just drawn, not under the head), as ``make_plan`` plans
     a part."""
-    box = _part_box((whole.x0, whole.y0, whole.x1, whole.y1), item.place, item.what, item.what.split(), size)
-    return replace(item, box=box, scale=_scale(Box(*box), whole))
+    on = (whole.x0, whole.y0, whole.x1, whole.y1)
+    box = _part_box(on, item.place, item.what, item.what.split(), size)
+    return replace(item, box=box, scale=_scale(Box(*box), whole), whole=on)
 
 
-def _part_box(whole, place: str | None, text: str, words: Sequence[str], size) -> tuple[float, float, float, float]:
-    """Where a part going ``place`` on the box ``whole`` lies (the module docstring)."""
+def _part_box(
+    whole, place: str | None, text: str, words: Sequence[str], size, stand: float | None = None
+) -> tuple[float, float, float, float]:
+    """Where a part going ``place`` on the box ``whole`` lies (the module docstring); a part
+    below reaches down to ``stand``, the row the drawing stands on, when that is lower."""
     x0, y0, x1, y1 = whole
     w, h = x1 - x0, y1 - y0
     s = max(w, h, 1.0)
     if place == BELOW:
-        box = Box(x0 - s / 2, y0 + h / 2, x1 + s / 2, y1 + s)
+        box = Box(x0 - s / 2, y0 + h / 2, x1 + s / 2, max(y1 + s, stand if stand is not None else 0.0))
     elif place == ON:
         box = Box(x0 - s / 2, y0 - s, x1 + s / 2, y0 + h / 2)
     elif place == IN:
