@@ -61,3 +61,15 @@ def test_tentacles_hang_wavy_from_the_bodys_bottom_short_of_its_ground():
     for tentacle in part.strokes:
         assert tentacle[0, 1] >= 105 and tentacle[:, 1].max() < 238  # from the bell, short of the floor
         assert np.ptp(tentacle[:, 0]) > 2  # it sways
+
+
+def test_a_tripod_stands_three_legs_from_under_the_things_middle_to_its_ground():
+    tube = [[[60, 120], [200, 80], [206, 100], [66, 140], [60, 120]]]
+    ground = [[10, 230], [246, 230]]
+    _, (_, drawn) = _shapes([*tube, ground], "telescope needs a tripod to stand on")
+    (part,) = drawn
+    assert part.shape == "tripod" and len(part.strokes) == 3
+    tops = {tuple(np.round(s[0]).astype(int)) for s in part.strokes}
+    assert len(tops) == 1  # one apex under the tube's middle
+    feet = sorted(float(s[-1, 0]) for s in part.strokes)
+    assert feet[0] < 110 < 150 < feet[-1] and max(s[-1, 1] for s in part.strokes) >= 226  # spread, on the ground

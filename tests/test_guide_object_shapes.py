@@ -145,3 +145,13 @@ def test_a_tap_stands_on_the_middle_of_the_basins_rim_and_bends_over_it():
     pipe = part.strokes[0]
     assert abs(pipe[0, 0] - 128) < 4 and abs(pipe[0, 1] - 120) < 4  # from the rim's middle
     assert pipe[:, 1].min() < 100 and pipe[-1, 0] > 135  # up, then over toward its spout
+
+
+def test_a_fans_three_blades_turn_round_the_middle_of_its_guard():
+    guard = [_ring(128, 110, 70), _ring(128, 110, 6), [[128, 180], [128, 230]]]
+    _, (_, drawn) = _shapes(guard, "fan's got no blades haha. it needs 3")
+    (part,) = drawn
+    assert part.shape == "fan_blades" and len(part.strokes) == 3  # a fan's three
+    for blade in part.strokes:
+        reach = np.hypot(blade[:, 0] - 128, blade[:, 1] - 110)
+        assert reach.min() < 12 and 40 < reach.max() < 70  # from the hub, inside the guard

@@ -23,7 +23,8 @@ def test_every_plain_shape_is_named_and_fits_its_unit_box(shape):
 
 
 @pytest.mark.parametrize("text, shape", [("traffic cones", "cone"), ("haystack", "mound"), ("surfboard", "board"),
-                                         ("milk carton", "carton"), ("dog kennel", "hut"), ("hammock", "hammock")])  # fmt: skip
+                                         ("milk carton", "carton"), ("dog kennel", "hut"), ("hammock", "hammock"),
+                                         ("walking stick", "crook")])  # fmt: skip
 def test_a_thing_no_icon_names_is_drawn_as_its_plain_shape(text, shape):
     match = plain_match(Phrase(text, tuple(text.split())), None)
     assert match is not None and match.match == PLAIN_MATCH and match.icon.hexcode == f"shape-{shape}"
@@ -80,3 +81,13 @@ def test_a_hammock_hung_between_two_drawn_trees_is_slung_between_them_off_the_gr
     x0, y0, x1, y1 = obj["box"]
     assert x0 > 46 and x1 < 194  # between the trunks
     assert y1 < 228  # up off the ground, not standing on it
+
+
+def test_a_post_stuck_in_the_ground_stands_on_it():
+    render, mask = house_input()
+    result = ClipartGuide(semantic=False).generate(
+        GuideRequest("stick a wooden signpost in the ground next to the house", render, mask)
+    )
+    (obj,) = result.details["objects"]
+    rows = np.flatnonzero(mask.any(axis=1))
+    assert abs(obj["box"][3] - (rows[-1] + 1)) < 12  # on the ground, not up in the sky

@@ -277,6 +277,21 @@ MORE = [
         ["rod"],
         relations=[(HOLDING, "drawing", "rod")],  # "one": a rod, no count
     ),
+    # "his walking stick", given to him: a thing he holds, no part of him
+    case(
+        "grandpa cant get far without his walking stick, give him one",
+        ["walking stick"],
+        ["grandpa", "get far"],
+        relations=[(HOLDING, "grandpa", "walking stick")],
+    ),
+    # a participle after the part ends it ("curled up"); "with the stinger": the tail's
+    case(
+        "Draw the scorpion's tail curled up over its back, with the stinger.",
+        ["tail", "stinger"],
+        ["scorpion"],
+        parts={"tail": "scorpion", "stinger": "scorpion"},
+        relations=[(ABOVE, "tail", "scorpion")],  # "over its back"
+    ),
     # a number after a pronoun counts the thing named before; after a noun it is a label
     case(
         "my robot has no arms lol. can you give him two?",

@@ -284,8 +284,8 @@ class ClipartGuide:
             named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names
             if named and rel.kind == ON and singular(phrases[rel.anchor].head) in WALL_WORDS:
                 continue  # "a picture on the wall above the fireplace": the wall is everywhere behind
-            if named and rel.kind == ON and singular(phrases[rel.anchor].head) in GROUND_WORDS:
-                for obj in subjects:  # "a penguin on the ice": standing on the ground line, not on the igloo
+            if named and rel.kind in (ON, IN) and singular(phrases[rel.anchor].head) in GROUND_WORDS:
+                for obj in subjects:  # "a penguin on the ice", "a post in the ground": standing on the ground line
                     objects[obj]["size"] = (object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], GROUND)
                 continue
             # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.

@@ -9,6 +9,10 @@
   body's upper part, each bent at a knee raised above the line from its root to its foot,
   the front legs reaching forward and up, the back ones back and down; a body lying long
   (seen from the side) has them all out of its underside, leaning forward and back.
+- A tripod (a telescope's, a camera's): three legs from one point under the middle of the
+  thing down to its ground (else ``TRIPOD_DROP`` times its height down), the two outer
+  ones spread ``TRIPOD_SPREAD`` of its width either side, the one behind them shorter
+  (its foot further back, higher on the page).
 - Tentacles (a jellyfish's, a squid's): wavy lines hanging from the body's bottom, spread
   under it as an octopus's legs are, as long as the body is tall (short of its ground),
   each swaying ``TENTACLE_WAVES`` times from side to side.
@@ -52,6 +56,12 @@ SIDE_VIEW = 1.6
 KNEE_OUT = 0.4
 ROOTS_UNDER = 0.5
 SIDE_REACH = 1.2
+# A tripod's legs reach this many times its thing's height down when it has no ground, its
+# outer feet this share of its width either side of its middle, the back foot this share of
+# the legs' drop short.
+TRIPOD_DROP = 1.2
+TRIPOD_SPREAD = 0.35
+TRIPOD_BACK = 0.15
 # A tentacle sways this many times from side to side down its length, by this share of its
 # length (at least a line width and a half: a wave the pen shows, not a tremor).
 TENTACLE_WAVES = 2.0
@@ -103,6 +113,23 @@ def _many_legs(o: Outline, n: int) -> list[np.ndarray]:
     middle = (b.x0 + b.x1) / 2
     end = o.ground if o.ground is not None and o.ground > b.y1 else b.y1 + b.height
     return [line((x, b.y1), (x, end)) for x in spread(middle - half, middle + half, n)]
+
+
+def tripod(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A tripod under the thing ``o`` (see the module docstring)."""
+    piece = o.main_piece()
+    b = piece.box
+    cx = (b.x0 + b.x1) / 2
+    apex = piece.lowest_at(cx)
+    ground = o.ground if o.ground is not None and o.ground > apex else apex + TRIPOD_DROP * b.height
+    ground = min(ground, o.ink.shape[0] - o.line_width)
+    spread = TRIPOD_SPREAD * b.width
+    back = ground - TRIPOD_BACK * (ground - apex)
+    return [
+        line((cx, apex), (cx - spread, ground)),
+        line((cx, apex), (cx + spread, ground)),
+        line((cx, apex), (cx, back)),
+    ]
 
 
 def tentacles(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:

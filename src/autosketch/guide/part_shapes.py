@@ -83,7 +83,7 @@ from autosketch.guide.fill_shapes import bars, mesh, spots, strings_along, strip
 from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, rungs, shade, tool_head
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
-from autosketch.guide.leg_shapes import LEG_COUNTS, legs, tentacles
+from autosketch.guide.leg_shapes import LEG_COUNTS, legs, tentacles, tripod
 from autosketch.guide.object_shapes import arch, finger_rings, hook, key_teeth, pips, screw_base, tap
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
@@ -91,6 +91,7 @@ from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, peta
 from autosketch.guide.rising_shapes import (
     blades,
     dome,
+    fan_blades,
     flame_on_top,
     hair,
     humps,
@@ -797,6 +798,8 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "screw_base": (screw_base, frozenset({BELOW})),
     "key_teeth": (key_teeth, frozenset({BELOW})),
     "tentacles": (tentacles, frozenset({BELOW})),
+    "tripod": (tripod, frozenset({BELOW})),
+    "fan_blades": (fan_blades, frozenset({ON, NEXT_TO, IN, BELOW})),
     "hook": (hook, frozenset({IN, BELOW, ON})),
     "tap": (tap, frozenset({ON})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),

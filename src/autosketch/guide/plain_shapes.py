@@ -5,7 +5,8 @@ A person draws such a thing with a few lines: a cone as a tall trapezium on a fl
 banded; a haystack as a dome on the ground with a few straws; a surfboard as a long
 pointed lens with its centre line; a carton as a box under a gable; a kennel as a hut
 under a pitched roof with an arched doorway; a hammock as a sagging bed slung from two
-ropes (its box's top corners, where it is tied). ``plain_shapes`` in
+ropes (its box's top corners, where it is tied); a walking stick as a staff under a crook.
+``plain_shapes`` in
 data/words.toml names each thing's shape; a shape is polylines in a box one unit tall and
 as wide as the thing is (x right, y down), which the clip-art layout sizes and places as it does
 an icon (``clipart.ClipartGuide``): it stands in for an icon only when none is named by
@@ -94,9 +95,19 @@ def _hammock() -> list[np.ndarray]:
     return [near, far, *ropes]
 
 
+def _crook() -> list[np.ndarray]:
+    """A walking stick, a shepherd's crook: a staff standing on its tip, its handle hooked
+    over at the top."""
+    t = np.linspace(0.0, np.pi, CURVE_POINTS)
+    hook = np.column_stack([0.2 - 0.1 * np.cos(t), 0.12 - 0.1 * np.sin(t)])  # over from the staff's top
+    staff = np.concatenate([[[0.1, 1.0]], hook, [[0.3, 0.22]]])
+    return [staff]
+
+
 # Each shape's polylines ((P, 2) each) in its box.
 SHAPES: dict[str, Callable[[], list[np.ndarray]]] = {
     "cone": _cone, "mound": _mound, "board": _board, "carton": _carton, "hut": _hut, "hammock": _hammock,
+    "crook": _crook,
 }  # fmt: skip
 # What each thing is drawn as (data/words.toml).
 PLAIN_SHAPES = word_map("plain_shapes", tuple(SHAPES))

@@ -603,8 +603,11 @@ class _Parser:
         self.flush()
         self.trailing_count()
         self.merge_repeated_parts()
+        # "without his walking stick": a thing he holds, no part of him (glasses are one: worn)
+        held = {r.anchor for r in self.relations if r.kind == HOLDING and not is_part(self.phrases[r.anchor].text)}
         phrases = tuple(
-            replace(p, drawn=d, part_of=None if d else w) for p, d, w in zip(self.phrases, self.drawn, self.part_of)
+            replace(p, drawn=d, part_of=None if d or k in held else w)
+            for k, (p, d, w) in enumerate(zip(self.phrases, self.drawn, self.part_of))
         )
         return ParsedPrompt(phrases, tuple(self.relations), self.verb)
 

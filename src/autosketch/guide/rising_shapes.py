@@ -105,6 +105,11 @@ RIM_SHARE = 1 / 3
 # height) and this share of its length wide.
 BLADE_LENGTH = 0.55
 BLADE_WIDTH = 0.18
+# A fan's blades (three unless counted, as most fans have) reach this share of the way from
+# the hub (its guard's middle) to the guard, each this share of its length wide at its tip.
+FAN_BLADES = 3
+FAN_REACH = 0.8
+FAN_BLADE_WIDTH = 0.6
 # A neck is this share of the body's width across and this share of its height long (a
 # guitar's neck is about as long as its body), ending in a head this many times as wide.
 NECK_WIDTH = 0.15
@@ -394,6 +399,24 @@ def blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         half = BLADE_WIDTH * length / 2
         strokes.append(np.stack([near, near + across * half, tip + across * half, tip - across * half,
                                  near - across * half, near]))  # fmt: skip
+    return strokes
+
+
+def fan_blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A fan's (a propeller's) blades round the hub in the middle of the largest space its
+    ink encloses (the guard, ``Outline.dial``): each a paddle widening out from the hub."""
+    b = o.dial().box
+    hub = np.array([(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2])
+    count = n if item.count is not None else FAN_BLADES
+    length = FAN_REACH * min(b.width, b.height) / 2
+    strokes = []
+    for k in range(count):
+        a = -np.pi / 2 + 2 * np.pi * k / count  # the first straight up
+        along, across = np.array([np.cos(a), np.sin(a)]), np.array([-np.sin(a), np.cos(a)])
+        half = FAN_BLADE_WIDTH * length / 2
+        root, tip = hub + along * 2 * o.line_width, hub + along * length
+        edge = [root, tip + across * half, tip + along * half / 2, tip - across * half, root]
+        strokes.append(np.array(edge))
     return strokes
 
 
