@@ -155,3 +155,27 @@ def test_a_fans_three_blades_turn_round_the_middle_of_its_guard():
     for blade in part.strokes:
         reach = np.hypot(blade[:, 0] - 128, blade[:, 1] - 110)
         assert reach.min() < 12 and 40 < reach.max() < 70  # from the hub, inside the guard
+
+
+def test_a_balances_two_pans_hang_from_its_beams_ends():
+    beam, post = [[50, 60], [206, 60]], [[128, 60], [128, 220]]
+    base = [[100, 220], [156, 220]]
+    _, (_, drawn) = _shapes([beam, post, base], "scales r no good without both pans hanging off the beam, add them")
+    (part,) = drawn
+    assert part.shape == "pans"
+    dishes = [s for s in part.strokes if np.ptp(s[:, 1]) < 40 and len(s) > 4]
+    centres = sorted(float(d[:, 0].mean()) for d in dishes)
+    assert len(centres) == 2 and abs(centres[0] - 50) < 8 and abs(centres[1] - 206) < 8  # under each end
+    assert all(d[:, 1].min() > 80 for d in dishes)  # hanging below the beam
+
+
+def test_a_pianos_keys_divide_its_keybed_white_and_black():
+    case = [[[40, 60], [216, 60], [216, 200], [40, 200], [40, 60]]]
+    keybed = [[[40, 120], [216, 120]], [[40, 140], [216, 140]]]  # a long flat space across the front
+    _, (_, drawn) = _shapes([*case, *keybed], "can you add the keys to the piano? black and white ones")
+    (part,) = drawn
+    assert part.shape == "piano_keys" and len(part.strokes) > 8
+    lines = np.concatenate(part.strokes)
+    assert lines[:, 1].min() >= 118 and lines[:, 1].max() <= 142  # within the keybed
+    blacks = [s for s in part.strokes if s[:, 1].max() < 132]
+    assert len(blacks) >= 3 and all(s[:, 1].min() < 124 for s in blacks)  # short, from its top

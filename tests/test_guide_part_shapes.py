@@ -1033,3 +1033,15 @@ def test_a_roosters_comb_stands_on_its_small_head_not_on_its_big_body():
     _, (_, drawn) = _shapes([head, body, neck, [[120, 180], [120, 220]]], "rooster's missing the comb on his head")
     comb = np.concatenate(drawn[0].strokes)
     assert comb[:, 0].min() >= 68 and comb[:, 0].max() <= 92 and comb[:, 1].max() <= 62  # on the head's top
+
+
+def test_a_swans_neck_and_head_rise_from_the_front_of_its_body():
+    t = np.linspace(0, np.pi, 40)
+    body = [np.column_stack([128 + 60 * np.cos(t), 150 + 25 * np.sin(t)]),
+            [[68, 150], [120, 140], [188, 150]], [[188, 150], [200, 128]]]  # fmt: skip  # the tail tips up on the right
+    _, (plan, drawn) = _shapes(body, "how do i finish the swan - it needs the long curvy neck and head")
+    assert {i.belongs_to for i in plan.items} == {"the swan"}  # "it", after the dash: the swan
+    (part,) = drawn  # the neck and the head: one shape, drawn once
+    assert part.shape == "bird_neck"
+    neck = part.strokes[0]
+    assert neck[0, 0] < 100 and neck[:, 1].min() < 110  # from the front (left), rising well over the body

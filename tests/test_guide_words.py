@@ -79,6 +79,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
         *("give_pronouns", "drawing_words", "style_start", "clause_breaks", "sentence_ends", "conjunctions"),
         *(
             "stop_words",
+            "colour_words",
             "marks",
             "icon_sizes",
             "preferred_icons",

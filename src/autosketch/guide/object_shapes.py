@@ -15,6 +15,12 @@
 - ``hook``: a J at the free lower end of a line the drawing hangs (a crane's cable, a
   fishing line): the lowest end of its ink with nothing under it whose ink above runs
   straight down; ``HOOK_SHARE`` of the drawing's larger side tall.
+- ``pans``: a balance's two pans, hung by strings from the ends of its beam (the longest
+  level run of ink in the drawing's upper half) ``PAN_DROP`` of its height below them,
+  each a shallow dish ``PAN_SHARE`` of the beam's length across.
+- ``piano_keys``: a keyboard's keys across the flattest space the drawing encloses (its
+  keybed: the widest for its height), a white key every ``KEY_WIDTHS`` line widths, and
+  a short black key over the line between them in the 2-3 groups of a piano's octave.
 - ``tap``: a basin's tap: a stem up from the middle of its top rim, bent over in a
   gooseneck to a spout, a lever on the stem; ``TAP_SHARE`` of the basin's width tall.
 """
@@ -24,11 +30,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-from scipy.ndimage import convolve
+from scipy.ndimage import binary_fill_holes, convolve, label
 from skimage.morphology import skeletonize
 
+from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line
+from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, runs
 
 # A die's pip spots on a 3 x 3 grid of its face (column, row: 0 to 2), for one to six.
 PIP_LAYOUTS = {
@@ -66,6 +73,15 @@ CAP_SHARE = 0.5
 # cable, not a corner) over that height and nothing is drawn under it.
 HOOK_SHARE = 0.08
 HANG_WIDTHS = 1.5
+# A balance's pans hang this share of its height below the beam's ends, each this share of
+# the beam's length across and a fifth of that deep.
+PAN_DROP = 0.35
+PAN_SHARE = 0.4
+# A piano's white keys are this many line widths wide (at least a line and a gap either
+# side), its black keys half as long as the white and in the octave's pattern: after the
+# first two and the next three lines of every seven.
+KEY_WIDTHS = 4.0
+BLACK_AFTER = (0, 1, 3, 4, 5)
 # A tap is this share of its basin's width tall, its spout reaching this share of that
 # forward of the stem; its lever sits halfway up.
 TAP_SHARE = 0.25
@@ -214,3 +230,48 @@ def tap(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
     nozzle = line(tuple(neck[-1]), (cx + reach, rim - tall + reach / 3))
     lever = line((cx, rim - tall / 2), (cx - reach / 2, rim - tall / 2 - reach / 4))
     return [np.concatenate([stem, neck[1:], nozzle[1:]]), lever]
+
+
+def pans(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A balance's pans hung from its beam's ends (see the module docstring)."""
+    b = o.box
+    upper = o.ink[int(b.y0) : int(np.ceil(b.y0 + b.height / 2))]
+    best: tuple[int, int, int] | None = None  # (length, row, start)
+    for row in range(upper.shape[0]):
+        for start, stop in runs(upper[row]):
+            if best is None or stop - start > best[0]:
+                best = (stop - start, row, start)
+    if best is None:
+        return []
+    length, row, start = best
+    y = b.y0 + row
+    drop, half = PAN_DROP * b.height, PAN_SHARE * length / 2
+    strokes = []
+    for x in (float(start), float(start + length)):
+        rim = y + drop
+        dish = arc((x, rim), (half, half / 2.5), 0.0, np.pi, o.step)  # the dish, under its rim
+        strokes += [np.concatenate([dish, [[x + half, rim]]]), line((x - half, rim), (x, y), (x + half, rim))]
+    return strokes
+
+
+def piano_keys(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Keys across the keybed (see the module docstring); none when no flat space is enclosed."""
+    holes, count = label(binary_fill_holes(o.ink) & ~o.ink)
+    bed: Box | None = None
+    for k in range(1, count + 1):
+        found = ink_bbox(holes == k)
+        if found is None or found.height < OPENING_WIDTHS * o.line_width:
+            continue
+        if bed is None or found.width / found.height > bed.width / bed.height:
+            bed = found
+    if bed is None:
+        return []
+    whites = max(int(bed.width // (KEY_WIDTHS * o.line_width)), 2)
+    step = bed.width / whites
+    strokes = [line((bed.x0 + k * step, bed.y0), (bed.x0 + k * step, bed.y1)) for k in range(1, whites)]
+    for k in range(1, whites):
+        if (k - 1) % 7 in BLACK_AFTER:
+            x, w = bed.x0 + k * step, step / 3
+            strokes.append(line((x - w, bed.y0), (x - w, bed.y0 + bed.height / 2), (x + w, bed.y0 + bed.height / 2),
+                                (x + w, bed.y0)))  # fmt: skip
+    return strokes

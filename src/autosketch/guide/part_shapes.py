@@ -84,11 +84,22 @@ from autosketch.guide.frame_shapes import armrests, bristles, ladder, rocker, ru
 from autosketch.guide.freespace import Box, dilate, ink_bbox
 from autosketch.guide.ground_marks import peel_ground, without_sky
 from autosketch.guide.leg_shapes import LEG_COUNTS, legs, tentacles, tripod
-from autosketch.guide.object_shapes import arch, finger_rings, hook, key_teeth, pips, screw_base, tap
+from autosketch.guide.object_shapes import (
+    arch,
+    finger_rings,
+    hook,
+    key_teeth,
+    pans,
+    piano_keys,
+    pips,
+    screw_base,
+    tap,
+)
 from autosketch.guide.plan import GROUND, KEEP_SHARE, MARK, PART, Plan, PlanItem, replanned
 from autosketch.guide.prompt import BELOW, IN, LEFT_OF, NEXT_TO, ON, RIGHT_OF, singular
 from autosketch.guide.radial_shapes import antlers, branches, fronds, mane, petals, rays, spokes, tuft
 from autosketch.guide.rising_shapes import (
+    bird_neck,
     blades,
     dome,
     fan_blades,
@@ -799,6 +810,9 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "key_teeth": (key_teeth, frozenset({BELOW})),
     "tentacles": (tentacles, frozenset({BELOW})),
     "tripod": (tripod, frozenset({BELOW})),
+    "pans": (pans, frozenset({BELOW, NEXT_TO})),
+    "piano_keys": (piano_keys, frozenset({IN, ON, NEXT_TO})),
+    "bird_neck": (bird_neck, frozenset({ON, BELOW, NEXT_TO})),
     "fan_blades": (fan_blades, frozenset({ON, NEXT_TO, IN, BELOW})),
     "hook": (hook, frozenset({IN, BELOW, ON})),
     "tap": (tap, frozenset({ON})),

@@ -128,6 +128,7 @@ _CLAUSE_BREAKS = word_set("clause_breaks")
 _SENTENCE_ENDS = word_set("sentence_ends")
 _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
+_COLOUR_WORDS = word_set("colour_words")
 _CASUAL = word_map("casual_spellings")  # "doesnt": doesn't
 _ASIDE = re.compile(r"\([^()]*\)")  # "(firewood)": a parenthetical aside, no thing to draw
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
@@ -307,6 +308,8 @@ def part_place(word: str, whole: str | None = None) -> str | None:
     (``WHOLE_PART_PLACES``: an umbrella's handle below, a cup's beside; a sprawler's legs
     beside it, ``SPRAWLERS``)."""
     key = _lookup(word, PART_PLACES)
+    if key is None and whole:  # a part only of this whole (a balance's pan, no frying pan)
+        return WHOLE_PART_PLACES.get(f"{singular(whole.split()[-1])} {singular(word.split()[-1])}")
     if key is not None and whole:
         whole_word = singular(whole.split()[-1])
         place = WHOLE_PART_PLACES.get(f"{whole_word} {key}")
@@ -394,6 +397,7 @@ class _Parser:
         self.person = False  # the recipient is the drawing named by "her", "him", "them": a figure
         self.owner: int | None = None  # "a cat with": part words that follow are its parts
         self.sentence_whole: int | None = None  # the last whole named in this sentence
+        self.previous_whole: int | None = None  # ... in the sentences before it
         self.possessed_by: int | None = None  # "its neck and headstock": the whole they are parts of
         self.excluded = False  # "draw a cat with no tail": the next phrase is not to be drawn
         self.filling: int | None = None  # "fill the wheelbarrow with logs": the wheelbarrow
@@ -418,6 +422,8 @@ class _Parser:
         self.scale = 1.0
         if self.excluded:  # "draw a man without a hat": no hat
             self.excluded = False
+            return
+        if all(w in _COLOUR_WORDS for w in phrase.words):  # "black and white ones": a colour, no thing
             return
         on_drawing = phrase.head in _DRAWING_WORDS
         if self.between_second is not None:
@@ -755,6 +761,8 @@ class _Parser:
                 self.recipient = None
             if token in _SENTENCE_ENDS:
                 self.verb_kind = None
+                if self.sentence_whole is not None:
+                    self.previous_whole = self.sentence_whole
                 self.sentence_whole = None
                 self.connecting = None
         elif token == "with" and self.lacking(i):
@@ -1081,8 +1089,9 @@ class _Parser:
         drawing, after "it"/"this": ``drawing``), and the part words after it are its new parts."""
         self.flush()
         if drawing:
-            # "finish the light bulb, it needs its base": "it" is the bulb the sentence names
-            named = self.sentence_whole
+            # "finish the light bulb, it needs its base": "it" is the bulb the sentence names,
+            # else the one the sentence before named ("finish the swan - it needs a neck")
+            named = self.sentence_whole if self.sentence_whole is not None else self.previous_whole
             whole = named if named is not None and named != DRAWING and self.drawn[named] else DRAWING
         elif not self.phrases:
             return

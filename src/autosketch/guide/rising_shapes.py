@@ -57,7 +57,7 @@ import numpy as np
 
 from autosketch.guide.plan import PlanItem
 from autosketch.guide.prompt import singular
-from autosketch.guide.shape_outline import Outline, arc, length_factor, quadratic, runs, spread, upper_hull
+from autosketch.guide.shape_outline import Outline, arc, length_factor, line, quadratic, runs, spread, upper_hull
 from autosketch.guide.side_shapes import free_side
 from autosketch.guide.words import word_set
 
@@ -105,6 +105,10 @@ RIM_SHARE = 1 / 3
 # height) and this share of its length wide.
 BLADE_LENGTH = 0.55
 BLADE_WIDTH = 0.18
+# A long-necked bird's neck rises this many times its body's height above it; its head is
+# this share of the body's height across (tall).
+BIRD_NECK = 1.2
+BIRD_HEAD = 0.12
 # A fan's blades (three unless counted, as most fans have) reach this share of the way from
 # the hub (its guard's middle) to the guard, each this share of its length wide at its tip.
 FAN_BLADES = 3
@@ -418,6 +422,33 @@ def fan_blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         edge = [root, tip + across * half, tip + along * half / 2, tip - across * half, root]
         strokes.append(np.array(edge))
     return strokes
+
+
+def bird_neck(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A long-necked bird's neck and head (a swan's, a goose's): an S rising from the top of
+    its body's front end (its main piece; the front is the end whose top is lower: a
+    headless bird's tail tips up) ``BIRD_NECK`` times the body's height, its head an oval
+    at the top with the beak pointing forward."""
+    body = o.main_piece()
+    b = body.box
+    left, right = body.end_tops()
+    sign = -1 if left >= right else 1  # the front: the lower end (y grows down)
+    x = b.x0 + b.width / 8 if sign < 0 else b.x1 - b.width / 8
+    base = body.highest_at(x)
+    tall = BIRD_NECK * b.height
+    top = max(base - tall, o.line_width * 4)
+    width = NECK_WIDTH * b.width / 2
+    middle = (base + top) / 2
+    spine = [
+        quadratic((x, base), (x - sign * width * 4, (base + middle) / 2), (x, middle), o.step),
+        quadratic((x, middle), (x + sign * width * 3, (middle + top) / 2), (x, top), o.step),
+    ]
+    neck = np.concatenate([spine[0], spine[1][1:]])
+    head_r = BIRD_HEAD * b.height
+    head = arc((x + sign * head_r, top - head_r / 2), (head_r * 1.3, head_r), 0.0, 2 * np.pi, o.step)
+    tip = x + sign * head_r * 3.4
+    beak = line((x + sign * head_r * 2.2, top - head_r), (tip, top - head_r / 3), (x + sign * head_r * 2.2, top))
+    return [neck, neck + np.array([sign * width, 0.0]), head, beak]
 
 
 def stem(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
