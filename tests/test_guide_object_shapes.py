@@ -179,3 +179,17 @@ def test_a_pianos_keys_divide_its_keybed_white_and_black():
     assert lines[:, 1].min() >= 118 and lines[:, 1].max() <= 142  # within the keybed
     blacks = [s for s in part.strokes if s[:, 1].max() < 132]
     assert len(blacks) >= 3 and all(s[:, 1].min() < 124 for s in blacks)  # short, from its top
+
+
+def test_an_hourglasss_sand_lies_in_its_glass_level_thread_and_heap():
+    t = np.linspace(0, 1, 40)
+    wall = 30 * np.abs(np.cos(np.pi * t)) + 6  # the glass pinches to a neck at its middle
+    glass = [np.column_stack([128 - wall, 40 + 160 * t]), np.column_stack([128 + wall, 40 + 160 * t]),
+             [[92, 40], [164, 40]], [[92, 200], [164, 200]]]  # fmt: skip
+    _, (plan, drawn) = _shapes(glass, "hourglass has no sand in it?? draw the sand runing through")
+    assert [i.what for i in plan.items] == ["sand"]  # named twice, one thing
+    (part,) = drawn
+    assert part.shape == "sand" and len(part.strokes) == 3
+    level, thread, heap = part.strokes
+    assert level[:, 1].max() < 120 and level[:, 0].min() >= 92 and level[:, 0].max() <= 164  # up in the top bulb
+    assert abs(thread[:, 0] - 128).max() < 2 and heap[:, 1].max() > 190  # through the neck, onto the bottom

@@ -24,7 +24,7 @@ def test_every_plain_shape_is_named_and_fits_its_unit_box(shape):
 
 @pytest.mark.parametrize("text, shape", [("traffic cones", "cone"), ("haystack", "mound"), ("surfboard", "board"),
                                          ("milk carton", "carton"), ("dog kennel", "hut"), ("hammock", "hammock"),
-                                         ("walking stick", "crook")])  # fmt: skip
+                                         ("walking stick", "crook"), ("bowling pins", "skittle")])  # fmt: skip
 def test_a_thing_no_icon_names_is_drawn_as_its_plain_shape(text, shape):
     match = plain_match(Phrase(text, tuple(text.split())), None)
     assert match is not None and match.match == PLAIN_MATCH and match.icon.hexcode == f"shape-{shape}"

@@ -284,6 +284,25 @@ MORE = [
         ["grandpa", "get far"],
         relations=[(HOLDING, "grandpa", "walking stick")],
     ),
+    # "set up", "pack": verbs of placing, no things
+    case(
+        "set up 3 bowling pins at the end of the lane",
+        ["bowling pins"],
+        ["lane"],
+        relations=[(NEXT_TO, "bowling pins", "lane")],
+        counts={"bowling pins": 3},
+    ),  # fmt: skip
+    case(
+        "pack a sandwich in the lunchbox for me", ["sandwich"], ["lunchbox"], relations=[(IN, "sandwich", "lunchbox")]
+    ),
+    # "it" after a dash: the whole the sentence before named; colours alone are no thing
+    case(
+        "how do i finish the swan - it needs the long curvy neck and head",
+        ["long curvy neck", "head"],
+        ["swan"],
+        parts={"long curvy neck": "swan", "head": "swan"},
+    ),
+    case("can you add the keys to the piano? black and white ones", ["keys"], ["piano"], parts={"keys": "piano"}),
     # a participle after the part ends it ("curled up"); "with the stinger": the tail's
     case(
         "Draw the scorpion's tail curled up over its back, with the stinger.",

@@ -21,6 +21,9 @@
 - ``piano_keys``: a keyboard's keys across the flattest space the drawing encloses (its
   keybed: the widest for its height), a white key every ``KEY_WIDTHS`` line widths, and
   a short black key over the line between them in the 2-3 groups of a piano's octave.
+- ``sand``: an hourglass's: in the largest space its ink encloses (the glass), a level of
+  sand across the upper bulb, a thread falling through the neck and a heap on the bottom,
+  each reaching the glass's own walls (the ink nearest the middle on either side).
 - ``tap``: a basin's tap: a stem up from the middle of its top rim, bent over in a
   gooseneck to a spout, a lever on the stem; ``TAP_SHARE`` of the basin's width tall.
 """
@@ -35,7 +38,7 @@ from skimage.morphology import skeletonize
 
 from autosketch.guide.freespace import Box, ink_bbox
 from autosketch.guide.plan import PlanItem
-from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, runs
+from autosketch.guide.shape_outline import OPENING_WIDTHS, Outline, arc, line, quadratic, runs
 
 # A die's pip spots on a 3 x 3 grid of its face (column, row: 0 to 2), for one to six.
 PIP_LAYOUTS = {
@@ -82,6 +85,10 @@ PAN_SHARE = 0.4
 # first two and the next three lines of every seven.
 KEY_WIDTHS = 4.0
 BLACK_AFTER = (0, 1, 3, 4, 5)
+# An hourglass's upper sand lies this share of the glass's height down from its top, its
+# heap rises this share of it from its bottom.
+SAND_LEVEL = 0.3
+HEAP_SHARE = 0.25
 # A tap is this share of its basin's width tall, its spout reaching this share of that
 # forward of the stem; its lever sits halfway up.
 TAP_SHARE = 0.25
@@ -275,3 +282,25 @@ def piano_keys(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
             strokes.append(line((x - w, bed.y0), (x - w, bed.y0 + bed.height / 2), (x + w, bed.y0 + bed.height / 2),
                                 (x + w, bed.y0)))  # fmt: skip
     return strokes
+
+
+def sand(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """An hourglass's sand in its glass (see the module docstring)."""
+    b = o.dial().box
+    cx = (b.x0 + b.x1) / 2
+    level, bottom = b.y0 + SAND_LEVEL * b.height, b.y1 - 2 * o.line_width
+    peak = b.y1 - HEAP_SHARE * b.height
+    (la, ra), (lb, rb) = _walls(o, cx, level), _walls(o, cx, bottom)
+    top = line((la, level), (ra, level))
+    thread = line((cx, (b.y0 + b.y1) / 2), (cx, peak))
+    heap = quadratic((lb, bottom), (cx, 2 * peak - bottom), (rb, bottom), o.step)  # a mound, peaking at ``peak``
+    return [top, thread, heap]
+
+
+def _walls(o: Outline, x: float, y: float) -> tuple[float, float]:
+    """The columns of the ink nearest column ``x`` on its left and on its right in row ``y``
+    (a glass's walls), ``o``'s box sides when there is none."""
+    row = o.ink[min(max(int(y), 0), o.ink.shape[0] - 1)]
+    cols = np.flatnonzero(row)
+    left, right = cols[cols < x - o.line_width], cols[cols > x + o.line_width]
+    return (float(left[-1] + 1) if left.size else o.box.x0, float(right[0]) if right.size else o.box.x1)

@@ -92,6 +92,7 @@ from autosketch.guide.object_shapes import (
     pans,
     piano_keys,
     pips,
+    sand,
     screw_base,
     tap,
 )
@@ -811,6 +812,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "tentacles": (tentacles, frozenset({BELOW})),
     "tripod": (tripod, frozenset({BELOW})),
     "pans": (pans, frozenset({BELOW, NEXT_TO})),
+    "sand": (sand, frozenset({IN})),
     "piano_keys": (piano_keys, frozenset({IN, ON, NEXT_TO})),
     "bird_neck": (bird_neck, frozenset({ON, BELOW, NEXT_TO})),
     "fan_blades": (fan_blades, frozenset({ON, NEXT_TO, IN, BELOW})),

@@ -5,7 +5,8 @@ A person draws such a thing with a few lines: a cone as a tall trapezium on a fl
 banded; a haystack as a dome on the ground with a few straws; a surfboard as a long
 pointed lens with its centre line; a carton as a box under a gable; a kennel as a hut
 under a pitched roof with an arched doorway; a hammock as a sagging bed slung from two
-ropes (its box's top corners, where it is tied); a walking stick as a staff under a crook.
+ropes (its box's top corners, where it is tied); a walking stick as a staff under a crook; a bowling pin (a skittle) as
+a bottle-shaped outline with two bands round its neck.
 ``plain_shapes`` in
 data/words.toml names each thing's shape; a shape is polylines in a box one unit tall and
 as wide as the thing is (x right, y down), which the clip-art layout sizes and places as it does
@@ -104,10 +105,22 @@ def _crook() -> list[np.ndarray]:
     return [staff]
 
 
+def _skittle() -> list[np.ndarray]:
+    """A bowling pin: round head, narrow neck, wide belly, flat foot; two neck bands."""
+    t = np.linspace(0.0, 1.0, CURVE_POINTS)
+    head = 0.06 + 0.09 * np.sin(np.pi * np.clip(t / 0.3, 0.0, 1.0))  # the top 0.3: the head
+    belly = 0.06 + 0.12 * np.sin(np.pi * np.clip((t - 0.3) / 0.8, 0.0, 1.0))  # below: neck to foot
+    half = np.where(t < 0.3, head, belly)
+    side = np.column_stack([0.2 + half, t])
+    outline = np.concatenate([side, np.column_stack([0.2 - half, t])[::-1], side[:1]])
+    bands = [np.array([[0.2 - 0.07, y0], [0.2 + 0.07, y0]]) for y0 in (0.33, 0.38)]
+    return [outline, *bands]
+
+
 # Each shape's polylines ((P, 2) each) in its box.
 SHAPES: dict[str, Callable[[], list[np.ndarray]]] = {
     "cone": _cone, "mound": _mound, "board": _board, "carton": _carton, "hut": _hut, "hammock": _hammock,
-    "crook": _crook,
+    "crook": _crook, "skittle": _skittle,
 }  # fmt: skip
 # What each thing is drawn as (data/words.toml).
 PLAIN_SHAPES = word_map("plain_shapes", tuple(SHAPES))

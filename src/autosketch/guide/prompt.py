@@ -618,10 +618,11 @@ class _Parser:
         return ParsedPrompt(phrases, tuple(self.relations), self.verb)
 
     def merge_repeated_parts(self) -> None:
-        """A new part named again ("the violin has no strings. add the four strings") is the
-        one named first, with the count either gives; the repeat stays only as drawn words."""
+        """A new part named again ("the violin has no strings. add the four strings"; "the
+        hourglass has no sand, draw the sand": as a thing, too) is the one named first, with
+        the count either gives; the repeat stays only as drawn words."""
         for j, later in enumerate(self.phrases):
-            if self.drawn[j] or self.part_of[j] is None:
+            if self.drawn[j]:
                 continue
             first = next((i for i in range(j) if not self.drawn[i] and self.part_of[i] is not None
                           and self.phrases[i].text == later.text), None)  # fmt: skip
