@@ -29,6 +29,7 @@ SETS = {
     "make_fifteenth_practice_cases.py": "practice_cases_fifteenth",
     "make_sixteenth_practice_cases.py": "practice_cases_sixteenth",
     "make_seventeenth_practice_cases.py": "practice_cases_seventeenth",
+    "make_eighteenth_practice_cases.py": "practice_cases_eighteenth",
 }
 
 
