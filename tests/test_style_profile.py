@@ -326,3 +326,12 @@ def test_a_stroke_of_no_length_has_no_shape_and_no_error():
     # Stage 2 can shrink a new stroke to a dot; measuring it must not fail the run.
     dot = Stroke.from_polyline(np.array([[10.0, 10.0], [10.0, 10.0]]), width=2.0)
     assert all(np.isnan(v) for v in stroke_shape(dot, 100.0))
+
+
+def test_a_dot_drawn_as_several_coincident_curves_has_no_length_and_is_skipped():
+    # an ink brush's dab: three cubic segments whose control points all coincide
+    dot = Stroke(np.full((3, 4, 2), [191.99, 215.87]), width=2.6)
+    assert dot.length() == 0.0
+    line = Stroke(np.array([[[10.0, 10.0], [40.0, 10.0], [70.0, 10.0], [100.0, 10.0]]]), width=2.6)
+    profile = StyleProfile.measure([line, dot], ViewBox(0.0, 0.0, 256.0, 256.0))
+    assert list(profile.indices) == [0]  # the dot counts neither as ink nor as a stroke

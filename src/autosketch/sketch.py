@@ -94,7 +94,11 @@ class Stroke:
         return cubic_points(self.segments, samples_per_segment)
 
     def length(self) -> float:
-        """Arc length in user units (flattened, relative error well under 1e-3)."""
+        """Arc length in user units (flattened, relative error well under 1e-3); exactly 0
+        for a dot (every control point the same: its flattened points differ only by
+        rounding)."""
+        if not np.ptp(self.segments.reshape(-1, 2), axis=0).any():
+            return 0.0
         return polyline_length(self.points())
 
     def resample(self, step: float) -> np.ndarray:
