@@ -1045,3 +1045,19 @@ def test_a_swans_neck_and_head_rise_from_the_front_of_its_body():
     assert part.shape == "bird_neck"
     neck = part.strokes[0]
     assert neck[0, 0] < 100 and neck[:, 1].min() < 110  # from the front (left), rising well over the body
+
+
+def test_a_sharks_fin_stands_on_its_back_and_a_pandas_ears_are_round():
+    t = np.linspace(0, 2 * np.pi, 80)
+    shark = [np.column_stack([128 + 90 * np.cos(t), 140 + 25 * np.sin(t)])]
+    _, (_, drawn) = _shapes(shark, "shark isnt scary at all without the fin on its back. add it")
+    (part,) = drawn
+    assert part.shape == "dorsal_fin"
+    (fin,) = part.strokes
+    assert fin[:, 1].min() < 105 and 60 < fin[:, 0].mean() < 196  # up off the back's middle
+    head = [np.column_stack([128 + 40 * np.cos(t), 100 + 40 * np.sin(t)])]
+    _, (_, drawn) = _shapes(head, "the panda has no ears?? give him his round ones")
+    (part,) = drawn
+    assert part.shape == "ears" and len(part.strokes) == 2
+    for ear in part.strokes:  # half discs: as tall as half their width, not a pointed triangle
+        assert 0.35 < np.ptp(ear[:, 1]) / np.ptp(ear[:, 0]) < 0.65

@@ -284,6 +284,21 @@ MORE = [
         ["grandpa", "get far"],
         relations=[(HOLDING, "grandpa", "walking stick")],
     ),
+    # "at all" is a filler; "the round one(s)": what a thing named is like, no thing of its own
+    case(
+        "shark isnt scary at all without the fin on its back. add it",
+        ["fin"],
+        ["shark", "scary"],
+        parts={"fin": "shark"},
+        relations=[(ON, "fin", "shark")],
+    ),  # fmt: skip
+    case(
+        "the panda by the bamboo has no ears?? give him his round ones",
+        ["ears"],
+        ["panda", "bamboo"],
+        parts={"ears": "panda"},
+        relations=[(NEXT_TO, "panda", "bamboo")],
+    ),  # fmt: skip
     # "set up", "pack": verbs of placing, no things
     case(
         "set up 3 bowling pins at the end of the lane",

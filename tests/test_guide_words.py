@@ -80,6 +80,7 @@ def test_the_file_holds_the_tables_the_modules_read() -> None:
         *(
             "stop_words",
             "colour_words",
+            "round_eared",
             "marks",
             "icon_sizes",
             "preferred_icons",

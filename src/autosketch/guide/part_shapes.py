@@ -103,6 +103,7 @@ from autosketch.guide.rising_shapes import (
     bird_neck,
     blades,
     dome,
+    dorsal_fin,
     fan_blades,
     flame_on_top,
     hair,
@@ -371,14 +372,22 @@ def _one_side(o: Outline, item: PlanItem, offset: float) -> float:
 
 
 def _ears(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """Two ears on top of the head: pointed, or round half discs on a round-eared animal
+    (``round_eared``: a bear's, a panda's, a mouse's) or when the words say "round"."""
     b = o.box
     tall = b.width / 4 * length_factor(item.what)
+    words = [singular(w) for w in (*item.what.split(), *_whole_words(item))]
+    round_ears = "round" in words or any(w in ROUND_EARED for w in words)
     ears = []
     spans = ((0.1, 0.35), (0.65, 0.9)) if n != 1 else ((0.375, 0.625),)  # one (a unicorn's horn): the middle
     for a, z in spans:
         xa, xz = b.x0 + a * b.width, b.x0 + z * b.width
         ya, yz = o.highest_at(xa), o.highest_at(xz)
-        ears.append(line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
+        if round_ears:
+            r = (xz - xa) / 2
+            ears.append(arc(((xa + xz) / 2, (ya + yz) / 2), (r, r), np.pi, 2 * np.pi, o.step))
+        else:
+            ears.append(line((xa, ya), ((xa + xz) / 2, min(ya, yz) - tall), (xz, yz)))
     return ears
 
 
@@ -816,6 +825,7 @@ SHAPES: dict[str, tuple[Callable[[Outline, int, PlanItem], list[np.ndarray]], fr
     "piano_keys": (piano_keys, frozenset({IN, ON, NEXT_TO})),
     "bird_neck": (bird_neck, frozenset({ON, BELOW, NEXT_TO})),
     "fan_blades": (fan_blades, frozenset({ON, NEXT_TO, IN, BELOW})),
+    "dorsal_fin": (dorsal_fin, frozenset({ON, NEXT_TO})),
     "hook": (hook, frozenset({IN, BELOW, ON})),
     "tap": (tap, frozenset({ON})),
     "body": (lambda o, n, item: body(o, n, item, _named_side(item)), frozenset({BELOW, NEXT_TO, LEFT_OF, RIGHT_OF})),
@@ -832,6 +842,8 @@ STOP_WORDS = word_set("stop_words")
 GENERIC_PART_WORDS = word_set("generic_part_words")
 # Things whose crown is their leaves, not a hat (data/words.toml).
 GROWERS = word_set("growers")
+# Animals whose ears are round, not pointed (data/words.toml).
+ROUND_EARED = word_set("round_eared")
 # Parts side by side (legs, rays) are at least this many line widths apart: a line and two
 # widths of paper between neighbours, the least gap stage 1's strokes keep apart.
 ROOM_WIDTHS = 3.0

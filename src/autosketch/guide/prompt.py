@@ -129,6 +129,7 @@ _SENTENCE_ENDS = word_set("sentence_ends")
 _CONJUNCTIONS = word_set("conjunctions")
 _STOP_WORDS = word_set("stop_words")
 _COLOUR_WORDS = word_set("colour_words")
+_ONE_WORDS = frozenset({"one", "ones"})  # after a thing's words: it stands for a thing named before
 _CASUAL = word_map("casual_spellings")  # "doesnt": doesn't
 _ASIDE = re.compile(r"\([^()]*\)")  # "(firewood)": a parenthetical aside, no thing to draw
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*|[,;.:!?&]|(?<![a-z0-9])[-–—]+(?![a-z0-9])")
@@ -636,6 +637,11 @@ class _Parser:
         """Read the token(s) at ``i``; return how many were used."""
         tokens = self.tokens
         token = tokens[i]
+        if tokens[i : i + 2] == ["at", "all"]:  # "isn't scary at all": a filler, no place
+            return 2
+        if token in _ONE_WORDS and self.words and self.count is None:
+            self.words.clear()  # "the round one", "his round ones": what a thing named is like, no thing
+            return 1
         opening = self.existential(i) or self.completing(i) or self.describing_start(i) or self.missing_start(i)
         if opening:
             return opening

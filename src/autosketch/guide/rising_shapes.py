@@ -109,6 +109,9 @@ BLADE_WIDTH = 0.18
 # this share of the body's height across (tall).
 BIRD_NECK = 1.2
 BIRD_HEAD = 0.12
+# A dorsal fin stands this share of its body's height tall on a base this share of its length.
+DORSAL_HEIGHT = 0.6
+DORSAL_BASE = 0.18
 # A fan's blades (three unless counted, as most fans have) reach this share of the way from
 # the hub (its guard's middle) to the guard, each this share of its length wide at its tip.
 FAN_BLADES = 3
@@ -404,6 +407,28 @@ def blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
         strokes.append(np.stack([near, near + across * half, tip + across * half, tip - across * half,
                                  near - across * half, near]))  # fmt: skip
     return strokes
+
+
+def dorsal_fin(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
+    """A fin on the back (a shark's, a dolphin's): a swept triangle standing on the highest
+    point of the back within the middle half of the body (its main piece), ``DORSAL_HEIGHT``
+    of the body's height tall, its base ``DORSAL_BASE`` of the body's length, its tip swept
+    back toward the body's farther end from that point (the tail)."""
+    body = o.main_piece()
+    b = body.box
+    xs, ys = body.highest()
+    middle = (xs >= b.x0 + b.width / 4) & (xs <= b.x1 - b.width / 4)
+    if not middle.any():
+        return []
+    k = int(np.argmin(np.where(middle, ys, np.inf)))
+    x, y = float(xs[k]), float(ys[k])
+    back = 1 if b.x1 - x > x - b.x0 else -1  # the tail: the farther end
+    base, tall = DORSAL_BASE * b.width, DORSAL_HEIGHT * b.height
+    front, rear = x - back * base / 2, x + back * base / 2
+    tip = (x + back * base * 0.6, y - tall)
+    lead = quadratic((front, body.highest_at(front)), (x - back * base * 0.1, y - tall * 0.8), tip, o.step)
+    trail = quadratic(tip, (x + back * base * 0.35, y - tall * 0.4), (rear, body.highest_at(rear)), o.step)
+    return [np.concatenate([lead, trail[1:]])]
 
 
 def fan_blades(o: Outline, n: int, item: PlanItem) -> list[np.ndarray]:
