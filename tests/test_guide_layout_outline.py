@@ -103,6 +103,14 @@ def test_a_figure_with_a_hand_raised_beside_its_head_holds_things_up_in_it():
     assert [(x, y) for x, y in hands] == [(178.0, 40.0)]
 
 
+def test_a_caps_peak_beside_the_head_is_no_raised_hand():
+    ink = _stick_figure()
+    ink[56:60, 100:146] = True  # a cap's peak, out past the head's right
+    ink[60:63, 96:100] = True  # and its back, a little past the left
+    hands = envelope(ink, Box(0, 0, SIZE, SIZE)).hands
+    assert [(x, y) for x, y in hands] == [(90.0, 129.0), (166.0, 130.0)]  # still the arms' tips
+
+
 def test_a_figure_drawn_on_a_mountain_top_is_the_holder_not_the_mountain():
     yy, xx = np.mgrid[:SIZE, :SIZE]
     ink = np.abs(np.hypot(xx - 128, yy - 80) - 10) < 1.5  # a small head (radius 10) at (128, 80)

@@ -452,10 +452,10 @@ def envelope(things: np.ndarray, box: Box) -> Envelope:
 
 def _raised_hand(inside: np.ndarray, top: int, neck: float) -> tuple[float, float] | None:
     """A hand raised beside the head: in the rows from the top to the ``neck``, the ink of
-    the figure (the largest piece, not a star beside it) on one side of the body's middle
-    column (the median of the ink below the neck) reaches ``RAISED_REACH`` times as far as
-    on the other (a head, a hat, is about even); its furthest point then. None when there
-    is none."""
+    the figure (the largest piece, not a star beside it) on one side of the head's middle
+    column (the middle of the largest space the ink encloses above the neck, else the median
+    of the ink below it) reaches ``RAISED_REACH`` times as far as on the other (a head, a hat, a
+    cap's peak is about even); its furthest point then. None when there is none."""
     pieces, count = label(inside, structure=np.ones((3, 3), bool))
     if count > 1:
         sizes = np.bincount(pieces.ravel())[1:]
@@ -464,7 +464,13 @@ def _raised_hand(inside: np.ndarray, top: int, neck: float) -> tuple[float, floa
     below = np.nonzero(inside[int(np.ceil(neck)) + 1 :])[1]
     if not xs.size or not below.size:
         return None
-    middle = float(np.median(below))
+    # the head's middle: of the largest space the ink encloses whose middle is above the neck
+    # (a face), else of the body below it (an arm hanging at one side moves that; a cap's
+    # peak is no raised hand)
+    holes, count = label(binary_fill_holes(inside) & ~inside)
+    faces = [(int(rows.size), float(cols.mean())) for rows, cols in
+             (np.nonzero(holes == k) for k in range(1, count + 1)) if rows.mean() <= neck]  # fmt: skip
+    middle = max(faces)[1] if faces else float(np.median(below))
     left, right = middle - xs.min(), xs.max() - middle
     if max(left, right) < RAISED_REACH * max(min(left, right), 1.0):
         return None
