@@ -253,7 +253,7 @@ class ClipartGuide:
                 held = [a for a in targets(rel.anchor) if a != DRAWING]
                 relations.extend((h, HELD_BY, s) for s in subjects[:1] for h in held)
                 for h in held:
-                    objects[h]["size"] = (object_size(objects[h]["match"].icon, objects[h]["phrase"])[0], FREE)
+                    objects[h]["size"] = _zoned(objects[h], FREE)
                 if subjects[:1] == [DRAWING]:  # held by a drawn figure: as big against it as usual
                     holder = HOLDER if rel.subject == DRAWING else phrases[rel.subject].head
                     _size_against(held, phrases[rel.anchor].text, holder, objects, notes)
@@ -275,10 +275,7 @@ class ClipartGuide:
                 if parsed.verb in HANG_VERBS:  # "hang a hammock between the trees": slung up, not standing
                     for obj in subjects:
                         if obj != DRAWING:
-                            objects[obj]["size"] = (
-                                object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0],
-                                FREE,
-                            )
+                            objects[obj]["size"] = _zoned(objects[obj], FREE)
                 continue
             anchors = targets(rel.anchor)[:1]
             named = rel.anchor != DRAWING and anchors == [DRAWING]  # a drawn thing the prompt names
@@ -286,7 +283,7 @@ class ClipartGuide:
                 continue  # "a picture on the wall above the fireplace": the wall is everywhere behind
             if named and rel.kind in (ON, IN) and singular(phrases[rel.anchor].head) in GROUND_WORDS:
                 for obj in subjects:  # "a penguin on the ice", "a post in the ground": standing on the ground line
-                    objects[obj]["size"] = (object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], GROUND)
+                    objects[obj]["size"] = _zoned(objects[obj], GROUND)
                 continue
             # Above a drawn thing the prompt names ("above the boat"): over it, not anywhere high.
             kind = OVER if rel.kind == ABOVE and named else rel.kind
@@ -303,8 +300,7 @@ class ClipartGuide:
                 kind = UNDERSIDE
                 for obj in subjects:
                     if obj != DRAWING:
-                        part = min(object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], PART_SIZE)
-                        objects[obj]["size"] = (part, FREE)
+                        objects[obj]["size"] = _zoned(objects[obj], FREE, PART_SIZE)
             relations.extend((s, kind, a) for s in subjects for a in anchors if a != s)
         for index in first_object:
             whole = _whole(index, phrases, drawn, first_object)
@@ -315,10 +311,7 @@ class ClipartGuide:
             place = place or NEXT_TO
             place = UNDERSIDE if place == BELOW else place
             for obj in first_object[index]:
-                objects[obj]["size"] = (
-                    min(object_size(objects[obj]["match"].icon, objects[obj]["phrase"])[0], PART_SIZE),
-                    FREE,
-                )
+                objects[obj]["size"] = _zoned(objects[obj], FREE, PART_SIZE)
                 if whole != DRAWING:
                     relations.append((obj, NEXT_TO, first_object[whole][0]))
                 elif not any(a == obj and b == DRAWING for a, _, b in relations):
@@ -554,6 +547,13 @@ def _planned(plan: Plan | None, objects: list[dict[str, Any]], boxes: list[Box],
         plan = plan.placed(obj["phrase"], box, f"{kind} ({obj['match'].icon.name})")
     missing = [note.split("'")[1] for note in notes if note.startswith("no icon for '")]
     return plan.with_dropped([Dropped(what, "no clip-art icon matches it") for what in missing])
+
+
+def _zoned(obj: dict[str, Any], zone: str, largest: float | None = None) -> tuple[float, str]:
+    """The layout size of the object ``obj`` (a ``find_objects`` entry): its usual relative
+    height (``object_size``, at most ``largest`` when given: a part's), in ``zone``."""
+    height = object_size(obj["match"].icon, obj["phrase"])[0]
+    return (height if largest is None else min(height, largest), zone)
 
 
 def _between(subject: int, sides: list[list[int]]) -> list[tuple[int, str, int]]:

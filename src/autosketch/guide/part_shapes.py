@@ -977,8 +977,9 @@ def _owner_outline(outline: Outline, item: PlanItem) -> Outline:
         return outline
     grow = outline.join_radius
     x0, y0, x1, y1 = item.whole
-    rows, cols = np.mgrid[: outline.ink.shape[0], : outline.ink.shape[1]]
-    near = (cols >= x0 - grow) & (cols < x1 + grow) & (rows >= y0 - grow) & (rows < y1 + grow)
+    near = np.zeros_like(outline.ink)
+    near[max(int(np.ceil(y0 - grow)), 0) : max(int(np.ceil(y1 + grow)), 0),
+         max(int(np.ceil(x0 - grow)), 0) : max(int(np.ceil(x1 + grow)), 0)] = True  # fmt: skip
     box = ink_bbox(outline.ink & near)
     return outline if box is None else replace(outline, ink=outline.ink & near, box=box)
 

@@ -7,7 +7,7 @@ will not be drawn, with the reason. A guide fills each item inside its box and n
 else (``Plan.keep``); the run report and the CLI's summary show the plan.
 
 Where a part goes, on the box B of what it belongs to (w × h, its larger side s): B is
-the one drawn thing the part goes on (``owner_box``: the most drawn piece of ink and what
+the one drawn thing the part goes on (``_Things.owner_box``: the most drawn piece of ink and what
 is drawn on it, not the ground line, the sun or the mirror over the sink; a relation picks
 between two: "the sink under the mirror"), the item's ``whole``. A part lies against its
 whole, so its box is B grown by at most one whole-size toward the side the part goes
@@ -111,7 +111,7 @@ class PlanItem:
         time: the clock time (hour, minute) the prompt names for a part ("set it to ten
             past ten": (10, 10)), which a clock's hands show; None when it names none.
         whole: a part's: the box (x0, y0, x1, y1) of the drawn thing it goes on
-            (``owner_box``: the sink, not the mirror over it), whose outline its drawer
+            (``_Things.owner_box``: the sink, not the mirror over it), whose outline its drawer
             lays it out on; None for other items.
     """
 
@@ -279,18 +279,19 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
     if drawing is not None:
         parsed = parsed.with_subject_drawn()
     # Marks and a drawing's rest go on the drawn scene, not on a sun or a bird in its sky;
-    # parts on the one drawn thing they belong to (``owner_box``).
+    # parts on the one drawn thing they belong to (``_Things.owner_box``).
     ink = np.asarray(ink, dtype=bool)
     subject = None if drawing is None else ink_bbox(without_sky(ink))
     whole = None if subject is None else (subject.x0, subject.y0, subject.x1, subject.y1)
     ground = None if drawing is None else float(drawing.y1)
-    stand = None if drawing is None else ground_row(ink)
+    things = None if drawing is None else _Things.of(ink)
+    stand = None if things is None else things.stand
     items: list[PlanItem] = []
     dropped: list[Dropped] = []
     for index, phrase in enumerate(parsed.phrases):
         if phrase.drawn:
             continue
-        on = whole if phrase.head in MARKS or drawing is None else owner_box(ink, _owner_side(phrase, parsed))
+        on = whole if phrase.head in MARKS or things is None else things.owner_box(_owner_side(phrase, parsed))
         item = _item(index, phrase, parsed, prompt, on, size, stand)
         if isinstance(item, Dropped):
             dropped.append(item)
@@ -309,32 +310,56 @@ def make_plan(prompt: str, ink: np.ndarray, region: np.ndarray | None = None) ->
     return Plan(tuple(items), tuple(dropped), scene, ground, size, notes)
 
 
-def owner_box(ink: np.ndarray, placed: str | None = None) -> tuple[float, float, float, float] | None:
-    """The box of the drawn thing a part goes on, of ``ink`` ((H, W) bool): of its ink less
-    the ground marks (``peel_ground``: a ground line is no thing), what is drawn apart in
-    its sky (``without_sky``) and a floor line under it that only its feet touch (``_floor``):
-    the most drawn piece (pieces joined as ``without_sky`` joins them) and every piece whose
-    box overlaps its box (a door drawn inside a house, a face on a head), with the pieces
-    drawn at least ``HALF_SHARE`` as much and what overlaps them: a jellyfish's tentacles go
-    under the jellyfish, not round the seaweed and the bubbles beside it. ``placed`` (BELOW,
-    ABOVE, LEFT_OF, RIGHT_OF: "the sink under the mirror") picks, of the two most drawn
-    pieces, the one on that side of the other, alone. None when ``ink`` is empty."""
-    things = _floor(without_sky(peel_ground(ink)[0], peeled=True))[0]
-    labels, boxes = pieces(things, round(SKY_JOIN_SHARE * min(ink.shape)))
-    if not boxes:
+@dataclass(frozen=True)
+class _Things:
+    """The drawn things of an input, measured once for all its parts: the pieces of its ink
+    less the ground marks (``peel_ground``: a ground line is no thing), what is drawn apart
+    in its sky (``without_sky``) and a floor line under it that only its feet touch
+    (``_floor``), joined as ``without_sky`` joins them; and the row they stand on.
+
+    Attributes:
+        boxes: each piece's box.
+        drawn: (K,) int, each piece's ink pixels.
+        box: the box of all the ink (the owner when no piece is left).
+        stand: the ground line's row, else the floor line's, None when there is neither.
+    """
+
+    boxes: tuple[Box, ...]
+    drawn: np.ndarray
+    box: Box
+    stand: float | None
+
+    @classmethod
+    def of(cls, ink: np.ndarray) -> _Things:
+        """The things of ``ink`` ((H, W) bool, not empty)."""
+        peeled, ground = peel_ground(ink)
+        things, floor = _floor(without_sky(peeled, peeled=True))
+        labels, boxes = pieces(things, round(SKY_JOIN_SHARE * min(ink.shape)))
+        drawn = np.bincount(labels[things], minlength=len(boxes) + 1)[1:]
         box = ink_bbox(ink)
-        return None if box is None else (box.x0, box.y0, box.x1, box.y1)
-    drawn = np.bincount(labels[things], minlength=len(boxes) + 1)[1:]
-    order = np.argsort(-drawn, kind="stable")
-    main = int(order[0])
-    if placed in _OWNER_SIDES and len(order) > 1:
-        axis, sign = _OWNER_SIDES[placed]
-        main = max(order[:2].tolist(), key=lambda k: sign * boxes[k].center[axis])
-        halves = [main]
-    else:  # a piece drawn as much as half as the main one may be its other half: a bicycle's wheel
-        halves = [k for k in range(len(boxes)) if drawn[k] >= HALF_SHARE * drawn[main]]
-    on_it = [b for b in boxes if any(b.overlaps(boxes[k]) for k in halves)]
-    return (min(b.x0 for b in on_it), min(b.y0 for b in on_it), max(b.x1 for b in on_it), max(b.y1 for b in on_it))
+        assert box is not None
+        return cls(tuple(boxes), drawn, box, ground if ground is not None else floor)
+
+    def owner_box(self, placed: str | None = None) -> tuple[float, float, float, float]:
+        """The box of the drawn thing a part goes on: the most drawn piece and every piece
+        whose box overlaps its box (a door drawn inside a house, a face on a head), with the
+        pieces drawn at least ``HALF_SHARE`` as much and what overlaps them: a jellyfish's
+        tentacles go under the jellyfish, not round the seaweed and the bubbles beside it.
+        ``placed`` (BELOW, ABOVE, LEFT_OF, RIGHT_OF: "the sink under the mirror") picks, of
+        the two most drawn pieces, the one on that side of the other, alone."""
+        boxes, drawn = self.boxes, self.drawn
+        if not boxes:
+            return (self.box.x0, self.box.y0, self.box.x1, self.box.y1)
+        order = np.argsort(-drawn, kind="stable")
+        main = int(order[0])
+        if placed in _OWNER_SIDES and len(order) > 1:
+            axis, sign = _OWNER_SIDES[placed]
+            main = max(order[:2].tolist(), key=lambda k: sign * boxes[k].center[axis])
+            halves = [main]
+        else:  # a piece drawn as much as half as the main one may be its other half: a bicycle's wheel
+            halves = [k for k in range(len(boxes)) if drawn[k] >= HALF_SHARE * drawn[main]]
+        on_it = [b for b in boxes if any(b.overlaps(boxes[k]) for k in halves)]
+        return (min(b.x0 for b in on_it), min(b.y0 for b in on_it), max(b.x1 for b in on_it), max(b.y1 for b in on_it))
 
 
 # A piece of ink with at least this share of the most drawn piece's ink may be the same
@@ -367,13 +392,6 @@ def _floor(things: np.ndarray) -> tuple[np.ndarray, float | None]:
     spans = max((b.width for b in pieces(things, reach)[1]), default=0.0)
     left = max((b.width for b in pieces(rest, reach)[1]), default=0.0)
     return (rest, row) if spans >= across > left else (things, None)
-
-
-def ground_row(ink: np.ndarray) -> float | None:
-    """The row the drawing's things stand on ((H, W) bool ``ink``): its ground line's
-    (``peel_ground``), else a floor line's (``_floor``), None when it has neither."""
-    peeled, row = peel_ground(ink)
-    return row if row is not None else _floor(without_sky(peeled, peeled=True))[1]
 
 
 # Verbs that complete what is drawn ("finish the cat"): a plan of no new thing is its rest.
